@@ -1,0 +1,25 @@
+"""Benchmark settings shared by perf/.
+
+BLAS runs single-threaded unless the environment already says otherwise: the calls timed
+here are small (one body, one frame), and on a shared 2-core machine a multi-threaded
+OpenBLAS turned a 0.5 ms LBS into 16 ms. The variables must be set before numpy loads
+OpenBLAS, so this file sets them at import, before any perf module imports numpy.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import warnings
+
+BLAS_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+PERF_BLAS_THREADS = "1"  # threads per BLAS call in benchmarks: more only pays for large batches
+
+if "numpy" in sys.modules:
+    warnings.warn("perf/conftest.py: numpy was imported before the BLAS thread count could be set", stacklevel=1)
+for _name in BLAS_THREAD_VARIABLES:
+    os.environ.setdefault(_name, PERF_BLAS_THREADS)
+
+
+def pytest_report_header() -> list[str]:
+    return [f"perf BLAS threads: {', '.join(f'{n}={os.environ[n]}' for n in BLAS_THREAD_VARIABLES)}"]
