@@ -1,7 +1,8 @@
 """The export manifest: what each exported ONNX graph is, read and verified by the runtime.
 
 ``edgemesh export`` writes ``manifest.yaml`` beside the graphs and embeds each graph's entry
-(without its own hash) in the ONNX file's metadata under ``edgemesh.manifest``. The runtime
+(without its own hash and figures) plus the manifest-wide facts (crop, normalisation,
+body_model, opset, source_checkpoint) in the ONNX file's metadata under ``edgemesh.manifest``. The runtime
 refuses a graph whose sha256 or embedded metadata disagrees with the manifest, saying which.
 
 Layout of ``manifest.yaml``::
@@ -9,7 +10,7 @@ Layout of ``manifest.yaml``::
     format: edgemesh-manifest/1
     source_checkpoint: {file: ckpt.pt, sha256: ...}
     body_model: {name: ..., identity: ...}
-    crop: {height: 128, width: 96, scale: 1.2}
+    crop: {height: 128, width: 96, box_scale: 1.2, focal_px: 2500.0}
     normalisation: {...}            # edgemesh.vision.normalise constants
     opset: 17
     graphs:
@@ -35,6 +36,8 @@ MANIFEST_FILE = "manifest.yaml"
 METADATA_KEY = "edgemesh.manifest"
 # Entry fields that are not embedded in the ONNX file (hash of itself; figures measured after writing).
 NOT_EMBEDDED = ("sha256", "parity", "accuracy", "latency_ms")
+# Manifest-wide facts also embedded in every graph, so a graph moved between exports is caught.
+EMBEDDED_MANIFEST_FACTS = ("crop", "normalisation", "body_model", "opset", "source_checkpoint")
 PRECISIONS = ("fp32", "int8")
 TASKS = ("mesh", "detector")
 
@@ -184,6 +187,20 @@ def write_manifest(root: str | Path, raw: dict[str, Any]) -> Path:
     return path
 
 
+def embedded_from_session(sess: Any, where: str) -> dict[str, Any] | None:
+    """The embedded manifest entry of an onnxruntime session's model, or None if absent."""
+    text = sess.get_modelmeta().custom_metadata_map.get(METADATA_KEY)
+    if text is None:
+        return None
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise ManifestError(f"{where}: '{METADATA_KEY}' metadata is not JSON ({exc})") from None
+    if not isinstance(value, dict):
+        raise ManifestError(f"{where}: '{METADATA_KEY}' metadata: expected a JSON object, got {type(value).__name__}")
+    return value
+
+
 def read_embedded(onnx_path: str | Path) -> dict[str, Any] | None:
     """The manifest entry embedded in an ONNX file's metadata, or None if absent.
 
@@ -193,9 +210,45 @@ def read_embedded(onnx_path: str | Path) -> dict[str, Any] | None:
 
     opts = ort.SessionOptions()
     opts.log_severity_level = 3
+    opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_DISABLE_ALL  # only the metadata is read
     sess = ort.InferenceSession(str(onnx_path), opts, providers=["CPUExecutionProvider"])
-    text = sess.get_modelmeta().custom_metadata_map.get(METADATA_KEY)
-    return None if text is None else json.loads(text)
+    return embedded_from_session(sess, str(onnx_path))
+
+
+def embedded_metadata(entry: GraphEntry, facts: dict[str, Any]) -> dict[str, Any]:
+    """What a graph embeds under METADATA_KEY: its entry (no hash or figures) plus the manifest-wide
+    ``facts`` (crop, normalisation, body_model, opset, source_checkpoint) from the manifest mapping."""
+    missing = [k for k in EMBEDDED_MANIFEST_FACTS if k not in facts]
+    if missing:
+        raise ManifestError(f"embedded metadata of {entry.name}: expected facts {list(EMBEDDED_MANIFEST_FACTS)}, "
+                            f"missing {missing}")
+    return {**entry.embedded_dict(), **{k: facts[k] for k in EMBEDDED_MANIFEST_FACTS}}
+
+
+def check_sha256(entry: GraphEntry, actual: str) -> None:
+    """Raise ManifestError unless ``actual`` (hex sha256 of the graph's bytes) is the manifest's."""
+    if actual != entry.sha256:
+        raise ManifestError(
+            f"graph {entry.name}: sha256 of {entry.file} is {actual[:16]}..., manifest says {entry.sha256[:16]}...; "
+            "the file or the manifest was changed after export"
+        )
+
+
+def check_embedded(manifest: Manifest, entry: GraphEntry, embedded: dict[str, Any] | None) -> None:
+    """Raise ManifestError naming the first embedded fact that differs from the manifest."""
+    if embedded is None:
+        raise ManifestError(f"graph {entry.name}: {entry.file} carries no '{METADATA_KEY}' metadata")
+    for key, want in entry.embedded_dict().items():
+        if embedded.get(key) != want:
+            raise ManifestError(
+                f"graph {entry.name}: embedded metadata '{key}' is {embedded.get(key)!r}, manifest says {want!r}"
+            )
+    for key in EMBEDDED_MANIFEST_FACTS:
+        if embedded.get(key) != getattr(manifest, key):
+            raise ManifestError(
+                f"graph {entry.name}: embedded '{key}' {embedded.get(key)!r} differs from the manifest's "
+                f"{getattr(manifest, key)!r}"
+            )
 
 
 def verify_graph(manifest: Manifest, entry: GraphEntry, embedded: dict[str, Any] | None) -> Path:
@@ -203,24 +256,6 @@ def verify_graph(manifest: Manifest, entry: GraphEntry, embedded: dict[str, Any]
     path = manifest.root / entry.file
     if not path.is_file():
         raise ManifestError(f"graph {entry.name}: file {path} listed in the manifest does not exist")
-    actual = sha256_file(path)
-    if actual != entry.sha256:
-        raise ManifestError(
-            f"graph {entry.name}: sha256 of {path.name} is {actual[:16]}..., manifest says {entry.sha256[:16]}...; "
-            "the file or the manifest was changed after export"
-        )
-    if embedded is None:
-        raise ManifestError(f"graph {entry.name}: {path.name} carries no '{METADATA_KEY}' metadata")
-    expected = entry.embedded_dict()
-    for key, want in expected.items():
-        if embedded.get(key) != want:
-            raise ManifestError(
-                f"graph {entry.name}: embedded metadata '{key}' is {embedded.get(key)!r}, manifest says {want!r}"
-            )
-    for key in ("crop", "normalisation", "body_model"):
-        if embedded.get(key) != getattr(manifest, key):
-            raise ManifestError(
-                f"graph {entry.name}: embedded '{key}' {embedded.get(key)!r} differs from the manifest's "
-                f"{getattr(manifest, key)!r}"
-            )
+    check_sha256(entry, sha256_file(path))
+    check_embedded(manifest, entry, embedded)
     return path

@@ -1,0 +1,1 @@
+"""Multi-person tracking: ``tracker`` (Tracker, TrackerParams) and ``assignment`` (Hungarian)."""

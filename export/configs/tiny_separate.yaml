@@ -1,0 +1,21 @@
+# Separate patch embeddings per modality: ablation of tiny.yaml's shared default, otherwise the
+# same. Starts from the RGB-only baseline (each separate conv = the baseline's adapter + shared
+# conv composed, so both variants start from the same function); phase 1 trains patch embeddings, fusion blocks, MAA/MAF tokens and
+# ScoreNet with the head frozen, phase 2 trains everything. Modality dropout p = 0.4.
+# Train after tiny_rgb: edgemesh train export/configs/tiny_separate.yaml --out runs/tiny_separate
+data_dir: data/samples_tiny
+model: {size: tiny, patch_embed: separate}
+seed: 0
+threads: 2
+batch_size: 32
+phase1_epochs: 8  # thesis 60 (head frozen)
+phase2_epochs: 4  # thesis 30 (everything)
+lr: 3.0e-4
+lr_phase2: 1.0e-4
+weight_decay: 1.0e-4
+warmup_steps: 200
+modality_dropout_p: 0.4
+modalities: [rgb, lidar, ir]
+init_checkpoint: runs/tiny_rgb/ckpt.pt
+loss: {keypoints_3d: 0.05, keypoints_2d: 0.01, global_orient: 0.001, body_pose: 0.001, betas: 0.0005,
+       adversarial: 0.0005, scale: 1.0}

@@ -1,0 +1,164 @@
+"""``export_checkpoint``: every target for every subset into a temp folder, then one rename.
+
+Nothing half-written is ever left at the output path: graphs and the manifest go to a
+temporary folder beside it, which replaces the output folder only when every graph was
+written, checked and measured; on any error the temporary folder is removed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import platform
+import shutil
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import onnx
+import onnxruntime
+import torch
+from tqdm import tqdm
+
+from edgemesh.modality import Modality, subset_name
+from edgemesh.runtime.manifest import MANIFEST_FORMAT, write_manifest
+
+from .crops import generated_crops, subset_feed
+from .errors import ExportError
+from .heldout import HeldOut, load_heldout, resolve_calibration
+from .measure import latency_ms
+from .options import ExportOptions
+from .source import ExportSource, check_subsets, load_source
+from .targets import TARGETS, Built, ExportContext
+
+OUTPUT_DIR_MODE = 0o755  # mkdtemp makes 0o700; the graphs are meant to be read by the runtime's user
+
+
+def manifest_facts(source: ExportSource, opset: int) -> dict[str, Any]:
+    """The facts shared by every graph (manifest top level, embedded in each graph)."""
+    return {"crop": source.crop, "normalisation": source.normalisation.to_dict(),
+            "body_model": source.body_model_facts, "opset": int(opset),
+            "source_checkpoint": {"file": str(source.path.resolve()), "sha256": source.sha256}}
+
+
+def cpu_name() -> str:
+    """The CPU model as /proc/cpuinfo names it (Linux), else the platform's word for it."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def _speedups(latency: dict[str, dict[str, float]], batches: tuple[int, ...]) -> dict[str, float]:
+    out = {}
+    for b in batches:
+        for suffix in ("", "_min"):
+            key = f"batch_{b}{suffix}"
+            out[key] = round(latency["fp32"][key] / latency["int8"][key], 3)
+    return out
+
+
+def _time_subset(built: dict[str, Built], ctx: ExportContext, subset: tuple[Modality, ...]) -> None:
+    """Latency of every precision of one subset (interleaved), stored in each entry."""
+    limits = ctx.opts.limits
+    feeds = {b: subset_feed(ctx.check_crops, subset, slice(0, b)) for b in limits.latency_batches}
+    latency = latency_ms({k: b.session for k, b in built.items()}, feeds, limits.latency_warmup,
+                         limits.latency_repeats)
+    for precision, b in built.items():
+        figures: dict[str, Any] = {**latency[precision], "threads": limits.latency_threads,
+                                   "cpu": cpu_name(), "cpu_count": os.cpu_count()}
+        if precision == "int8":
+            speedups = _speedups(latency, limits.latency_batches)
+            figures["speedup_vs_fp32"] = speedups
+            figures["goal_speedup"] = limits.int8_goal_speedup
+            figures["meets_goal"] = all(speedups[f"batch_{b}"] >= limits.int8_goal_speedup
+                                        for b in limits.latency_batches)
+        b.entry = dataclasses.replace(b.entry, extra={**b.entry.extra, "latency_ms": figures})
+
+
+def _build_all(ctx: ExportContext, subsets: tuple[tuple[Modality, ...], ...]) -> list[Built]:
+    graphs: list[Built] = []
+    for subset in tqdm(subsets, desc="export", unit="subset"):
+        done: dict[str, Built] = {}
+        for precision in ctx.opts.precisions:
+            done[precision] = TARGETS[precision].build(ctx, subset, done)
+        if ctx.opts.measure_latency:
+            _time_subset(done, ctx, subset)
+        graphs.extend(done.values())
+        tqdm.write(f"{subset_name(subset)}: " + ", ".join(_summary(b) for b in done.values()))
+    return graphs
+
+
+def _summary(b: Built) -> str:
+    e = b.entry.extra
+    text = f"{b.entry.precision}"
+    if "accuracy" in e:
+        text += f" MPJPE vs fp32 {e['accuracy']['mpjpe_vs_fp32_mm']:.2f} mm"
+    elif "parity" in e:
+        text += f" parity {max(e['parity']['max_abs_rotmat'], e['parity']['max_abs_betas']):.1e}"
+    if "latency_ms" in e:
+        text += f" {e['latency_ms'].get('batch_1', float('nan')):.1f} ms@1"
+    return text
+
+
+def _manifest(ctx: ExportContext, graphs: list[Built], command: str) -> dict[str, Any]:
+    opts, source = ctx.opts, ctx.source
+    raw: dict[str, Any] = {"format": MANIFEST_FORMAT, **ctx.facts}
+    raw["model"] = {"size": source.cfg.size, "config": source.cfg.to_dict(),
+                    "trained_modalities": [m.value for m in source.trained_modalities]}
+    raw["check_inputs"] = {"kind": "generated", "seed": opts.limits.parity_seed,
+                           "samples": len(next(iter(ctx.check_crops.values())))}
+    if ctx.heldout is not None:
+        raw["calibration"] = {**ctx.heldout.describe(), "method": opts.calibration_method,
+                              "activations": opts.int8_activation}
+    raw["limits"] = dataclasses.asdict(opts.limits) | {"latency_batches": list(opts.limits.latency_batches)}
+    raw["created_by"] = {"tool": "edgemesh export", "command": command, "torch": str(torch.__version__),
+                         "onnx": str(onnx.__version__), "onnxruntime": str(onnxruntime.__version__),
+                         "body_model_file": None if source.body_file is None else str(source.body_file.resolve())}
+    raw["graphs"] = [b.entry.to_dict() for b in graphs]
+    return raw
+
+
+def _replace_dir(tmp: Path, target: Path) -> None:
+    """Move ``tmp`` to ``target``; an existing target is moved aside first and removed after."""
+    old = None
+    if target.exists():
+        old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=target.parent))
+        target.rename(old / target.name)
+    tmp.rename(target)
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def export_checkpoint(opts: ExportOptions, command: str = "") -> Path:
+    """Export ``opts.checkpoint`` into ``opts.output_dir``; returns it. Raises ExportError."""
+    source = load_source(opts.checkpoint, opts.body_model)
+    subsets = opts.subsets if opts.subsets is not None else source.default_subsets()
+    check_subsets(source, subsets)
+    target = opts.output_dir
+    if target.exists() and not opts.overwrite:
+        raise ExportError(f"output folder {target} exists: pass --overwrite to replace it, or another -o")
+    if target.exists() and not target.is_dir():
+        raise ExportError(f"output {target}: expected a folder, got a file")
+    heldout: HeldOut | None = None
+    if opts.int8:
+        folder, count = resolve_calibration(opts, source.ckpt)
+        heldout = load_heldout(folder, opts.calibration_split, count, subsets, source.normalisation,
+                               source.cfg.crop_hw, opts.limits)
+    n_check = max(opts.limits.parity_samples, *opts.limits.latency_batches)
+    check_crops = generated_crops(n_check, source.cfg.crop_hw, source.normalisation, opts.limits.parity_seed)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.partial-", dir=target.parent))
+    tmp.chmod(OUTPUT_DIR_MODE)
+    try:
+        ctx = ExportContext(tmp, source, manifest_facts(source, opts.opset), check_crops, heldout, opts)
+        graphs = _build_all(ctx, subsets)
+        write_manifest(tmp, _manifest(ctx, graphs, command))
+        _replace_dir(tmp, target)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return target

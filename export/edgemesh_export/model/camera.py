@@ -1,0 +1,50 @@
+"""Weak-perspective crop camera (HMR 2.0 convention) and its projection.
+
+The network's camera (s, tx, ty) belongs to a normalised crop camera with focal length
+``focal_px`` (HMR 2.0: 5000 px for its 256-px crop; here scaled to the crop height, which is
+HMR 2.0's square crop side) and principal point at the crop centre:
+translation = (tx, ty, 2 f / (crop_h s)).
+"""
+
+from __future__ import annotations
+
+import torch
+
+# Smallest |s| used in tz = 2 f / (crop_h s): keeps the translation finite for a degenerate s.
+MIN_CAM_SCALE = 1e-6
+
+
+def cam_to_translation(cam: torch.Tensor, focal_px: float, crop_h: int) -> torch.Tensor:
+    """(B, 3) (s, tx, ty) -> (B, 3) translation of the body in the normalised crop camera."""
+    s = cam[:, 0]
+    s = torch.where(s.abs() < MIN_CAM_SCALE, torch.full_like(s, MIN_CAM_SCALE), s)
+    return torch.stack([cam[:, 1], cam[:, 2], 2.0 * focal_px / (crop_h * s)], dim=-1)
+
+
+def project_to_crop(points: torch.Tensor, translation: torch.Tensor, focal_px: float,
+                    crop_hw: tuple[int, int]) -> torch.Tensor:
+    """Points (B, J, 3) + translation (B, 3) -> (B, J, 2) crop coordinates normalised to
+    [-0.5, 0.5] as ``joints_2d_crop`` (x / W - 0.5, y / H - 0.5)."""
+    p = points + translation[:, None, :]
+    z = p[..., 2:3].clamp(min=1e-6)  # points behind the camera never come out of a fit
+    h, w = crop_hw
+    scale = torch.tensor([focal_px / w, focal_px / h], dtype=p.dtype, device=p.device)
+    return p[..., :2] / z * scale
+
+
+def translation_in_camera(cam: torch.Tensor, crop_K: torch.Tensor, focal_px: float,
+                          crop_hw: tuple[int, int]) -> torch.Tensor:
+    """Body translation (B, 3) in the real camera of the crop, from the weak-perspective camera.
+
+    crop_K (B, 3, 3) are the crop's intrinsics. Depth scales by fx / focal_px (the same
+    apparent size under the real focal length); x, y shift by the offset of the real principal
+    point from the crop centre (HMR 2.0 ``cam_crop_to_full`` in crop coordinates).
+    """
+    t = cam_to_translation(cam, focal_px, crop_hw[0])
+    fx, fy = crop_K[:, 0, 0], crop_K[:, 1, 1]
+    cx, cy = crop_K[:, 0, 2], crop_K[:, 1, 2]
+    z = t[:, 2] * fx / focal_px
+    h, w = crop_hw
+    x = t[:, 0] + (w / 2.0 - cx) * z / fx  # normalised crop 0 is pixel W/2 (x / W - 0.5)
+    y = t[:, 1] + (h / 2.0 - cy) * z / fy
+    return torch.stack([x, y, z], dim=-1)

@@ -1,0 +1,51 @@
+"""HMR 2.0-style SMPL head: one query token cross-attends to the unified tokens."""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+from .attention import DecoderLayer
+from .config import ModelConfig
+from .mean_params import mean_betas, mean_pose_6d
+
+
+class MeshHead(nn.Module):
+    """HMR 2.0 ``SMPLTransformerDecoderHead`` (one refinement pass, zero-token input).
+
+    The query is a zero scalar through ``Linear(1, head_dim)`` plus a learned position; each
+    pre-LN layer has self-attention, cross-attention to the context and an FFN. Three linear
+    read-outs add residuals to the mean pose (24 x 6D), betas and weak-perspective camera.
+    """
+
+    def __init__(self, cfg: ModelConfig) -> None:
+        super().__init__()
+        d = cfg.head_dim
+        self.num_joints = cfg.num_joints
+        self.to_token_embedding = nn.Linear(1, d)
+        self.pos_embedding = nn.Parameter(torch.randn(1, 1, d))
+        self.layers = nn.ModuleList(
+            DecoderLayer(d, cfg.head_heads, cfg.head_dim_head, cfg.head_mlp_dim, context_dim=cfg.dim)
+            for _ in range(cfg.head_depth))
+        self.decpose = nn.Linear(d, cfg.num_joints * 6)
+        self.decshape = nn.Linear(d, cfg.num_betas)
+        self.deccam = nn.Linear(d, 3)
+        for readout in (self.decpose, self.decshape, self.deccam):
+            nn.init.xavier_uniform_(readout.weight, gain=cfg.readout_init_gain)
+            nn.init.zeros_(readout.bias)
+        self.register_buffer("init_pose", torch.from_numpy(mean_pose_6d(cfg.num_joints))[None])
+        self.register_buffer("init_betas", torch.from_numpy(mean_betas(cfg.num_betas))[None])
+        self.register_buffer("init_cam", torch.tensor([cfg.mean_cam], dtype=torch.float32))
+
+    def forward(self, context: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """context (B, N, dim) -> pose 6D (B, J, 6), betas (B, 10), cam (B, 3)."""
+        b = context.shape[0]
+        token = context.new_zeros(b, 1, 1)
+        x = self.to_token_embedding(token) + self.pos_embedding  # (B, 1, head_dim)
+        for layer in self.layers:
+            x = layer(x, context)
+        x = x[:, 0]
+        pose = self.decpose(x) + self.init_pose
+        betas = self.decshape(x) + self.init_betas
+        cam = self.deccam(x) + self.init_cam
+        return pose.reshape(b, self.num_joints, 6), betas, cam

@@ -1,0 +1,107 @@
+"""The multimodal mesh recovery network: patch embedding, fusion blocks, unifier, SMPL head."""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+from edgemesh_export.body.rotations_torch import rot6d_to_matrix
+
+from .attention import EncoderBlock
+from .config import MODALITY_CHANNELS, ModelConfig
+from .head import MeshHead
+from .patch_embed import ModalityPatchEmbed
+from .presence import check_presence, in_graph_capture
+from .scorenet import ScoreNet
+from .unifier import unify
+
+OUTPUT_KEYS = ("pred_rotmat", "pred_betas", "pred_cam", "confidences")
+
+
+def _init_linear(module: nn.Module) -> None:
+    if isinstance(module, nn.Linear):
+        nn.init.trunc_normal_(module.weight, std=0.02)
+        if module.bias is not None:
+            nn.init.zeros_(module.bias)
+
+
+class MultimodalHMR(nn.Module):
+    """Any subset of RGB, LiDAR, IR crops -> SMPL rotations, betas, weak-perspective camera.
+
+    Tokens ``[MAF, MAA, X_rgb, X_lidar, X_ir]`` run through ``depth`` blocks; tokens of
+    modalities absent in a sample are key-masked, so present tokens never see them, and the
+    unifier gives them weight 0. A modality passed as ``None`` is left out of the sequence
+    altogether (a structural choice, fixed when a graph is exported): the outputs equal those
+    of the same samples with that modality passed but marked absent.
+    """
+
+    def __init__(self, cfg: ModelConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.embed = ModalityPatchEmbed(cfg)
+        self.maf_token = nn.Parameter(torch.zeros(1, 1, cfg.dim))
+        self.maa_token = nn.Parameter(torch.zeros(1, 1, cfg.dim))
+        self.blocks = nn.ModuleList(
+            EncoderBlock(cfg.dim, cfg.heads, cfg.mlp_ratio, cfg.qkv_bias) for _ in range(cfg.depth))
+        self.norm = nn.LayerNorm(cfg.dim, eps=1e-6)
+        self.scorenet = ScoreNet(cfg.dim, len(cfg.modalities))
+        self.head = MeshHead(cfg)
+        self.blocks.apply(_init_linear)
+        self.head.layers.apply(_init_linear)
+        nn.init.trunc_normal_(self.maf_token, std=0.02)
+        nn.init.trunc_normal_(self.maa_token, std=0.02)
+
+    def encode(self, inputs: dict[str, torch.Tensor | None], presence: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Fused tokens X_uni (B, N, dim) and confidences (B, 3) (0 where absent)."""
+        cfg = self.cfg
+        b, n = presence.shape[0], cfg.tokens_per_modality
+        used = [i for i, m in enumerate(cfg.modalities) if inputs[m] is not None]
+        tokens = []
+        for i in used:
+            image = inputs[cfg.modalities[i]]
+            # Absent inputs are zeroed so non-finite fill values cannot reach the masked maths.
+            image = torch.where(presence[:, i, None, None, None], image, torch.zeros_like(image))
+            tokens.append(self.embed(image, cfg.modalities[i]))
+        k = len(used)
+        special = torch.cat([self.maf_token.expand(b, -1, -1), self.maa_token.expand(b, -1, -1)], dim=1)
+        x = torch.cat([special, *tokens], dim=1)  # (B, 2 + k N, dim)
+        used_presence = presence[:, used]  # (B, k)
+        key_mask = torch.cat([torch.ones(b, 2, dtype=torch.bool, device=presence.device),
+                              used_presence[:, :, None].expand(b, k, n).reshape(b, k * n)], dim=1)
+        for block in self.blocks:
+            x = block(x, key_mask=key_mask)
+        x = self.norm(x)
+        confidences = self.scorenet(x[:, 0])  # (B, 3) from the MAF token
+        fused = unify(x[:, 2:].reshape(b, k, n, -1), confidences[:, used], used_presence, x[:, 1])
+        return fused, torch.where(presence, confidences, torch.zeros_like(confidences))
+
+    def forward(self, rgb: torch.Tensor | None, lidar: torch.Tensor | None, ir: torch.Tensor | None,
+                presence: torch.Tensor) -> dict[str, torch.Tensor]:
+        """Images (B, 3|2|1, H, W) normalised (``edgemesh.vision.normalise``) or None;
+        presence (B, 3) bool in order (rgb, lidar, ir).
+
+        Returns pred_rotmat (B, 24, 3, 3), pred_betas (B, 10), pred_cam (B, 3) as (s, tx, ty),
+        confidences (B, 3). Raises ValueError when a sample has no modality present.
+        """
+        inputs = {"rgb": rgb, "lidar": lidar, "ir": ir}
+        if not in_graph_capture():
+            check_presence(presence, inputs)
+            self._check_images(inputs, presence.shape[0])
+        fused, confidences = self.encode(inputs, presence)
+        pose6d, betas, cam = self.head(fused)
+        return {"pred_rotmat": rot6d_to_matrix(pose6d), "pred_betas": betas, "pred_cam": cam,
+                "confidences": confidences}
+
+    def _check_images(self, inputs: dict[str, torch.Tensor | None], batch: int) -> None:
+        h, w = self.cfg.crop_hw
+        if all(v is None for v in inputs.values()):
+            raise ValueError("inputs: expected at least one of rgb, lidar, ir, got none")
+        for m, image in inputs.items():
+            want = (batch, MODALITY_CHANNELS[m], h, w)
+            if image is not None and tuple(image.shape) != want:
+                raise ValueError(f"{m}: expected {want}, got {tuple(image.shape)}")
+
+
+def build_model(cfg: ModelConfig) -> MultimodalHMR:
+    """Factory (4D-Humans style)."""
+    return MultimodalHMR(cfg)

@@ -1,0 +1,29 @@
+# Two x86 cores (AVX-512 VNNI), no accelerator: the project's reference machine.
+# Fields left out take the defaults listed in runtime_configs/README.md.
+name: cpu-2core
+description: 2-core x86 CPU, INT8 graphs, learned detector every 3rd frame with tracking between
+
+inference:
+  precision: int8                  # INT8 QDQ is ~2x FP32 on VNNI cores; costs a little accuracy
+  execution_providers: [CPUExecutionProvider]  # nothing else exists here
+  intra_op_threads: 2              # both cores inside each operator
+  inter_op_threads: 1              # the graphs are sequential; more threads only contend
+
+detector:
+  kind: onnx                       # the learned multimodal detector from the export manifest
+  fallbacks: [lidar_cluster, ir_warm]  # cheap, run without the primary's modality and between its frames
+  detect_every_n_frames: 3         # learned detector on every 3rd frame: ~3x cheaper, newcomers found up to 2 frames later
+
+budget:
+  frame_budget_ms: 100.0           # 10 FPS for up to four people (issue 6); one person fits ~33 ms
+  over_budget_policy: detect_less_often  # keeps every modality; the tracker covers the longer gaps
+  max_detect_every_n_frames: 12    # at most 1.2 s between learned detections at 10 FPS
+
+inputs:
+  timestamp_tolerance_ms: 50.0     # half a 10 Hz LiDAR sweep
+  max_points: 600000               # two 128-beam sweeps' worth
+  max_people_per_frame: 4          # the mesh stage's cost grows per person
+
+tracker:
+  max_age_s: 2.0                   # bridges occlusions and sensor dropouts of up to 2 s
+  max_age_frames: 60

@@ -1,0 +1,31 @@
+# NVIDIA Jetson AGX Orin (32/64 GB), as on the thesis' robots: TensorRT first, CUDA, then CPU.
+# Fields left out take the defaults listed in runtime_configs/README.md.
+name: jetson-agx-orin
+description: Jetson AGX Orin, FP32 graphs run as FP16 on TensorRT, 15 FPS budget, detector every frame
+
+inference:
+  precision: fp32                  # the AGX has the headroom: FP32 graphs, TensorRT runs them in FP16
+  execution_providers: [TensorrtExecutionProvider, CUDAExecutionProvider, CPUExecutionProvider]  # fastest first; CPU last resort
+  intra_op_threads: 4
+  inter_op_threads: 1
+  tensorrt_fp16: true
+  tensorrt_cache_dir: ~/.cache/edgemesh/trt
+
+detector:
+  kind: onnx
+  fallbacks: [lidar_cluster, ir_warm]
+  detect_every_n_frames: 1         # learned detector on every frame: newcomers found at once
+
+budget:
+  frame_budget_ms: 66.0            # 15 FPS, above the thesis' 5-10 FPS goal
+  over_budget_policy: detect_less_often
+  max_detect_every_n_frames: 8
+
+inputs:
+  timestamp_tolerance_ms: 40.0
+  max_points: 600000
+  max_people_per_frame: 6          # up to six casualties in view
+
+tracker:
+  max_age_s: 2.0
+  max_age_frames: 60

@@ -1,0 +1,185 @@
+"""`edgemesh export`: a small model trained for seconds, exported, held to torch and to FP32.
+
+The builders here (`trained_run`, `exported_dir`) are shared with test_export_*.py through a
+module-level cache, so the model is trained and exported once per test session.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import onnx
+import onnxruntime as ort
+import pytest
+
+from edgemesh.body import load_body_model
+from edgemesh.modality import all_subsets, subset_name
+from edgemesh.runtime.manifest import METADATA_KEY, embedded_metadata, load_manifest, read_embedded, verify_graph
+from model_shards import make_samples, write_body_model, write_shards
+
+# A small override of the tiny size: 32x32 crops (4 tokens per modality), dim 64, depth 1.
+SMALL_MODEL = dict(size="tiny", crop_hw=[32, 32], patch=16, dim=64, depth=1, heads=2, head_dim=64,
+                   head_depth=1, head_heads=2, head_dim_head=32, head_mlp_dim=128)
+HELD_OUT = 64  # test-split samples, every sensor available: 32 calibrate + 32 score
+CALIBRATION = 32
+INT8_BOUND_MM = 5.0  # INT8 vs FP32 MPJPE this test accepts on held-out crops (export refuses > 25 mm)
+FAST_LATENCY = dict(latency_warmup=1, latency_repeats=3)  # latency is timed, but briefly
+_CACHE: dict[str, object] = {}
+
+
+def write_heldout(folder: Path, body, n: int, seed: int) -> None:
+    """A `test` split with every sensor available (so every subset can calibrate)."""
+    samples = make_samples(body, n, seed)
+    samples["available"][:] = True
+    (folder / "test").mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(folder / "test" / "shard_0000.npz", **samples)
+
+
+def trained_run(root: Path) -> dict[str, Path]:
+    """Train SMALL_MODEL for two short epochs; returns paths of ckpt, body model, samples."""
+    if "run" in _CACHE:
+        return _CACHE["run"]
+    from edgemesh_export.train.config import TrainConfig
+    from edgemesh_export.train.loop import train
+
+    body = write_body_model(root / "body.npz")
+    samples = write_shards(root / "samples", body, {"train": 32, "val": 16, "test": 8}, per_shard=32)
+    write_heldout(samples, body, HELD_OUT, seed=99)
+    cfg = TrainConfig(data_dir=str(samples), model=SMALL_MODEL, phase1_epochs=1, phase2_epochs=1, batch_size=16,
+                      warmup_steps=1, body_model=str(root / "body.npz"), max_val_samples=16)
+    ckpt = train(cfg, root / "run")
+    _CACHE["run"] = {"ckpt": ckpt, "body": root / "body.npz", "samples": samples, "root": root}
+    return _CACHE["run"]
+
+
+def export_options(run: dict[str, Path], out: Path, **overrides):
+    from edgemesh_export.exporter.options import ExportLimits, ExportOptions
+
+    kw = dict(checkpoint=run["ckpt"], out_dir=out, int8=True, calibration=str(run["samples"]),
+              calibration_count=CALIBRATION, body_model=run["body"], limits=ExportLimits(**FAST_LATENCY))
+    kw.update(overrides)
+    return ExportOptions(**kw)
+
+
+def exported_dir(tmp_path_factory) -> Path:
+    """All seven subsets, FP32 and INT8, exported once."""
+    if "export" not in _CACHE:
+        from edgemesh_export.exporter.export import export_checkpoint
+
+        run = trained_run(tmp_path_factory.mktemp("export_run"))
+        _CACHE["export"] = export_checkpoint(export_options(run, run["root"] / "onnx"), command="pytest")
+    return _CACHE["export"]
+
+
+@pytest.fixture(scope="session")
+def export_dir(tmp_path_factory) -> Path:
+    return exported_dir(tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def run_paths(tmp_path_factory) -> dict[str, Path]:
+    exported_dir(tmp_path_factory)
+    return _CACHE["run"]
+
+
+def test_seven_graphs_per_precision_and_nothing_partial(export_dir):
+    manifest = load_manifest(export_dir)
+    for precision in ("fp32", "int8"):
+        assert [subset_name(s) for s in manifest.subsets("mesh", precision)] == [subset_name(s) for s in all_subsets()]
+    assert sorted(p.name for p in export_dir.iterdir()) == sorted(["manifest.yaml", *(g.file for g in manifest.graphs)])
+    assert not [p for p in export_dir.parent.iterdir() if ".partial-" in p.name or ".old-" in p.name]
+
+
+def test_fp32_graphs_match_torch(export_dir, run_paths):
+    from edgemesh_export.exporter.crops import generated_crops, subset_feed
+    from edgemesh_export.exporter.source import load_source
+    from edgemesh_export.exporter.wrapper import torch_runner
+
+    source = load_source(run_paths["ckpt"], run_paths["body"])
+    crops = generated_crops(5, (32, 32), source.normalisation, seed=7)  # batch 5: not the traced batch 2
+    manifest = load_manifest(export_dir)
+    for entry in (g for g in manifest.graphs if g.precision == "fp32"):
+        sess = ort.InferenceSession(str(export_dir / entry.file), providers=["CPUExecutionProvider"])
+        assert [i.name for i in sess.get_inputs()] == [m.value for m in entry.subset]
+        assert [i.shape[0] for i in sess.get_inputs()] == ["batch"] * len(entry.subset)
+        feed = subset_feed(crops, entry.subset)
+        got = dict(zip([o.name for o in sess.get_outputs()], sess.run(None, feed)))
+        want = torch_runner(source.model, entry.subset)(feed)
+        assert got["pred_rotmat"].shape == (5, 24, 3, 3) and got["confidences"].shape == (5, 3)
+        for key in ("pred_rotmat", "pred_betas", "pred_cam", "confidences"):
+            np.testing.assert_allclose(got[key], want[key], atol=1e-4, rtol=0, err_msg=f"{entry.name} {key}")
+        assert entry.extra["parity"]["max_abs_rotmat"] <= 1e-4 and entry.extra["parity"]["batches"] == [1, 8]
+
+
+def test_absent_modalities_get_zero_confidence(export_dir):
+    manifest = load_manifest(export_dir)
+    entry = manifest.find("mesh", all_subsets()[3], "fp32")  # rgb+lidar
+    sess = ort.InferenceSession(str(export_dir / entry.file), providers=["CPUExecutionProvider"])
+    rng = np.random.default_rng(0)
+    feed = {m.value: rng.standard_normal((3, s.shape[1], 32, 32)).astype(np.float32)
+            for m, s in zip(entry.subset, entry.inputs)}
+    conf = sess.run(["confidences"], feed)[0]
+    assert np.all(conf[:, 2] == 0) and np.all(conf[:, :2] > 0)
+
+
+def test_int8_graphs_run_within_bound_and_differ_from_fp32(export_dir):
+    manifest = load_manifest(export_dir)
+    for entry in (g for g in manifest.graphs if g.precision == "int8"):
+        acc = entry.extra["accuracy"]
+        assert acc["samples"] == HELD_OUT - CALIBRATION
+        assert 0.0 <= acc["mpjpe_vs_fp32_mm"] <= INT8_BOUND_MM, entry.name
+        assert 0.0 <= acc["pa_mpjpe_vs_fp32_mm"] <= acc["mpjpe_vs_fp32_mm"] + 1e-6
+        assert "mpjpe_delta_mm" in acc and entry.extra["quantisation"]["calibration_samples"] == CALIBRATION
+        assert acc["max_abs_rotmat_vs_fp32"] > 0.0  # really quantised, not a copy of the FP32 graph
+        lat = entry.extra["latency_ms"]
+        assert lat["batch_1"] > 0 and lat["batch_4"] > 0 and set(lat["speedup_vs_fp32"]) >= {"batch_1", "batch_4"}
+
+
+def test_int8_quantises_only_the_unifier_linear_layers(export_dir):
+    model = onnx.load(str(export_dir / "mesh_rgb+lidar+ir_int8.onnx"))
+    consumers = {}
+    for node in model.graph.node:
+        for name in node.input:
+            consumers.setdefault(name, []).append(node)
+    dq_outputs = [n.output[0] for n in model.graph.node if n.op_type == "DequantizeLinear"]
+    assert dq_outputs
+    for out in dq_outputs:
+        for node in consumers[out]:
+            assert node.op_type == "MatMul" and node.name.startswith("/model/blocks."), node.name
+    kept = {n.op_type for n in model.graph.node if not n.name.startswith("/model/blocks.")}
+    assert "LayerNormalization" in kept or "ReduceMean" in kept
+    assert not any(n.op_type == "QuantizeLinear" and n.name.startswith("/model/head") for n in model.graph.node)
+
+
+def test_manifest_facts_embedded_in_every_graph(export_dir, run_paths):
+    from edgemesh.runtime.manifest import sha256_file
+
+    manifest = load_manifest(export_dir)
+    assert manifest.crop["height"] == 32 and manifest.crop["width"] == 32 and manifest.opset == 17
+    assert manifest.source_checkpoint["sha256"] == sha256_file(run_paths["ckpt"])
+    assert manifest.body_model["identity"] == load_body_model(run_paths["body"]).identity
+    for entry in manifest.graphs:
+        embedded = read_embedded(export_dir / entry.file)
+        assert embedded == embedded_metadata(entry, manifest.raw)
+        assert verify_graph(manifest, entry, embedded) == export_dir / entry.file
+        assert entry.inputs[0].shape[0] == "batch" and entry.inputs[0].dtype == "float32"
+        assert list(entry.outputs) == ["pred_rotmat", "pred_betas", "pred_cam", "confidences"]
+        raw = onnx.load(str(export_dir / entry.file))
+        assert any(p.key == METADATA_KEY for p in raw.metadata_props)
+
+
+def test_cli_parser_imports_nothing_heavy():
+    code = ("import sys, argparse; import edgemesh_export.cli.export as e; "
+            "e.add_parser(argparse.ArgumentParser().add_subparsers()); "
+            "heavy = [m for m in ('torch', 'onnx', 'onnxruntime', 'tqdm') if m in sys.modules]; "
+            "assert not heavy, heavy")
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_runtime_graph_pool_imports_no_torch():
+    code = ("import sys; import edgemesh.runtime.graphs, edgemesh.runtime.manifest; "
+            "assert not [m for m in ('torch', 'onnx', 'edgemesh_export') if m in sys.modules]")
+    subprocess.run([sys.executable, "-c", code], check=True)

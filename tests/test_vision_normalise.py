@@ -1,0 +1,53 @@
+"""Input normalisation: values, shapes, the LiDAR reference depth and the manifest round trip."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from edgemesh.errors import ConfigError, InputError
+from edgemesh.vision.normalise import (
+    DEFAULT_NORMALISATION,
+    Normalisation,
+    normalise_ir,
+    normalise_lidar,
+    normalise_rgb,
+)
+
+
+def test_rgb_is_imagenet_normalised_channels_first():
+    rgb = np.zeros((2, 4, 5, 3), np.uint8)
+    rgb[1, ..., 0] = 255
+    out = normalise_rgb(rgb)
+    assert out.shape == (2, 3, 4, 5) and out.dtype == np.float32
+    np.testing.assert_allclose(out[0, :, 0, 0], -np.array([0.485, 0.456, 0.406]) / [0.229, 0.224, 0.225], rtol=1e-5)
+    np.testing.assert_allclose(out[1, 0, 0, 0], (1 - 0.485) / 0.229, rtol=1e-5)
+    assert normalise_rgb(rgb[0]).shape == (1, 3, 4, 5)
+
+
+def test_ir_maps_mid_grey_to_zero():
+    out = normalise_ir(np.array([[0, 255], [128, 64]], np.uint8))
+    assert out.shape == (1, 1, 2, 2)
+    np.testing.assert_allclose(out[0, 0, 0], [-2.0, 2.0], rtol=1e-6)
+
+
+def test_lidar_relative_depth_mask_and_reference():
+    depth = np.zeros((2, 3, 3), np.float32)
+    depth[0, 0, :3] = [5.0, 6.0, 20.0]
+    x, ref = normalise_lidar(depth)
+    assert x.shape == (2, 2, 3, 3)
+    assert ref[0] == pytest.approx(6.0) and ref[1] == 0.0
+    np.testing.assert_allclose(x[0, 0, 0], [-0.5, 0.0, 1.0])  # (5 - 6) / 2, 0, clipped
+    assert x[0, 1].sum() == 3 and x[1].sum() == 0
+
+
+def test_constants_round_trip_through_a_manifest_dict():
+    data = DEFAULT_NORMALISATION.to_dict()
+    assert Normalisation.from_dict(data) == DEFAULT_NORMALISATION
+    with pytest.raises(ConfigError, match="missing"):
+        Normalisation.from_dict({k: v for k, v in data.items() if k != "ir_std"})
+
+
+def test_bad_shapes_raise():
+    with pytest.raises(InputError, match=r"expected \(H, W, 3\)"):
+        normalise_rgb(np.zeros((4, 4), np.uint8))
