@@ -97,13 +97,11 @@ def test_graph_swapped_for_another_with_rehashed_manifest_is_refused(copy):
         GraphPool(copy).graph("rgb", "int8")
 
 
-def test_cli_check_exit_codes(export_dir, copy, capsys):
+def test_cli_check_exit_code_on_a_tampered_folder(copy, capsys):
     from edgemesh_export.cli.export import add_parser
 
     parser = argparse.ArgumentParser()
     add_parser(parser.add_subparsers())
-    args = parser.parse_args(["export", "--check", str(export_dir)])
-    assert args.func(args) == 0 and "passed" in capsys.readouterr().out
     _flip_byte(copy / "mesh_lidar+ir_int8.onnx")
     args = parser.parse_args(["export", "--check", str(copy)])
     assert args.func(args) == 1

@@ -145,6 +145,22 @@ def person_gate(shapes: ClusterShapes, p: LidarClusterParams) -> tuple[np.ndarra
     return enough & (upright | lying), enough & lying & ~upright
 
 
+def _plausible(voxels: Voxels, labels: np.ndarray, p: LidarClusterParams) -> np.ndarray:
+    """(C,) bool: clusters with enough points whose raw x-y box could hold a person.
+
+    A cheap pre-gate: the raw box includes stray returns, so it is allowed 1 m more than the
+    largest footprint the gates accept (``lying_max_length_m`` by ``max_width_m``).
+    """
+    if labels.size == 0:
+        return np.zeros(0, bool)
+    c = int(labels.max()) + 1
+    lo, hi = np.full((c, 2), np.inf), np.full((c, 2), -np.inf)
+    np.minimum.at(lo, labels, voxels.centre[:, :2])
+    np.maximum.at(hi, labels, voxels.centre[:, :2])
+    reach = np.hypot(max(p.lying_max_length_m, p.upright_max_length_m), p.max_width_m) + 1.0
+    return (np.bincount(labels, voxels.count, c) >= p.min_points) & (np.linalg.norm(hi - lo, axis=1) <= reach)
+
+
 def project_clusters(
     centre_lidar: np.ndarray, labels: np.ndarray, count: int, view: CameraView, p: LidarClusterParams
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -200,8 +216,7 @@ class LidarClusterDetector:
         p = self.params
         voxels = voxelize(pts, height, p.voxel_size_m)
         labels = cluster_voxels(voxels, p.cluster_gap_m)
-        supported = np.bincount(labels, voxels.count) >= p.min_points if labels.size else np.zeros(0, bool)
-        keep = supported[labels]  # most clusters are specks: drop them before measuring shapes
+        keep = _plausible(voxels, labels, p)[labels]  # specks and walls go before shapes are measured
         voxels = Voxels(voxels.centre[keep], voxels.height_m[keep], voxels.count[keep])
         labels = np.unique(labels[keep], return_inverse=True)[1].reshape(-1)
         if labels.size == 0:

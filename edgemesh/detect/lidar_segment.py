@@ -59,6 +59,8 @@ def voxelize(points: np.ndarray, height_m: np.ndarray, voxel_m: float) -> Voxels
     return Voxels(centre, height, count)
 
 
+# Grids up to this many cells (16 MB of int32) get a dense lookup table; larger ones binary search.
+DENSE_LOOKUP_MAX_CELLS = 4_000_000
 # The 13 "forward" offsets of the 26-neighbourhood: each neighbour pair is visited once.
 _FORWARD_OFFSETS = np.array([(i, j, k) for i in (-1, 0, 1) for j in (-1, 0, 1) for k in (-1, 0, 1)
                              if (i, j, k) > (0, 0, 0)], np.int64)
@@ -67,8 +69,8 @@ _FORWARD_OFFSETS = np.array([(i, j, k) for i in (-1, 0, 1) for j in (-1, 0, 1) f
 def connected_components(n: int, edges_a: np.ndarray, edges_b: np.ndarray) -> np.ndarray:
     """Component label (n,) 0..C-1 of a graph given as edge lists, by vectorised union-find.
 
-    Hooking every edge's larger root onto the smaller, then pointer jumping until stable;
-    a handful of rounds for the compact clusters a LiDAR scene has.
+    Each round hooks the larger root of every split edge onto its smaller root, then pointer
+    jumping flattens the trees; a handful of rounds for the compact clusters of a LiDAR scene.
     """
     parent = np.arange(n)
     while True:
@@ -77,7 +79,7 @@ def connected_components(n: int, edges_a: np.ndarray, edges_b: np.ndarray) -> np
         if not differ.any():
             break
         lo, hi = np.minimum(ra[differ], rb[differ]), np.maximum(ra[differ], rb[differ])
-        np.minimum.at(parent, hi, lo)
+        parent[hi] = lo  # roots only, onto a smaller root: no cycles; where several, any one wins
         while True:  # pointer jumping: every node straight to its root
             grand = parent[parent]
             if np.array_equal(grand, parent):
@@ -101,11 +103,19 @@ def cluster_voxels(voxels: Voxels, gap_m: float) -> np.ndarray:
     pack = lambda c: (c[..., 0] * span[1] + c[..., 1]) * span[2] + c[..., 2]  # noqa: E731
     keys, inverse = np.unique(pack(cell), return_inverse=True)
     coords = np.stack(np.unravel_index(keys, tuple(span)), axis=1)
+    cells = int(np.prod(span))
+    if cells <= DENSE_LOOKUP_MAX_CELLS:  # a dense cell -> index table: direct lookups
+        table = np.full(cells, -1, np.int32)
+        table[keys] = np.arange(keys.size, dtype=np.int32)
+        find = lambda k: table[k]  # noqa: E731
+    else:  # a sparse, huge grid: binary search in the sorted keys
+        def find(k: np.ndarray) -> np.ndarray:
+            at = np.minimum(np.searchsorted(keys, k), keys.size - 1)
+            return np.where(keys[at] == k, at, -1)
     a_list, b_list = [], []
     for offset in _FORWARD_OFFSETS:
-        neighbour = pack(coords + offset)
-        at = np.minimum(np.searchsorted(keys, neighbour), keys.size - 1)
-        hit = keys[at] == neighbour
+        at = find(pack(coords + offset))
+        hit = at >= 0
         a_list.append(np.flatnonzero(hit))
         b_list.append(at[hit])
     labels = connected_components(keys.size, np.concatenate(a_list), np.concatenate(b_list))

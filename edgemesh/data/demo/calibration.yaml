@@ -62,7 +62,7 @@ ir:
     - 1.0
 lidar:
   beams: 128
-  azimuth_steps: 512
+  azimuth_steps: 384
   elevation_min_deg: -22.5
   elevation_max_deg: 22.5
   min_range_m: 0.5

@@ -50,6 +50,6 @@ config:
     - -0.011
   - - ir
     - 0.007
-  lidar_max_range_m: 30.0
-  lidar_sector_deg: 45.0
+  lidar_max_range_m: 25.0
+  lidar_sector_deg: 40.0
   rgb_noise: false

@@ -38,7 +38,7 @@ class RgbSensor:
 class ThermalSensor:
     """Noise and optics of the thermal camera."""
 
-    netd_c: float = 0.5  # per-pixel temperature noise, 1 sigma
+    netd_c: float = 0.15  # per-pixel temperature noise, 1 sigma (uncooled microbolometers: 0.05-0.1)
     blur_px: float = 0.9  # Gaussian sigma of the optics in sensor pixels
     emissivity: float = 0.95  # of skin, cloth and most ground materials
     grazing_loss: float = 0.3  # fraction of emissivity lost at grazing view angles
