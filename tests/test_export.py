@@ -89,7 +89,8 @@ def test_seven_graphs_per_precision_and_nothing_partial(export_dir):
     manifest = load_manifest(export_dir)
     for precision in ("fp32", "int8"):
         assert [subset_name(s) for s in manifest.subsets("mesh", precision)] == [subset_name(s) for s in all_subsets()]
-    assert sorted(p.name for p in export_dir.iterdir()) == sorted(["manifest.yaml", *(g.file for g in manifest.graphs)])
+    files = sorted(["manifest.yaml", "weights.bin", *(g.file for g in manifest.graphs)])
+    assert sorted(p.name for p in export_dir.iterdir()) == files
     assert not [p for p in export_dir.parent.iterdir() if ".partial-" in p.name or ".old-" in p.name]
 
 
@@ -152,6 +153,22 @@ def test_int8_quantises_only_the_unifier_linear_layers(export_dir):
     kept = {n.op_type for n in model.graph.node if not n.name.startswith("/model/blocks.")}
     assert "LayerNormalization" in kept or "ReduceMean" in kept
     assert not any(n.op_type == "QuantizeLinear" and n.name.startswith("/model/head") for n in model.graph.node)
+
+
+def test_graphs_share_one_deduplicated_weights_file(export_dir):
+    from edgemesh.runtime.manifest import sha256_file
+
+    manifest = load_manifest(export_dir)
+    blob = export_dir / "weights.bin"
+    assert manifest.weights == {"file": "weights.bin", "sha256": sha256_file(blob), "bytes": blob.stat().st_size}
+    inline = 0
+    for entry in manifest.graphs:
+        model = onnx.load(str(export_dir / entry.file), load_external_data=False)
+        external = [t for t in model.graph.initializer if t.data_location == onnx.TensorProto.EXTERNAL]
+        assert external and all(e.value == "weights.bin" for t in external for e in t.external_data
+                                if e.key == "location")
+        inline += sum(onnx.load(str(export_dir / entry.file)).ByteSize() for _ in [0])
+    assert blob.stat().st_size < inline / 5  # 14 graphs, one copy of the shared tensors
 
 
 def test_manifest_facts_embedded_in_every_graph(export_dir, run_paths):

@@ -55,6 +55,14 @@ def test_one_changed_byte_is_refused(copy):
     assert not report.ok and any("sha256 of mesh_rgb_fp32.onnx" in f for f in report.failures)
 
 
+def test_changed_shared_weights_are_refused(copy):
+    _flip_byte(copy / "weights.bin")
+    with pytest.raises(ManifestError, match=r"shared weights: sha256 of weights.bin"):
+        GraphPool(copy).graph("rgb+ir", "int8")
+    report = check_export_dir(copy)
+    assert not report.ok and all("weights.bin" in f for f in report.failures)
+
+
 def test_changed_subset_in_manifest_is_refused(copy):
     def edit(raw):
         raw["graphs"][0]["subset"] = "ir"  # mesh-rgb-fp32 now claims to be the IR graph

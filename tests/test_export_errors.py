@@ -132,8 +132,9 @@ def test_failed_graph_leaves_previous_export_in_place(run, tmp_path):
 
     out = tmp_path / "onnx"
     first = _export(export_options(run, out, int8=False, calibration=None, calibration_count=None,
-                                   subsets=parse_subsets("rgb"), measure_latency=False))
+                                   subsets=parse_subsets("rgb"), measure_latency=False, share_weights=False))
     before = sorted(p.name for p in first.iterdir())
+    assert before == ["manifest.yaml", "mesh_rgb_fp32.onnx"]  # self-contained: no weights.bin
     impossible = ExportLimits(parity_max_abs=-1.0)  # no graph can pass
     with pytest.raises(ExportError, match=r"FP32 ONNX vs PyTorch max abs difference .* expected <= -1e\+00"):
         _export(export_options(run, out, int8=False, calibration=None, calibration_count=None, overwrite=True,

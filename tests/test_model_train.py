@@ -146,3 +146,25 @@ def test_cli_parser_does_not_import_torch():
             "a = p.parse_args(['train', 'c.yaml', '--resume']); assert a.resume; "
             "assert 'torch' not in sys.modules, 'torch imported'")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+@pytest.mark.slow
+def test_torchrun_ddp_on_cpu(world, tmp_path):
+    """Two gloo processes under torchrun train the two phases and write one checkpoint."""
+    from pathlib import Path
+
+    script = tmp_path / "ddp_train.py"
+    script.write_text(
+        "import sys\n"
+        f"sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
+        "from model_shards import MICRO_MODEL\n"
+        "from edgemesh_export.train.config import TrainConfig\n"
+        "from edgemesh_export.train.loop import train\n"
+        f"cfg = TrainConfig.from_dict(dict(data_dir={str(world / 'data')!r}, model=MICRO_MODEL, "
+        f"body_model={str(world / 'body.npz')!r}, batch_size=4, phase1_epochs=1, phase2_epochs=1, "
+        "warmup_steps=2, max_val_samples=8, threads=1))\n"
+        f"train(cfg, {str(tmp_path / 'run')!r})\n")
+    torchrun = Path(sys.executable).with_name("torchrun")
+    subprocess.run([str(torchrun), "--nproc_per_node", "2", str(script)], check=True, timeout=300)
+    ckpt = torch.load(tmp_path / "run" / "ckpt.pt", weights_only=True)
+    assert [m["phase"] for m in ckpt["metrics"]] == [1.0, 2.0]

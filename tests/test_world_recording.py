@@ -66,4 +66,5 @@ def test_missing_and_broken_sensor_files_load_marked_missing(recording, tmp_path
     assert frames[0].rgb.shape == (480, 640, 3) and frames[0].lidar.shape[1] == 4
     assert frames[2].ir.shape == (256, 320) and frames[2].timestamps_s[Modality.LIDAR] is not None
     assert rec.ground_truth(2)["frame"] == 2
-    np.testing.assert_allclose(rec.calibration.T_lidar_to_cam, yaml.safe_load((copy / "calibration.yaml").read_text())["T_lidar_to_cam"])
+    written = yaml.safe_load((copy / "calibration.yaml").read_text())
+    np.testing.assert_allclose(rec.calibration.T_lidar_to_cam, written["T_lidar_to_cam"])

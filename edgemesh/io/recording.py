@@ -5,7 +5,7 @@ frame: per-sensor timestamps, null = no data), ``rgb/NNNNNN.png``, ``lidar/NNNNN
 (float32 N x 4), ``ir/NNNNNN.png``, optional ``gt.jsonl`` and ``recording.yaml``.
 A sensor is missing in a frame when its timestamp is null, its file is absent, or its file
 does not decode; the frame still loads, with the reason in ``Frame.missing``. RGB comes
-back in RGB channel order.
+back in RGB channel order. The calibration is the runtime's ``edgemesh.runtime.calibration``.
 """
 
 from __future__ import annotations
@@ -20,8 +20,8 @@ import numpy as np
 import yaml
 
 from edgemesh.errors import InputError
-from edgemesh.io.calibration import Calibration
 from edgemesh.modality import MODALITIES, Modality
+from edgemesh.runtime.calibration import Calibration
 
 LIDAR_FIELDS = 4  # x, y, z, intensity (STCrowd's layout)
 _FILES = {Modality.RGB: ("rgb", ".png"), Modality.LIDAR: ("lidar", ".bin"), Modality.IR: ("ir", ".png")}

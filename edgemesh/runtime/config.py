@@ -27,6 +27,7 @@ from edgemesh.detect.onnx_detector import OnnxDetectorParams
 from edgemesh.errors import ConfigError
 from edgemesh.runtime.budget import BudgetParams
 from edgemesh.runtime.schema import from_mapping, param, to_mapping
+from edgemesh.runtime.stages.params import MeshParams
 from edgemesh.track.tracker import TrackerParams
 
 KNOWN_PROVIDERS = ("TensorrtExecutionProvider", "CUDAExecutionProvider", "CPUExecutionProvider")
@@ -119,6 +120,7 @@ class RuntimeConfig:
     budget: BudgetParams = param(BudgetParams, "frame budget and what gives way")
     inputs: InputLimits = param(InputLimits, "input checks and sensor sync")
     tracker: TrackerParams = param(TrackerParams, "multi-person tracking")
+    mesh: MeshParams = param(MeshParams, "person crops, choice of graph per person, LiDAR depth refinement")
     alertness: MotorAlertnessConfig = param(
         MotorAlertnessConfig, "motor alertness, thesis Algorithm 2 (fields in edgemesh/alertness/motor.py)")
 

@@ -8,7 +8,8 @@ Each graph is verified before its session is used: its file is read once, the sh
 those bytes is checked against the manifest (``check_sha256``) before a session is created
 from the same bytes (no window in which the file could change between check and load), and
 the embedded metadata is checked from that session (``check_embedded``) before it is cached;
-together exactly ``verify_graph``'s checks. Switching subsets or precisions reuses cached
+the shared weights file (``Manifest.check_weights``) is hashed once, before the first session.
+Together these are exactly ``verify_graph``'s checks. Switching subsets or precisions reuses cached
 sessions. numpy + onnxruntime only.
 """
 
@@ -30,6 +31,7 @@ from edgemesh.runtime.manifest import (PRECISIONS, GraphEntry, Manifest, check_e
                                        embedded_from_session, load_manifest)
 
 Provider = str | tuple[str, dict[str, Any]]
+EXTERNAL_DATA_FOLDER_KEY = "session.model_external_initializers_file_folder_path"
 GraphKey = tuple[tuple[Modality, ...], str]  # (subset, precision)
 
 
@@ -76,6 +78,7 @@ class GraphPool:
         self._sessions: dict[GraphKey, LoadedGraph] = {}
         self._lock = threading.Lock()
         self.sessions_created = 0  # sessions built so far (switching between cached graphs adds none)
+        self._weights_checked = False
         if preload:
             for entry in self.manifest.graphs:
                 if entry.task == task:
@@ -91,6 +94,8 @@ class GraphPool:
         opts.intra_op_num_threads = self.intra_op_threads
         opts.inter_op_num_threads = self.inter_op_threads
         opts.log_severity_level = 3
+        # A graph loaded from bytes finds its shared external weights in the export folder.
+        opts.add_session_config_entry(EXTERNAL_DATA_FOLDER_KEY, str(self.manifest.root))
         return opts
 
     def _load(self, entry: GraphEntry) -> LoadedGraph:
@@ -99,6 +104,9 @@ class GraphPool:
             raise ManifestError(f"graph {entry.name}: file {path} listed in the manifest does not exist")
         data = path.read_bytes()
         check_sha256(entry, hashlib.sha256(data).hexdigest())
+        if not self._weights_checked:
+            self.manifest.check_weights()
+            self._weights_checked = True
         session = ort.InferenceSession(data, self._options(), providers=self.providers)
         check_embedded(self.manifest, entry, embedded_from_session(session, str(path)))
         inputs = [i.name for i in session.get_inputs()]

@@ -24,19 +24,22 @@ __all__ = ["Calibration", "SensorFrame", "SkipRecord", "validate_frame"]
 @dataclass(frozen=True)
 class SkipRecord:
     """Why an input was left out: ``sensor`` None means the whole frame; ``dropped`` False means
-    the input was kept after cleaning (e.g. NaN points removed)."""
+    the input was kept after cleaning (e.g. NaN points removed); ``stage`` names the pipeline
+    stage that met the problem (``validate`` for input checks, else e.g. ``detect``, ``mesh``)."""
 
     sensor: Modality | None
     reason: str
     dropped: bool = True
+    stage: str = "validate"
 
     def to_dict(self) -> dict[str, Any]:
-        return {"sensor": self.sensor.value if self.sensor else "frame", "reason": self.reason, "dropped": self.dropped}
+        return {"sensor": self.sensor.value if self.sensor else "frame", "reason": self.reason, "dropped": self.dropped,
+                "stage": self.stage}
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> "SkipRecord":
         sensor = None if d["sensor"] == "frame" else parse_modality(d["sensor"])
-        return cls(sensor, str(d["reason"]), bool(d.get("dropped", True)))
+        return cls(sensor, str(d["reason"]), bool(d.get("dropped", True)), str(d.get("stage", "validate")))
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,7 @@ Layout of ``manifest.yaml``::
 
     format: edgemesh-manifest/1
     source_checkpoint: {file: ckpt.pt, sha256: ...}
+    weights: {file: weights.bin, sha256: ..., bytes: ...}   # shared tensors (ONNX external data), or null
     body_model: {name: ..., identity: ...}
     crop: {height: 128, width: 96, box_scale: 1.2, focal_px: 2500.0}
     normalisation: {...}            # edgemesh.vision.normalise constants
@@ -37,7 +38,7 @@ METADATA_KEY = "edgemesh.manifest"
 # Entry fields that are not embedded in the ONNX file (hash of itself; figures measured after writing).
 NOT_EMBEDDED = ("sha256", "parity", "accuracy", "latency_ms")
 # Manifest-wide facts also embedded in every graph, so a graph moved between exports is caught.
-EMBEDDED_MANIFEST_FACTS = ("crop", "normalisation", "body_model", "opset", "source_checkpoint")
+EMBEDDED_MANIFEST_FACTS = ("crop", "normalisation", "body_model", "opset", "source_checkpoint", "weights")
 PRECISIONS = ("fp32", "int8")
 TASKS = ("mesh", "detector")
 
@@ -133,6 +134,20 @@ class Manifest:
     opset: int
     source_checkpoint: dict[str, Any]
     raw: dict[str, Any]
+    weights: dict[str, Any] | None = None  # {file, sha256, bytes} of the shared weights file, None: inline
+
+    def check_weights(self) -> None:
+        """Raise ManifestError unless the shared weights file exists with its recorded sha256."""
+        if self.weights is None:
+            return
+        _require(self.weights, ("file", "sha256"), f"{self.root / MANIFEST_FILE}:weights")
+        path = self.root / self.weights["file"]
+        if not path.is_file():
+            raise ManifestError(f"shared weights file {path} listed in the manifest does not exist")
+        actual = sha256_file(path)
+        if actual != self.weights["sha256"]:
+            raise ManifestError(f"shared weights: sha256 of {path.name} is {actual[:16]}..., manifest says "
+                                f"{str(self.weights['sha256'])[:16]}...; the file or the manifest was changed after export")
 
     def find(self, task: str, subset: tuple[Modality, ...], precision: str) -> GraphEntry:
         """The graph for ``task`` on exactly ``subset`` at ``precision``; error listing what exists."""
@@ -176,6 +191,7 @@ def load_manifest(root: str | Path) -> Manifest:
         opset=int(raw["opset"]),
         source_checkpoint=dict(raw.get("source_checkpoint") or {}),
         raw=raw,
+        weights=None if raw.get("weights") is None else dict(raw["weights"]),
     )
 
 
@@ -257,5 +273,6 @@ def verify_graph(manifest: Manifest, entry: GraphEntry, embedded: dict[str, Any]
     if not path.is_file():
         raise ManifestError(f"graph {entry.name}: file {path} listed in the manifest does not exist")
     check_sha256(entry, sha256_file(path))
+    manifest.check_weights()
     check_embedded(manifest, entry, embedded)
     return path

@@ -10,6 +10,8 @@
 - States: ``tentative`` until ``min_hits`` matches (deleted on its first miss), then
   ``confirmed``; a missed confirmed track is ``lost`` and keeps its id while it is unseen for
   at most ``max_age_s`` seconds and ``max_age_frames`` updates (occlusions, sensor dropouts).
+- A centroid not measured for ``max_centroid_age_s`` (LiDAR gone) is forgotten: the 3D gate
+  stops judging matches on a stale extrapolation, and the next LiDAR centroid starts afresh.
 Frames on which no detector ran call :meth:`Tracker.predict`, which neither ages nor updates.
 """
 
@@ -41,6 +43,9 @@ class TrackerParams:
     max_distance_3d_m: float = param(
         1.5, "LiDAR centroids farther apart never match: smaller separates neighbours, breaks on depth "
              "noise", lo=0.0, lo_open=True)
+    max_centroid_age_s: float = param(
+        0.5, "a LiDAR centroid not measured for longer is forgotten (3D gate off until LiDAR returns): longer "
+             "keeps the gate through short gaps on an ever staler extrapolation", lo=0.0)
     centre_weight: float = param(1.0, "weight of centre distance against 1 - IoU in the matching cost", lo=0.0)
     position_gain: float = param(
         0.7, "alpha: how far a match pulls the position: higher follows faster, passes on more jitter", lo=0.0, hi=1.0)
@@ -60,6 +65,7 @@ class Track:
     centroid: np.ndarray
     velocity_3d: np.ndarray
     last_update_s: float
+    last_centroid_s: float = -np.inf  # when the centroid was last measured
     state: str = TENTATIVE
     hits: int = 1
     misses: int = 0
@@ -109,6 +115,8 @@ class Tracker:
         pred = [t.predicted(timestamp_s) for t in self.tracks]
         pred_box = np.stack([b for b, _ in pred])
         pred_c3 = np.stack([c for _, c in pred])
+        stale = np.array([timestamp_s - t.last_centroid_s > p.max_centroid_age_s for t in self.tracks])
+        pred_c3[stale] = np.nan
         iou = iou_matrix(pred_box, box_xyxy)
         diag = np.linalg.norm(pred_box[:, 2:] - pred_box[:, :2], axis=1)[:, None]
         centre = lambda b: (b[..., :2] + b[..., 2:]) / 2  # noqa: E731
@@ -151,6 +159,8 @@ class Tracker:
         track = Track(self._next_id, (box[:2] + box[2:]) / 2, np.zeros(2), box[2:] - box[:2],
                       centroid.copy(), np.zeros(3), t)
         self._next_id += 1
+        if np.isfinite(centroid).all():
+            track.last_centroid_s = t
         if self.params.min_hits <= 1:
             track.state = CONFIRMED
         return track
@@ -164,15 +174,19 @@ class Tracker:
         if dt > 0:
             track.velocity = track.velocity + p.velocity_gain * residual / dt
         track.size = track.size + p.size_gain * ((box[2:] - box[:2]) - track.size)
+        fresh = t - track.last_centroid_s <= p.max_centroid_age_s
         if np.isfinite(centroid).all():
-            if np.isfinite(pred_c3).all():
+            track.last_centroid_s = t
+            if np.isfinite(pred_c3).all() and fresh:
                 r3 = centroid - pred_c3
                 track.centroid = pred_c3 + p.position_gain * r3
                 track.velocity_3d = track.velocity_3d + (p.velocity_gain * r3 / dt if dt > 0 else 0.0)
             else:
                 track.centroid, track.velocity_3d = centroid.copy(), np.zeros(3)
-        else:  # no LiDAR this frame: carry the centroid forward on its own velocity
+        elif fresh:  # no LiDAR this frame: carry the centroid forward on its own velocity
             track.centroid = pred_c3
+        else:  # no LiDAR for too long: forget the 3D state
+            track.centroid, track.velocity_3d = np.full(3, np.nan), np.zeros(3)
         track.last_update_s, track.hits, track.misses = t, track.hits + 1, 0
         if track.state == LOST or (track.state == TENTATIVE and track.hits >= p.min_hits):
             track.state = CONFIRMED

@@ -4,7 +4,9 @@ Points are moved into the camera frame with ``T_lidar_to_cam``, those in front o
 are perspective-projected with K, and each pixel keeps its nearest return. Vectorised with
 ``np.minimum.at`` (about 1-2 ms for 130k points on one core, faster here than a sort-based
 z-buffer). Pass a crop's K (``edgemesh.vision.crop.crop_intrinsics``) and the crop size to
-project straight into a person crop with no resampling loss.
+project straight into a person crop with no resampling loss. The 3x3 transforms are written
+out per component: numpy's ``@`` on (N, 3) x (3, 3) goes to multithreaded BLAS, which on a
+busy 2-core robot computer took 70 ms instead of 5 ms for a 130k-point scan.
 """
 
 from __future__ import annotations
@@ -44,6 +46,8 @@ def _check_inputs(points: np.ndarray, T: np.ndarray, K: np.ndarray, image_hw: tu
         raise InputError(f"T_lidar_to_cam: expected (4, 4), got {T.shape}")
     if K.shape != (3, 3):
         raise InputError(f"K: expected (3, 3), got {K.shape}")
+    if K[1, 0] != 0 or tuple(K[2]) != (0, 0, 1):
+        raise InputError(f"K: expected a pinhole matrix [[fx, s, cx], [0, fy, cy], [0, 0, 1]], got rows 2-3 {K[1:].tolist()}")
     if len(image_hw) != 2 or int(image_hw[0]) <= 0 or int(image_hw[1]) <= 0:
         raise InputError(f"image_hw: expected (H, W) with positive sizes, got {tuple(image_hw)}")
 
@@ -78,16 +82,19 @@ def project_lidar_to_depth(
     K = np.asarray(K, dtype=np.float32)
     _check_inputs(points, T, K, image_hw)
     height, width = int(image_hw[0]), int(image_hw[1])
-    xyz = np.asarray(points[:, :3], dtype=np.float32)
-    cam = xyz @ T[:3, :3].T + T[:3, 3]  # (N, 3)
-    z = cam[:, 2]
-    keep = (z >= min_depth_m) & (z <= max_depth_m)  # NaN compares False: dropped too
-    index = np.flatnonzero(keep)
-    cam, z = cam[index], z[index]
-    uv = np.floor(project_points(cam, K) + 0.5).astype(np.int64)  # round half up to the pixel
-    inside = (uv[:, 0] >= 0) & (uv[:, 0] < width) & (uv[:, 1] >= 0) & (uv[:, 1] < height)
-    index, z, uv = index[inside], z[inside], uv[inside]
-    flat = uv[:, 1] * width + uv[:, 0]
+    x, y, zl = (np.asarray(points[:, i], dtype=np.float32) for i in range(3))
+    z = T[2, 0] * x + T[2, 1] * y + T[2, 2] * zl + T[2, 3]  # camera depth first: most points drop here
+    index = np.flatnonzero((z >= min_depth_m) & (z <= max_depth_m))  # NaN compares False: dropped too
+    x, y, zl, z = x[index], y[index], zl[index], z[index]
+    cx = T[0, 0] * x + T[0, 1] * y + T[0, 2] * zl + T[0, 3]
+    cy = T[1, 0] * x + T[1, 1] * y + T[1, 2] * zl + T[1, 3]
+    inv_z = 1.0 / z
+    # pinhole with K (skew kept), rounded half up to the pixel whose centre is nearest
+    u = np.floor((K[0, 0] * cx + K[0, 1] * cy) * inv_z + K[0, 2] + 0.5)
+    v = np.floor(K[1, 1] * cy * inv_z + K[1, 2] + 0.5)
+    inside = (u >= 0) & (u < width) & (v >= 0) & (v < height)
+    index, z = index[inside], z[inside]
+    flat = v[inside].astype(np.int64) * width + u[inside].astype(np.int64)
     depth = np.full(height * width, np.inf, dtype=np.float32)
     np.minimum.at(depth, flat, z)
     point_index = np.full(height * width, -1, dtype=np.int32)

@@ -21,7 +21,7 @@ config:
   seed: 2025
   night: false
   beams: 128
-  azimuth_steps: 512
+  azimuth_steps: 384
   motor_labels:
   - normal
   - absent

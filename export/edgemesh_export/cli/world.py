@@ -66,6 +66,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     sheets = modes.add_parser("sheets", help="contact sheets of the three modalities with the GT mesh")
     sheets.add_argument("--out", type=Path, default=Path("docs/img"))
     sheets.add_argument("--seed", type=int, default=3)
+    sheets.add_argument("--samples-shard", type=Path, default=None, help="also draw crops of this shard")
     sheets.set_defaults(func=run_sheets)
     return parser
 
@@ -115,6 +116,6 @@ def run_sheets(args: argparse.Namespace) -> int:
     from edgemesh.body import load_body_model
     from edgemesh_export.world.contact_sheet import write_contact_sheets
 
-    for path in write_contact_sheets(args.out, load_body_model(), seed=args.seed):
+    for path in write_contact_sheets(args.out, load_body_model(), seed=args.seed, samples_shard=args.samples_shard):
         print(f"contact sheet: {path}")
     return 0

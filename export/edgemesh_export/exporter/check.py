@@ -14,7 +14,8 @@ from pathlib import Path
 
 from edgemesh.body import BodyModel, load_body_model
 from edgemesh.errors import BodyModelError, ManifestError
-from edgemesh.runtime.manifest import Manifest, load_manifest, read_embedded, sha256_file, verify_graph
+from edgemesh.runtime.manifest import (Manifest, check_sha256, load_manifest, read_embedded, sha256_file,
+                                       verify_graph)
 from edgemesh.vision.normalise import Normalisation
 
 from .crops import generated_crops, subset_feed
@@ -108,7 +109,10 @@ def check_export_dir(folder: str | Path, body_model: Path | None = None, threads
         return report
     for entry in manifest.graphs:
         try:
-            path = verify_graph(manifest, entry, read_embedded(manifest.root / entry.file))
+            path = manifest.root / entry.file
+            if path.is_file():  # hash first: a corrupted file is named as changed, not as unloadable
+                check_sha256(entry, sha256_file(path))
+            path = verify_graph(manifest, entry, read_embedded(path) if path.is_file() else None)
             check_onnx(path)
             report.lines.append(f"{entry.name}: sha256, embedded metadata and ONNX checker ok")
         except (ManifestError, ExportError) as exc:

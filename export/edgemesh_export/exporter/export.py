@@ -28,6 +28,7 @@ from .errors import ExportError
 from .heldout import HeldOut, load_heldout, resolve_calibration
 from .measure import latency_ms
 from .options import ExportOptions
+from .pack import pack_weights
 from .source import ExportSource, check_subsets, load_source
 from .targets import TARGETS, Built, ExportContext
 
@@ -38,7 +39,8 @@ def manifest_facts(source: ExportSource, opset: int) -> dict[str, Any]:
     """The facts shared by every graph (manifest top level, embedded in each graph)."""
     return {"crop": source.crop, "normalisation": source.normalisation.to_dict(),
             "body_model": source.body_model_facts, "opset": int(opset),
-            "source_checkpoint": {"file": str(source.path.resolve()), "sha256": source.sha256}}
+            "source_checkpoint": {"file": str(source.path.resolve()), "sha256": source.sha256},
+            "weights": None}  # filled by pack_weights when the graphs share one weights file
 
 
 def cpu_name() -> str:
@@ -104,9 +106,9 @@ def _summary(b: Built) -> str:
     return text
 
 
-def _manifest(ctx: ExportContext, graphs: list[Built], command: str) -> dict[str, Any]:
+def _manifest(ctx: ExportContext, facts: dict[str, Any], graphs: list[Built], command: str) -> dict[str, Any]:
     opts, source = ctx.opts, ctx.source
-    raw: dict[str, Any] = {"format": MANIFEST_FORMAT, **ctx.facts}
+    raw: dict[str, Any] = {"format": MANIFEST_FORMAT, **facts}
     raw["model"] = {"size": source.cfg.size, "config": source.cfg.to_dict(),
                     "trained_modalities": [m.value for m in source.trained_modalities]}
     raw["check_inputs"] = {"kind": "generated", "seed": opts.limits.parity_seed,
@@ -156,7 +158,10 @@ def export_checkpoint(opts: ExportOptions, command: str = "") -> Path:
     try:
         ctx = ExportContext(tmp, source, manifest_facts(source, opts.opset), check_crops, heldout, opts)
         graphs = _build_all(ctx, subsets)
-        write_manifest(tmp, _manifest(ctx, graphs, command))
+        facts = ctx.facts
+        if opts.share_weights:
+            facts = pack_weights(tmp, graphs, facts, check_crops, opts.limits.latency_threads)
+        write_manifest(tmp, _manifest(ctx, facts, graphs, command))
         _replace_dir(tmp, target)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)

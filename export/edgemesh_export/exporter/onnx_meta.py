@@ -15,15 +15,20 @@ from .errors import ExportError
 PRODUCER = "edgemesh export"
 
 
-def write_metadata(path: Path, embedded: dict[str, Any]) -> None:
-    """Set ``metadata_props[METADATA_KEY]`` to ``embedded`` as JSON (replacing an older value)."""
-    model = onnx.load(str(path))
-    kept = [(p.key, p.value) for p in model.metadata_props if p.key != METADATA_KEY]
+def set_metadata_prop(model: onnx.ModelProto, key: str, value: dict[str, Any]) -> None:
+    """Set ``metadata_props[key]`` to ``value`` as JSON, replacing an older value (in memory)."""
+    kept = [(p.key, p.value) for p in model.metadata_props if p.key != key]
     del model.metadata_props[:]
-    for key, value in [*kept, (METADATA_KEY, json.dumps(embedded, sort_keys=True))]:
+    for k, v in [*kept, (key, json.dumps(value, sort_keys=True))]:
         prop = model.metadata_props.add()
-        prop.key, prop.value = key, value
+        prop.key, prop.value = k, v
     model.producer_name = PRODUCER
+
+
+def write_metadata(path: Path, embedded: dict[str, Any]) -> None:
+    """Embed ``embedded`` under METADATA_KEY in the (self-contained) graph file at ``path``."""
+    model = onnx.load(str(path))
+    set_metadata_prop(model, METADATA_KEY, embedded)
     onnx.save(model, str(path))
 
 

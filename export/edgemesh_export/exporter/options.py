@@ -67,6 +67,7 @@ class ExportOptions:
     body_model: Path | None = None  # None: the bundled open model (edgemesh.body.load_body_model())
     overwrite: bool = False  # replace an existing output folder
     measure_latency: bool = True
+    share_weights: bool = True  # one deduplicated weights.bin for all graphs (pack.py); False: self-contained files
     limits: ExportLimits = field(default_factory=ExportLimits)
 
     def __post_init__(self) -> None:

@@ -43,9 +43,15 @@ def generator_adversarial(disc: Discriminator, rotmat: torch.Tensor, betas: torc
 
 def discriminator_loss(disc: Discriminator, fake_rotmat: torch.Tensor, fake_betas: torch.Tensor,
                        real_rotmat: torch.Tensor, real_betas: torch.Tensor) -> torch.Tensor:
-    """LSGAN discriminator loss: predictions (detached) towards 0, ground truth towards 1."""
-    fake = disc(fake_rotmat[:, 1:].detach(), fake_betas.detach())
-    real = disc(real_rotmat[:, 1:], real_betas)
+    """LSGAN discriminator loss: predictions (detached) towards 0, ground truth towards 1.
+
+    Fake and real go through the discriminator as one batch: one forward per backward, as
+    DistributedDataParallel requires.
+    """
+    b = fake_rotmat.shape[0]
+    rot = torch.cat([fake_rotmat[:, 1:].detach(), real_rotmat[:, 1:]])
+    scores = disc(rot, torch.cat([fake_betas.detach(), real_betas]))
+    fake, real = scores[:b], scores[b:]
     return (fake ** 2).sum(dim=1).mean() + ((real - 1.0) ** 2).sum(dim=1).mean()
 
 

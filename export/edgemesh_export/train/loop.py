@@ -109,8 +109,11 @@ def train_epoch(run: Run, loader: DataLoader, epoch: int, steps_done_in_phase: i
         available = (batch["available"] & run.allowed[None]).cpu()
         presence = modality_dropout(available, cfg.modality_dropout_p, gen).to(env.device)
         out = model(batch["rgb"], batch["lidar"], batch["ir"], presence)
+        # The generator term uses the bare discriminator with its weights frozen: no DDP hooks, no grads.
+        run.disc.requires_grad_(False)
         terms = loss_terms(out, batch, run.joints, run.model.cfg.focal_px, run.model.cfg.crop_hw,
-                           disc if use_adv else None)
+                           run.disc if use_adv else None)
+        run.disc.requires_grad_(True)
         loss = weighted_total(terms, cfg.loss)
         if not torch.isfinite(loss):
             raise FloatingPointError(f"epoch {epoch + 1} step {i}: loss is {loss.item()}, terms "

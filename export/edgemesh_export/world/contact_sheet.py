@@ -62,7 +62,8 @@ def contact_sheet(model: BodyModel, config: RecordingConfig, t: float = 0.0) -> 
     for person in scene.people:
         for name, cam, K in (("rgb", rig.rgb, rig.rgb.K), ("lidar", rig.rgb, rig.rgb.K), ("ir", rig.ir, rig.ir.K)):
             T = invert_rigid(cam.T_world_from_cam)
-            overlays[name] = overlay_mesh(overlays[name], person.body.vertices @ T[:3, :3].T + T[:3, 3], model.faces, K, MESH_STYLE)
+            vertices_cam = person.body.vertices @ T[:3, :3].T + T[:3, 3]
+            overlays[name] = overlay_mesh(overlays[name], vertices_cam, model.faces, K, MESH_STYLE)
     _annotate(overlays["rgb"], frame.people, "rgb")
     _annotate(overlays["ir"], frame.people, "ir")
     light = "night" if scene.lighting.night else "day"
@@ -79,13 +80,41 @@ SHEETS = {
 }
 
 
-def write_contact_sheets(out_dir: str | Path, model: BodyModel, seed: int = 3) -> list[Path]:
+def write_contact_sheets(
+    out_dir: str | Path, model: BodyModel, seed: int = 3, samples_shard: str | Path | None = None
+) -> list[Path]:
+    """Write the day and night sheets (and a crops sheet from ``samples_shard`` when given)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     paths = []
+    if samples_shard is not None:
+        path = out / "world_samples.png"
+        cv2.imwrite(str(path), samples_sheet(samples_shard), [cv2.IMWRITE_PNG_COMPRESSION, 9])
+        paths.append(path)
     for name, overrides in SHEETS.items():
         config = RecordingConfig(frames=1, seed=seed, distance_range_m=(4.0, 12.0), progress=False, **overrides)
         path = out / name
         cv2.imwrite(str(path), contact_sheet(model, config), [cv2.IMWRITE_PNG_COMPRESSION, 9])
         paths.append(path)
     return paths
+
+
+def samples_sheet(shard_path: str | Path, count: int = 12, columns: int = 6) -> np.ndarray:
+    """Training crops of one shard: per sample RGB with 2D joints, IR, LiDAR depth (relative to its median)."""
+    with np.load(shard_path, allow_pickle=False) as data:
+        rgb, ir = data["rgb"][:count], data["ir"][:count]
+        depth, joints = data["lidar_depth_m"][:count], data["joints_2d_crop"][:count]
+    h, w = rgb.shape[1:3]
+    tiles = []
+    for i in range(len(rgb)):
+        colour = np.ascontiguousarray(cv2.cvtColor(rgb[i], cv2.COLOR_RGB2BGR))
+        for u, v in (joints[i] + 0.5) * np.array([w, h]):
+            cv2.circle(colour, (int(u), int(v)), 1, (0, 255, 0), -1)
+        d = depth[i].astype(np.float32)
+        valid = d > 0
+        rel = np.zeros_like(d)
+        if valid.any():
+            rel[valid] = d[valid] - np.median(d[valid]) + 0.5 * (DEPTH_RANGE_M[1] - DEPTH_RANGE_M[0]) + DEPTH_RANGE_M[0]
+        tiles.append(np.hstack([colour, cv2.cvtColor(ir[i], cv2.COLOR_GRAY2BGR), depth_colour(np.where(valid, rel, 0))]))
+    rows = [np.hstack(tiles[r:r + columns]) for r in range(0, len(tiles) - len(tiles) % columns, columns)]
+    return cv2.resize(np.vstack(rows), None, fx=2, fy=2, interpolation=cv2.INTER_NEAREST)

@@ -2,9 +2,9 @@
 
 Ten seconds at 10 Hz of two casualties, one walking (motor: normal) and one lying still
 (motor: absent), with the LiDAR giving no data for 20 frames in the middle. To stay under
-20 MB the demo's RGB camera is noiseless (sensor noise does not compress) and its LiDAR
-uses 512 azimuth steps, keeps returns within +-45 degrees of straight ahead (the cameras
-see +-35) and within 30 m. Regenerate with ``edgemesh world demo``.
+20 MB (18.8 MB) the demo's RGB camera is noiseless (sensor noise does not compress) and its
+LiDAR uses 384 azimuth steps, keeps returns within +-40 degrees of straight ahead (the cameras
+see +-35) and within 25 m. Regenerate with ``edgemesh world demo``.
 """
 
 from __future__ import annotations

@@ -62,7 +62,9 @@ class Visibility:
     unoccluded_px: int  # pixels where the person would be seen alone
 
 
-def visibility(scene: Scene, view: View, object_id_map: np.ndarray, person_object: int, box: np.ndarray | None, stride: int = 1) -> Visibility:
+def visibility(
+    scene: Scene, view: View, object_id_map: np.ndarray, person_object: int, box: np.ndarray | None, stride: int = 1
+) -> Visibility:
     """Visible fraction of one person in a view over the pixels of its box, every ``stride`` px."""
     if box is None:
         return Visibility(0.0, 0, 0)
@@ -84,14 +86,22 @@ def visibility(scene: Scene, view: View, object_id_map: np.ndarray, person_objec
     return Visibility(visible / total if total else 0.0, visible, total)
 
 
-def camera_truth(scene: Scene, person_index: int, view: View, object_id_map: np.ndarray | None, joints_world: np.ndarray, stride: int = 2) -> dict:
+def camera_truth(
+    scene: Scene,
+    person_index: int,
+    view: View,
+    object_id_map: np.ndarray | None,
+    joints_world: np.ndarray,
+    stride: int = 2,
+) -> dict:
     """2D joints, box, visibility of one person in one camera (object_id_map None: not rendered)."""
     person = scene.people[person_index]
     uv_v, _ = project(person.body.vertices, view)
     uv_j, _ = project(joints_world, view)
     box = box_of(uv_v, view.hw)
     h, w = view.hw
-    inside = np.isfinite(uv_v).all(1) & (uv_v[:, 0] >= -0.5) & (uv_v[:, 0] < w - 0.5) & (uv_v[:, 1] >= -0.5) & (uv_v[:, 1] < h - 0.5)
+    with np.errstate(invalid="ignore"):  # NaN (behind the camera) compares False: outside
+        inside = (uv_v[:, 0] >= -0.5) & (uv_v[:, 0] < w - 0.5) & (uv_v[:, 1] >= -0.5) & (uv_v[:, 1] < h - 0.5)
     out = {
         "box_xyxy": None if box is None else [round(float(x), 2) for x in box],
         "joints_2d": np.round(np.nan_to_num(uv_j, nan=-1e4), 2).tolist(),

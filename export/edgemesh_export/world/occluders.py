@@ -24,9 +24,15 @@ class OccluderMesh:
     radius_m: float  # footprint radius (bounding circle in xy)
 
 
+# Unit shapes built once: a trimesh constructor costs about 1 ms, a scene has dozens of parts.
+_UNIT_BOX = trimesh.creation.box(extents=(1.0, 1.0, 1.0))
+_BOX_VERTICES, _BOX_FACES = np.asarray(_UNIT_BOX.vertices), np.asarray(_UNIT_BOX.faces)
+_UNIT_STONE = trimesh.creation.icosphere(subdivisions=1, radius=1.0)
+_STONE_VERTICES, _STONE_FACES = np.asarray(_UNIT_STONE.vertices), np.asarray(_UNIT_STONE.faces)
+
+
 def _box(extents: np.ndarray, center: np.ndarray, rotation: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    mesh = trimesh.creation.box(extents=extents)
-    return mesh.vertices @ rotation.T + center, np.asarray(mesh.faces)
+    return (_BOX_VERTICES * extents) @ rotation.T + center, _BOX_FACES
 
 
 def _merge(parts: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray, np.ndarray]:
@@ -80,7 +86,8 @@ def vehicle(rng: np.random.Generator, center_xy: np.ndarray, yaw: float) -> Occl
     for sx in (-0.35, 0.35):
         for sy in (-0.5, 0.5):
             c = R @ np.array([sx * length, sy * width, 0.0])
-            wheels.append(_box(np.array([0.6, 0.25, clearance + 0.15]), np.array([center_xy[0] + c[0], center_xy[1] + c[1], (clearance + 0.15) / 2]), R))
+            wheel_h = clearance + 0.15
+            wheels.append(_box(np.array([0.6, 0.25, wheel_h]), np.array([center_xy[0] + c[0], center_xy[1] + c[1], wheel_h / 2]), R))
     return _finish([body, cabin, *wheels], Surface.VEHICLE, center_xy)
 
 
@@ -90,16 +97,15 @@ def rubble(rng: np.random.Generator, center_xy: np.ndarray, yaw: float) -> Occlu
     for _ in range(int(rng.integers(6, 15))):
         offset = rng.normal(0.0, 0.5, size=2)
         if rng.random() < 0.5:
-            size = rng.uniform(0.15, 0.7, size=3)
-            mesh = trimesh.creation.box(extents=size)
+            vertices, faces = _BOX_VERTICES * rng.uniform(0.15, 0.7, size=3), _BOX_FACES
         else:
-            mesh = trimesh.creation.icosphere(subdivisions=1, radius=rng.uniform(0.1, 0.35))
-            mesh.vertices *= rng.uniform(0.6, 1.2, size=3)
+            vertices = _STONE_VERTICES * rng.uniform(0.1, 0.35) * rng.uniform(0.6, 1.2, size=3)
+            faces = _STONE_FACES
         R = Rotation.random(random_state=rng).as_matrix()
-        v = mesh.vertices @ R.T
+        v = vertices @ R.T
         v[:, 2] -= v[:, 2].min() + rng.uniform(0.0, 0.1)  # rests on (or sinks into) the ground
         v[:, :2] += center_xy + offset
-        parts.append((v, np.asarray(mesh.faces)))
+        parts.append((v, faces))
     return _finish(parts, Surface.RUBBLE, center_xy)
 
 

@@ -13,7 +13,15 @@ from functools import lru_cache
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from edgemesh.body.lbs import lbs, shaped_joints, prepare_betas
+from edgemesh.body.lbs import (
+    batch_rigid_transform,
+    blend_shapes,
+    lbs,
+    pose_to_rot_mats,
+    prepare_betas,
+    shaped_joints,
+    skin,
+)
 from edgemesh.body.model import BodyModel
 from edgemesh_export.world import materials as mat
 from edgemesh_export.world.materials import BodyPart, Pattern
@@ -119,14 +127,35 @@ class PlacedPerson:
     betas: np.ndarray  # (10,)
     pose_world_aa: np.ndarray  # (24, 3)
     transl_world: np.ndarray  # (3,) the lbs translation giving these vertices
-    vertices: np.ndarray  # (V, 3) world
+    vertices: np.ndarray  # (V, 3) world, or (Vd, 3): the model vertices ``vertex_index``
     joints: np.ndarray  # (24, 3) world
+    vertex_index: np.ndarray | None = None  # None: all model vertices
 
 
 def world_orientation(posture_root: np.ndarray, yaw_rad: float) -> np.ndarray:
     """Root rotation (3, 3) in the world: posture root (SMPL frame), to z up, turned by yaw."""
     yaw = Rotation.from_euler("z", yaw_rad).as_matrix()
     return yaw @ R_WORLD_FROM_SMPL @ posture_root
+
+
+def posed_vertices(
+    model: BodyModel, betas: np.ndarray, pose_aa: np.ndarray, vertex_index: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """LBS of one body: vertices (V, 3) or only ``vertex_index`` (Vd, 3), and joints (24, 3).
+
+    Skinning a subset (the samples' render mesh) costs a fifth of the full mesh.
+    """
+    if vertex_index is None:
+        out = lbs(model, betas[None], pose_aa[None].astype(np.float32), None, return_vertices=True)
+        return out.vertices[0], out.joints[0]
+    rot_mats = pose_to_rot_mats(pose_aa[None].astype(np.float32))
+    b = prepare_betas(model, betas[None])
+    joints, A = batch_rigid_transform(rot_mats, shaped_joints(model, b), model.parents, model.levels)
+    v_posed = model.v_template[vertex_index] + blend_shapes(b, model.shapedirs[vertex_index])
+    if model.posedirs_active:
+        dirs = model.posedirs.reshape(model.num_vertices, 3, -1)[vertex_index].reshape(-1, model.posedirs.shape[1])
+        v_posed = v_posed + ((rot_mats[:, 1:] - np.eye(3, dtype=np.float32)).reshape(1, -1) @ dirs.T).reshape(1, -1, 3)
+    return skin(model.weights[vertex_index], A, v_posed)[0], joints[0]
 
 
 def place_person(
@@ -137,17 +166,18 @@ def place_person(
     position_xy: np.ndarray,
     on_ground: bool = True,
     height_m: float | None = None,
+    vertex_index: np.ndarray | None = None,
 ) -> PlacedPerson:
     """Pose a body with its pelvis above ``position_xy``; its lowest vertex on the ground.
 
     body_pose_aa (24, 3) (row 0 ignored), R_world_root (3, 3). With ``height_m`` given the
     lowest vertex is put at that height instead (sequences keep a fixed height so that
-    breathing-scale motion does not make the body bob).
+    breathing-scale motion does not make the body bob). ``vertex_index`` poses only those
+    model vertices (the ground contact is then found on them).
     """
     pose = np.array(body_pose_aa, dtype=np.float64).reshape(24, 3)
     pose[0] = Rotation.from_matrix(R_world_root).as_rotvec()
-    out = lbs(model, betas[None], pose[None].astype(np.float32), None, return_vertices=True)
-    vertices, joints = out.vertices[0], out.joints[0]
+    vertices, joints = posed_vertices(model, np.asarray(betas, np.float32), pose, vertex_index)
     shift = np.zeros(3, dtype=np.float32)
     shift[:2] = np.asarray(position_xy, dtype=np.float32) - joints[0, :2]
     if height_m is not None:
@@ -160,6 +190,7 @@ def place_person(
         transl_world=shift,
         vertices=vertices + shift,
         joints=joints + shift,
+        vertex_index=vertex_index,
     )
 
 

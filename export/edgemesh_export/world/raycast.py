@@ -176,6 +176,8 @@ def _cached_rays(K: tuple, T: tuple, hw: tuple[int, int]) -> tuple[np.ndarray, n
     return rays
 
 
-def cached_camera_rays(K: np.ndarray, T_world_from_cam: np.ndarray, hw: tuple[int, int]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def cached_camera_rays(
+    K: np.ndarray, T_world_from_cam: np.ndarray, hw: tuple[int, int]
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``camera_rays`` memoised for full-frame views that repeat every frame (read-only arrays)."""
     return _cached_rays(tuple(np.asarray(K, float).ravel()), tuple(np.asarray(T_world_from_cam, float).ravel()), tuple(hw))

@@ -16,6 +16,7 @@ import cv2
 import numpy as np
 import yaml
 from scipy.spatial.transform import Rotation
+from threadpoolctl import threadpool_limits
 from tqdm import tqdm
 
 from edgemesh.body.model import BodyModel
@@ -176,7 +177,11 @@ def _lidar_points(scan, config: RecordingConfig) -> np.ndarray:
 
 def write_recording(out_dir: str | Path, model: BodyModel, config: RecordingConfig = RecordingConfig()) -> Path:
     """Write a recording folder; returns its path. Existing frame files are overwritten."""
-    out = Path(out_dir)
+    with threadpool_limits(limits=1):  # small matrices: one BLAS thread is faster on a busy machine
+        return _write_recording(Path(out_dir), model, config)
+
+
+def _write_recording(out: Path, model: BodyModel, config: RecordingConfig) -> Path:
     for sub in SENSORS:
         (out / sub).mkdir(parents=True, exist_ok=True)
         for stale in list((out / sub).glob("[0-9]" * 6 + ".*")):  # frames of an earlier recording here

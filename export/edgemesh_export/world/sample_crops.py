@@ -64,8 +64,17 @@ def _inside_sensor(crop: Crop, camera: Camera, hw: tuple[int, int]) -> np.ndarra
     return inside_v[:, None] & inside_u[None, :]
 
 
-def render_crop(scene: Scene, camera: Camera, crop: Crop, config: CropConfig, rng: np.random.Generator, kind: str, person_object: int, box: np.ndarray):
-    """Render one modality's crop. Returns (image at crop_hw, visible fraction in the crop)."""
+def render_crop(
+    scene: Scene,
+    camera: Camera,
+    crop: Crop,
+    config: CropConfig,
+    rng: np.random.Generator,
+    kind: str,
+    person_object: int,
+    box: np.ndarray,
+) -> tuple[np.ndarray, float]:
+    """Render one modality's crop (kind "rgb" or "ir"). Returns (image at crop_hw, visible fraction)."""
     H, W = config.crop_hw
     native = min(1.0, crop.size[1] / H)  # sensor px per crop px, capped: never render above crop size
     hw = (max(4, int(round(H * native))), max(3, int(round(W * native))))
@@ -74,7 +83,8 @@ def render_crop(scene: Scene, camera: Camera, crop: Crop, config: CropConfig, rn
     out = render_rgb(scene, view, rng) if kind == "rgb" else render_ir(scene, view, rng)
     box_render = transform_points(box.reshape(2, 2), crop_affine(crop.center, crop.size, hw)).reshape(4)
     vis = visibility(scene, view, out.object_id, person_object, box_render)
-    image = out.image * (_inside_sensor(crop, camera, hw)[..., None] if out.image.ndim == 3 else _inside_sensor(crop, camera, hw))
+    inside = _inside_sensor(crop, camera, hw)
+    image = out.image * (inside[..., None] if out.image.ndim == 3 else inside)
     if hw != (H, W):
         image = cv2.resize(image, (W, H), interpolation=cv2.INTER_LINEAR)
     return image, vis.visible_fraction
@@ -109,6 +119,8 @@ def person_sample(
     pose_cam, transl_cam = to_camera(model, person.body, T_cw)
     joints_cam = person.body.joints @ T_cw[:3, :3].T + T_cw[:3, 3]
     joints_2d = transform_points(project(person.body.joints, rgb_view)[0], crop.affine)
+    if not np.isfinite(joints_2d).all():  # a joint behind the camera plane: no usable 2D target
+        return None
     return {
         "rgb": rgb,
         "ir": ir,

@@ -12,12 +12,14 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import time
+import zipfile
 from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 import yaml
+from threadpoolctl import threadpool_limits
 from tqdm import tqdm
 
 from edgemesh.vision.normalise import DEFAULT_NORMALISATION
@@ -49,7 +51,7 @@ class SamplesConfig:
     workers: int = 2
     beams: int = 128
     azimuth_steps: int = 1024
-    compress: bool = True  # np.savez_compressed: about 3x smaller shards, a little slower
+    compress_level: int = 1  # zlib level of the npz members (0 stores): level 1 is 4x faster than numpy's 6
     render_faces: int | None = 3000  # people rendered with a decimated mesh (about 1.3 mm off): 4x faster scene builds
     crop: CropConfig = field(default_factory=CropConfig)
     scene: SceneConfig = field(default_factory=SceneConfig)
@@ -71,6 +73,13 @@ def _init_worker(config: SamplesConfig) -> None:
     _WORKER["rig"] = default_rig(config.beams, config.azimuth_steps)
     _WORKER["config"] = config
     _WORKER["topology"] = None if config.render_faces is None else render_topology(_WORKER["model"], config.render_faces)
+
+
+def _init_pool_worker(config: SamplesConfig) -> None:
+    # The world's matrices are small ((N, 3) x (3, 3), 24 joints): multithreaded BLAS only
+    # fights the other worker for the two cores (measured 10x slower under load).
+    threadpool_limits(limits=1)
+    _init_worker(config)
 
 
 def scene_seed(split: str, index: int, seed: int) -> np.random.SeedSequence:
@@ -96,6 +105,15 @@ def scene_samples(job: tuple[str, int]) -> list[dict]:
     return out
 
 
+def save_npz(path: Path, arrays: dict[str, np.ndarray], compress_level: int) -> None:
+    """An ``np.load``-compatible npz with a chosen zlib level (numpy's savez_compressed fixes 6)."""
+    method = zipfile.ZIP_DEFLATED if compress_level > 0 else zipfile.ZIP_STORED
+    with zipfile.ZipFile(path, "w", compression=method, compresslevel=compress_level or None) as archive:
+        for key, value in arrays.items():
+            with archive.open(f"{key}.npy", "w", force_zip64=True) as member:
+                np.lib.format.write_array(member, np.ascontiguousarray(value), allow_pickle=False)
+
+
 def _stack(samples: list[dict]) -> dict[str, np.ndarray]:
     return {key: np.stack([s[key] for s in samples]) for key in ARRAY_KEYS}
 
@@ -107,39 +125,41 @@ def _split_stream(pool, split: str, config: SamplesConfig) -> Iterator[dict]:
         yield from samples
 
 
-def write_samples(out_dir: str | Path, config: SamplesConfig = SamplesConfig()) -> dict:
-    """Write all splits; returns the meta dict (also written to ``meta.yaml``)."""
-    out = Path(out_dir)
-    counts = config.split_counts()
-    timings = {}
-    start_all = time.perf_counter()
-    for split, count in counts.items():
-        (out / split).mkdir(parents=True, exist_ok=True)
-        for old in (out / split).glob("shard_*.npz"):
-            old.unlink()
-        start = time.perf_counter()
-        pool = mp.get_context("fork").Pool(config.workers, _init_worker, (config,)) if config.workers > 1 else None
-        if pool is None:
-            _init_worker(config)
-        try:
-            buffer, shard, written = [], 0, 0
-            bar = tqdm(total=count, desc=f"samples {split}", disable=not config.progress)
+def _write_split(out: Path, split: str, count: int, config: SamplesConfig) -> float:
+    """Write one split's shards; returns the seconds it took."""
+    (out / split).mkdir(parents=True, exist_ok=True)
+    for old in (out / split).glob("shard_*.npz"):
+        old.unlink()
+    start = time.perf_counter()
+    pool = mp.get_context("fork").Pool(config.workers, _init_pool_worker, (config,)) if config.workers > 1 else None
+    if pool is None:
+        _init_worker(config)
+    try:
+        buffer, shard, written = [], 0, 0
+        with tqdm(total=count, desc=f"samples {split}", disable=not config.progress) as bar:
             for sample in _split_stream(pool, split, config):
-                if written + len(buffer) >= count:
+                if written >= count:
                     break
                 buffer.append(sample)
                 bar.update(1)
                 if len(buffer) == config.shard_size or written + len(buffer) == count:
-                    save = np.savez_compressed if config.compress else np.savez
-                    save(out / split / f"shard_{shard:04d}.npz", **_stack(buffer))
+                    save_npz(out / split / f"shard_{shard:04d}.npz", _stack(buffer), config.compress_level)
                     written += len(buffer)
                     shard, buffer = shard + 1, []
-            bar.close()
-        finally:
-            if pool is not None:
-                pool.terminate()
-                pool.join()
-        timings[split] = round(time.perf_counter() - start, 2)
+    finally:
+        if pool is not None:
+            pool.terminate()
+            pool.join()
+    return round(time.perf_counter() - start, 2)
+
+
+def write_samples(out_dir: str | Path, config: SamplesConfig = SamplesConfig()) -> dict:
+    """Write all splits; returns the meta dict (also written to ``meta.yaml``)."""
+    out = Path(out_dir)
+    counts = config.split_counts()
+    start_all = time.perf_counter()
+    with threadpool_limits(limits=1):  # in-process generation (workers=1) gets one BLAS thread too
+        timings = {split: _write_split(out, split, count, config) for split, count in counts.items() if count > 0}
     meta = {
         "format": "edgemesh-samples",
         "version": 1,
@@ -159,11 +179,22 @@ def write_samples(out_dir: str | Path, config: SamplesConfig = SamplesConfig()) 
         "crop": asdict(config.crop),
         "rig": calibration_dict(default_rig(config.beams, config.azimuth_steps)),
         "rig_note": "arm height and pitch vary per scene (SceneConfig.arm_*); crop_K and box_xyxy are per sample",
+        "render_mesh": _render_mesh_note(config),
+        "lidar_scan": f"RGB field of view +-{LIDAR_SECTOR_MARGIN_DEG} degrees (counts are returns in that sector)",
         "generation_seconds": {**timings, "total": round(time.perf_counter() - start_all, 2)},
         "workers": config.workers,
     }
     (out / "meta.yaml").write_text(yaml.safe_dump(_plain(meta), sort_keys=False))
     return meta
+
+
+def _render_mesh_note(config: SamplesConfig) -> dict:
+    if config.render_faces is None:
+        return {"faces": "full body model"}
+    from edgemesh.body import load_body_model
+
+    topology = render_topology(load_body_model(), config.render_faces)
+    return {"faces": int(len(topology.faces)), "surface_error_mm": topology.surface_error_mm}
 
 
 def _plain(value):

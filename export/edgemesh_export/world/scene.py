@@ -119,7 +119,8 @@ def person_object(
         vertices, faces, rest = person.body.vertices, model.faces.astype(np.int32), model.v_template
         parts = face_parts(model, person.appearance)
     else:
-        vertices = person.body.vertices[topology.vertex_index]
+        same = person.body.vertex_index is not None and np.array_equal(person.body.vertex_index, topology.vertex_index)
+        vertices = person.body.vertices if same else person.body.vertices[topology.vertex_index]
         faces, rest = topology.faces, model.v_template[topology.vertex_index]
         parts = face_parts(model, person.appearance, topology.faces_in_model)
     colours = part_colours(person.appearance)

@@ -57,14 +57,22 @@ def _polar(rng: np.random.Generator, rig: Rig, distance_m: float, margin_deg: fl
 
 
 def sample_person(
-    model: BodyModel, rng: np.random.Generator, rig: Rig, config: SceneConfig, posture: str | None = None
+    model: BodyModel,
+    rng: np.random.Generator,
+    rig: Rig,
+    config: SceneConfig,
+    posture: str | None = None,
+    vertex_index: np.ndarray | None = None,
 ) -> PersonInScene:
     names = list(config.posture_weights)
     weights = np.array([config.posture_weights[n] for n in names], dtype=np.float64)
     posture = posture or str(rng.choice(names, p=weights / weights.sum()))
     body_pose, root = sample_posture(posture, rng)
     position = _polar(rng, rig, rng.uniform(*config.distance_range_m), config.bearing_margin_deg)
-    body = place_person(model, sample_betas(rng, 10), body_pose, world_orientation(root, rng.uniform(0, 2 * np.pi)), position)
+    body = place_person(
+        model, sample_betas(rng, 10), body_pose, world_orientation(root, rng.uniform(0, 2 * np.pi)), position,
+        vertex_index=vertex_index,
+    )
     return PersonInScene(appearance=sample_appearance(rng), body=body, posture=posture)
 
 
@@ -117,7 +125,7 @@ def sample_scene(
     people, taken = [], []
     for _ in range(int(rng.integers(config.people_range[0], config.people_range[1] + 1))):
         for _try in range(config.placement_tries):
-            person = sample_person(model, rng, rig, config)
+            person = sample_person(model, rng, rig, config, vertex_index=None if topology is None else topology.vertex_index)
             center, radius = _footprint(person.body.vertices)
             if _clear(center, radius, taken, config.person_clearance_m):
                 people.append(person)

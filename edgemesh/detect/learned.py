@@ -1,0 +1,148 @@
+"""The learned multimodal person detector at runtime: preprocess -> inference -> postprocess.
+
+    detector = LearnedDetector.from_manifest("edgemesh/models/detector", DetectorRig.from_calibration(calib))
+    det = detector(rgb=rgb, points=points, ir=ir)   # any non-empty subset; boxes in RGB image pixels
+
+The export manifest lists one graph per modality subset and precision (task ``detector``); each
+takes its modalities' grids (see ``edgemesh.detect.learned_input``) and returns the heatmap peaks
+decoded in-graph: ``boxes`` (1, K, 4) x1 y1 x2 y2 in grid pixels and ``scores`` (1, K) in [0, 1].
+This module thresholds them, suppresses overlaps (``cv2.dnn.NMSBoxes``) and maps boxes back to
+the RGB image. The RGB-only graph also meets ``edgemesh.detect.onnx_detector``'s single-input
+contract (ImageNet mean/std, ``pad_value`` = the spec's ``rgb_pad``).
+The manifest's ``detector`` block (the input spec) is embedded in each graph's metadata under
+``edgemesh.detector`` too; a graph whose copy differs is refused.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_on_grid,
+                                           network_inputs, rgb_on_grid)
+from edgemesh.detect.types import Detections, nms
+from edgemesh.errors import InputError, ManifestError
+from edgemesh.modality import MODALITIES, Modality
+from edgemesh.runtime.graphs import GraphPool
+from edgemesh.runtime.manifest import Manifest, load_manifest
+from edgemesh.runtime.schema import param
+from edgemesh.vision.normalise import Normalisation
+
+TASK = "detector"
+DETECTOR_METADATA_KEY = "edgemesh.detector"
+BOXES, SCORES = "boxes", "scores"
+
+
+@dataclass(frozen=True)
+class LearnedDetectorParams:
+    score_threshold: float = param(
+        0.3, "peaks scoring lower are dropped: lower finds more hidden and far casualties, more false alarms",
+        lo=0.0, hi=1.0)
+    nms_iou_threshold: float = param(
+        0.5, "a box overlapping a better one by more is suppressed: higher keeps people lying side by side, "
+             "and duplicates", lo=0.0, hi=1.0)
+    max_detections: int = param(20, "most boxes kept per frame, best first: bounds work downstream", lo=1)
+
+
+@dataclass(frozen=True)
+class DetectorRig:
+    """The calibration the detector needs. K (3,3), hw (H, W), T (4,4)."""
+
+    rgb_K: np.ndarray
+    rgb_hw: tuple[int, int]
+    T_lidar_to_cam: np.ndarray
+    ir_K: np.ndarray
+    T_rgb_to_ir: np.ndarray
+
+    @classmethod
+    def from_calibration(cls, calib: Any) -> DetectorRig:
+        """From any object with ``rgb_K``, ``rgb_hw``, ``T_lidar_to_cam``, ``ir_K``, ``T_rgb_to_ir``
+        (``edgemesh.io.Calibration``)."""
+        return cls(np.asarray(calib.rgb_K, np.float64), tuple(calib.rgb_hw), np.asarray(calib.T_lidar_to_cam, np.float64),
+                   np.asarray(calib.ir_K, np.float64), np.asarray(calib.T_rgb_to_ir, np.float64))
+
+
+def detector_spec(manifest: Manifest) -> DetectorInputSpec:
+    """The input spec in the manifest's ``detector`` block."""
+    block = manifest.raw.get(TASK)
+    if not isinstance(block, dict) or "input_spec" not in block:
+        raise ManifestError(f"{manifest.root}: expected a '{TASK}' block with 'input_spec' in the manifest, "
+                            f"got {sorted(block) if isinstance(block, dict) else block!r}")
+    return DetectorInputSpec.from_dict(block["input_spec"])
+
+
+class LearnedDetector:
+    """``(rgb (H,W,3) uint8 | None, points (N,3|4) | None, ir (Hi,Wi) uint8 | None) -> Detections`` in RGB pixels."""
+
+    def __init__(self, pool: GraphPool, spec: DetectorInputSpec, rig: DetectorRig,
+                 params: LearnedDetectorParams | None = None, precision: str = "int8",
+                 normalisation: Normalisation | None = None) -> None:
+        self.pool, self.spec, self.rig = pool, spec, rig
+        self.params, self.precision = params or LearnedDetectorParams(), precision
+        self.norm = normalisation or Normalisation.from_dict(pool.manifest.normalisation)
+        self.grid = InputGrid.fit(rig.rgb_hw, spec.input_hw)
+        self.H_grid_to_ir = ir_homography(rig.ir_K, rig.T_rgb_to_ir, rig.rgb_K, self.grid, spec.ir_plane_depth_m)
+        self._block = pool.manifest.raw[TASK]
+
+    @classmethod
+    def from_manifest(cls, root: str | Path, rig: DetectorRig, params: LearnedDetectorParams | None = None,
+                      precision: str = "int8", providers: tuple = ("CPUExecutionProvider",),
+                      intra_op_threads: int = 2) -> LearnedDetector:
+        manifest = load_manifest(root)
+        pool = GraphPool(manifest, providers, intra_op_threads=intra_op_threads, task=TASK)
+        return cls(pool, detector_spec(manifest), rig, params, precision)
+
+    def subsets(self) -> list[tuple[Modality, ...]]:
+        return self.pool.manifest.subsets(TASK, self.precision)
+
+    def preprocess(self, rgb: np.ndarray | None, points: np.ndarray | None, ir: np.ndarray | None
+                   ) -> tuple[tuple[Modality, ...], dict[str, np.ndarray]]:
+        """The subset present and its normalised grids by name, each (1, C, h, w) float32."""
+        given = {Modality.RGB: rgb, Modality.LIDAR: points, Modality.IR: ir}
+        subset = tuple(m for m in MODALITIES if given[m] is not None)
+        if not subset:
+            raise InputError("learned detector: expected at least one of rgb, points, ir, got none")
+        rig, spec = self.rig, self.spec
+        grids = network_inputs(
+            None if rgb is None else rgb_on_grid(rgb, self.grid, spec.rgb_pad),
+            None if points is None else lidar_on_grid(points, rig.T_lidar_to_cam, rig.rgb_K, self.grid),
+            None if ir is None else ir_on_grid(ir, self.H_grid_to_ir, self.grid, spec.ir_fill),
+            spec, self.norm,
+        )
+        return subset, grids
+
+    def inference(self, subset: tuple[Modality, ...], feed: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+        """Decoded peaks: boxes (K, 4) grid px and scores (K,), from the subset's verified graph."""
+        loaded = self.pool.graph(subset, self.precision)
+        self._check_block(loaded)
+        out = self.pool.run(subset, self.precision, feed)
+        boxes, scores = np.asarray(out[BOXES], np.float32), np.asarray(out[SCORES], np.float32)
+        if boxes.ndim != 3 or boxes.shape[0] != 1 or boxes.shape[2] != 4 or scores.shape != boxes.shape[:2]:
+            raise ManifestError(f"detector graph {loaded.entry.name}: expected boxes (1, K, 4) and scores (1, K), "
+                                f"got {boxes.shape} and {scores.shape}")
+        return boxes[0], scores[0]
+
+    def _check_block(self, loaded) -> None:
+        text = loaded.session.get_modelmeta().custom_metadata_map.get(DETECTOR_METADATA_KEY)
+        if text is None or json.loads(text) != self._block:
+            raise ManifestError(f"graph {loaded.entry.name}: embedded '{DETECTOR_METADATA_KEY}' "
+                                f"{text!r} differs from the manifest's '{TASK}' block {self._block!r}")
+
+    def postprocess(self, boxes: np.ndarray, scores: np.ndarray, subset: tuple[Modality, ...]) -> Detections:
+        """Threshold, NMS, best ``max_detections``, boxes into RGB image pixels."""
+        p = self.params
+        finite = np.isfinite(boxes).all(axis=1) & np.isfinite(scores)
+        boxes, scores = boxes[finite], np.clip(scores[finite], 0.0, 1.0)
+        keep = nms(boxes, scores, p.score_threshold, p.nms_iou_threshold)[: p.max_detections]
+        image_boxes = self.grid.boxes_to_image(boxes[keep])
+        image_boxes = np.sort(image_boxes.reshape(-1, 2, 2), axis=1).reshape(-1, 4)
+        return Detections(image_boxes, scores[keep], subset[0], Modality.RGB)
+
+    def __call__(self, rgb: np.ndarray | None = None, points: np.ndarray | None = None,
+                 ir: np.ndarray | None = None) -> Detections:
+        subset, feed = self.preprocess(rgb, points, ir)
+        return self.postprocess(*self.inference(subset, feed), subset)

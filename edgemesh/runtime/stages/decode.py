@@ -1,0 +1,85 @@
+"""Stage 6: SMPL decoding and the body's translation in the camera.
+
+The graph's weak-perspective camera (s, tx, ty) belongs to a normalised crop camera whose
+focal length is the manifest's ``crop.focal_px`` for the crop height (the training side's
+``edgemesh_export.model.camera``): translation ``(tx, ty, 2 f / (crop_h s))`` there. HMR 2.0's
+``cam_crop_to_full`` moves it into the full image; with the crop's own intrinsics
+``crop_K`` (``crop_intrinsics`` of the full camera) that is ``cam_crop_to_full`` below, a
+numpy twin of ``translation_in_camera`` (held equal to it by a test). When the person has a
+LiDAR depth, the body is then slid along its viewing ray so its centre sits that depth
+(plus the surface offset) from the camera: its image projection is unchanged.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from edgemesh.body.lbs import lbs
+from edgemesh.body.model import BodyModel
+from edgemesh.runtime.stages.params import MeshParams
+
+# Smallest |s| used in tz = 2 f / (crop_h s): keeps the translation finite (the training side's MIN_CAM_SCALE).
+MIN_CAM_SCALE = 1e-6
+
+
+def cam_crop_to_full(pred_cam: np.ndarray, crop_K: np.ndarray, focal_px: float, crop_hw: tuple[int, int]) -> np.ndarray:
+    """Weak-perspective cameras (B,3) (s, tx, ty) and crop intrinsics (B,3,3) -> body translation
+    (B,3) in the camera of the crop (metres). Depth scales by fx / focal_px; x, y shift by the
+    real principal point's offset from the crop centre (normalised crop 0 is pixel W/2)."""
+    cam = np.asarray(pred_cam, np.float64)
+    K = np.asarray(crop_K, np.float64)
+    s = np.where(np.abs(cam[:, 0]) < MIN_CAM_SCALE, MIN_CAM_SCALE, cam[:, 0])
+    h, w = crop_hw
+    tz = 2.0 * focal_px / (h * s)
+    fx, fy, cx, cy = K[:, 0, 0], K[:, 1, 1], K[:, 0, 2], K[:, 1, 2]
+    z = tz * fx / focal_px
+    x = cam[:, 1] + (w / 2.0 - cx) * z / fx
+    y = cam[:, 2] + (h / 2.0 - cy) * z / fy
+    return np.stack([x, y, z], axis=-1)
+
+
+def refine_with_depth(transl: np.ndarray, joints_body: np.ndarray, depth_m: np.ndarray,
+                      params: MeshParams) -> tuple[np.ndarray, np.ndarray]:
+    """Slide each body (B) along the ray through its joint centroid so the centroid's depth becomes
+    ``depth_m + lidar_surface_offset_m`` (blended by ``lidar_refine_weight``). transl (B,3),
+    joints_body (B,24,3) without translation, depth_m (B,) NaN = none -> (transl (B,3), refined (B,) bool)."""
+    centre_body = joints_body.mean(axis=1).astype(np.float64)  # (B, 3)
+    centre = centre_body + transl
+    target = np.asarray(depth_m, np.float64) + params.lidar_surface_offset_m
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = target / centre[:, 2]
+    ok = np.isfinite(ratio) & (centre[:, 2] > 0) & (ratio > 1 / params.lidar_refine_max_ratio) & (
+        ratio < params.lidar_refine_max_ratio)
+    scale = np.where(ok, 1.0 + params.lidar_refine_weight * (ratio - 1.0), 1.0)
+    return centre * scale[:, None] - centre_body, ok
+
+
+@dataclass(frozen=True)
+class Decoded:
+    """Q people: ``joints_cam`` (Q,24,3), ``cam_t`` (Q,3), ``vertices_cam`` (Q,V,3) or None,
+    ``lidar_refined`` (Q,) bool."""
+
+    joints_cam: np.ndarray
+    cam_t: np.ndarray
+    vertices_cam: np.ndarray | None
+    lidar_refined: np.ndarray
+
+
+class Decoder:
+    """``__call__(rotmat, betas, cam, crop_K, depth_m) -> Decoded`` in the box-space camera."""
+
+    def __init__(self, body: BodyModel, focal_px: float, crop_hw: tuple[int, int], params: MeshParams,
+                 return_vertices: bool = False) -> None:
+        self.body, self.focal_px, self.crop_hw = body, focal_px, crop_hw
+        self.params, self.return_vertices = params, return_vertices
+
+    def __call__(self, rotmat: np.ndarray, betas: np.ndarray, cam: np.ndarray, crop_K: np.ndarray,
+                 depth_m: np.ndarray) -> Decoded:
+        out = lbs(self.body, betas, rotmat, return_vertices=self.return_vertices)  # body frame, no translation
+        transl = cam_crop_to_full(cam, crop_K, self.focal_px, self.crop_hw)
+        transl, refined = refine_with_depth(transl, out.joints, depth_m, self.params)
+        transl = transl.astype(np.float32)
+        vertices = None if out.vertices is None else out.vertices + transl[:, None]
+        return Decoded(out.joints + transl[:, None], transl, vertices, refined)

@@ -1,0 +1,77 @@
+"""Stage 2: the LiDAR cloud seen from each calibrated camera (thesis section 6.1).
+
+Per camera the points are moved into its frame once, those in front of it (within the
+projection's depth range) and inside its image are kept, and the sparse depth image of the
+full frame is made from them (``project_lidar_to_depth``, nearest return per pixel). The
+kept camera-frame points are what the crop stage projects into each person crop with the
+crop's intrinsics, exactly as the training crops were made (the world projects the scan
+with the crop's K; pixels outside the sensor image are empty there, as points outside the
+image are dropped here). Re-projecting the camera-frame points with the identity transform
+gives the training path's depths up to float32 rounding (a BLAS kernel's order of sums).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from edgemesh.detect.camera import CameraView
+from edgemesh.modality import Modality
+from edgemesh.vision.lidar_projection import (DEFAULT_MAX_DEPTH_M, DEFAULT_MIN_DEPTH_M, DepthProjection,
+                                              project_lidar_to_depth, project_points)
+
+IDENTITY = np.eye(4, dtype=np.float32)
+
+
+@dataclass(frozen=True)
+class CameraDepth:
+    """LiDAR in one camera: ``points_cam`` (M,3) float32 camera-frame returns inside its image,
+    ``depth`` the sparse depth image (H,W) of the full frame."""
+
+    modality: Modality
+    points_cam: np.ndarray
+    depth: DepthProjection
+
+
+def lidar_in_camera(points: np.ndarray, view: CameraView, min_depth_m: float = DEFAULT_MIN_DEPTH_M,
+                    max_depth_m: float = DEFAULT_MAX_DEPTH_M) -> CameraDepth:
+    """Points (N,3|4) LiDAR frame -> CameraDepth for ``view`` (which must carry its LiDAR transform)."""
+    if view.T_lidar_to_camera is None:
+        raise ValueError(f"lidar into {view.modality.value}: expected a T_lidar_to_camera, got None")
+    T = np.asarray(view.T_lidar_to_camera, dtype=np.float32)
+    xyz = np.asarray(points[:, :3], dtype=np.float32)
+    cam = xyz @ T[:3, :3].T + T[:3, 3]  # n i, j i -> n j, as project_lidar_to_depth computes it
+    z = cam[:, 2]
+    cam = cam[(z >= min_depth_m) & (z <= max_depth_m)]
+    uv = np.floor(project_points(cam, np.asarray(view.K, np.float32)) + 0.5)
+    inside = (uv[:, 0] >= 0) & (uv[:, 0] < view.width) & (uv[:, 1] >= 0) & (uv[:, 1] < view.height)
+    cam = np.ascontiguousarray(cam[inside])
+    depth = project_lidar_to_depth(cam, IDENTITY, view.K, (view.height, view.width), min_depth_m, max_depth_m)
+    return CameraDepth(view.modality, cam, depth)
+
+
+def lidar_depths(points: np.ndarray, views: dict[Modality, CameraView]) -> dict[Modality, CameraDepth]:
+    """CameraDepth for every view whose LiDAR transform is known."""
+    return {m: lidar_in_camera(points, v) for m, v in views.items() if v.T_lidar_to_camera is not None}
+
+
+def box_depths(depth_m: np.ndarray, box_xyxy: np.ndarray, core_fraction: float, min_returns: int) -> np.ndarray:
+    """Median depth (N,) of the returns in the central ``core_fraction`` of each box (N,4); NaN with
+    fewer than ``min_returns`` returns there. ``depth_m`` (H,W), 0 = no return."""
+    boxes = np.asarray(box_xyxy, np.float64).reshape(-1, 4)
+    out = np.full(len(boxes), np.nan, np.float32)
+    h, w = depth_m.shape
+    centre, half = (boxes[:, :2] + boxes[:, 2:]) / 2, (boxes[:, 2:] - boxes[:, :2]) * core_fraction / 2
+    lo = np.floor(centre - half + 0.5).astype(np.int64)
+    hi = np.floor(centre + half + 0.5).astype(np.int64) + 1
+    for i in range(len(boxes)):
+        if not np.isfinite(boxes[i]).all():
+            continue
+        x0, y0 = np.clip(lo[i], 0, [w, h])
+        x1, y1 = np.clip(hi[i], 0, [w, h])
+        values = depth_m[y0:y1, x0:x1]
+        values = values[values > 0]
+        if values.size >= min_returns:
+            out[i] = np.median(values)
+    return out

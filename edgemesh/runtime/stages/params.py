@@ -1,0 +1,31 @@
+"""Config section ``mesh``: when a person's crop counts as usable, and how LiDAR refines depth."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from edgemesh.runtime.schema import param
+
+
+@dataclass(frozen=True)
+class MeshParams:
+    min_box_side_px: float = param(
+        8.0, "a person box with a shorter longest side gives no crop in that camera: lower fits far people "
+             "from a handful of pixels", lo=1.0)
+    min_lidar_valid_pixels: int = param(
+        8, "a LiDAR crop with fewer returns counts as absent (the graph without LiDAR runs): higher trusts "
+           "only well-covered people", lo=1)
+    lidar_refine_weight: float = param(
+        1.0, "how far the person's LiDAR depth moves the mesh along its viewing ray: 0 keeps the image "
+             "estimate, 1 takes LiDAR's depth", lo=0.0, hi=1.0)
+    lidar_surface_offset_m: float = param(
+        0.1, "the body's centre lies this far behind its LiDAR returns (the scanner sees the near surface)",
+        lo=0.0, hi=1.0)
+    lidar_refine_max_ratio: float = param(
+        3.0, "a LiDAR depth further than this factor from the image estimate belongs to something else "
+             "(an occluder): no refinement", lo=1.0, lo_open=True)
+    box_core_fraction: float = param(
+        0.5, "central fraction of a box whose LiDAR returns give its depth when no LiDAR cluster matched: "
+             "lower avoids the background, finds fewer returns", lo=0.05, hi=1.0)
+    box_min_returns: int = param(
+        3, "fewest returns in a box's core to trust their median depth (else the cluster's or a guess)", lo=1)

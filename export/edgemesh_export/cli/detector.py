@@ -1,0 +1,124 @@
+"""``edgemesh detector``: the learned person detector's data, training, export and evaluation.
+
+    edgemesh detector data --out DIR --frames N --seed S [--workers 2]
+    edgemesh detector train CONFIG [--out DIR] [--resume] [--data DIR] [--stop-after N]
+    edgemesh detector export CKPT --out DIR --calibration DATA_DIR [--no-int8] [--subsets all]
+    edgemesh detector eval --model DIR --data DIR --out REPORT_DIR [--precision int8]
+
+torch and the world's heavy modules are imported inside the run functions.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from pathlib import Path
+
+
+def _positive(text: str) -> int:
+    value = int(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text}")
+    return value
+
+
+def _command() -> str:
+    argv = sys.argv[1:]
+    return shlex.join(["edgemesh", *argv]) if argv[:1] == ["detector"] else shlex.join(sys.argv)
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    parser = subparsers.add_parser(
+        "detector", help="learned multimodal person detector: data, train, export, eval",
+        description="A small CenterNet-style person detector on RGB, LiDAR depth and IR, trained on the world.")
+    modes = parser.add_subparsers(dest="detector_mode", metavar="MODE")
+    modes.required = True
+
+    data = modes.add_parser("data", help="render full frames of random scenes into npz shards")
+    data.add_argument("--out", type=Path, required=True)
+    data.add_argument("--frames", type=_positive, required=True, help="frames over all splits")
+    data.add_argument("--seed", type=int, default=0, help="train/val seed (the test split is fixed)")
+    data.add_argument("--workers", type=_positive, default=2)
+    data.add_argument("--shard-size", type=_positive, default=250)
+    data.add_argument("--val-fraction", type=float, default=0.03)
+    data.add_argument("--test-fraction", type=float, default=0.1)
+    data.set_defaults(func=run_data)
+
+    train = modes.add_parser("train", help="train from a YAML config (resumable)")
+    train.add_argument("config", type=Path, help="e.g. export/configs/detector_default.yaml")
+    train.add_argument("--out", type=Path, default=None, help="output folder (default runs/<config name>)")
+    train.add_argument("--resume", action="store_true", help="continue from OUT/state.pt")
+    train.add_argument("--data", type=Path, default=None, help="override the config's data_dir")
+    train.add_argument("--stop-after", type=_positive, default=None, metavar="N", help="at most N epochs in this call")
+    train.set_defaults(func=run_train)
+
+    export = modes.add_parser("export", help="ONNX graphs per modality subset (FP32, INT8) and manifest.yaml")
+    export.add_argument("checkpoint", type=Path)
+    export.add_argument("--out", type=Path, required=True)
+    export.add_argument("--calibration", type=Path, default=None, help="detector data folder for INT8 calibration")
+    export.add_argument("--calibration-split", default="val")
+    export.add_argument("--calibration-frames", type=_positive, default=64)
+    export.add_argument("--no-int8", action="store_true")
+    export.add_argument("--subsets", default="all", help="'all' or a comma list such as 'rgb,rgb+lidar'")
+    export.add_argument("--activations", default="u8", choices=("u8", "s8"), help="INT8 activation type")
+    export.set_defaults(func=run_export)
+
+    ev = modes.add_parser("eval", help="AP50 and recall per posture, subset, day/night, against the baselines")
+    ev.add_argument("--model", type=Path, required=True, help="export folder with manifest.yaml")
+    ev.add_argument("--data", type=Path, required=True)
+    ev.add_argument("--split", default="test")
+    ev.add_argument("--precision", default="int8", choices=("fp32", "int8"))
+    ev.add_argument("--out", type=Path, required=True, help="folder for metrics.json and metrics.md")
+    ev.set_defaults(func=run_eval)
+    return parser
+
+
+def run_data(args: argparse.Namespace) -> int:
+    from edgemesh_export.detector.data import DetectorDataConfig, write_detector_data
+
+    config = DetectorDataConfig(frames=args.frames, seed=args.seed, workers=args.workers, shard_size=args.shard_size,
+                                val_fraction=args.val_fraction, test_fraction=args.test_fraction)
+    meta = write_detector_data(args.out, config, _command())
+    print(f"detector frames: {args.out} {meta['counts']} in {meta['generation_seconds']['total']:.0f} s")
+    return 0
+
+
+def run_train(args: argparse.Namespace) -> int:
+    from edgemesh.errors import ConfigError
+    from edgemesh_export.detector.config import load_detector_train_config
+    from edgemesh_export.detector.train import train_detector
+
+    try:
+        cfg = load_detector_train_config(args.config, str(args.data) if args.data else None)
+    except (ConfigError, FileNotFoundError) as exc:
+        print(f"edgemesh detector train: error: {exc}", file=sys.stderr)
+        return 2
+    out = args.out or Path("runs") / args.config.stem
+    print(f"checkpoint: {train_detector(cfg, out, args.resume, _command(), args.stop_after)}")
+    return 0
+
+
+def run_export(args: argparse.Namespace) -> int:
+    from edgemesh_export.detector.export import DetectorExportOptions, export_detector
+
+    if not args.no_int8 and args.calibration is None:
+        print("edgemesh detector export: error: INT8 needs --calibration DATA_DIR (or pass --no-int8)", file=sys.stderr)
+        return 2
+    opts = DetectorExportOptions(checkpoint=args.checkpoint, out_dir=args.out, int8=not args.no_int8,
+                                 calibration_dir=args.calibration, calibration_split=args.calibration_split,
+                                 calibration_frames=args.calibration_frames, subsets=args.subsets,
+                                 activations=args.activations)
+    print(f"detector export: {export_detector(opts, _command())}")
+    return 0
+
+
+def run_eval(args: argparse.Namespace) -> int:
+    from edgemesh_export.detector.evaluate import evaluate_export
+    from edgemesh_export.detector.report import write_report
+
+    results = evaluate_export(args.model, args.data, args.split, args.precision)
+    results["command"] = _command()
+    json_path, md_path = write_report(results, args.out)
+    print(f"detector metrics: {json_path} {md_path}")
+    return 0

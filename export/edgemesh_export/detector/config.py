@@ -1,0 +1,99 @@
+"""Configs of the learned detector: the network (travels in the checkpoint) and training (YAML)."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from edgemesh.errors import ConfigError
+
+DETECTOR_CHANNELS: dict[str, int] = {"rgb": 3, "lidar": 2, "ir": 1}  # input channels per modality
+
+
+@dataclass(frozen=True)
+class DetectorNetConfig:
+    """Shape of the network. Widths are per stage: stem (stride 2, 4), backbone (stride 8, 16, then 16 with dilation 2)."""
+
+    input_hw: tuple[int, int] = (240, 320)  # (H, W) of every modality's input grid (the RGB camera's, scaled)
+    stem_channels: tuple[int, int] = (16, 24)  # per-modality stem convs, stride 2 then 4; fusion at stride 4
+    stage_channels: tuple[int, int, int] = (32, 48, 64)  # backbone at stride 8, 16, 16 dilated
+    stage_blocks: tuple[int, int, int] = (1, 1, 1)  # extra 3x3 blocks per backbone stage
+    neck_channels: int = 32  # FPN width, upsampled back to the output stride
+    head_channels: int = 32  # the shared 3x3 conv before the 1x1 heads
+    output_stride: int = 4  # heatmap cell in input pixels (4: 80x60 at 320x240)
+    top_k: int = 32  # peaks decoded in-graph per image (bounds the boxes handed to the runtime)
+    prior_prob: float = 0.01  # initial heatmap probability (focal-loss bias init, RetinaNet)
+    max_log_size: float = 5.0  # clamp of the predicted log box size (cells): exp(5) * 4 px = 594 px
+
+    def __post_init__(self) -> None:
+        h, w = self.input_hw
+        if h % 16 or w % 16:
+            raise ConfigError(f"input_hw: expected multiples of 16 (the deepest stage), got {self.input_hw}")
+        if self.output_stride not in (4, 8):
+            raise ConfigError(f"output_stride: expected 4 or 8, got {self.output_stride}")
+
+    def to_dict(self) -> dict[str, Any]:
+        return {k: list(v) if isinstance(v, tuple) else v for k, v in dataclasses.asdict(self).items()}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> DetectorNetConfig:
+        return cls(**_typed(cls, d, "model"))
+
+
+@dataclass(frozen=True)
+class DetectorTrainConfig:
+    """One training run; ``edgemesh detector train CONFIG`` reads it from YAML."""
+
+    data_dir: str = "data/detector"
+    seed: int = 0
+    epochs: int = 12
+    batch_size: int = 16
+    lr: float = 2e-3  # AdamW peak learning rate (cosine decay after warmup)
+    weight_decay: float = 1e-4
+    warmup_steps: int = 100
+    modality_dropout_p: float = 0.4  # each modality dropped with this probability, never all (as the mesh model)
+    flip_prob: float = 0.5  # horizontal flip of all grids together
+    rgb_gain_range: tuple[float, float] = (0.6, 1.4)  # RGB exposure jitter (day and night)
+    size_loss_weight: float = 1.0  # weight of the log-size L1 against the focal heatmap loss
+    offset_loss_weight: float = 1.0  # weight of the sub-cell centre offset L1
+    threads: int = 2  # torch intra-op threads
+    max_minutes: float | None = None  # stop (and checkpoint) after this much training wall time
+    eval_every: int = 1  # epochs between val AP50 evaluations
+    model: DetectorNetConfig = field(default_factory=DetectorNetConfig)
+
+    def to_dict(self) -> dict[str, Any]:
+        d = {k: getattr(self, k) for k in (f.name for f in dataclasses.fields(self)) if k != "model"}
+        d = {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
+        d["model"] = self.model.to_dict()
+        return d
+
+
+def _typed(cls, d: dict[str, Any], where: str) -> dict[str, Any]:
+    """Check keys against the dataclass and turn lists into tuples where the field is a tuple."""
+    if not isinstance(d, dict):
+        raise ConfigError(f"{where}: expected a mapping, got {type(d).__name__}")
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    unknown = sorted(set(d) - set(fields))
+    if unknown:
+        raise ConfigError(f"{where}: unknown keys {unknown}; expected some of {sorted(fields)}")
+    out = {}
+    for k, v in d.items():
+        default = fields[k].default
+        out[k] = tuple(v) if isinstance(default, tuple) and isinstance(v, list) else v
+    return out
+
+
+def load_detector_train_config(path: str | Path, data_dir: str | None = None) -> DetectorTrainConfig:
+    """Read a training YAML (safe_load); unknown keys raise ConfigError naming them."""
+    with open(path, encoding="utf-8") as fh:
+        raw = yaml.safe_load(fh) or {}
+    raw = dict(raw)
+    model = DetectorNetConfig.from_dict(raw.pop("model", {}) or {})
+    values = _typed(DetectorTrainConfig, raw, str(path))
+    if data_dir is not None:
+        values["data_dir"] = data_dir
+    return DetectorTrainConfig(**values, model=model)

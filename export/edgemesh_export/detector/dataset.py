@@ -1,0 +1,83 @@
+"""Frames of a detector data folder as torch samples: normalised grids plus CenterNet targets.
+
+A split is read whole into memory (uint8 / float16 as stored; about 0.45 MB a frame). Training
+samples are flipped and RGB-gain-jittered with a generator seeded by (seed, epoch, index), so a
+resumed run sees what a straight one would. Normalisation is the runtime's own
+(``edgemesh.detect.learned_input.network_inputs``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+import yaml
+
+from edgemesh.detect.learned_input import DetectorInputSpec, network_inputs
+
+from .targets import TargetConfig, frame_targets, positives
+
+FRAME_KEYS = ("rgb", "ir", "lidar_depth_m", "available", "night", "gt_valid", "gt_box", "gt_visible", "gt_in_image",
+              "gt_posture", "gt_occlusion", "gt_distance_m", "gt_lidar_points")
+
+
+def read_meta(data_dir: str | Path) -> dict:
+    path = Path(data_dir) / "meta.yaml"
+    if not path.is_file():
+        raise FileNotFoundError(f"detector data: expected {path} (make it with `edgemesh detector data --out DIR`)")
+    return yaml.safe_load(path.read_text())
+
+
+def load_split(data_dir: str | Path, split: str, keys: tuple[str, ...] | None = None) -> dict[str, np.ndarray]:
+    """Every shard of ``split`` concatenated: arrays (N, ...) by key (all keys when ``keys`` is None)."""
+    shards = sorted((Path(data_dir) / split).glob("shard_*.npz"))
+    if not shards:
+        raise FileNotFoundError(f"detector data: no {split} shards in {Path(data_dir) / split}")
+    parts: dict[str, list[np.ndarray]] = {}
+    for shard in shards:
+        with np.load(shard, allow_pickle=False) as z:
+            for k in keys or z.files:
+                parts.setdefault(k, []).append(z[k])
+    return {k: np.concatenate(v) for k, v in parts.items()}
+
+
+class DetectorFrames(torch.utils.data.Dataset):
+    def __init__(self, data_dir: str | Path, split: str, stride: int, augment: bool, seed: int = 0,
+                 flip_prob: float = 0.5, rgb_gain_range: tuple[float, float] = (1.0, 1.0),
+                 targets: TargetConfig = TargetConfig()) -> None:
+        meta = read_meta(data_dir)
+        self.spec = DetectorInputSpec.from_dict(meta["spec"])
+        self.arrays = load_split(data_dir, split, FRAME_KEYS)
+        self.stride, self.augment, self.seed = stride, augment, seed
+        self.flip_prob, self.rgb_gain_range, self.targets = flip_prob, rgb_gain_range, targets
+        self.epoch = 0
+        h, w = self.spec.input_hw
+        self.out_hw = (h // stride, w // stride)
+
+    def set_epoch(self, epoch: int) -> None:
+        self.epoch = epoch
+
+    def __len__(self) -> int:
+        return len(self.arrays["rgb"])
+
+    def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
+        a = self.arrays
+        rgb, ir, depth, box = a["rgb"][i], a["ir"][i], a["lidar_depth_m"][i].astype(np.float32), a["gt_box"][i].copy()
+        if self.augment:
+            rng = np.random.default_rng([self.seed, self.epoch, i])
+            if rng.random() < self.flip_prob:
+                rgb, ir, depth = rgb[:, ::-1], ir[:, ::-1], depth[:, ::-1]
+                w = self.spec.input_hw[1]
+                box[:, [0, 2]] = (w - 1) - box[:, [2, 0]]
+            gain = rng.uniform(*self.rgb_gain_range)
+            rgb = np.clip(rgb.astype(np.float32) * gain, 0, 255).astype(np.uint8)
+        t = self.targets
+        pos, ign = positives(a["gt_valid"][i], box, a["gt_visible"][i], a["gt_in_image"][i],
+                             t.min_visible_fraction, t.min_in_image_fraction, t.min_box_side_px)
+        x = network_inputs(np.ascontiguousarray(rgb), np.ascontiguousarray(depth), np.ascontiguousarray(ir), self.spec)
+        sample = {k: torch.from_numpy(v[0]) for k, v in x.items()}
+        sample |= {k: torch.from_numpy(v) for k, v in frame_targets(box, pos, ign, self.out_hw, self.stride, t).items()}
+        sample["available"] = torch.from_numpy(a["available"][i].copy())
+        sample["index"] = torch.tensor(i)
+        return sample

@@ -1,0 +1,122 @@
+"""``edgemesh detector eval``: the exported graphs on the held-out frames, and the cheap detectors.
+
+Every modality subset's graph runs through ``edgemesh.runtime.graphs.GraphPool`` (hash-checked,
+as the runtime) on the stored grids, which the data command made from full-resolution sensor
+images with the runtime's own preprocessing; the runtime's NMS follows. Scored per posture
+group, day/night and distance band: AP50 over all peaks, recall and precision at the runtime's
+operating threshold. On the same frames: the LiDAR-cluster detector, the IR warm-region detector
+(boxes moved into RGB pixels at the LiDAR depth, and in IR pixels against IR truth), and HOG
+where the installed OpenCV has it.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from edgemesh.detect.hog import hog_available
+from edgemesh.detect.learned import SCORES, BOXES, TASK, LearnedDetectorParams, detector_spec
+from edgemesh.detect.learned_input import DetectorInputSpec, network_inputs
+from edgemesh.detect.types import nms
+from edgemesh.modality import all_subsets, subset_name
+from edgemesh.runtime.graphs import GraphPool
+from edgemesh.runtime.manifest import load_manifest
+from edgemesh.vision.normalise import Normalisation
+
+from .data import POSTURE_GROUPS
+from .dataset import load_split, read_meta
+from .metrics import EvalConfig, score_frames
+
+DISTANCE_BANDS_M = ((0.0, 10.0), (10.0, 18.0), (18.0, 40.0))  # near, mid, far (the world draws 2-25 m)
+BASELINE_THRESHOLD = 0.0  # the cheap detectors keep every box they gate in: no score threshold at runtime
+GOALS = (("standing", "rgb+lidar", "night", 0.9), ("lying", "rgb+lidar", "night", 0.8))  # issue 9's AP50 goals
+
+
+def groups(gt: dict[str, np.ndarray], meta: dict) -> dict[str, np.ndarray]:
+    """Named person groups (N, P) bool: everyone, posture groups, fine postures, distance bands."""
+    names = meta["posture_names"]
+    out = {"all": np.ones_like(gt["gt_valid"])}
+    for g, members in POSTURE_GROUPS.items():
+        out[g] = np.isin(gt["gt_posture"], [names.index(m) for m in members])
+    for k, name in enumerate(names):
+        out[f"posture:{name}"] = gt["gt_posture"] == k
+    for lo, hi in DISTANCE_BANDS_M:
+        out[f"distance:{lo:g}-{hi:g}m"] = (gt["gt_distance_m"] >= lo) & (gt["gt_distance_m"] < hi)
+    return out
+
+
+def table(preds, gt, meta, cfg: EvalConfig, threshold: float) -> dict[str, dict[str, dict[str, float]]]:
+    """``{group: {all|day|night: figures}}``."""
+    night = gt["night"].astype(bool)
+    frames = {"all": np.arange(len(night)), "day": np.flatnonzero(~night), "night": np.flatnonzero(night)}
+    return {g: {light: score_frames(preds, gt, f, cfg, threshold, members) for light, f in frames.items()}
+            for g, members in groups(gt, meta).items()}
+
+
+def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str, np.ndarray], spec: DetectorInputSpec,
+                        norm: Normalisation, nms_iou: float) -> list[tuple[np.ndarray, np.ndarray]]:
+    names = tuple(m.value for m in subset)
+    preds = []
+    for i in range(len(data["rgb"])):
+        grids = network_inputs(data["rgb"][i] if "rgb" in names else None,
+                               data["lidar_depth_m"][i].astype(np.float32) if "lidar" in names else None,
+                               data["ir"][i] if "ir" in names else None, spec, norm)
+        out = pool.run(subset, precision, grids)
+        b, s = out[BOXES][0], out[SCORES][0]
+        keep = nms(b, s, 0.0, nms_iou)
+        preds.append((b[keep], s[keep]))
+    return preds
+
+
+def _stored(data: dict[str, np.ndarray], prefix: str) -> list[tuple[np.ndarray, np.ndarray]]:
+    boxes, scores = data[f"{prefix}_box"], data[f"{prefix}_score"]
+    return [(b[s >= 0], s[s >= 0]) for b, s in zip(boxes, scores)]
+
+
+def ir_truth(data: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """The frame truth with IR-camera boxes and visibility in place of the RGB ones."""
+    return {**data, "gt_box": data["gt_ir_box"], "gt_valid": data["gt_ir_in_view"], "gt_visible": data["gt_ir_visible"],
+            "gt_in_image": np.ones_like(data["gt_ir_visible"])}
+
+
+def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "test", precision: str = "int8",
+                    params: LearnedDetectorParams = LearnedDetectorParams(), cfg: EvalConfig = EvalConfig()) -> dict[str, Any]:
+    manifest = load_manifest(model_dir)
+    spec = detector_spec(manifest)
+    meta = read_meta(data_dir)
+    if DetectorInputSpec.from_dict(meta["spec"]) != spec:
+        raise ValueError(f"{data_dir}: frames were made with input spec {meta['spec']}, the graphs expect {spec.to_dict()}")
+    data = load_split(data_dir, split)
+    pool = GraphPool(manifest, intra_op_threads=2, task=TASK)
+    norm = Normalisation.from_dict(manifest.normalisation)
+    learned = {}
+    for subset in all_subsets():
+        if subset in manifest.subsets(TASK, precision):
+            preds = learned_predictions(pool, subset, precision, data, spec, norm, params.nms_iou_threshold)
+            learned[subset_name(subset)] = table(preds, data, meta, cfg, params.score_threshold)
+    baselines: dict[str, Any] = {}
+    if "lidar_cluster_box" in data:
+        baselines["lidar_cluster"] = table(_stored(data, "lidar_cluster"), data, meta, cfg, BASELINE_THRESHOLD)
+        baselines["ir_warm"] = table(_stored(data, "ir_warm"), data, meta, cfg, BASELINE_THRESHOLD)
+        baselines["ir_warm_in_ir_pixels"] = table(_stored(data, "ir_warm_irpx"), ir_truth(data), meta, cfg,
+                                                  BASELINE_THRESHOLD)
+    import cv2
+
+    hog = "run" if hog_available() else f"not available: OpenCV {cv2.__version__} has no cv2.HOGDescriptor (removed in 5.x)"
+    goals = [{"group": g, "subset": s, "light": light, "goal_ap50": v,
+              "ap50": learned.get(s, {}).get(g, {}).get(light, {}).get("ap50", float("nan")),
+              } for g, s, light, v in GOALS]
+    for goal in goals:
+        goal["met"] = bool(goal["ap50"] >= goal["goal_ap50"])
+    return {
+        "split": split, "frames": int(len(data["rgb"])), "night_frames": int(data["night"].sum()),
+        "precision": precision, "model_dir": str(model_dir), "data_dir": str(data_dir),
+        "data_command": meta.get("command", ""), "train_command": manifest.raw.get("model", {}).get("train_command", ""),
+        "export_command": manifest.raw.get("created_by", {}).get("command", ""),
+        "operating_threshold": params.score_threshold, "nms_iou_threshold": params.nms_iou_threshold,
+        "baseline_threshold": BASELINE_THRESHOLD, "eval_config": cfg.__dict__.copy(),
+        "learned": learned, "baselines": baselines, "hog": hog, "goals": goals,
+        "latency_ms": {g.name: g.extra.get("latency_ms", {}) for g in manifest.graphs},
+    }

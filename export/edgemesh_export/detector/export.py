@@ -1,0 +1,205 @@
+"""``edgemesh detector export``: one ONNX graph per modality subset, FP32 and INT8, with a manifest.
+
+Each graph is ``network.SubsetGraph`` (its modalities' grids in, heatmap peaks decoded in-graph
+out: ``boxes`` (1, K, 4), ``scores`` (1, K)), traced at batch 1 with the TorchScript exporter (as
+the mesh exporter, ``exporter/fp32.py``). FP32 is held to PyTorch on real held-out frames and
+random inputs; INT8 quantises every Conv but the last 1x1 head (S8 weights per channel, QDQ,
+calibrated on held-out frames), keeps decoding float, and is scored against FP32. The manifest
+is ``edgemesh.runtime.manifest``'s with the same hash and embedded-metadata checks; its
+``detector`` block (input spec, stride, top-k) is embedded in every graph as ``edgemesh.detector``.
+Large tensors of all graphs then move into one deduplicated ``weights.bin`` (ONNX external
+data, as the mesh exporter's ``exporter/pack.py``). Output goes to a temporary folder that replaces ``out_dir`` only when everything passed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import shutil
+import tempfile
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import onnx
+import onnxruntime
+import torch
+from tqdm import tqdm
+
+from edgemesh.detect.learned import BOXES, DETECTOR_METADATA_KEY, SCORES, TASK
+from edgemesh.modality import all_subsets, parse_subset, subset_name
+from edgemesh.runtime.manifest import (MANIFEST_FORMAT, METADATA_KEY, GraphEntry, TensorSpec, embedded_metadata,
+                                       sha256_file, write_manifest)
+from edgemesh_export.exporter.errors import ExportError
+from edgemesh_export.exporter.export import _replace_dir, cpu_name
+from edgemesh_export.exporter.measure import latency_ms, open_session
+from edgemesh_export.exporter.onnx_meta import check_onnx, set_metadata_prop
+from edgemesh_export.exporter.pack import WEIGHTS_FILE, _externalise
+
+from .config import DETECTOR_CHANNELS
+from .dataset import DetectorFrames
+from .int8 import quantise_detector
+from .network import CenterNetDetector, SubsetGraph
+from .parity import feeds, int8_agreement, torch_parity
+from .train import load_detector
+
+OPSET = 17
+PARITY_MAX_BOX_PX = 1e-2  # FP32 ONNX vs PyTorch: largest box coordinate difference allowed (grid px)
+PARITY_MAX_SCORE = 1e-4  # FP32 ONNX vs PyTorch: largest score difference allowed
+INT8_MIN_AGREEMENT = 0.8  # INT8 must find at least this share of FP32's boxes (IoU >= 0.5 at the threshold)
+LATENCY_WARMUP, LATENCY_REPEATS, LATENCY_THREADS = 5, 30, 2
+
+
+@dataclass(frozen=True)
+class DetectorExportOptions:
+    checkpoint: Path
+    out_dir: Path
+    int8: bool = True
+    calibration_dir: Path | None = None
+    calibration_split: str = "val"
+    calibration_frames: int = 64
+    subsets: str = "all"  # "all" or a comma list of subset names
+    activations: str = "u8"  # INT8 activation type: u8 or s8
+    measure_latency: bool = True
+    share_weights: bool = True  # one deduplicated weights.bin for all graphs (7 subsets x 2 precisions share most)
+    score_threshold: float = 0.3  # where INT8 vs FP32 agreement is measured (the runtime's default)
+
+
+def _subsets(text: str) -> list[tuple[str, ...]]:
+    subsets = all_subsets() if text == "all" else [parse_subset(s) for s in text.split(",") if s.strip()]
+    return [tuple(m.value for m in s) for s in subsets]
+
+
+def _entry(subset: tuple[str, ...], precision: str, hw: tuple[int, int]) -> GraphEntry:
+    name = subset_name(parse_subset("+".join(subset)))
+    return GraphEntry(name=f"{TASK}-{name}-{precision}", task=TASK, subset=parse_subset(name), precision=precision,
+                      file=f"{TASK}_{name}_{precision}.onnx", sha256="",
+                      inputs=tuple(TensorSpec(m, (1, DETECTOR_CHANNELS[m], *hw), "float32") for m in subset),
+                      outputs=(BOXES, SCORES))
+
+
+def export_fp32_graph(model: CenterNetDetector, subset: tuple[str, ...], path: Path) -> Path:
+    h, w = model.cfg.input_hw
+    example = tuple(torch.zeros(1, DETECTOR_CHANNELS[m], h, w) for m in subset)
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", category=DeprecationWarning)
+        warnings.filterwarnings("ignore", category=torch.jit.TracerWarning)
+        with torch.no_grad():
+            torch.onnx.export(SubsetGraph(model, subset).eval(), example, str(path), input_names=list(subset),
+                              output_names=[BOXES, SCORES], opset_version=OPSET, dynamo=False, do_constant_folding=True)
+    return path
+
+
+def _embed(path: Path, entry: GraphEntry, facts: dict[str, Any], block: dict[str, Any]) -> GraphEntry:
+    """Detector block and manifest entry into the file's metadata, checker, then the final hash."""
+    model = onnx.load(str(path))
+    set_metadata_prop(model, DETECTOR_METADATA_KEY, block)
+    set_metadata_prop(model, METADATA_KEY, embedded_metadata(entry, facts))
+    onnx.save(model, str(path))
+    check_onnx(path)
+    return dataclasses.replace(entry, sha256=sha256_file(path))
+
+
+def pack_shared_weights(folder: Path, entries: list[GraphEntry], facts: dict[str, Any], check: DetectorFrames) -> tuple[list[GraphEntry], dict[str, Any]]:
+    """Move every graph's large tensors into one deduplicated ``weights.bin`` (the mesh exporter's
+    ``exporter.pack``); each rewritten graph must reproduce its inline outputs exactly."""
+    feed = {e.name: feeds(check, tuple(m.value for m in e.subset), 1)[0] for e in entries}
+    before = {e.name: open_session(folder / e.file, 1).run([BOXES, SCORES], feed[e.name]) for e in entries}
+    models = [onnx.load(str(folder / e.file)) for e in entries]
+    size = _externalise(models, folder / WEIGHTS_FILE)
+    facts = {**facts, "weights": {"file": WEIGHTS_FILE, "sha256": sha256_file(folder / WEIGHTS_FILE), "bytes": int(size)}}
+    packed = []
+    for e, model in zip(entries, models):
+        set_metadata_prop(model, METADATA_KEY, embedded_metadata(e, facts))  # onnx.load would inline the weights again
+        onnx.save(model, str(folder / e.file))
+        check_onnx(folder / e.file)
+        e = dataclasses.replace(e, sha256=sha256_file(folder / e.file))
+        after = open_session(folder / e.file, 1).run([BOXES, SCORES], feed[e.name])
+        if any(not np.array_equal(a, b) for a, b in zip(after, before[e.name])):
+            raise ExportError(f"graph {e.name}: differs after moving its weights to {WEIGHTS_FILE}")
+        packed.append(e)
+    return packed, facts
+
+
+def detector_block(model: CenterNetDetector, ckpt: dict[str, Any]) -> dict[str, Any]:
+    """The manifest's ``detector`` block: what the runtime needs besides the graphs."""
+    return {"input_spec": ckpt["input_spec"], "output_stride": model.cfg.output_stride, "top_k": model.cfg.top_k,
+            "outputs": {BOXES: "(1, K, 4) x1 y1 x2 y2 grid px", SCORES: "(1, K) sigmoid peak, best first"}}
+
+
+def build_detector_graphs(model: CenterNetDetector, ckpt: dict[str, Any], out_dir: Path, facts: dict[str, Any],
+                          opts: DetectorExportOptions, check: DetectorFrames) -> list[GraphEntry]:
+    """Every subset's graphs into ``out_dir`` with ``facts`` (manifest-wide) embedded; returns the entries.
+
+    Usable on its own by an exporter that writes detector graphs into the mesh manifest.
+    """
+    block = detector_block(model, ckpt)
+    entries = []
+    for subset in tqdm(_subsets(opts.subsets), desc="detector export", unit="subset"):
+        fp32 = _entry(subset, "fp32", model.cfg.input_hw)
+        export_fp32_graph(model, subset, out_dir / fp32.file)
+        fp32 = _embed(out_dir / fp32.file, fp32, facts, block)
+        parity = torch_parity(model, subset, open_session(out_dir / fp32.file, 1), check)
+        if parity["max_abs_boxes_px"] > PARITY_MAX_BOX_PX or parity["max_abs_scores"] > PARITY_MAX_SCORE:
+            raise ExportError(f"graph {fp32.name}: FP32 ONNX vs PyTorch boxes differ by {parity['max_abs_boxes_px']:.2e} px, "
+                              f"scores by {parity['max_abs_scores']:.2e}; expected <= {PARITY_MAX_BOX_PX}, {PARITY_MAX_SCORE}")
+        built = {"fp32": dataclasses.replace(fp32, extra={"parity": parity})}
+        if opts.int8:
+            int8 = _entry(subset, "int8", model.cfg.input_hw)
+            info = quantise_detector(out_dir / fp32.file, out_dir / int8.file, check, subset, opts.calibration_frames,
+                                     opts.activations)
+            int8 = _embed(out_dir / int8.file, int8, facts, block)
+            agree = int8_agreement(open_session(out_dir / fp32.file, 1), open_session(out_dir / int8.file, 1), subset,
+                                   check, opts.score_threshold)
+            if agree["recall_of_fp32"] < INT8_MIN_AGREEMENT:
+                raise ExportError(f"graph {int8.name}: INT8 finds {agree['recall_of_fp32']:.2f} of FP32's boxes; "
+                                  f"expected >= {INT8_MIN_AGREEMENT} (quantisation broke it)")
+            built["int8"] = dataclasses.replace(int8, extra={"parity": agree, "quantisation": info})
+        if opts.measure_latency:
+            _latency(built, out_dir, subset, check)
+        entries.extend(built.values())
+    return entries
+
+
+def _latency(built: dict[str, GraphEntry], out_dir: Path, subset: tuple[str, ...], check: DetectorFrames) -> None:
+    sessions = {k: open_session(out_dir / e.file, LATENCY_THREADS) for k, e in built.items()}
+    sample = check[0]
+    feed = {1: {m: sample[m][None].numpy() for m in subset}}
+    figures = latency_ms(sessions, feed, LATENCY_WARMUP, LATENCY_REPEATS)
+    for k, e in built.items():
+        built[k] = dataclasses.replace(e, extra={**e.extra, "latency_ms": {**figures[k], "threads": LATENCY_THREADS,
+                                                                          "cpu": cpu_name()}})
+
+
+def export_detector(opts: DetectorExportOptions, command: str = "") -> Path:
+    """Export ``opts.checkpoint`` into ``opts.out_dir`` (replaced atomically); returns it."""
+    model, ckpt = load_detector(opts.checkpoint)
+    data_dir = opts.calibration_dir or Path(ckpt["data"]["dir"])
+    check = DetectorFrames(data_dir, opts.calibration_split, model.cfg.output_stride, augment=False)
+    facts = {"crop": {}, "normalisation": ckpt["normalisation"], "body_model": {}, "opset": OPSET,
+             "source_checkpoint": {"file": str(opts.checkpoint), "sha256": sha256_file(opts.checkpoint)},
+             "weights": None}  # filled by pack_shared_weights
+    target = Path(opts.out_dir)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.partial-", dir=target.parent))
+    tmp.chmod(0o755)
+    try:
+        entries = build_detector_graphs(model, ckpt, tmp, facts, opts, check)
+        if opts.share_weights:
+            entries, facts = pack_shared_weights(tmp, entries, facts, check)
+        raw = {"format": MANIFEST_FORMAT, **facts, TASK: detector_block(model, ckpt),
+               "model": {"config": ckpt["model_config"], "seed": ckpt["seed"], "train_command": ckpt["command"],
+                         "data": ckpt["data"]},
+               "check_inputs": {"data": str(data_dir), "split": opts.calibration_split,
+                                "frames": min(opts.calibration_frames, len(check))},
+               "created_by": {"tool": "edgemesh detector export", "command": command, "torch": str(torch.__version__),
+                              "onnx": str(onnx.__version__), "onnxruntime": str(onnxruntime.__version__)},
+               "graphs": [e.to_dict() for e in entries]}
+        write_manifest(tmp, raw)
+        _replace_dir(tmp, target)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return target

@@ -1,0 +1,62 @@
+"""``metrics.json`` and ``metrics.md`` of a detector evaluation (``evaluate.evaluate_export``'s dict)."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+POSTURE_GROUPS = ("standing", "sitting", "lying")
+LIGHTS = ("all", "day", "night")
+
+
+def _f(x: Any) -> str:
+    return "n/a" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.3f}"
+
+
+def _cell(fig: dict) -> str:
+    return f"{_f(fig['ap50'])} / {_f(fig['recall'])} ({fig['people']})"
+
+
+def _rows(results: dict, group: str) -> list[str]:
+    lines = ["| detector | " + " | ".join(LIGHTS) + " |", "|---|" + "---|" * len(LIGHTS)]
+    for name, tab in results["learned"].items():
+        lines.append(f"| learned {name} | " + " | ".join(_cell(tab[group][li]) for li in LIGHTS) + " |")
+    for name, tab in results["baselines"].items():
+        lines.append(f"| {name} | " + " | ".join(_cell(tab[group][li]) for li in LIGHTS) + " |")
+    return lines
+
+
+def markdown(results: dict) -> str:
+    r = results
+    out = [f"# Learned person detector: held-out metrics ({r['precision'].upper()})", "",
+           f"{r['frames']} {r['split']} frames ({r['night_frames']} at night), rendered at sensor resolution and "
+           "preprocessed by the runtime's code. Cells: AP50 / recall at the operating threshold (people counted).",
+           f"Operating threshold {r['operating_threshold']} (LearnedDetectorParams.score_threshold), NMS IoU "
+           f"{r['nms_iou_threshold']}; the cheap detectors keep every box (threshold {r['baseline_threshold']}).",
+           f"People counted: {r['eval_config']}; everyone else in the frame is an ignore region.",
+           f"HOG: {r['hog']}.", "", "## Everyone", "", *_rows(r, "all")]
+    for g in POSTURE_GROUPS:
+        out += ["", f"## {g.capitalize()}", "", *_rows(r, g)]
+    bands = [k for k in next(iter(r["learned"].values())) if k.startswith("distance:")] if r["learned"] else []
+    for b in bands:
+        out += ["", f"## {b}", "", *_rows(r, b)]
+    out += ["", "## Goals (issue 9)", "", "| group | subset | light | AP50 | goal | met |", "|---|---|---|---|---|---|"]
+    out += [f"| {g['group']} | {g['subset']} | {g['light']} | {_f(g['ap50'])} | {g['goal_ap50']} | {g['met']} |"
+            for g in r["goals"]]
+    out += ["", "## Latency at export (ms, batch 1, 2 threads, shared CPU: median / min)", "",
+            "| graph | median | min |", "|---|---|---|"]
+    out += [f"| {k} | {_f(v.get('batch_1'))} | {_f(v.get('batch_1_min'))} |" for k, v in r["latency_ms"].items() if v]
+    out += ["", "## Commands", "", f"- data: `{r['data_command']}`", f"- train: `{r['train_command']}`",
+            f"- export: `{r['export_command']}`", f"- eval: `{r.get('command', '')}`", ""]
+    return "\n".join(out)
+
+
+def write_report(results: dict, out_dir: str | Path) -> tuple[Path, Path]:
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    json_path, md_path = out / "metrics.json", out / "metrics.md"
+    json_path.write_text(json.dumps(results, indent=1, sort_keys=False, default=float, allow_nan=True) + "\n")
+    md_path.write_text(markdown(results))
+    return json_path, md_path

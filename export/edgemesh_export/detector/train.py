@@ -1,0 +1,163 @@
+"""``edgemesh detector train CONFIG``: seeded, resumable CenterNet training on detector frames.
+
+Writes ``OUT/ckpt.pt`` (weights and config, ``torch.load(weights_only=True)``) and ``OUT/state.pt``
+(optimiser, epoch, metrics: ``--resume`` continues from it) after every epoch, and when
+``max_minutes`` of training wall time is spent (the run then stops; resume finishes it).
+Modality dropout is the mesh model's (``edgemesh_export.train.sampling.modality_dropout``).
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from torch.utils.data import DataLoader
+from tqdm import tqdm
+
+from edgemesh.vision.normalise import DEFAULT_NORMALISATION
+from edgemesh_export.train.sampling import modality_dropout
+from edgemesh_export.train.schedule import learning_rate
+
+from .config import DetectorNetConfig, DetectorTrainConfig
+from .dataset import DetectorFrames
+from .losses import detector_loss
+from .network import CenterNetDetector, decode
+from .metrics import EvalConfig, score_frames
+
+CHECKPOINT_FORMAT = "edgemesh-detector/1"
+CKPT_FILE, STATE_FILE = "ckpt.pt", "state.pt"
+MIN_LR_RATIO = 0.02  # cosine decay floor as a fraction of the peak learning rate
+VAL_THRESHOLD = 0.3  # score threshold of the recall printed during training
+
+
+def checkpoint_dict(model: CenterNetDetector, cfg: DetectorTrainConfig, metrics: list[dict], command: str,
+                    elapsed_s: float, data_meta: dict) -> dict[str, Any]:
+    return {"format": CHECKPOINT_FORMAT, "state_dict": {k: v.detach().cpu().clone() for k, v in model.state_dict().items()},
+            "model_config": model.cfg.to_dict(), "input_spec": data_meta["spec"],
+            "normalisation": DEFAULT_NORMALISATION.to_dict(), "seed": int(cfg.seed), "command": command,
+            "train_config": cfg.to_dict(), "metrics": metrics, "elapsed_s": float(elapsed_s),
+            "data": {"dir": cfg.data_dir, "counts": data_meta["counts"], "seed": data_meta["seed"]}}
+
+
+def load_detector(path: str | Path) -> tuple[CenterNetDetector, dict[str, Any]]:
+    """Rebuild the model (eval mode) from ``ckpt.pt``; returns (model, checkpoint dict)."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"detector checkpoint: expected a file at {path} (train with `edgemesh detector train`)")
+    ckpt = torch.load(path, map_location="cpu", weights_only=True)
+    if not isinstance(ckpt, dict) or ckpt.get("format") != CHECKPOINT_FORMAT:
+        got = ckpt.get("format") if isinstance(ckpt, dict) else type(ckpt).__name__
+        raise ValueError(f"{path}: expected checkpoint format {CHECKPOINT_FORMAT!r}, got {got!r}")
+    model = CenterNetDetector(DetectorNetConfig.from_dict(ckpt["model_config"]))
+    model.load_state_dict(ckpt["state_dict"])
+    return model.eval(), ckpt
+
+
+def _save(path: Path, obj: dict) -> None:
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    torch.save(obj, tmp)
+    tmp.replace(path)
+
+
+@torch.no_grad()
+def predict_frames(model: CenterNetDetector, data: DetectorFrames, presence: tuple[bool, bool, bool],
+                   batch: int = 32) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Decoded peaks per frame (boxes (K,4) grid px, scores (K,)) with the modalities in ``presence``."""
+    model.eval()
+    out = []
+    loader = DataLoader(data, batch_size=batch, shuffle=False)
+    for b in loader:
+        p = torch.tensor(presence, dtype=torch.float32).expand(len(b["rgb"]), 3)
+        raw = model({"rgb": b["rgb"], "lidar": b["lidar"], "ir": b["ir"]}, p)
+        boxes, scores = decode(raw["heatmap"], raw["size"], raw["offset"], model.cfg.output_stride, model.cfg.top_k)
+        out += [(bx.numpy(), sc.numpy()) for bx, sc in zip(boxes, scores)]
+    return out
+
+
+def validate(model: CenterNetDetector, data: DetectorFrames) -> dict[str, float]:
+    """AP50 / recall on ``data`` with all modalities and with RGB alone."""
+    frames = np.arange(len(data))
+    res = {}
+    for name, presence in (("all", (True, True, True)), ("rgb", (True, False, False))):
+        s = score_frames(predict_frames(model, data, presence), data.arrays, frames, EvalConfig(), VAL_THRESHOLD)
+        res[f"val_ap50_{name}"], res[f"val_recall_{name}"] = s["ap50"], s["recall"]
+    return res
+
+
+def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool = False, command: str = "",
+                   stop_after: int | None = None) -> Path:
+    """Train; returns the path of ``ckpt.pt``."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(cfg.threads)
+    stride = cfg.model.output_stride
+    train = DetectorFrames(cfg.data_dir, "train", stride, True, cfg.seed, cfg.flip_prob, cfg.rgb_gain_range)
+    val = DetectorFrames(cfg.data_dir, "val", stride, False) if (Path(cfg.data_dir) / "val").is_dir() else None
+    meta = {"spec": train.spec.to_dict(), **_data_facts(cfg.data_dir)}
+    model = CenterNetDetector(cfg.model)
+    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    start_epoch, metrics, elapsed = 0, [], 0.0
+    if resume and (out / STATE_FILE).is_file():
+        state = torch.load(out / STATE_FILE, map_location="cpu", weights_only=True)
+        if state["config"] != cfg.to_dict():
+            raise ValueError(f"--resume: {out / STATE_FILE} was written with another config; expected the same or a fresh --out")
+        model.load_state_dict(state["model"])
+        opt.load_state_dict(state["opt"])
+        start_epoch, metrics, elapsed = state["epoch"] + 1, state["metrics"], state["elapsed_s"]
+    steps_per_epoch = len(train) // cfg.batch_size
+    total_steps = steps_per_epoch * cfg.epochs
+    end_epoch = cfg.epochs if stop_after is None else min(cfg.epochs, start_epoch + stop_after)
+    for epoch in range(start_epoch, end_epoch):
+        t0 = time.perf_counter()
+        train.set_epoch(epoch)
+        order = torch.Generator().manual_seed(cfg.seed * 1_000_003 + epoch)
+        loader = DataLoader(train, batch_size=cfg.batch_size, shuffle=True, generator=order, drop_last=True)
+        drop = torch.Generator().manual_seed(cfg.seed * 7919 + epoch)
+        model.train()
+        sums: dict[str, float] = {}
+        out_of_time = False
+        bar = tqdm(loader, desc=f"detector epoch {epoch + 1}/{cfg.epochs}", leave=False)
+        for i, batch in enumerate(bar):
+            lr = learning_rate(epoch * steps_per_epoch + i, total_steps, cfg.lr, cfg.warmup_steps, MIN_LR_RATIO)
+            for group in opt.param_groups:
+                group["lr"] = lr
+            presence = modality_dropout(batch["available"], cfg.modality_dropout_p, drop)
+            raw = model({"rgb": batch["rgb"], "lidar": batch["lidar"], "ir": batch["ir"]}, presence)
+            terms = detector_loss(raw, batch, cfg.size_loss_weight, cfg.offset_loss_weight)
+            if not torch.isfinite(terms["total"]):
+                raise FloatingPointError(f"epoch {epoch + 1} step {i}: loss {terms['total'].item()}")
+            opt.zero_grad(set_to_none=True)
+            terms["total"].backward()
+            opt.step()
+            for k, v in terms.items():
+                sums[k] = sums.get(k, 0.0) + float(v.detach())
+            bar.set_postfix(loss=f"{sums['total'] / (i + 1):.3f}")
+            if cfg.max_minutes is not None and elapsed + time.perf_counter() - t0 > 60 * cfg.max_minutes:
+                out_of_time = True
+                break
+        n = max(1, i + 1)
+        row = {"epoch": epoch + 1, "steps": n, "lr": lr, **{f"train_{k}": v / n for k, v in sums.items()}}
+        elapsed += time.perf_counter() - t0
+        if val is not None and ((epoch + 1) % cfg.eval_every == 0 or epoch + 1 == cfg.epochs or out_of_time):
+            row |= validate(model, val)
+        row["elapsed_s"] = round(elapsed, 1)
+        metrics.append(row)
+        tqdm.write(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in row.items()))
+        _save(out / CKPT_FILE, checkpoint_dict(model, cfg, metrics, command, elapsed, meta))
+        _save(out / STATE_FILE, {"model": model.state_dict(), "opt": opt.state_dict(), "epoch": epoch,
+                                 "metrics": metrics, "elapsed_s": elapsed, "config": cfg.to_dict()})
+        if out_of_time:
+            tqdm.write(f"stopped after {elapsed / 60:.1f} min (max_minutes {cfg.max_minutes})")
+            break
+    return out / CKPT_FILE
+
+
+def _data_facts(data_dir: str) -> dict:
+    from .dataset import read_meta
+
+    meta = read_meta(data_dir)
+    return {"counts": meta["counts"], "seed": meta["seed"]}

@@ -1,0 +1,1 @@
+"""Evaluation: MPJPE / PA-MPJPE metrics, per-subset day/night tables, mesh figures."""
