@@ -39,13 +39,17 @@ def models(tmp_path_factory) -> tuple[Path, Path]:
     return out, trained_run(None)["body"]
 
 
+def replay_index(k: int, n: int) -> int:
+    """Source frame shown at replayed frame ``k`` of a ping-pong over ``n`` frames."""
+    i = k % (2 * n - 2)
+    return i if i < n else 2 * n - 2 - i
+
+
 def replayed(source: RecordingSource, count: int) -> list[SensorFrame]:
     """``count`` frames ping-ponging over the source's frames, 0.1 s apart, with new indices."""
-    n = len(source)
-    order = [k % (2 * n - 2) for k in range(count)]
-    order = [i if i < n else 2 * n - 2 - i for i in order]
     frames = []
-    for k, i in enumerate(order):
+    for k in range(count):
+        i = replay_index(k, len(source))
         f = source[i]
         shift = (k - i) / source.rate_hz  # every sensor keeps its offset from the frame time
         stamps = {m: t + shift for m, t in f.sensor_timestamps_s.items()}

@@ -136,7 +136,8 @@ def test_int8_graphs_run_within_bound_and_differ_from_fp32(export_dir):
         assert "mpjpe_delta_mm" in acc and entry.extra["quantisation"]["calibration_samples"] == CALIBRATION
         assert acc["max_abs_rotmat_vs_fp32"] > 0.0  # really quantised, not a copy of the FP32 graph
         lat = entry.extra["latency_ms"]
-        assert lat["batch_1"] > 0 and lat["batch_4"] > 0 and set(lat["speedup_vs_fp32"]) >= {"batch_1", "batch_4"}
+        assert lat["batch_1"] > 0 and lat["batch_4"] > 0 and lat["cpu_1thread_batch_4"] > 0
+        assert set(lat["speedup_vs_fp32"]) >= {"batch_1", "batch_4", "cpu_1thread_batch_1"}
 
 
 def test_int8_quantises_only_the_unifier_linear_layers(export_dir):
@@ -167,7 +168,7 @@ def test_graphs_share_one_deduplicated_weights_file(export_dir):
         external = [t for t in model.graph.initializer if t.data_location == onnx.TensorProto.EXTERNAL]
         assert external and all(e.value == "weights.bin" for t in external for e in t.external_data
                                 if e.key == "location")
-        inline += sum(onnx.load(str(export_dir / entry.file)).ByteSize() for _ in [0])
+        inline += onnx.load(str(export_dir / entry.file)).ByteSize()  # with the external data read back
     assert blob.stat().st_size < inline / 5  # 14 graphs, one copy of the shared tensors
 
 

@@ -100,6 +100,19 @@ def test_samples_with_unavailable_sensors_do_not_count(run, tmp_path):
         _export(export_options(run, tmp_path / "out", calibration=str(folder)))
 
 
+def test_calibration_count_draws_from_the_checkpoint_data_dir(run, tmp_path):
+    out = _export(export_options(run, tmp_path / "n", calibration="32", calibration_count=None,
+                                 subsets=parse_subsets("ir"), measure_latency=False))
+    from edgemesh.runtime.manifest import load_manifest
+
+    manifest = load_manifest(out)
+    assert manifest.raw["calibration"]["folder"] == str(run["samples"])
+    assert manifest.find("mesh", parse_subsets("ir")[0], "int8").extra["quantisation"]["calibration_samples"] == 32
+    no_data = _rewrite_checkpoint(run["ckpt"], tmp_path / "no_data.pt", train_config={})
+    with pytest.raises(ExportError, match="records no training data_dir"):
+        _export(export_options(run, tmp_path / "n2", checkpoint=no_data, calibration="32", calibration_count=None))
+
+
 @pytest.mark.parametrize("opset", [13, 21])
 def test_unsupported_opset_is_refused(run, tmp_path, opset):
     with pytest.raises(ExportError, match=r"--opset: expected an integer in 14\.\.20"):

@@ -57,6 +57,10 @@ def test_preload_creates_every_session_at_start(export_dir):
     assert pool.sessions_created == 14
     pool.run("lidar+ir", "int8", _crops("lidar+ir", 1))
     assert pool.sessions_created == 14
+    int8_only = GraphPool(export_dir, preload=True, precisions=("int8",))
+    assert int8_only.sessions_created == 7 and all(n.endswith("-int8") for n in int8_only.loaded)
+    with pytest.raises(ConfigError, match=r"precision: expected one of \('int8',\)"):
+        int8_only.run("rgb", "fp32", _crops("rgb", 1))
 
 
 def test_bad_crops_are_refused_with_what_was_expected(export_dir):

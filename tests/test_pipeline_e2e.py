@@ -24,7 +24,7 @@ from edgemesh.runtime.config import load_runtime_config
 from edgemesh.runtime.pipeline import Pipeline
 from edgemesh.runtime.results import read_jsonl
 from edgemesh.runtime.sources import RecordingSource
-from pipeline_fixtures import match_ground_truth, models, rendered_recording, replayed
+from pipeline_fixtures import match_ground_truth, models, rendered_recording, replay_index, replayed
 
 PELVIS_BOUND_M = 0.5
 MPJPE_BOUND_M = 1.0
@@ -98,16 +98,13 @@ def test_lidar_gone_for_20_frames_and_back(recording, graphs):
     gone = range(5, 25)
     ids: dict[int, set[int]] = {0: set(), 1: set()}
     used: dict[str, set] = {"before": set(), "gone": set(), "after": set()}
-    n = len(recording)
     for k, frame in enumerate(frames):
         if k in gone:
             stamps = {m: t for m, t in frame.sensor_timestamps_s.items() if m is not Modality.LIDAR}
             frame = dataclasses.replace(frame, lidar_points=None, sensor_timestamps_s=stamps)
         result = p.process(frame)
         assert not result.skipped and result.skip_records == ()
-        i = k % (2 * n - 2)
-        i = i if i < n else 2 * n - 2 - i
-        found = match_ground_truth(result.persons, recording.ground_truth(i)["people"])
+        found = match_ground_truth(result.persons, recording.ground_truth(replay_index(k, len(recording)))["people"])
         if k >= 3:
             assert sorted(found) == [0, 1], k
         phase = "before" if k < 5 else "gone" if k in gone else "after"

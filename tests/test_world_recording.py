@@ -47,7 +47,7 @@ def test_layout_calibration_and_ground_truth(recording):
     assert np.asarray(person["pose_aa"]).shape == (24, 3) and np.asarray(person["joints_cam"]).shape == (24, 3)
     assert person["motor_label"] in ("normal", "absent", "abnormal")
     stamps = [json.loads(line) for line in (recording / "timestamps.jsonl").read_text().splitlines()]
-    assert stamps[1]["lidar"] is None and abs(stamps[1]["rgb"] - 0.1) < 0.02 and stamps[1]["rgb"] != stamps[1]["ir"]
+    assert stamps[1]["lidar"] is None and abs(stamps[1]["rgb"] - 0.2) < 0.02 and stamps[1]["rgb"] != stamps[1]["ir"]
 
 
 def test_missing_and_broken_sensor_files_load_marked_missing(recording, tmp_path):

@@ -16,6 +16,12 @@ import sys
 SUBCOMMAND_MODULES: tuple[tuple[str, bool], ...] = (
     ("edgemesh.cli.body", False),
     ("edgemesh.cli.alertness", False),
+    ("edgemesh.cli.run", False),
+    ("edgemesh_export.cli.world", True),
+    ("edgemesh_export.cli.train", True),
+    ("edgemesh_export.cli.eval", True),
+    ("edgemesh_export.cli.export", True),
+    ("edgemesh_export.cli.detector", True),
 )
 
 

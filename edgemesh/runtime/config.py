@@ -49,6 +49,9 @@ class InferenceConfig:
            "robot", lo=0, hi=256)
     inter_op_threads: int = param(
         1, "threads across independent operators (0: onnxruntime decides): >1 helps only wide graphs", lo=0, hi=256)
+    allow_spinning: bool = param(
+        False, "onnxruntime's worker threads busy-wait between runs: a little lower latency on idle cores, but on "
+               "a shared 2-core CPU they starve the loop's numpy stages (measured 2-5x slower frames)")
     tensorrt_fp16: bool = param(True, "let TensorRT run fp32 layers in fp16: faster on Jetson, tiny accuracy cost")
     tensorrt_cache_dir: str | None = param(
         None, "where TensorRT keeps built engines (null: no cache, minutes of build at every start)")

@@ -26,7 +26,7 @@ import numpy as np
 import onnxruntime as ort
 
 from edgemesh.errors import ConfigError, InputError, ManifestError
-from edgemesh.modality import Modality, parse_subset, subset_name
+from edgemesh.modality import Modality, parse_subset
 from edgemesh.runtime.manifest import (PRECISIONS, GraphEntry, Manifest, check_embedded, check_sha256,
                                        embedded_from_session, load_manifest)
 
@@ -56,9 +56,10 @@ def _usable_providers(providers: Sequence[Provider]) -> list[Provider]:
 
 
 def _subset_key(subset: str | Sequence[str | Modality]) -> tuple[Modality, ...]:
+    """``"rgb+lidar"``, ``("lidar", "rgb")`` or ``(Modality.RGB,)`` -> the canonical tuple."""
     if isinstance(subset, str):
         return parse_subset(subset)
-    return parse_subset(subset_name(tuple(Modality(m) for m in subset)))
+    return parse_subset("+".join(m.value if isinstance(m, Modality) else str(m) for m in subset))
 
 
 class GraphPool:
@@ -66,8 +67,14 @@ class GraphPool:
 
     def __init__(self, manifest: str | Path | Manifest, providers: Sequence[Provider] = ("CPUExecutionProvider",),
                  intra_op_threads: int = 2, inter_op_threads: int = 1, preload: bool = False,
-                 task: str = "mesh") -> None:
+                 precisions: Sequence[str] = PRECISIONS, task: str = "mesh") -> None:
+        """``preload``: create every served graph's session now (else on first use); ``precisions``:
+        those this pool serves (the runtime config's one, so a preload loads only its graphs)."""
         self.manifest = manifest if isinstance(manifest, Manifest) else load_manifest(manifest)
+        unknown = [p for p in precisions if p not in PRECISIONS]
+        if unknown or not precisions:
+            raise ConfigError(f"precisions: expected some of {PRECISIONS}, got {list(precisions)}")
+        self.precisions = tuple(precisions)
         for name, value in (("intra_op_threads", intra_op_threads), ("inter_op_threads", inter_op_threads)):
             if not isinstance(value, int) or value < 0:
                 raise ConfigError(f"{name}: expected an integer >= 0 (0: onnxruntime's default), got {value!r}")
@@ -81,7 +88,7 @@ class GraphPool:
         self._weights_checked = False
         if preload:
             for entry in self.manifest.graphs:
-                if entry.task == task:
+                if entry.task == task and entry.precision in self.precisions:
                     self.graph(entry.subset, entry.precision)
 
     @property
@@ -119,8 +126,8 @@ class GraphPool:
 
     def graph(self, subset: str | Sequence[str | Modality], precision: str) -> LoadedGraph:
         """The verified session for ``subset`` at ``precision`` (created once, then cached)."""
-        if precision not in PRECISIONS:
-            raise ConfigError(f"precision: expected one of {PRECISIONS}, got {precision!r}")
+        if precision not in self.precisions:
+            raise ConfigError(f"precision: expected one of {self.precisions} (served by this pool), got {precision!r}")
         key = (_subset_key(subset), precision)
         with self._lock:
             if key not in self._sessions:

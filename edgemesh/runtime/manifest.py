@@ -147,7 +147,8 @@ class Manifest:
         actual = sha256_file(path)
         if actual != self.weights["sha256"]:
             raise ManifestError(f"shared weights: sha256 of {path.name} is {actual[:16]}..., manifest says "
-                                f"{str(self.weights['sha256'])[:16]}...; the file or the manifest was changed after export")
+                                f"{str(self.weights['sha256'])[:16]}...; the file or the manifest was changed "
+                                "after export")
 
     def find(self, task: str, subset: tuple[Modality, ...], precision: str) -> GraphEntry:
         """The graph for ``task`` on exactly ``subset`` at ``precision``; error listing what exists."""

@@ -30,17 +30,15 @@ from edgemesh.modality import Modality, parse_modality
 from edgemesh.runtime.budget import BudgetGovernor
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.config import RuntimeConfig, load_runtime_config
-from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.inputs import SensorFrame, SkipRecord, validate_frame
 from edgemesh.runtime.manifest import Manifest, load_manifest
 from edgemesh.runtime.results import FrameResult, PersonResult
-from edgemesh.runtime.session import provider_list
 from edgemesh.runtime.stages.alertness import AlertnessBook
 from edgemesh.runtime.stages.crops import CropSpec, CropStage, People
 from edgemesh.runtime.stages.decode import Decoder
 from edgemesh.runtime.stages.depth import lidar_depths
 from edgemesh.runtime.stages.detection import DetectionStage, FrameDetections
-from edgemesh.runtime.stages.mesh import MeshStage
+from edgemesh.runtime.stages.mesh import MeshStage, SpinControlledPool
 from edgemesh.runtime.triage import TriageBook, TriageReport
 from edgemesh.track.tracker import Tracker
 
@@ -100,9 +98,7 @@ class Pipeline:
         precision = self.config.inference.precision
         for entry in self.manifest.graphs:
             if entry.task == "detector" and entry.precision == precision and len(entry.subset) == 1:
-                pool = GraphPool(self.manifest, provider_list(self.config.inference),
-                                 self.config.inference.intra_op_threads, self.config.inference.inter_op_threads,
-                                 task="detector")
+                pool = SpinControlledPool(self.manifest, self.config.inference, task="detector")
                 return pool.graph(entry.subset, precision).session, entry.subset[0]
         return None
 
@@ -118,10 +114,13 @@ class Pipeline:
         start = time.perf_counter()
         plan = self.governor.plan()
         present: tuple[Modality, ...] = ()
-        timestamp = frame.timestamp_s
+        index, timestamp = getattr(frame, "frame_index", -1), getattr(frame, "timestamp_s", None)
+        index = int(index) if isinstance(index, (int, np.integer)) else -1
         persons: list[PersonResult] = []
         skipped = False
         try:
+            if not isinstance(frame, SensorFrame):
+                raise TypeError(f"expected a SensorFrame, got {type(frame).__name__}")
             if plan.skip:
                 skips.append(SkipRecord(None, "frame dropped to catch up with the sensors (over budget)", stage="budget"))
                 skipped = True
@@ -137,9 +136,10 @@ class Pipeline:
             skips.append(SkipRecord(None, f"{type(exc).__name__}: {exc}", stage=state["stage"]))
             skipped, persons = True, []
         times["total"] = (time.perf_counter() - start) * 1000.0
-        actions = () if plan.skip else tuple(self.governor.record(frame.frame_index, times["total"]))
-        ts = timestamp if timestamp is None or np.isfinite(timestamp) else None
-        result = FrameResult(frame.frame_index, ts, tuple(persons), times, skipped, tuple(skips), actions, present)
+        actions = () if plan.skip else tuple(self.governor.record(index, times["total"]))
+        number = isinstance(timestamp, (int, float, np.integer, np.floating)) and not isinstance(timestamp, bool)
+        ts = float(timestamp) if number and np.isfinite(timestamp) else None
+        result = FrameResult(index, ts, tuple(persons), times, skipped, tuple(skips), actions, present)
         self.book.add(result)
         return result
 
@@ -162,11 +162,11 @@ class Pipeline:
         skips.extend(records)
         if any(s.sensor is None for s in records):
             return clean
-        drop = [m for m in dropped if clean.data(m) is not None and len(clean.present()) > 1]
-        for m in drop:
-            skips.append(SkipRecord(m, f"modality dropped by the budget policy {self.config.budget.over_budget_policy}",
-                                    stage="budget"))
-        clean = dataclasses.replace(clean, **{SENSOR_FIELDS[m]: None for m in drop})
+        for m in dropped:
+            if clean.data(m) is not None and len(clean.present()) > 1:  # never the last sensor left
+                skips.append(SkipRecord(m, "modality dropped by the budget policy "
+                                           f"{self.config.budget.over_budget_policy}", stage="budget"))
+                clean = dataclasses.replace(clean, **{SENSOR_FIELDS[m]: None})
         t = clean.timestamp_s
         if self._last_t is not None and t is not None and t <= self._last_t:
             skips.append(SkipRecord(None, f"frame time {t:.6f} s is not after the previous frame's "

@@ -16,7 +16,15 @@ def session_options(config: InferenceConfig) -> ort.SessionOptions:
     options.intra_op_num_threads = config.intra_op_threads
     options.inter_op_num_threads = config.inter_op_threads
     options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+    apply_spinning(options, config.allow_spinning)
     return options
+
+
+def apply_spinning(options: ort.SessionOptions, allow: bool) -> None:
+    """Let (or stop) the intra- and inter-op worker threads busy-wait between runs."""
+    flag = "1" if allow else "0"
+    options.add_session_config_entry("session.intra_op.allow_spinning", flag)
+    options.add_session_config_entry("session.inter_op.allow_spinning", flag)
 
 
 def provider_list(config: InferenceConfig, available: list[str] | None = None) -> list[Any]:

@@ -7,9 +7,9 @@ seed: 0
 threads: 2
 batch_size: 32
 phase1_epochs: 0
-phase2_epochs: 12
-lr: 3.0e-4
-lr_phase2: 3.0e-4
+phase2_epochs: 6  # ~4.5 min per epoch of 18k samples at batch 32 on 2 idle cores (0.48 s per step)
+lr: 2.0e-4  # 5e-4 oscillated on a 16-sample overfit, 2e-4 fell steadily
+lr_phase2: 2.0e-4
 weight_decay: 1.0e-4
 warmup_steps: 200
 modality_dropout_p: 0.4  # no effect with one modality: it is never dropped

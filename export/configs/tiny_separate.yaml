@@ -8,9 +8,9 @@ model: {size: tiny, patch_embed: separate}
 seed: 0
 threads: 2
 batch_size: 32
-phase1_epochs: 8  # thesis 60 (head frozen)
-phase2_epochs: 4  # thesis 30 (everything)
-lr: 3.0e-4
+phase1_epochs: 4  # thesis 60 (head frozen); ~4.5 min per epoch of 18k samples on 2 idle cores
+phase2_epochs: 2  # thesis 30 (everything)
+lr: 2.0e-4  # 5e-4 oscillated on a 16-sample overfit, 2e-4 fell steadily
 lr_phase2: 1.0e-4
 weight_decay: 1.0e-4
 warmup_steps: 200

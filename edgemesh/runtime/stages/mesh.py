@@ -17,9 +17,24 @@ from edgemesh.runtime.config import InferenceConfig
 from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.inputs import SkipRecord
 from edgemesh.runtime.manifest import Manifest
-from edgemesh.runtime.session import provider_list
+from edgemesh.runtime.session import apply_spinning, provider_list
 
 TASK = "mesh"
+
+
+class SpinControlledPool(GraphPool):
+    """A GraphPool whose sessions follow ``inference.allow_spinning`` (GraphPool's options leave
+    onnxruntime's busy-waiting worker threads on, which starve the numpy stages on 2 cores)."""
+
+    def __init__(self, manifest: Manifest, inference: InferenceConfig, task: str = TASK) -> None:
+        self.allow_spinning = inference.allow_spinning
+        super().__init__(manifest, provider_list(inference), inference.intra_op_threads, inference.inter_op_threads,
+                         task=task)
+
+    def _options(self):
+        options = super()._options()
+        apply_spinning(options, self.allow_spinning)
+        return options
 
 
 @dataclass(frozen=True)
@@ -47,7 +62,7 @@ class MeshStage:
             have = sorted({f"{g.task}:{g.precision}" for g in manifest.graphs})
             raise ManifestError(f"no {TASK} graphs at precision {self.precision!r} in {manifest.root}: it lists "
                                 f"{have}; set inference.precision or export with --int8")
-        self.pool = GraphPool(manifest, provider_list(inference), inference.intra_op_threads, inference.inter_op_threads)
+        self.pool = SpinControlledPool(manifest, inference)
         for subset in self.subsets:
             self.pool.graph(subset, self.precision)
         spec = manifest.find(TASK, self.subsets[0], self.precision)

@@ -36,8 +36,11 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     parser.add_argument("--calibration-split", default="test", help="held-out split of the folder (default test)")
     parser.add_argument("--calibration-method", default="minmax", choices=CALIBRATION_METHODS)
     parser.add_argument("--activations", default="s8", choices=ACTIVATION_TYPES,
-                        help="INT8 activation type (default s8; see the export report for the measurement)")
-    parser.add_argument("--opset", type=int, default=DEFAULT_OPSET, help=f"ONNX opset, {lo}..{hi} (default {DEFAULT_OPSET})")
+                        help="INT8 activation type (default s8: as fast as u8 or faster here, see exporter/int8.py)")
+    parser.add_argument("--opset", type=int, default=DEFAULT_OPSET,
+                        help=f"ONNX opset, {lo}..{hi} (default {DEFAULT_OPSET})")
+    parser.add_argument("--no-shared-weights", action="store_true",
+                        help="self-contained graph files instead of one shared, deduplicated weights.bin")
     parser.add_argument("--body-model", type=Path, default=None,
                         help="body model the checkpoint was trained on (default: the bundled open model)")
     parser.add_argument("--overwrite", action="store_true", help="replace an existing output folder")
@@ -78,7 +81,8 @@ def run(args: argparse.Namespace) -> int:
             int8=args.int8, calibration=args.calibration, calibration_count=args.calibration_count,
             calibration_split=args.calibration_split, calibration_method=args.calibration_method,
             int8_activation=args.activations, opset=args.opset, body_model=args.body_model,
-            overwrite=args.overwrite, measure_latency=not args.no_latency)
+            overwrite=args.overwrite, measure_latency=not args.no_latency,
+            share_weights=not args.no_shared_weights)
         from edgemesh_export.exporter.export import export_checkpoint  # torch from here on
 
         out = export_checkpoint(opts, command=shlex.join(["edgemesh", *sys.argv[1:]]))

@@ -42,12 +42,13 @@ def stable_peaks(heatmap: torch.Tensor, scores: np.ndarray, index: np.ndarray, t
 
 
 def torch_parity(model: CenterNetDetector, subset: tuple[str, ...], sess, check: DetectorFrames,
-                 tol: float = 1e-4) -> dict:
+                 margin_tol: float = 1e-6, score_tol: float = 1e-5) -> dict:
     """Largest box (grid px) and score differences of the decoded peaks, FP32 ONNX vs PyTorch.
 
     Peaks are paired by content, not rank, and only stable ones (``stable_peaks``) are compared:
-    near-ties may legitimately come out of max-pool and top-k differently. A stable PyTorch peak
-    with no ONNX peak of the same score (within ``tol``) counts as an infinite difference.
+    near-ties (margin under ``margin_tol``, about 10x float32 rounding of a score) may legitimately
+    come out of max-pool and top-k differently. A stable PyTorch peak with no ONNX peak of the same
+    score (within ``score_tol``) counts as an infinite difference.
     """
     box_diff, score_diff, compared, skipped = 0.0, 0.0, 0, 0
     for feed in feeds(check, subset, PARITY_FRAMES, RANDOM_INPUTS):
@@ -57,10 +58,10 @@ def torch_parity(model: CenterNetDetector, subset: tuple[str, ...], sess, check:
             tb, ts, ti = (t.numpy()[0] for t in decode(raw["heatmap"], raw["size"], raw["offset"],
                                                        model.cfg.output_stride, model.cfg.top_k, return_index=True))
         ob, os_ = (x[0] for x in sess.run(["boxes", "scores"], feed))
-        stable = stable_peaks(raw["heatmap"], ts, ti, tol)
+        stable = stable_peaks(raw["heatmap"], ts, ti, margin_tol)
         skipped += int((~stable).sum())
         for b, s in zip(tb[stable], ts[stable]):
-            near = np.abs(os_ - s) <= tol
+            near = np.abs(os_ - s) <= score_tol
             dist = np.abs(ob[near] - b).max(axis=1) if near.any() else np.array([np.inf])
             j = int(np.argmin(dist))
             box_diff = max(box_diff, float(dist[j]))

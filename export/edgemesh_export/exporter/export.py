@@ -12,6 +12,7 @@ import os
 import platform
 import shutil
 import tempfile
+import time
 from pathlib import Path
 from typing import Any
 
@@ -26,7 +27,7 @@ from edgemesh.runtime.manifest import MANIFEST_FORMAT, write_manifest
 from .crops import generated_crops, subset_feed
 from .errors import ExportError
 from .heldout import HeldOut, load_heldout, resolve_calibration
-from .measure import latency_ms
+from .measure import latency_ms, open_session
 from .options import ExportOptions
 from .pack import pack_weights
 from .source import ExportSource, check_subsets, load_source
@@ -57,8 +58,7 @@ def cpu_name() -> str:
 def _speedups(latency: dict[str, dict[str, float]], batches: tuple[int, ...]) -> dict[str, float]:
     out = {}
     for b in batches:
-        for suffix in ("", "_min"):
-            key = f"batch_{b}{suffix}"
+        for key in (f"batch_{b}", f"batch_{b}_min", f"cpu_1thread_batch_{b}"):
             out[key] = round(latency["fp32"][key] / latency["int8"][key], 3)
     return out
 
@@ -69,9 +69,15 @@ def _time_subset(built: dict[str, Built], ctx: ExportContext, subset: tuple[Moda
     feeds = {b: subset_feed(ctx.check_crops, subset, slice(0, b)) for b in limits.latency_batches}
     latency = latency_ms({k: b.session for k, b in built.items()}, feeds, limits.latency_warmup,
                          limits.latency_repeats)
+    single = {k: open_session(b.path, 1) for k, b in built.items()}
+    cpu = latency_ms(single, feeds, limits.latency_warmup, limits.latency_repeats, time.thread_time, "cpu_1thread_")
+    latency = {k: {**latency[k], **cpu[k]} for k in latency}
     for precision, b in built.items():
         figures: dict[str, Any] = {**latency[precision], "threads": limits.latency_threads,
-                                   "cpu": cpu_name(), "cpu_count": os.cpu_count()}
+                                   "cpu": cpu_name(), "cpu_count": os.cpu_count(),
+                                   # other processes' load while timing (this machine is shared)
+                                   "load_average_1min": round(os.getloadavg()[0], 2) if hasattr(os, "getloadavg")
+                                   else None}
         if precision == "int8":
             speedups = _speedups(latency, limits.latency_batches)
             figures["speedup_vs_fp32"] = speedups
@@ -119,7 +125,8 @@ def _manifest(ctx: ExportContext, facts: dict[str, Any], graphs: list[Built], co
     raw["limits"] = dataclasses.asdict(opts.limits) | {"latency_batches": list(opts.limits.latency_batches)}
     raw["created_by"] = {"tool": "edgemesh export", "command": command, "torch": str(torch.__version__),
                          "onnx": str(onnx.__version__), "onnxruntime": str(onnxruntime.__version__),
-                         "body_model_file": None if source.body_file is None else str(source.body_file.resolve())}
+                         "body_model_file": None if source.body_file is None else str(source.body_file.resolve()),
+                         "box_scale_from": source.box_scale_from}
     raw["graphs"] = [b.entry.to_dict() for b in graphs]
     return raw
 

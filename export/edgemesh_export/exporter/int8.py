@@ -10,6 +10,11 @@ What stays float (REFERENCE.md, "INT8 with ONNX Runtime"): LayerNorm, the attent
 matmuls and Softmax, GELU, residual adds, eq. 4.1's weighted sum (Where/Mul/ReduceSum/Div and
 the MAA add, which mixes token and confidence ranges), ScoreNet, the patch embedding and the
 whole SMPL head with its read-outs. Selecting by an explicit list keeps every other node float.
+
+Activations S8 by default: on this 2-core AVX-512 VNNI machine, single-thread CPU time of the
+tiny model's graphs (onnxruntime 1.32) was S8 1.33/1.30/1.25/1.19x faster than FP32 (rgb b1,
+rgb b4, rgb+lidar+ir b1, b4) and U8 1.39/1.32/1.21/1.06x: equal within noise for one modality,
+S8 ahead where the unifier carries more tokens. U8 stays selectable (``--activations u8``).
 """
 
 from __future__ import annotations

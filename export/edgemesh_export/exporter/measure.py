@@ -81,12 +81,15 @@ def int8_accuracy(fp32: Runner, int8: Runner, feed: dict[str, np.ndarray], body:
 
 
 def latency_ms(sessions: dict[str, ort.InferenceSession], feeds: dict[int, dict[str, np.ndarray]],
-               warmup: int, repeats: int) -> dict[str, dict[str, float]]:
-    """Median and min wall time per session and batch, runs interleaved across sessions.
+               warmup: int, repeats: int, clock=time.perf_counter, prefix: str = "") -> dict[str, dict[str, float]]:
+    """Median and min time per session and batch, runs interleaved across sessions.
 
     Interleaving (fp32, int8, fp32, int8, ...) gives both precisions the same share of any load
-    other processes put on the cores; the min is the least disturbed run.
-    Returns ``{precision: {"batch_1": median, "batch_1_min": min, ...}}``.
+    other processes put on the cores; the min is the least disturbed run. ``clock``:
+    ``time.perf_counter`` (wall) or ``time.thread_time`` (CPU time of this thread: with a
+    one-thread session onnxruntime computes on the calling thread, so this is the compute
+    cost whatever else runs on the machine).
+    Returns ``{precision: {f"{prefix}batch_1": median, f"{prefix}batch_1_min": min, ...}}``.
     """
     out: dict[str, dict[str, float]] = {k: {} for k in sessions}
     for batch, feed in feeds.items():
@@ -96,10 +99,10 @@ def latency_ms(sessions: dict[str, ort.InferenceSession], feeds: dict[int, dict[
                 sess.run(None, feed)
         for _ in range(repeats):
             for k, sess in sessions.items():
-                t0 = time.perf_counter()
+                t0 = clock()
                 sess.run(None, feed)
-                times[k].append(1000.0 * (time.perf_counter() - t0))
+                times[k].append(1000.0 * (clock() - t0))
         for k, t in times.items():
-            out[k][f"batch_{batch}"] = round(float(np.median(t)), 3)
-            out[k][f"batch_{batch}_min"] = round(float(np.min(t)), 3)
+            out[k][f"{prefix}batch_{batch}"] = round(float(np.median(t)), 3)
+            out[k][f"{prefix}batch_{batch}_min"] = round(float(np.min(t)), 3)
     return out

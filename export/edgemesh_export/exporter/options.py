@@ -62,7 +62,7 @@ class ExportOptions:
     calibration_count: int | None = None  # with a folder: how many samples calibrate
     calibration_split: str = "test"  # held out from training (train uses train and val)
     calibration_method: str = "minmax"
-    int8_activation: str = "s8"  # activation type of the QDQ graph; see docs in int8.py for the measurement
+    int8_activation: str = "s8"  # QDQ activation type; s8 measured >= u8 here (int8.py docstring)
     opset: int = DEFAULT_OPSET
     body_model: Path | None = None  # None: the bundled open model (edgemesh.body.load_body_model())
     overwrite: bool = False  # replace an existing output folder

@@ -17,6 +17,7 @@ from edgemesh.vision.normalise import Normalisation
 from edgemesh_export.model.checkpoint import read_checkpoint
 from edgemesh_export.model.config import ModelConfig
 from edgemesh_export.model.network import MultimodalHMR, build_model
+from edgemesh_export.train.dataset import read_meta
 
 from .errors import ExportError
 
@@ -36,12 +37,14 @@ class ExportSource:
     body_file: Path | None  # None: the bundled model
     trained_modalities: tuple[Modality, ...]
     ckpt: dict[str, Any]
+    box_scale: float  # detector-box enlargement the training crops used
+    box_scale_from: str  # where box_scale was read: the training samples' meta.yaml or the default
 
     @property
     def crop(self) -> dict[str, Any]:
         """Crop facts the runtime needs to build inputs and decode the camera."""
         h, w = self.cfg.crop_hw
-        return {"height": int(h), "width": int(w), "box_scale": float(DEFAULT_BOX_SCALE),
+        return {"height": int(h), "width": int(w), "box_scale": float(self.box_scale),
                 "focal_px": float(self.cfg.focal_px)}
 
     @property
@@ -79,6 +82,17 @@ def check_state_dict(state: dict[str, torch.Tensor], cfg: ModelConfig, where: Pa
     return model.eval()
 
 
+def training_box_scale(ckpt: dict[str, Any]) -> tuple[float, str]:
+    """The crop box scale of the training samples (their meta.yaml), else DEFAULT_BOX_SCALE; and its origin."""
+    data_dir = (ckpt.get("train_config") or {}).get("data_dir")
+    meta = read_meta(data_dir) if data_dir and Path(data_dir).is_dir() else {}
+    crop = meta.get("crop")
+    value = crop.get("box_scale") if isinstance(crop, dict) else None
+    if value is None:
+        return float(DEFAULT_BOX_SCALE), "edgemesh.vision.crop.DEFAULT_BOX_SCALE"
+    return float(value), str(Path(data_dir) / "meta.yaml")
+
+
 def load_source(checkpoint: Path, body_model_file: Path | None = None) -> ExportSource:
     """Read ``checkpoint`` and check it against its config and the body model; raise ExportError."""
     try:
@@ -102,9 +116,11 @@ def load_source(checkpoint: Path, body_model_file: Path | None = None) -> Export
     model = check_state_dict(ckpt["state_dict"], cfg, checkpoint)
     if not trained:
         raise ExportError(f"{checkpoint}: expected at least one trained modality, got none")
+    box_scale, box_scale_from = training_box_scale(ckpt)
     return ExportSource(path=Path(checkpoint), sha256=sha256_file(checkpoint), model=model, cfg=cfg,
                         normalisation=normalisation, body=body, body_file=body_model_file,
-                        trained_modalities=tuple(m for m in trained), ckpt=ckpt)
+                        trained_modalities=tuple(m for m in trained), ckpt=ckpt, box_scale=box_scale,
+                        box_scale_from=box_scale_from)
 
 
 def check_subsets(source: ExportSource, subsets: tuple[tuple[Modality, ...], ...]) -> None:

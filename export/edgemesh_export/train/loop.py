@@ -99,6 +99,7 @@ def train_epoch(run: Run, loader: DataLoader, epoch: int, steps_done_in_phase: i
     gen = torch.Generator().manual_seed(cfg.seed * 1_000_003 + epoch * 7919 + env.rank)
     use_adv = cfg.loss.adversarial > 0
     sums: dict[str, float] = {}
+    lr = 0.0
     bar = tqdm(loader, desc=f"epoch {epoch + 1}/{cfg.epochs} phase {phase}", disable=not env.is_main,
                leave=False)
     for i, batch in enumerate(bar):
@@ -135,7 +136,7 @@ def train_epoch(run: Run, loader: DataLoader, epoch: int, steps_done_in_phase: i
         bar.set_postfix(loss=f"{loss.item():.4f}", kp3d=f"{terms['keypoints_3d'].item():.3f}")
     n = max(1, len(loader))
     means = {f"train_{k}": v / n for k, v in sums.items()}
-    return all_reduce_mean(means, env) | {"lr": lr if len(loader) else 0.0, "phase": float(phase)}
+    return all_reduce_mean(means, env) | {"lr": lr, "phase": float(phase)}
 
 
 def validate(run: Run, dataset: ShardDataset) -> dict[str, float]:

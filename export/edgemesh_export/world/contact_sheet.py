@@ -99,7 +99,7 @@ def write_contact_sheets(
     return paths
 
 
-def samples_sheet(shard_path: str | Path, count: int = 12, columns: int = 6) -> np.ndarray:
+def samples_sheet(shard_path: str | Path, count: int = 12, columns: int = 4) -> np.ndarray:
     """Training crops of one shard: per sample RGB with 2D joints, IR, LiDAR depth (relative to its median)."""
     with np.load(shard_path, allow_pickle=False) as data:
         rgb, ir = data["rgb"][:count], data["ir"][:count]

@@ -51,6 +51,7 @@ class RecordingConfig:
     missing: tuple[tuple[str, int, int], ...] = ()  # (sensor, first frame, last frame) with no data
     missing_prob: float = 0.0  # per sensor and frame: random failures on top of ``missing``
     timestamp_jitter_s: float = 0.002  # 1-sigma clock jitter per sensor stamp
+    start_time_s: float = 0.1  # stamp of frame 0: keeps stamps positive despite offsets and jitter
     sensor_offsets_s: tuple[tuple[str, float], ...] = (("rgb", 0.0), ("lidar", -0.011), ("ir", 0.007))
     lidar_max_range_m: float | None = None  # None: the rig's own
     lidar_sector_deg: float | None = None  # keep only returns within +-this of straight ahead (demo size)
@@ -191,7 +192,8 @@ def _write_recording(out: Path, model: BodyModel, config: RecordingConfig) -> Pa
     offsets = dict(config.sensor_offsets_s)
     stamps_lines, gt_lines = [], []
     for k in tqdm(range(config.frames), desc="world frames", disable=not config.progress):
-        t = k / config.rate_hz
+        t = k / config.rate_hz  # scene time; stamps add start_time_s
+        stamp = config.start_time_s + t
         frame_rng = _rng(config.seed, 1, k)
         available = _availability(config, k, frame_rng)
         scene = world.scene_at(t)
@@ -207,9 +209,9 @@ def _write_recording(out: Path, model: BodyModel, config: RecordingConfig) -> Pa
         jitter = frame_rng.normal(0.0, config.timestamp_jitter_s, size=len(SENSORS))
         stamps = {"frame": k}
         for s, j in zip(SENSORS, jitter):
-            stamps[s] = round(t + offsets.get(s, 0.0) + float(j), 6) if available[s] else None
+            stamps[s] = round(stamp + offsets.get(s, 0.0) + float(j), 6) if available[s] else None
         stamps_lines.append(json.dumps(stamps))
-        gt_lines.append(json.dumps({"frame": k, "timestamp_s": round(t, 6), "night": scene.lighting.night,
+        gt_lines.append(json.dumps({"frame": k, "timestamp_s": round(stamp, 6), "night": scene.lighting.night,
                                     "available": available, "people": frame.people}, separators=(",", ":")))
     (out / "timestamps.jsonl").write_text("\n".join(stamps_lines) + "\n")
     (out / "gt.jsonl").write_text("\n".join(gt_lines) + "\n")

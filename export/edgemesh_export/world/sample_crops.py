@@ -73,21 +73,25 @@ def render_crop(
     kind: str,
     person_object: int,
     box: np.ndarray,
+    measure_visibility: bool = True,
 ) -> tuple[np.ndarray, float]:
-    """Render one modality's crop (kind "rgb" or "ir"). Returns (image at crop_hw, visible fraction)."""
+    """Render one modality's crop (kind "rgb" or "ir"). Returns (image at crop_hw, visible fraction,
+    NaN unless ``measure_visibility``)."""
     H, W = config.crop_hw
     native = min(1.0, crop.size[1] / H)  # sensor px per crop px, capped: never render above crop size
     hw = (max(4, int(round(H * native))), max(3, int(round(W * native))))
     K = crop_intrinsics(camera.K, crop.center, crop.size, hw)
     view = View(K, camera.T_world_from_cam, hw, pixel_scale=hw[0] / crop.size[1])
     out = render_rgb(scene, view, rng) if kind == "rgb" else render_ir(scene, view, rng)
-    box_render = transform_points(box.reshape(2, 2), crop_affine(crop.center, crop.size, hw)).reshape(4)
-    vis = visibility(scene, view, out.object_id, person_object, box_render)
+    visible = float("nan")
+    if measure_visibility:
+        box_render = transform_points(box.reshape(2, 2), crop_affine(crop.center, crop.size, hw)).reshape(4)
+        visible = visibility(scene, view, out.object_id, person_object, box_render).visible_fraction
     inside = _inside_sensor(crop, camera, hw)
     image = out.image * (inside[..., None] if out.image.ndim == 3 else inside)
     if hw != (H, W):
         image = cv2.resize(image, (W, H), interpolation=cv2.INTER_LINEAR)
-    return image, vis.visible_fraction
+    return image, visible
 
 
 def person_sample(
@@ -109,7 +113,7 @@ def person_sample(
     H, W = config.crop_hw
     if ir_box is not None:
         ir_crop = make_crop(ir_box, rig.ir, config, rng)
-        ir, _ = render_crop(scene, rig.ir, ir_crop, config, rng, "ir", obj, ir_box)
+        ir, _ = render_crop(scene, rig.ir, ir_crop, config, rng, "ir", obj, ir_box, measure_visibility=False)
         ir_K, ir_box_out = ir_crop.K, ir_box
     else:
         ir, ir_K, ir_box_out = np.zeros((H, W), np.uint8), np.zeros((3, 3)), np.zeros(4)

@@ -1,0 +1,19 @@
+# The committed default's RGB-only baseline (HMR 2.0 stand-in), shortened to fit one 2-core
+# session (the full recipe is export/configs/tiny_rgb.yaml). Same data, model and losses.
+# Train: edgemesh train export/configs/default/rgb.yaml --out runs/default_rgb
+data_dir: data/samples_tiny
+model: {size: tiny}
+seed: 0
+threads: 1  # 1 thread: on a shared 2-core machine OpenMP spin-waits make 2 threads slower
+batch_size: 32
+phase1_epochs: 0
+phase2_epochs: 4
+max_train_samples: 8000
+lr: 3.0e-4
+lr_phase2: 3.0e-4
+weight_decay: 1.0e-4
+warmup_steps: 100
+modality_dropout_p: 0.4
+modalities: [rgb]
+loss: {keypoints_3d: 0.05, keypoints_2d: 0.01, global_orient: 0.001, body_pose: 0.001, betas: 0.0005,
+       adversarial: 0.0005, scale: 1.0}

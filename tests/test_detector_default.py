@@ -1,0 +1,54 @@
+"""The committed learned detector (edgemesh/models/detector) on hand-placed rendered frames.
+
+Full 640x480 frames of the default rig through the whole runtime path (grid resize, LiDAR
+projection, IR warp, INT8 graph, NMS). HOG, the issue's comparison, is absent from OpenCV 5.x:
+where the installed OpenCV has it, the test also checks that HOG misses the lying person.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from detector_fixtures import DEFAULT_MODEL_DIR, placed_frame, rig_of
+from edgemesh.body import load_body_model
+from edgemesh.detect.hog import HogDetector, hog_available
+from edgemesh.detect.learned import LearnedDetector
+from edgemesh.detect.types import iou_matrix
+
+pytestmark = pytest.mark.skipif(not (DEFAULT_MODEL_DIR / "manifest.yaml").is_file(),
+                                reason=f"no committed detector in {DEFAULT_MODEL_DIR} (see its metrics.md to rebuild)")
+MATCH_IOU = 0.5
+
+
+@pytest.fixture(scope="module")
+def model():
+    return load_body_model()
+
+
+def _detector(rig) -> LearnedDetector:
+    return LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig))
+
+
+@pytest.mark.parametrize("night", [False, True])
+def test_finds_a_lying_person(model, night):
+    frame, rig = placed_frame(model, [("lying_supine", 7.0, 0.4, 0.3)], night=night, seed=5)
+    truth = np.array([frame.people[0]["rgb"]["box_xyxy"]])
+    det = _detector(rig)
+    for inputs in ({"rgb": frame.rgb.image, "points": frame.lidar.points},
+                   {"rgb": frame.rgb.image, "points": frame.lidar.points, "ir": frame.ir.image}):
+        out = det(**inputs)
+        assert len(out) >= 1, f"night={night} {sorted(inputs)}: no box"
+        assert iou_matrix(out.box_xyxy, truth).max() >= MATCH_IOU, (out.box_xyxy, truth)
+    if hog_available():
+        hog = HogDetector()(frame.rgb.image)
+        assert len(hog) == 0 or iou_matrix(hog.box_xyxy, truth).max() < MATCH_IOU
+
+
+@pytest.mark.parametrize("night", [False, True])
+def test_nobody_gives_no_box_above_the_threshold(model, night):
+    frame, rig = placed_frame(model, [], night=night, seed=2)
+    det = _detector(rig)
+    out = det(rgb=frame.rgb.image, points=frame.lidar.points, ir=frame.ir.image)
+    assert len(out) == 0, (out.box_xyxy, out.score)
+    assert len(det(rgb=frame.rgb.image)) == 0

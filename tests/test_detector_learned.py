@@ -1,0 +1,113 @@
+"""The learned detector end to end on tiny real artifacts: rendered frames, a model trained for
+seconds, its ONNX export (FP32 + INT8, shared weights), the runtime wrapper and the manifest checks."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from detector_fixtures import placed_frame, rig_of, tiny_data, tiny_export, tiny_train_config
+from edgemesh.body import load_body_model
+from edgemesh.detect.learned import LearnedDetector, LearnedDetectorParams
+from edgemesh.errors import InputError, ManifestError
+from edgemesh.modality import Modality
+from edgemesh.runtime.graphs import GraphPool
+from edgemesh.runtime.manifest import load_manifest
+from edgemesh_export.detector.dataset import DetectorFrames
+from edgemesh_export.detector.network import SubsetGraph
+from edgemesh_export.detector.parity import feeds, torch_parity
+from edgemesh_export.detector.train import load_detector, train_detector
+
+
+@pytest.fixture(scope="module")
+def artifacts(tmp_path_factory):
+    root = tmp_path_factory.mktemp("detector")
+    data = tiny_data(root / "data")
+    out = tiny_export(data, root / "run", root / "onnx")
+    return {"root": root, "data": data, "onnx": out, "ckpt": root / "run" / "ckpt.pt"}
+
+
+@pytest.fixture(scope="module")
+def frame():
+    return placed_frame(load_body_model(), [("lying_supine", 7.0, 0.5, 0.4), ("standing", 10.0, -1.5, 1.0)], night=False)
+
+
+def test_checkpoint_loads_weights_only_and_manifest_lists_every_graph(artifacts):
+    ckpt = torch.load(artifacts["ckpt"], map_location="cpu", weights_only=True)
+    assert ckpt["format"] == "edgemesh-detector/1" and ckpt["seed"] == 0
+    manifest = load_manifest(artifacts["onnx"])
+    names = sorted(g.name for g in manifest.graphs)
+    assert names == ["detector-rgb+lidar+ir-fp32", "detector-rgb+lidar+ir-int8", "detector-rgb-fp32", "detector-rgb-int8"]
+    assert manifest.raw["weights"]["file"] == "weights.bin"
+    for g in manifest.graphs:
+        assert g.task == "detector" and g.outputs == ("boxes", "scores")
+        if g.precision == "fp32":
+            assert g.extra["parity"]["peaks_compared"] > 0
+        else:
+            assert g.extra["quantisation"]["excluded"]  # the read-out conv stays float
+
+
+@pytest.mark.parametrize("subset", [("rgb",), ("rgb", "lidar", "ir")])
+def test_onnx_boxes_equal_pytorch(artifacts, subset):
+    model, _ = load_detector(artifacts["ckpt"])
+    pool = GraphPool(artifacts["onnx"], task="detector")
+    check = DetectorFrames(artifacts["data"], "test", model.cfg.output_stride, augment=False)
+    graph = SubsetGraph(model, subset).eval()
+    for feed in feeds(check, subset, 2, random=2, seed=3):
+        with torch.no_grad():
+            tb, ts = (t.numpy()[0] for t in graph(*(torch.from_numpy(feed[m]) for m in subset)))
+        out = pool.run("+".join(subset), "fp32", feed)
+        ob, os_ = out["boxes"][0], out["scores"][0]
+        assert ob.shape == tb.shape == (16, 4) and np.allclose(np.sort(os_), np.sort(ts), atol=1e-6)
+    # Peak by peak (paired by content: a barely trained heatmap has exact ties top-k may order either way).
+    fig = torch_parity(model, subset, pool.graph("+".join(subset), "fp32").session, check)
+    assert fig["peaks_compared"] > 0 and fig["max_abs_boxes_px"] < 1e-3 and fig["max_abs_scores"] < 1e-5
+
+
+def test_runtime_wrapper_on_a_full_frame(artifacts, frame):
+    rendered, rig = frame
+    det = LearnedDetector.from_manifest(artifacts["onnx"], rig_of(rig), LearnedDetectorParams(score_threshold=0.0))
+    out = det(rgb=rendered.rgb.image, points=rendered.lidar.points, ir=rendered.ir.image)
+    assert out.space is Modality.RGB and out.modality is Modality.RGB and 0 < len(out) <= 16
+    assert (out.box_xyxy[:, [0, 2]] >= -0.5).all() and (out.box_xyxy[:, [0, 2]] <= 639.5).all()
+    assert len(det(rgb=rendered.rgb.image)) > 0
+    with pytest.raises(ManifestError, match="no graph detector:lidar:int8"):
+        det(points=rendered.lidar.points)  # this tiny export has only rgb and rgb+lidar+ir
+    with pytest.raises(InputError, match="at least one"):
+        det()
+
+
+def test_tampered_weights_or_detector_block_are_refused(artifacts, frame, tmp_path):
+    rendered, rig = frame
+    bad = tmp_path / "onnx"
+    shutil.copytree(artifacts["onnx"], bad)
+    blob = bytearray((bad / "weights.bin").read_bytes())
+    blob[100] ^= 0xFF
+    (bad / "weights.bin").write_bytes(bytes(blob))
+    with pytest.raises(ManifestError, match="shared weights"):
+        LearnedDetector.from_manifest(bad, rig_of(rig))(rgb=rendered.rgb.image)
+    shutil.copy(artifacts["onnx"] / "weights.bin", bad / "weights.bin")
+    text = (bad / "manifest.yaml").read_text().replace("ir_plane_depth_m: 6.0", "ir_plane_depth_m: 7.0")
+    (bad / "manifest.yaml").write_text(text)
+    with pytest.raises(ManifestError, match="edgemesh.detector"):
+        LearnedDetector.from_manifest(bad, rig_of(rig))(rgb=rendered.rgb.image)
+
+
+def test_resumed_training_equals_a_straight_run(artifacts, tmp_path):
+    cfg = tiny_train_config(artifacts["data"], epochs=2)
+    straight = train_detector(cfg, tmp_path / "straight")
+    train_detector(cfg, tmp_path / "resumed", stop_after=1)
+    resumed = train_detector(cfg, tmp_path / "resumed", resume=True)
+    a = torch.load(straight, weights_only=True)["state_dict"]
+    b = torch.load(resumed, weights_only=True)["state_dict"]
+    assert all(torch.equal(a[k], b[k]) for k in a)
+
+
+def test_cli_module_imports_without_torch():
+    code = "import sys, edgemesh_export.cli.detector as d; assert 'torch' not in sys.modules, 'torch imported'"
+    subprocess.run([sys.executable, "-c", code], check=True)
