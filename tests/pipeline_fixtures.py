@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from edgemesh.detect.types import iou_matrix
+from edgemesh.runtime.config import RuntimeConfig, load_runtime_config
 from edgemesh.runtime.inputs import SensorFrame
 from edgemesh.runtime.sources import RecordingSource
 from edgemesh_export.world.recording import RecordingConfig, write_recording
@@ -25,6 +26,13 @@ RECORDING = RecordingConfig(frames=6, people=2, seed=7, beams=64, azimuth_steps=
                             distance_range_m=(5.0, 9.0), occluder_range=(0, 0), lidar_sector_deg=40.0,
                             progress=False)
 _CACHE: dict[str, object] = {}
+
+
+def fallback_config() -> RuntimeConfig:
+    """cpu-2core with the LiDAR-cluster and IR warm-region detectors on every frame, whatever learned
+    detector is installed: the primary is ``caller``, and without caller boxes the fallbacks run."""
+    config = load_runtime_config("cpu-2core")
+    return dataclasses.replace(config, detector=dataclasses.replace(config.detector, kind="caller"))
 
 
 def rendered_recording(tmp_path_factory) -> Path:

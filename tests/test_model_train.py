@@ -131,8 +131,8 @@ def test_restricted_modalities_train_a_baseline(world, tmp_path):
 def test_yaml_configs_load():
     from pathlib import Path
 
-    configs = sorted((Path(__file__).parents[1] / "export" / "configs").glob("*.yaml"))
-    assert configs
+    folder = Path(__file__).parents[1] / "export" / "configs"
+    configs = [folder / f"{name}.yaml" for name in ("tiny", "tiny_rgb", "tiny_ir", "tiny_separate", "small", "base", "hmr2")]
     for path in configs:
         cfg = load_train_config(path)
         model_config(**cfg.model)  # every config names a valid model

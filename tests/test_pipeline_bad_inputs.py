@@ -19,7 +19,7 @@ from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.config import load_runtime_config
 from edgemesh.runtime.pipeline import Pipeline
 from edgemesh.runtime.sources import RecordingSource
-from pipeline_fixtures import match_ground_truth, models, rendered_recording, replay_index, replayed
+from pipeline_fixtures import fallback_config, match_ground_truth, models, rendered_recording, replay_index, replayed
 
 
 @pytest.fixture(scope="module")
@@ -32,8 +32,8 @@ def graphs(tmp_path_factory):
     return models(tmp_path_factory)
 
 
-def make(recording, graphs, config="cpu-2core", calibration=None) -> Pipeline:
-    return Pipeline(config, calibration or recording.calibration, graphs[0], body_model=graphs[1])
+def make(recording, graphs, config=None, calibration=None) -> Pipeline:
+    return Pipeline(config or fallback_config(), calibration or recording.calibration, graphs[0], body_model=graphs[1])
 
 
 def _records(result, sensor):
@@ -148,7 +148,7 @@ def test_a_body_model_other_than_the_graphs_is_refused(recording, graphs):
 
 @pytest.mark.parametrize("policy", ["drop_frames", "drop_modality", "detect_less_often"])
 def test_frames_over_budget_are_reported_with_the_policy_action(recording, graphs, policy):
-    config = load_runtime_config("cpu-2core")
+    config = fallback_config()
     budget = BudgetParams(frame_budget_ms=1.0, over_budget_policy=policy, overrun_frames=1)
     p = make(recording, graphs, config=dataclasses.replace(config, budget=budget))
     results = [p.process(f) for f in recording]

@@ -16,6 +16,7 @@ import json
 
 import numpy as np
 import pytest
+import yaml
 
 from edgemesh import EdgeMesh
 from edgemesh.cli import run as run_cli
@@ -24,7 +25,7 @@ from edgemesh.runtime.config import load_runtime_config
 from edgemesh.runtime.pipeline import Pipeline
 from edgemesh.runtime.results import read_jsonl
 from edgemesh.runtime.sources import RecordingSource
-from pipeline_fixtures import match_ground_truth, models, rendered_recording, replay_index, replayed
+from pipeline_fixtures import fallback_config, match_ground_truth, models, rendered_recording, replay_index, replayed
 
 PELVIS_BOUND_M = 0.5
 MPJPE_BOUND_M = 1.0
@@ -41,8 +42,8 @@ def graphs(tmp_path_factory):
     return models(tmp_path_factory)
 
 
-def pipeline(recording, graphs, config="cpu-2core", **kw) -> Pipeline:
-    return Pipeline(config, recording.calibration, graphs[0], body_model=graphs[1], **kw)
+def pipeline(recording, graphs, config=None, **kw) -> Pipeline:
+    return Pipeline(config or fallback_config(), recording.calibration, graphs[0], body_model=graphs[1], **kw)
 
 
 def _errors(person, gt: dict) -> tuple[float, float]:
@@ -83,6 +84,7 @@ def test_caller_boxes_take_the_place_of_the_detectors(recording, graphs):
     config = load_runtime_config("cpu-2core")
     config = dataclasses.replace(config, detector=dataclasses.replace(config.detector, kind="caller", fallbacks=()))
     p = pipeline(recording, graphs, config=config)
+    assert p.detection.primary == "caller" and p.notes == []
     results = []
     for i, frame in enumerate(recording):
         boxes = [gt["rgb"]["box_xyxy"] for gt in recording.ground_truth(i)["people"]]
@@ -121,7 +123,7 @@ def test_the_api_with_numpy_arrays_alone(recording, graphs):
     calib = recording.calibration
     arrays = dict(K_rgb=np.asarray(calib.K_rgb), rgb_size=calib.rgb_size, T_lidar_to_cam=np.asarray(calib.T_lidar_to_cam),
                   K_ir=np.asarray(calib.K_ir), ir_size=calib.ir_size, T_rgb_to_ir=np.asarray(calib.T_rgb_to_ir))
-    mesh = EdgeMesh(arrays, config="cpu-2core", models_dir=graphs[0], body_model=graphs[1])
+    mesh = EdgeMesh(arrays, config=fallback_config(), models_dir=graphs[0], body_model=graphs[1])
     for i in range(len(recording)):
         f = recording[i]
         result = mesh.process(rgb=np.array(f.rgb), lidar=np.array(f.lidar_points), ir=np.array(f.ir),
@@ -136,9 +138,11 @@ def test_edgemesh_run_writes_its_outputs_and_a_summary(recording, graphs, tmp_pa
     parser = argparse.ArgumentParser()
     run_cli.add_parser(parser.add_subparsers())
     out = tmp_path / "out"
-    args = parser.parse_args(["run", "--rgb", "--lidar", "--input", str(recording.recording.path), "--models",
-                              str(graphs[0]), "--body-model", str(graphs[1]), "--out", str(out), "--overlay",
-                              "--video", "--max-frames", "5"])
+    config = tmp_path / "fallbacks.yaml"
+    config.write_text(yaml.safe_dump(fallback_config().to_dict()))
+    args = parser.parse_args(["run", "--rgb", "--lidar", "--config", str(config), "--input",
+                              str(recording.recording.path), "--models", str(graphs[0]), "--body-model",
+                              str(graphs[1]), "--out", str(out), "--overlay", "--video", "--max-frames", "5"])
     assert args.func(args) == 0
     text = capsys.readouterr().out
     assert "5 frames, 0 skipped" in text and "casualties:" in text and "mean time per stage" in text

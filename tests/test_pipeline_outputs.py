@@ -21,7 +21,7 @@ from edgemesh.runtime.results import FrameResult, PersonResult
 from edgemesh.runtime.sources import RecordingSource
 from edgemesh.runtime.triage import TriageBook, reason_key
 from edgemesh.track.tracker import TrackerParams
-from pipeline_fixtures import models, rendered_recording
+from pipeline_fixtures import fallback_config, models, rendered_recording
 
 
 @pytest.fixture(scope="module")
@@ -33,7 +33,7 @@ def recording(tmp_path_factory) -> RecordingSource:
 def run(recording, tmp_path_factory):
     """A pipeline with vertices over the recording: (pipeline, frames, results)."""
     export, body = models(tmp_path_factory)
-    p = Pipeline("cpu-2core", recording.calibration, export, body_model=body, return_vertices=True)
+    p = Pipeline(fallback_config(), recording.calibration, export, body_model=body, return_vertices=True)
     frames = list(recording)
     return p, frames, [p.process(f) for f in frames]
 
@@ -51,6 +51,8 @@ def test_detector_every_third_frame_and_tracker_prediction_between(recording, tm
         detected = [bool(person.boxes_xyxy) for person in r.persons]
         assert all(detected) if k % 3 == 0 else not any(detected), (k, detected)  # predicted boxes carry no detection
         assert all(person.joints_cam is not None for person in r.persons)
+        assert r.detectors == (("lidar_cluster",) if k % 3 == 0 else ())
+    assert p.finish().run["detector_runs"] == {"lidar_cluster": 2}
     assert {p_.track_id for p_ in results[1].persons} <= {p_.track_id for p_ in results[0].persons}
 
 
@@ -117,3 +119,20 @@ def test_video_and_timeline_pictures(run, tmp_path):
     colours = {tuple(int(c) for c in px) for px in row}
     assert {LABEL_BGR["not_testable"], LABEL_BGR["absent"], LABEL_BGR["normal"]} <= colours
     assert LABEL_BGR["abnormal"] not in colours
+
+
+def test_a_folder_of_images_and_point_clouds_runs_like_a_recording(recording, tmp_path_factory, tmp_path):
+    import shutil
+
+    from edgemesh.io.folder_source import FolderSource
+    from edgemesh.runtime.sources import open_source
+
+    folder = tmp_path / "sensors"
+    shutil.copytree(recording.recording.path, folder, ignore=shutil.ignore_patterns("*.jsonl", "recording.yaml"))
+    source = open_source(folder, rate_hz=10.0)
+    assert isinstance(source, FolderSource) and len(source) == len(recording)
+    export, body = models(tmp_path_factory)
+    p = Pipeline(fallback_config(), source.calibration, export, body_model=body)
+    results = [p.process(f) for f in source]
+    assert not any(r.skipped for r in results) and results[-1].timestamp_s == pytest.approx(0.5)
+    assert len(results[-1].persons) >= 2

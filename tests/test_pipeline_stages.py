@@ -108,7 +108,7 @@ def _views(calib: Calibration) -> dict[Modality, CameraView]:
 def test_primary_runs_when_due_and_fallbacks_between_and_when_its_sensor_is_missing(recording):
     config = load_runtime_config("cpu-2core")
     detector = dataclasses.replace(config.detector, kind="lidar_cluster", fallbacks=("ir_warm",))
-    stage = DetectionStage(detector, recording.calibration, config.mesh, 4, config.inference, lambda: None)
+    stage = DetectionStage(detector, recording.calibration, config.mesh, 4, config.inference)
     frame = recording[0]
     no_lidar = dataclasses.replace(frame, lidar_points=None)
     assert stage.plan(frame, None, primary_due=True) == ["lidar_cluster"]
@@ -116,14 +116,14 @@ def test_primary_runs_when_due_and_fallbacks_between_and_when_its_sensor_is_miss
     assert stage.plan(no_lidar, None, primary_due=True) == ["ir_warm"]
     assert stage.plan(frame, np.zeros((1, 4)), primary_due=True) == ["caller", "lidar_cluster"]
     assert stage.notes == []
-    onnx = DetectionStage(config.detector, recording.calibration, config.mesh, 4, config.inference, lambda: None)
+    onnx = DetectionStage(config.detector, recording.calibration, config.mesh, 4, config.inference)
     assert onnx.primary is None and any("unavailable" in n for n in onnx.notes)
     assert onnx.plan(frame, None, primary_due=True) == ["lidar_cluster", "ir_warm"]
 
 
 def test_ir_boxes_move_into_rgb_at_the_lidar_depth_and_people_get_ir_boxes(recording):
     config = load_runtime_config("cpu-2core")
-    stage = DetectionStage(config.detector, recording.calibration, config.mesh, 4, config.inference, lambda: None)
+    stage = DetectionStage(config.detector, recording.calibration, config.mesh, 4, config.inference)
     frame = recording[0]
     views = _views(recording.calibration)
     depths = {m: lidar_in_camera(frame.lidar_points, v) for m, v in views.items()}
@@ -178,3 +178,12 @@ def test_a_track_survives_a_long_lidar_gap_with_a_moving_centroid():
         tracker.update(box, 0.1 * k)
     snap = tracker.update(box, 2.5, np.array([[0.0, 0.0, 5.0]]))  # back where it started
     assert snap.track_id.tolist() == [1] and snap.track_of_detection.tolist() == [1]
+
+
+def test_numpy_blas_threads_are_capped_for_the_loop():
+    threadpoolctl = pytest.importorskip("threadpoolctl")
+    from edgemesh.runtime.session import limit_blas_threads
+
+    assert limit_blas_threads(1) is None
+    blas = [i for i in threadpoolctl.threadpool_info() if i["user_api"] == "blas"]
+    assert blas and all(i["num_threads"] == 1 for i in blas)

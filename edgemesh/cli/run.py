@@ -69,7 +69,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"edgemesh run: error: --max-frames: expected >= 1, got {args.max_frames}", file=sys.stderr)
         return 2
     try:
-        source = open_source(args.input or DEMO_DIR, sensors, args.rate_hz)
+        source = open_source(args.input or DEMO_DIR, sensors, args.rate_hz, args.calibration)
         calib = source.calibration if args.calibration is None else args.calibration
         pipeline = Pipeline(args.config, calib, args.models, args.body_model, sensors,
                             return_vertices=args.vertices or args.overlay or args.video)
@@ -140,6 +140,8 @@ def summary(report: TriageReport, wall_s: float, sensors: tuple[Modality, ...], 
     lines.append(f"mean time per stage (ms, frames where it ran): {stages}")
     if run["graph_subsets"]:
         lines.append("graphs used (person-frames): " + ", ".join(f"{k} {v}" for k, v in run["graph_subsets"].items()))
+    if run["detector_runs"]:
+        lines.append("detector runs (frames): " + ", ".join(f"{k} {v}" for k, v in run["detector_runs"].items()))
     if run["budget_actions"]:
         lines.append("budget actions: " + ", ".join(f"{k} x{v}" for k, v in run["budget_actions"].items()))
     lines.append(f"casualties: {len(report.casualties)}")

@@ -22,6 +22,7 @@ from edgemesh.alertness.motor import MotorAlertnessConfig
 from edgemesh.detect.associate import AssociationParams
 from edgemesh.detect.hog import HogParams, hog_available
 from edgemesh.detect.ir_warm import IrWarmParams
+from edgemesh.detect.learned import LearnedDetectorParams
 from edgemesh.detect.lidar_cluster import LidarClusterParams
 from edgemesh.detect.onnx_detector import OnnxDetectorParams
 from edgemesh.errors import ConfigError
@@ -49,6 +50,9 @@ class InferenceConfig:
            "robot", lo=0, hi=256)
     inter_op_threads: int = param(
         1, "threads across independent operators (0: onnxruntime decides): >1 helps only wide graphs", lo=0, hi=256)
+    blas_threads: int = param(
+        1, "threads of numpy's BLAS (process-wide, via threadpoolctl when installed; 0 leaves them): more contend "
+           "with onnxruntime on few cores (4-body LBS with vertices: 13 ms at 2 threads, 1-4 ms at 1)", lo=0, hi=256)
     allow_spinning: bool = param(
         False, "onnxruntime's worker threads busy-wait between runs: a little lower latency on idle cores, but on "
                "a shared 2-core CPU they starve the loop's numpy stages (measured 2-5x slower frames)")
@@ -75,7 +79,11 @@ class DetectorConfig:
     detect_every_n_frames: int = param(
         1, "run the primary detector every n-th frame, tracking in between: higher is faster, finds newcomers "
            "later", lo=1, hi=1000)
-    onnx: OnnxDetectorParams = param(OnnxDetectorParams, "learned or generic ONNX detector")
+    onnx: OnnxDetectorParams = param(OnnxDetectorParams, "a generic single-image ONNX detector (onnx.model_path)")
+    learned_models_dir: str | None = param(
+        None, "export folder of the learned multimodal detector (`edgemesh detector export`); null: the mesh "
+              "export's detector graphs if it lists any, else edgemesh/models/detector if it exists")
+    learned: LearnedDetectorParams = param(LearnedDetectorParams, "the learned multimodal detector's thresholds")
     lidar_cluster: LidarClusterParams = param(LidarClusterParams, "LiDAR ground removal, clustering and person gates")
     ir_warm: IrWarmParams = param(IrWarmParams, "IR warm-region segmentation")
     hog: HogParams = param(HogParams, "OpenCV HOG people detector (OpenCV 4.x only)")

@@ -21,7 +21,7 @@ from edgemesh.modality import Modality
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.inputs import SensorFrame
 from edgemesh.runtime.results import FrameResult
-from edgemesh.runtime.stages.detection import image_uint8
+from edgemesh.runtime.stages.onnx_detectors import image_uint8
 
 LABEL_BGR = {"normal": (80, 175, 76), "abnormal": (0, 152, 255), "absent": (54, 67, 244),
              "not_testable": (158, 158, 158)}

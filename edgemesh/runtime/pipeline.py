@@ -33,16 +33,18 @@ from edgemesh.runtime.config import RuntimeConfig, load_runtime_config
 from edgemesh.runtime.inputs import SensorFrame, SkipRecord, validate_frame
 from edgemesh.runtime.manifest import Manifest, load_manifest
 from edgemesh.runtime.results import FrameResult, PersonResult
+from edgemesh.runtime.session import limit_blas_threads
 from edgemesh.runtime.stages.alertness import AlertnessBook
 from edgemesh.runtime.stages.crops import CropSpec, CropStage, People
 from edgemesh.runtime.stages.decode import Decoder
 from edgemesh.runtime.stages.depth import lidar_depths
 from edgemesh.runtime.stages.detection import DetectionStage, FrameDetections
-from edgemesh.runtime.stages.mesh import MeshStage, SpinControlledPool
+from edgemesh.runtime.stages.mesh import MeshStage
 from edgemesh.runtime.triage import TriageBook, TriageReport
 from edgemesh.track.tracker import Tracker
 
 DEFAULT_MODELS_DIR = Path(__file__).resolve().parents[1] / "models" / "default"
+DEFAULT_DETECTOR_DIR = Path(__file__).resolve().parents[1] / "models" / "detector"
 SENSOR_FIELDS = {Modality.RGB: "rgb", Modality.LIDAR: "lidar_points", Modality.IR: "ir"}
 
 
@@ -79,9 +81,10 @@ class Pipeline:
         self.body = body_model if isinstance(body_model, BodyModel) else load_body_model(body_model)
         check_body_model(self.body, self.manifest)
         cfg = self.config
+        blas_note = limit_blas_threads(cfg.inference.blas_threads)
         self.mesh = MeshStage(self.manifest, cfg.inference)
         self.detection = DetectionStage(cfg.detector, self.calib, cfg.mesh, cfg.inputs.max_people_per_frame,
-                                        cfg.inference, self._manifest_detector)
+                                        cfg.inference, self._detector_manifest())
         self.box_space = self.detection.box_space
         spec = CropSpec.from_manifest(self.manifest)
         self.crops = CropStage(spec, self.calib, cfg.mesh, self.box_space, cfg.detector.ir_warm.depth_guess_m)
@@ -90,17 +93,20 @@ class Pipeline:
         self.alertness = AlertnessBook(cfg.alertness)
         self.governor = BudgetGovernor(cfg.budget, cfg.detector.detect_every_n_frames)
         self.book = TriageBook()
-        self.notes = list(self.detection.notes)
+        self.notes = list(self.detection.notes) + ([blas_note] if blas_note else [])
         self._since_primary: int | None = None  # frames since the primary detector last ran (None: never)
         self._last_t: float | None = None
 
-    def _manifest_detector(self) -> tuple[Any, Modality] | None:
-        precision = self.config.inference.precision
-        for entry in self.manifest.graphs:
-            if entry.task == "detector" and entry.precision == precision and len(entry.subset) == 1:
-                pool = SpinControlledPool(self.manifest, self.config.inference, task="detector")
-                return pool.graph(entry.subset, precision).session, entry.subset[0]
-        return None
+    def _detector_manifest(self) -> Manifest | None:
+        """The learned detector's export: ``detector.learned_models_dir``, else the mesh export when it
+        lists detector graphs, else the bundled ``edgemesh/models/detector``; None when there is none."""
+        if self.config.detector.kind != "onnx" or self.config.detector.onnx.model_path is not None:
+            return None
+        if self.config.detector.learned_models_dir is not None:
+            return load_manifest(Path(self.config.detector.learned_models_dir).expanduser())
+        if any(g.task == "detector" for g in self.manifest.graphs):
+            return self.manifest
+        return load_manifest(DEFAULT_DETECTOR_DIR) if (DEFAULT_DETECTOR_DIR / "manifest.yaml").is_file() else None
 
     def views(self, T_lidar_to_cam: np.ndarray | None) -> dict:
         views = {Modality.RGB: self.calib.rgb_view(T_lidar_to_cam), Modality.IR: self.calib.ir_view(T_lidar_to_cam)}
@@ -117,12 +123,14 @@ class Pipeline:
         index, timestamp = getattr(frame, "frame_index", -1), getattr(frame, "timestamp_s", None)
         index = int(index) if isinstance(index, (int, np.integer)) else -1
         persons: list[PersonResult] = []
+        ran: list[str] = []
         skipped = False
         try:
             if not isinstance(frame, SensorFrame):
                 raise TypeError(f"expected a SensorFrame, got {type(frame).__name__}")
             if plan.skip:
-                skips.append(SkipRecord(None, "frame dropped to catch up with the sensors (over budget)", stage="budget"))
+                skips.append(SkipRecord(None, "frame dropped to catch up with the sensors (over budget)",
+                                        stage="budget"))
                 skipped = True
             else:
                 with self._clock("validate", times, state):
@@ -131,7 +139,7 @@ class Pipeline:
                 if not present:
                     skipped = True
                 else:
-                    persons = self._people(clean, boxes, plan.detect_every_n, times, skips, state)
+                    persons = self._people(clean, boxes, plan.detect_every_n, times, skips, state, ran)
         except Exception as exc:  # a whole-frame stage failed: the frame is skipped, the loop goes on
             skips.append(SkipRecord(None, f"{type(exc).__name__}: {exc}", stage=state["stage"]))
             skipped, persons = True, []
@@ -139,7 +147,7 @@ class Pipeline:
         actions = () if plan.skip else tuple(self.governor.record(index, times["total"]))
         number = isinstance(timestamp, (int, float, np.integer, np.floating)) and not isinstance(timestamp, bool)
         ts = float(timestamp) if number and np.isfinite(timestamp) else None
-        result = FrameResult(index, ts, tuple(persons), times, skipped, tuple(skips), actions, present)
+        result = FrameResult(index, ts, tuple(persons), times, skipped, tuple(skips), actions, present, tuple(ran))
         self.book.add(result)
         return result
 
@@ -176,7 +184,7 @@ class Pipeline:
         return clean
 
     def _people(self, clean: SensorFrame, boxes: Any, detect_every_n: int, times: dict[str, float],
-                skips: list[SkipRecord], state: dict[str, str]) -> list[PersonResult]:
+                skips: list[SkipRecord], state: dict[str, str], ran: list[str]) -> list[PersonResult]:
         views = self.views(clean.T_lidar_to_cam)
         depths = {}
         if clean.lidar_points is not None:
@@ -189,6 +197,7 @@ class Pipeline:
         with self._clock("detect", times, state):
             due = self._since_primary is None or self._since_primary >= detect_every_n - 1
             det = self.detection.run(clean, views, depths, boxes, due, skips)
+            ran.extend(det.ran if det is not None else ())
             if det is not None and det.primary:
                 self._since_primary = 0
             elif self._since_primary is not None:

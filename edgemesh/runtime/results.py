@@ -132,7 +132,8 @@ class PersonResult:
 
 @dataclass(frozen=True)
 class FrameResult:
-    """One frame: its persons, time per stage (ms), skip records and budget actions."""
+    """One frame: its persons, time per stage (ms), skip records, budget actions and the detectors
+    that ran (``detectors``; empty: the tracker predicted the people)."""
 
     frame_index: int
     timestamp_s: float | None
@@ -142,9 +143,11 @@ class FrameResult:
     skip_records: tuple[SkipRecord, ...] = ()
     budget_actions: tuple[BudgetAction, ...] = ()
     modalities_present: tuple[Modality, ...] = ()
+    detectors: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "persons", tuple(self.persons))
+        object.__setattr__(self, "detectors", tuple(str(d) for d in self.detectors))
         object.__setattr__(self, "skip_records", tuple(self.skip_records))
         object.__setattr__(self, "budget_actions", tuple(self.budget_actions))
         object.__setattr__(self, "stage_times_ms", {str(k): float(v) for k, v in self.stage_times_ms.items()})
@@ -157,6 +160,7 @@ class FrameResult:
             "timestamp_s": None if self.timestamp_s is None else float(self.timestamp_s),
             "skipped": bool(self.skipped),
             "modalities_present": [m.value for m in self.modalities_present],
+            "detectors": list(self.detectors),
             "stage_times_ms": dict(self.stage_times_ms),
             "skip_records": [s.to_dict() for s in self.skip_records],
             "budget_actions": [a.to_dict() for a in self.budget_actions],
@@ -172,6 +176,7 @@ class FrameResult:
             skip_records=tuple(SkipRecord.from_dict(s) for s in d.get("skip_records", ())),
             budget_actions=tuple(BudgetAction.from_dict(a) for a in d.get("budget_actions", ())),
             modalities_present=tuple(parse_modality(m) for m in d.get("modalities_present", ())),
+            detectors=tuple(d.get("detectors", ())),
         )
 
 

@@ -27,6 +27,19 @@ def apply_spinning(options: ort.SessionOptions, allow: bool) -> None:
     options.add_session_config_entry("session.inter_op.allow_spinning", flag)
 
 
+def limit_blas_threads(threads: int) -> str | None:
+    """Cap numpy's BLAS threads process-wide (``threadpoolctl``, optional); a note when it cannot be done."""
+    if threads == 0:
+        return None
+    try:
+        from threadpoolctl import threadpool_limits  # optional: not a runtime dependency
+    except ModuleNotFoundError:
+        return (f"inference.blas_threads {threads}: threadpoolctl is not installed, numpy's BLAS threads are left "
+                f"as they are (set OPENBLAS_NUM_THREADS={threads} before starting instead)")
+    threadpool_limits(limits=threads, user_api="blas")
+    return None
+
+
 def provider_list(config: InferenceConfig, available: list[str] | None = None) -> list[Any]:
     """Providers with their options, as ``InferenceSession(providers=...)`` takes them."""
     out: list[Any] = []

@@ -68,12 +68,14 @@ def is_recording(path: Path) -> bool:
     return (path / "timestamps.jsonl").is_file() or (path / "recording.yaml").is_file()
 
 
-def open_source(path: str | Path, sensors: Sequence[Modality] = MODALITIES, rate_hz: float = 10.0) -> Source:
-    """A recording or a sensor folder at ``path``, reading only ``sensors``."""
+def open_source(path: str | Path, sensors: Sequence[Modality] = MODALITIES, rate_hz: float = 10.0,
+                calibration: str | Path | None = None) -> Source:
+    """A recording or a sensor folder at ``path``, reading only ``sensors``; ``rate_hz`` and
+    ``calibration`` (default ``path/calibration.yaml``) serve a sensor folder."""
     root = Path(path)
     if not root.is_dir():
         raise InputError(f"input {root}: expected a recording folder or a folder of rgb/, lidar/, ir/ files, "
                          "none exists there")
     if is_recording(root):
         return RecordingSource(root, sensors)
-    return FolderSource(root, sensors, rate_hz=rate_hz)
+    return FolderSource(root, sensors, rate_hz=rate_hz, calibration=calibration)

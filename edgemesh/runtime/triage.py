@@ -103,6 +103,7 @@ class TriageBook:
         self.stage_count: Counter = Counter()
         self.subsets: Counter = Counter()
         self.budget_actions: Counter = Counter()
+        self.detector_runs: Counter = Counter()
 
     def add(self, result: FrameResult) -> None:
         self.frames += 1
@@ -112,6 +113,7 @@ class TriageBook:
         for name, ms in result.stage_times_ms.items():
             self.stage_ms[name] += ms
             self.stage_count[name] += 1
+        self.detector_runs.update(result.detectors)
         for a in result.budget_actions:
             self.budget_actions[f"{a.action}={a.value}" if a.action != "over_budget" else a.action] += 1
         t = float(result.timestamp_s) if result.timestamp_s is not None else float(result.frame_index)
@@ -137,6 +139,7 @@ class TriageBook:
             "mean_stage_ms": {k: round(v / self.stage_count[k], 3) for k, v in self.stage_ms.items()},
             "skip_reasons": dict(self.reasons.most_common()),
             "graph_subsets": dict(self.subsets),
+            "detector_runs": dict(self.detector_runs),
             "budget_actions": dict(self.budget_actions),
         }
 

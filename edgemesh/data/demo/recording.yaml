@@ -43,6 +43,7 @@ config:
     - 59
   missing_prob: 0.0
   timestamp_jitter_s: 0.002
+  start_time_s: 0.1
   sensor_offsets_s:
   - - rgb
     - 0.0

@@ -26,7 +26,8 @@ from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.inputs import SensorFrame
 from edgemesh.runtime.manifest import Manifest
 from edgemesh.runtime.stages.depth import IDENTITY, CameraDepth, box_depths
-from edgemesh.runtime.stages.detection import boxes_to_ir, image_uint8
+from edgemesh.runtime.stages.detection import boxes_to_ir
+from edgemesh.runtime.stages.onnx_detectors import image_uint8
 from edgemesh.runtime.stages.params import MeshParams
 from edgemesh.vision.crop import crop_box_from_xyxy, crop_images, crop_intrinsics
 from edgemesh.vision.lidar_projection import project_lidar_to_depth

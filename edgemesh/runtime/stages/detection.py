@@ -1,13 +1,14 @@
 """Stage 3: person detection per modality, moved into one image's pixels and associated.
 
-Detectors (``DetectorConfig.kind`` and ``fallbacks``): ``onnx`` (a single-image detector under
-``edgemesh.detect.onnx_detector``'s contract, from ``detector.onnx.model_path`` or a detector
-graph of the export manifest), ``lidar_cluster``, ``ir_warm``, ``hog`` (only where OpenCV has
-it) and ``caller`` (boxes passed to ``process``). Scheduling: on frames where the primary is
-due (every ``detect_every_n`` frames) and its sensor is present it runs alone; otherwise the
-fallbacks whose sensors are present run (the cheap proposals between primary runs); boxes
-given by the caller are always used. A detector that fails leaves a skip record and the
-others go on; when nothing ran, the pipeline predicts with the tracker instead.
+Detectors (``DetectorConfig.kind`` and ``fallbacks``): ``onnx`` (the learned multimodal
+detector, or a generic single-image one: ``stages/onnx_detectors.py``), ``lidar_cluster``,
+``ir_warm``, ``hog`` (only where OpenCV has it) and ``caller`` (boxes passed to ``process``).
+Scheduling: on frames where the primary is due (every ``detect_every_n`` frames) and its
+sensors are present it runs alone; otherwise the fallbacks whose sensors are present run (the
+cheap proposals between primary runs), and they stand in on a frame where the primary fails;
+boxes given by the caller are always used.
+A detector that fails leaves a skip record and the others go on; when nothing ran, the
+pipeline predicts with the tracker instead.
 
 All boxes end in the pixels of the *box space*: the RGB image when the calibration has an
 RGB camera, else the IR image. IR boxes move into RGB pixels at a depth: the overlapping
@@ -19,7 +20,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-import cv2
 import numpy as np
 
 from edgemesh.detect.associate import PersonProposals, associate
@@ -27,14 +27,15 @@ from edgemesh.detect.camera import CameraView, map_boxes
 from edgemesh.detect.hog import HogDetector
 from edgemesh.detect.ir_warm import IrWarmDetector, ir_box_depths, ir_boxes_to_rgb
 from edgemesh.detect.lidar_cluster import LidarClusterDetector
-from edgemesh.detect.onnx_detector import OnnxDetector
 from edgemesh.detect.types import Detections
 from edgemesh.errors import InputError
 from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.config import DetectorConfig, InferenceConfig
 from edgemesh.runtime.inputs import SensorFrame, SkipRecord
+from edgemesh.runtime.manifest import Manifest
 from edgemesh.runtime.stages.depth import CameraDepth, box_depths
+from edgemesh.runtime.stages.onnx_detectors import build_onnx_detector
 from edgemesh.runtime.stages.params import MeshParams
 
 RUN_ORDER = ("caller", "onnx", "hog", "lidar_cluster", "ir_warm")  # LiDAR before IR: IR boxes take its depths
@@ -66,20 +67,12 @@ def caller_detections(boxes, space: Modality) -> Detections:
     return Detections(arr[:, :4], score, space, space)
 
 
-def image_uint8(image: np.ndarray) -> np.ndarray:
-    """IR (H,W) uint16 stretched min-max to uint8 (detectors and crops take 8 bits); uint8 as is."""
-    if image.dtype == np.uint8:
-        return image
-    return cv2.normalize(image, None, 0, 255, cv2.NORM_MINMAX, dtype=cv2.CV_8U)
-
-
 class DetectionStage:
     """``run(frame, views, depths, boxes, primary_due, skips) -> FrameDetections | None``."""
 
     def __init__(self, config: DetectorConfig, calib: Calibration, mesh: MeshParams, max_people: int,
-                 inference: InferenceConfig, manifest_detector: Callable[[], tuple[object, Modality] | None]) -> None:
-        """``manifest_detector()`` returns (onnxruntime session, image modality) of the export's
-        detector graph, or None when the export has none."""
+                 inference: InferenceConfig, detector_manifest: Manifest | None = None) -> None:
+        """``detector_manifest``: the learned detector's export (None: none found)."""
         self.config, self.calib, self.mesh, self.max_people = config, calib, mesh, max_people
         self.box_space = Modality.RGB if calib.K_rgb is not None else Modality.IR
         if calib.K_rgb is None and calib.K_ir is None:
@@ -88,13 +81,13 @@ class DetectionStage:
         self.needs: dict[str, Modality | None] = {}
         self.detectors: dict[str, Callable[..., Detections]] = {}
         for name in dict.fromkeys((config.kind, *config.fallbacks)):
-            self._build(name, inference, manifest_detector)
-        self.primary = config.kind if config.kind in self.detectors else None
+            self._build(name, inference, detector_manifest)
+        self.primary = config.kind if config.kind in self.needs else None  # built (caller boxes need nothing)
         if self.primary is None:
             self.notes.append(f"primary detector {config.kind!r} unavailable: the fallbacks "
                               f"{list(config.fallbacks) or 'none'} run on every frame")
 
-    def _build(self, name: str, inference: InferenceConfig, manifest_detector) -> None:
+    def _build(self, name: str, inference: InferenceConfig, detector_manifest: Manifest | None) -> None:
         c = self.config
         if name == "caller":
             self.needs[name] = None
@@ -104,32 +97,22 @@ class DetectionStage:
             self.needs[name], self.detectors[name] = Modality.RGB, HogDetector(c.hog)
         elif name == "ir_warm":
             if self.box_space is Modality.RGB and self.calib.T_rgb_to_ir is None:
-                self.notes.append("ir_warm unavailable: the calibration has no ir.T_rgb_to_ir to move IR boxes into RGB")
+                self.notes.append("ir_warm unavailable: the calibration has no ir.T_rgb_to_ir to move IR boxes "
+                                  "into RGB")
                 return
             self.needs[name], self.detectors[name] = Modality.IR, IrWarmDetector(c.ir_warm)
         elif name == "onnx":
-            found = self._onnx_session(inference, manifest_detector)
-            if found is not None:
-                session, modality = found
-                self.needs[name] = modality
-                self.detectors[name] = OnnxDetector(session, c.onnx, modality)
-
-    def _onnx_session(self, inference: InferenceConfig, manifest_detector):
-        if self.config.onnx.model_path is not None:
-            from edgemesh.runtime.session import create_session
-
-            session = create_session(self.config.onnx.model_path, inference)
-            channels = session.get_inputs()[0].shape[1]
-            return session, Modality.IR if channels == 1 else Modality.RGB
-        found = manifest_detector()
-        if found is None:
-            self.notes.append("detector.kind 'onnx': the export lists no single-image detector graph and "
-                              "detector.onnx.model_path is null")
-        return found
+            adapter, note = build_onnx_detector(c, self.calib, inference, detector_manifest)
+            if adapter is None:
+                self.notes.append(note)
+                return
+            self.needs[name], self.detectors[name] = adapter.sensor, adapter
 
     def can_run(self, name: str, frame: SensorFrame, boxes) -> bool:
         if name == "caller":
             return boxes is not None
+        if name == "onnx":
+            return name in self.detectors and self.detectors[name].choose(frame) is not None
         return name in self.detectors and frame.data(self.needs[name]) is not None
 
     def plan(self, frame: SensorFrame, boxes, primary_due: bool) -> list[str]:
@@ -173,8 +156,7 @@ class DetectionStage:
         if name == "lidar_cluster":
             ir_view = views.get(Modality.IR) if space is Modality.RGB else None
             return self.detectors[name](frame.lidar_points, views[space], ir_view)
-        image = frame.data(self.needs[name])
-        det = self.detectors[name](image_uint8(image) if name == "onnx" else image)
+        det = self.detectors[name](frame if name == "onnx" else frame.data(self.needs[name]))
         return self._into_box_space(det, views, depths, found.get("lidar_cluster"))
 
     def _into_box_space(self, det: Detections, views: Views, depths: dict[Modality, CameraDepth],

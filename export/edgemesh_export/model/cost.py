@@ -1,4 +1,7 @@
-"""Parameter counts and eager CPU forward latency per size (batch 1).
+"""Parameter counts, forward FLOPs and eager CPU forward latency per size (batch 1).
+
+FLOPs (torch.utils.flop_counter, matmuls/convs/attention) do not depend on machine load;
+latencies do: on a shared machine report the minimum of several runs and the load.
 
     python -m edgemesh_export.model.cost --sizes tiny small base hmr2 --threads 2
 """
@@ -29,16 +32,29 @@ def parameter_counts(size: str) -> dict[str, int]:
     return counts
 
 
-@torch.no_grad()
-def forward_latency_ms(size: str, subset: str, repeats: int, warmup: int = 1) -> list[float]:
-    """Eager forward times (ms) of one crop; absent modalities are left out of the graph (None)."""
-    torch.manual_seed(0)
-    model = build_model(model_config(size)).eval()
+def _inputs(model, subset: str) -> tuple[list[torch.Tensor | None], torch.Tensor]:
     h, w = model.cfg.crop_hw
     flags = SUBSETS[subset]
-    shapes = {"rgb": 3, "lidar": 2, "ir": 1}
-    inputs = [torch.randn(1, c, h, w) if on else None for (m, c), on in zip(shapes.items(), flags)]
-    presence = torch.tensor([flags])
+    channels = (3, 2, 1)
+    inputs = [torch.randn(1, c, h, w) if on else None for c, on in zip(channels, flags)]
+    return inputs, torch.tensor([flags])
+
+
+@torch.no_grad()
+def forward_gflops(model, subset: str) -> float:
+    """GFLOPs of one forward of one crop (one counted run)."""
+    from torch.utils.flop_counter import FlopCounterMode
+
+    inputs, presence = _inputs(model, subset)
+    with FlopCounterMode(display=False) as counter:
+        model(*inputs, presence)
+    return counter.get_total_flops() / 1e9
+
+
+@torch.no_grad()
+def forward_latency_ms(model, subset: str, repeats: int, warmup: int = 1) -> list[float]:
+    """Eager forward times (ms) of one crop; absent modalities are left out of the graph (None)."""
+    inputs, presence = _inputs(model, subset)
     times = []
     for i in range(warmup + repeats):
         t0 = time.perf_counter()
@@ -53,15 +69,20 @@ def main() -> None:
     parser.add_argument("--sizes", nargs="+", default=list(SIZES), choices=list(SIZES))
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--repeats", type=int, default=10, help="timed runs per size (hmr2: 1)")
+    parser.add_argument("--no-latency", action="store_true", help="parameters and FLOPs only")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     rows = []
     for size in args.sizes:
         repeats, warmup = (1, 0) if size == "hmr2" else (args.repeats, 2)
         row = {"size": size, "params": parameter_counts(size), "threads": args.threads}
+        torch.manual_seed(0)
+        model = build_model(model_config(size)).eval()
         for subset in SUBSETS:
-            times = forward_latency_ms(size, subset, repeats, warmup)
-            row[f"ms_{subset}"] = {"median": statistics.median(times), "min": min(times)}
+            row[f"gflops_{subset}"] = round(forward_gflops(model, subset), 2)
+            if not args.no_latency:
+                times = forward_latency_ms(model, subset, repeats, warmup)
+                row[f"ms_{subset}"] = {"median": statistics.median(times), "min": min(times)}
         rows.append(row)
         print(json.dumps(row), flush=True)
 
