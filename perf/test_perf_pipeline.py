@@ -4,9 +4,10 @@ Run: pytest perf/test_perf_pipeline.py -s          (prints the median time per s
      EDGEMESH_PERF_MODELS=DIR pytest perf/...      (an export folder other than edgemesh/models/default)
 
 Frames are read from disk before timing (``process`` only) and replayed with rising
-timestamps. The detectors run as configured (cpu-2core: LiDAR clusters and IR warm regions
-on every frame while the learned detector is not exported); the number of people meshed is
-set by ``inputs.max_people_per_frame``. Issue 6's targets: 30 FPS for one person, 10 for four.
+timestamps. Detection is cpu-2core's fallbacks on every frame (LiDAR clusters, IR warm regions;
+the primary set to ``caller`` and given no boxes), so the number of people meshed is exactly
+``inputs.max_people_per_frame`` whatever learned detector is installed (that one has its own
+benchmark, perf/test_perf_learned_detector.py). Issue 6's targets: 30 FPS for one person, 10 for four.
 """
 
 from __future__ import annotations
@@ -47,7 +48,8 @@ def looping_frames(source: RecordingSource, count: int):
 def make_pipeline(people: int) -> tuple[Pipeline, object]:
     source = RecordingSource(DEMO)
     config = load_runtime_config("cpu-2core")
-    config = dataclasses.replace(config, inputs=dataclasses.replace(config.inputs, max_people_per_frame=people))
+    config = dataclasses.replace(config, inputs=dataclasses.replace(config.inputs, max_people_per_frame=people),
+                                 detector=dataclasses.replace(config.detector, kind="caller"))
     pipeline = Pipeline(config, source.calibration, MODELS)
     frames = looping_frames(source, FRAMES)
     for _ in range(WARMUP):

@@ -14,7 +14,6 @@ data, as the mesh exporter's ``exporter/pack.py``). Output goes to a temporary f
 from __future__ import annotations
 
 import dataclasses
-import json
 import shutil
 import tempfile
 import warnings
