@@ -1,7 +1,7 @@
 # Two x86 cores (AVX-512 VNNI), no accelerator: the project's reference machine.
 # Fields left out take the defaults listed in runtime_configs/README.md.
 name: cpu-2core
-description: 2-core x86 CPU, INT8 graphs, learned detector every 3rd frame with tracking between
+description: 2-core x86 CPU, INT8 graphs, LiDAR-cluster detector every 3rd frame with tracking between
 
 inference:
   precision: int8                  # INT8 QDQ is ~2x FP32 on VNNI cores; costs a little accuracy
@@ -10,9 +10,12 @@ inference:
   inter_op_threads: 1              # the graphs are sequential; more threads only contend
 
 detector:
-  kind: onnx                       # the learned multimodal detector from the export manifest
-  fallbacks: [lidar_cluster, ir_warm]  # cheap, run without the primary's modality and between its frames
-  detect_every_n_frames: 3         # learned detector on every 3rd frame: ~3x cheaper, newcomers found up to 2 frames later
+  # LiDAR clustering leads while the committed learned detector is under-trained: on the same 300
+  # held-out frames it scores AP50 0.43 against the learned model's 0.18 (edgemesh/models/detector/
+  # metrics.md). Set `kind: onnx` once a retrained detector beats it.
+  kind: lidar_cluster              # works in the dark; blind while the LiDAR is down (IR covers that)
+  fallbacks: [ir_warm]             # cheap, runs when the LiDAR is missing and between primary frames
+  detect_every_n_frames: 3         # primary detector on every 3rd frame: ~3x cheaper, newcomers found up to 2 frames later
 
 budget:
   frame_budget_ms: 100.0           # 10 FPS for up to four people (issue 6); one person fits ~33 ms

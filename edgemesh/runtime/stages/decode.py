@@ -20,8 +20,8 @@ from edgemesh.body.lbs import lbs
 from edgemesh.body.model import BodyModel
 from edgemesh.runtime.stages.params import MeshParams
 
-# Smallest |s| used in tz = 2 f / (crop_h s): keeps the translation finite (the training side's MIN_CAM_SCALE).
-MIN_CAM_SCALE = 1e-6
+# Smallest s used in tz = 2 f / (crop_h s): keeps the translation finite (the training side's MIN_CAM_SCALE).
+MIN_CAM_SCALE = 0.05
 
 
 def cam_crop_to_full(pred_cam: np.ndarray, crop_K: np.ndarray, focal_px: float, crop_hw: tuple[int, int]) -> np.ndarray:
@@ -30,7 +30,7 @@ def cam_crop_to_full(pred_cam: np.ndarray, crop_K: np.ndarray, focal_px: float, 
     real principal point's offset from the crop centre (normalised crop 0 is pixel W/2)."""
     cam = np.asarray(pred_cam, np.float64)
     K = np.asarray(crop_K, np.float64)
-    s = np.where(np.abs(cam[:, 0]) < MIN_CAM_SCALE, MIN_CAM_SCALE, cam[:, 0])
+    s = np.maximum(cam[:, 0], MIN_CAM_SCALE)
     h, w = crop_hw
     tz = 2.0 * focal_px / (h * s)
     fx, fy, cx, cy = K[:, 0, 0], K[:, 1, 1], K[:, 0, 2], K[:, 1, 2]

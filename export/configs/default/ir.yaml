@@ -8,7 +8,7 @@ threads: 1  # 1 thread: on a shared 2-core machine OpenMP spin-waits make 2 thre
 batch_size: 32
 phase1_epochs: 0
 phase2_epochs: 2
-max_train_samples: 9600
+max_train_samples: 6400
 lr: 2.0e-4
 lr_phase2: 2.0e-4  # 5e-4 oscillated on a 16-sample overfit, 2e-4 fell steadily
 weight_decay: 1.0e-4

@@ -10,14 +10,21 @@ from __future__ import annotations
 
 import torch
 
-# Smallest |s| used in tz = 2 f / (crop_h s): keeps the translation finite for a degenerate s.
-MIN_CAM_SCALE = 1e-6
+# Smallest s used in tz = 2 f / (crop_h s). A scale at or below 0 puts the body at or behind the
+# camera; a from-scratch model goes there early in training and the 2D term then explodes
+# (seen: 2D loss 2.6e7 in 600 steps). 0.05 is 18x below the mean scale 0.9 (tz about 20x the mean).
+MIN_CAM_SCALE = 0.05
+# Nearest depth (m, normalised crop camera; nominal tz is about 43 m) a joint may project from.
+MIN_PROJECTION_DEPTH_M = 1.0
+# Projected joints are clipped to this box (crop-normalised units, targets lie in [-0.5, 0.5]) so
+# one wild prediction cannot dominate a batch's 2D L1.
+MAX_ABS_CROP_COORD = 1.0
 
 
 def cam_to_translation(cam: torch.Tensor, focal_px: float, crop_h: int) -> torch.Tensor:
     """(B, 3) (s, tx, ty) -> (B, 3) translation of the body in the normalised crop camera."""
     s = cam[:, 0]
-    s = torch.where(s.abs() < MIN_CAM_SCALE, torch.full_like(s, MIN_CAM_SCALE), s)
+    s = s.clamp(min=MIN_CAM_SCALE)
     return torch.stack([cam[:, 1], cam[:, 2], 2.0 * focal_px / (crop_h * s)], dim=-1)
 
 
@@ -26,10 +33,10 @@ def project_to_crop(points: torch.Tensor, translation: torch.Tensor, focal_px: f
     """Points (B, J, 3) + translation (B, 3) -> (B, J, 2) crop coordinates normalised to
     [-0.5, 0.5] as ``joints_2d_crop`` (x / W - 0.5, y / H - 0.5)."""
     p = points + translation[:, None, :]
-    z = p[..., 2:3].clamp(min=1e-6)  # points behind the camera never come out of a fit
+    z = p[..., 2:3].clamp(min=MIN_PROJECTION_DEPTH_M)
     h, w = crop_hw
     scale = torch.tensor([focal_px / w, focal_px / h], dtype=p.dtype, device=p.device)
-    return p[..., :2] / z * scale
+    return (p[..., :2] / z * scale).clamp(-MAX_ABS_CROP_COORD, MAX_ABS_CROP_COORD)
 
 
 def translation_in_camera(cam: torch.Tensor, crop_K: torch.Tensor, focal_px: float,
