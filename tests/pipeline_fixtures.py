@@ -32,7 +32,15 @@ def fallback_config() -> RuntimeConfig:
     """cpu-2core with the LiDAR-cluster and IR warm-region detectors on every frame, whatever learned
     detector is installed: the primary is ``caller``, and without caller boxes the fallbacks run."""
     config = load_runtime_config("cpu-2core")
-    return dataclasses.replace(config, detector=dataclasses.replace(config.detector, kind="caller"))
+    detector = dataclasses.replace(config.detector, kind="caller", fallbacks=("lidar_cluster", "ir_warm"))
+    return dataclasses.replace(config, detector=detector)
+
+
+def learned_primary_config() -> RuntimeConfig:
+    """cpu-2core with the learned detector as primary and both cheap detectors as fallbacks."""
+    config = load_runtime_config("cpu-2core")
+    detector = dataclasses.replace(config.detector, kind="onnx", fallbacks=("lidar_cluster", "ir_warm"))
+    return dataclasses.replace(config, detector=detector)
 
 
 def rendered_recording(tmp_path_factory) -> Path:

@@ -24,7 +24,7 @@ from edgemesh.runtime.sources import RecordingSource
 from edgemesh.vision.crop import crop_box_from_xyxy, crop_intrinsics
 from edgemesh.vision.lidar_projection import project_lidar_to_depth, project_points
 from edgemesh_export.model.camera import translation_in_camera
-from pipeline_fixtures import models, rendered_recording
+from pipeline_fixtures import learned_primary_config, models, rendered_recording
 
 
 @pytest.fixture(scope="module")
@@ -116,13 +116,13 @@ def test_primary_runs_when_due_and_fallbacks_between_and_when_its_sensor_is_miss
     assert stage.plan(no_lidar, None, primary_due=True) == ["ir_warm"]
     assert stage.plan(frame, np.zeros((1, 4)), primary_due=True) == ["caller", "lidar_cluster"]
     assert stage.notes == []
-    onnx = DetectionStage(config.detector, recording.calibration, config.mesh, 4, config.inference)
+    onnx = DetectionStage(learned_primary_config().detector, recording.calibration, config.mesh, 4, config.inference)
     assert onnx.primary is None and any("unavailable" in n for n in onnx.notes)
     assert onnx.plan(frame, None, primary_due=True) == ["lidar_cluster", "ir_warm"]
 
 
 def test_ir_boxes_move_into_rgb_at_the_lidar_depth_and_people_get_ir_boxes(recording):
-    config = load_runtime_config("cpu-2core")
+    config = learned_primary_config()
     stage = DetectionStage(config.detector, recording.calibration, config.mesh, 4, config.inference)
     frame = recording[0]
     views = _views(recording.calibration)
