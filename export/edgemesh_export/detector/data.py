@@ -28,13 +28,12 @@ from tqdm import tqdm
 
 from edgemesh.detect.learned_input import DetectorInputSpec
 from edgemesh_export.world.posture import POSTURES
-from edgemesh_export.world.render_mesh import render_topology
+from edgemesh_export.world.jobs import job_seed, split_counts, worker_state
 from edgemesh_export.world.rig import calibration_dict, default_rig
 from edgemesh_export.world.scene_sampler import SceneConfig, sample_rig_pose, sample_scene
 
 from .frames import render_detector_frame
 
-SPLIT_CODES = {"train": 0, "val": 1, "test": 2}
 TEST_SPLIT_SEED = 9_100_017  # the held-out frames' fixed entropy (split code 2: never a training stream)
 POSTURE_GROUPS: dict[str, tuple[str, ...]] = {
     "standing": ("standing", "walking", "arms_raised"),
@@ -61,9 +60,7 @@ class DetectorDataConfig:
     progress: bool = True
 
     def split_counts(self) -> dict[str, int]:
-        test = int(round(self.frames * self.test_fraction))
-        val = int(round(self.frames * self.val_fraction))
-        return {"train": self.frames - val - test, "val": val, "test": test}
+        return split_counts(self.frames, self.val_fraction, self.test_fraction)
 
     @property
     def max_people(self) -> int:
@@ -74,17 +71,11 @@ _WORKER: dict = {}
 
 
 def _init_worker(config: DetectorDataConfig) -> None:
-    from edgemesh.body import load_body_model
-
-    _WORKER["model"] = load_body_model()
-    _WORKER["rig"] = default_rig(config.beams, config.azimuth_steps)
-    _WORKER["config"] = config
-    _WORKER["topology"] = None if config.render_faces is None else render_topology(_WORKER["model"], config.render_faces)
+    _WORKER.update(worker_state(config))
 
 
 def frame_seed(split: str, index: int, seed: int) -> np.random.SeedSequence:
-    return np.random.SeedSequence(entropy=TEST_SPLIT_SEED if split == "test" else seed,
-                                  spawn_key=(SPLIT_CODES[split], index))
+    return job_seed(split, index, seed, TEST_SPLIT_SEED)
 
 
 def make_frame(job: tuple[str, int]) -> dict[str, np.ndarray]:

@@ -26,12 +26,12 @@ from edgemesh.vision.normalise import DEFAULT_NORMALISATION
 from edgemesh_export.world import groundtruth
 from edgemesh_export.world.lidar_scan import scan_lidar
 from edgemesh_export.world.posture import POSTURES
+from edgemesh_export.world.jobs import job_seed, split_counts, worker_state
 from edgemesh_export.world.render_mesh import render_topology
 from edgemesh_export.world.rig import calibration_dict, default_rig
 from edgemesh_export.world.sample_crops import CropConfig, person_sample
 from edgemesh_export.world.scene_sampler import SceneConfig, sample_rig_pose, sample_scene
 
-SPLIT_CODES = {"train": 0, "val": 1, "test": 2}
 LIDAR_SECTOR_MARGIN_DEG = 12.0  # the sample scan covers the RGB field of view plus this on each side
 TEST_SPLIT_SEED = 7_000_003  # the held-out split's fixed seed (never a training stream: split code 2)
 ARRAY_KEYS = (
@@ -58,21 +58,14 @@ class SamplesConfig:
     progress: bool = True
 
     def split_counts(self) -> dict[str, int]:
-        test = int(round(self.count * self.test_fraction))
-        val = int(round(self.count * self.val_fraction))
-        return {"train": self.count - val - test, "val": val, "test": test}
+        return split_counts(self.count, self.val_fraction, self.test_fraction)
 
 
 _WORKER: dict = {}
 
 
 def _init_worker(config: SamplesConfig) -> None:
-    from edgemesh.body import load_body_model
-
-    _WORKER["model"] = load_body_model()
-    _WORKER["rig"] = default_rig(config.beams, config.azimuth_steps)
-    _WORKER["config"] = config
-    _WORKER["topology"] = None if config.render_faces is None else render_topology(_WORKER["model"], config.render_faces)
+    _WORKER.update(worker_state(config))
 
 
 def _init_pool_worker(config: SamplesConfig) -> None:
@@ -83,8 +76,7 @@ def _init_pool_worker(config: SamplesConfig) -> None:
 
 
 def scene_seed(split: str, index: int, seed: int) -> np.random.SeedSequence:
-    entropy = TEST_SPLIT_SEED if split == "test" else seed
-    return np.random.SeedSequence(entropy=entropy, spawn_key=(SPLIT_CODES[split], index))
+    return job_seed(split, index, seed, TEST_SPLIT_SEED)
 
 
 def scene_samples(job: tuple[str, int]) -> list[dict]:
