@@ -59,6 +59,20 @@ def test_lidar_refinement_slides_along_the_ray_to_the_lidar_depth():
     np.testing.assert_array_equal(out[1:], transl[1:])
 
 
+def test_an_implausibly_far_image_depth_yields_to_lidar_or_is_pulled_in():
+    rng = np.random.default_rng(2)
+    joints = rng.normal(0, 0.3, (3, 24, 3))
+    transl = np.array([[0.5, 0.2, 90.0], [-1.0, 0.3, 90.0], [0.2, 0.1, 30.0]])
+    params = MeshParams(lidar_surface_offset_m=0.1, lidar_refine_max_ratio=3.0, max_image_depth_m=40.0)
+    lidar = np.array([7.9, np.nan, 2.0])  # 0: LiDAR wins though 11x nearer; 1: no LiDAR; 2: plausible, occluder
+    out, refined = refine_with_depth(transl, joints, lidar, params)
+    assert refined.tolist() == [True, False, False]
+    before, after = joints.mean(1) + transl, joints.mean(1) + out
+    assert after[0, 2] == pytest.approx(8.0) and after[1, 2] == pytest.approx(40.0)
+    np.testing.assert_allclose(after[:2, :2] / after[:2, 2:], before[:2, :2] / before[:2, 2:])  # along the ray
+    np.testing.assert_array_equal(out[2], transl[2])
+
+
 def test_lidar_depth_and_person_crop_equal_the_training_crops_path(recording):
     frame, calib = recording[0], recording.calibration
     view = calib.rgb_view()

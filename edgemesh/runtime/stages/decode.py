@@ -43,17 +43,23 @@ def cam_crop_to_full(pred_cam: np.ndarray, crop_K: np.ndarray, focal_px: float, 
 def refine_with_depth(transl: np.ndarray, joints_body: np.ndarray, depth_m: np.ndarray,
                       params: MeshParams) -> tuple[np.ndarray, np.ndarray]:
     """Slide each body (B) along the ray through its joint centroid so the centroid's depth becomes
-    ``depth_m + lidar_surface_offset_m`` (blended by ``lidar_refine_weight``). transl (B,3),
+    ``depth_m + lidar_surface_offset_m`` (blended by ``lidar_refine_weight``); an image depth beyond
+    ``max_image_depth_m`` takes LiDAR's depth whatever the ratio, or without LiDAR is pulled in to
+    ``max_image_depth_m``. transl (B,3),
     joints_body (B,24,3) without translation, depth_m (B,) NaN = none -> (transl (B,3), refined (B,) bool)."""
     centre_body = joints_body.mean(axis=1).astype(np.float64)  # (B, 3)
     centre = centre_body + transl
     target = np.asarray(depth_m, np.float64) + params.lidar_surface_offset_m
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = target / centre[:, 2]
-    ok = np.isfinite(ratio) & (centre[:, 2] > 0) & (ratio > 1 / params.lidar_refine_max_ratio) & (
-        ratio < params.lidar_refine_max_ratio)
+    in_front = centre[:, 2] > 0
+    implausible = in_front & (centre[:, 2] > params.max_image_depth_m)  # an image estimate LiDAR should overrule
+    agrees = (ratio > 1 / params.lidar_refine_max_ratio) & (ratio < params.lidar_refine_max_ratio)
+    ok = np.isfinite(ratio) & (target > 0) & in_front & (agrees | implausible)
     scale = np.where(ok, 1.0 + params.lidar_refine_weight * (ratio - 1.0), 1.0)
-    return centre * scale[:, None] - centre_body, ok
+    with np.errstate(divide="ignore", invalid="ignore"):
+        pull_in = np.where(implausible & ~ok, params.max_image_depth_m / centre[:, 2], 1.0)
+    return centre * (scale * pull_in)[:, None] - centre_body, ok
 
 
 @dataclass(frozen=True)

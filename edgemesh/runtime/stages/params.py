@@ -24,6 +24,9 @@ class MeshParams:
     lidar_refine_max_ratio: float = param(
         3.0, "a LiDAR depth further than this factor from the image estimate belongs to something else "
              "(an occluder): no refinement", lo=1.0, lo_open=True)
+    max_image_depth_m: float = param(
+        40.0, "an image-only depth beyond this is implausible for the rig: LiDAR's depth then wins whatever "
+              "the ratio, and without LiDAR the body is pulled in to this depth along its ray", lo=1.0)
     box_core_fraction: float = param(
         0.5, "central fraction of a box whose LiDAR returns give its depth when no LiDAR cluster matched: "
              "lower avoids the background, finds fewer returns", lo=0.05, hi=1.0)
