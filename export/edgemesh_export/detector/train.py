@@ -18,6 +18,7 @@ from torch.utils.data import DataLoader
 from tqdm import tqdm
 
 from edgemesh.vision.normalise import DEFAULT_NORMALISATION
+from edgemesh_export.checkpoint_io import load_typed, save_atomic
 from edgemesh_export.train.sampling import modality_dropout
 from edgemesh_export.train.schedule import learning_rate
 
@@ -44,22 +45,10 @@ def checkpoint_dict(model: CenterNetDetector, cfg: DetectorTrainConfig, metrics:
 
 def load_detector(path: str | Path) -> tuple[CenterNetDetector, dict[str, Any]]:
     """Rebuild the model (eval mode) from ``ckpt.pt``; returns (model, checkpoint dict)."""
-    path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"detector checkpoint: expected a file at {path} (train with `edgemesh detector train`)")
-    ckpt = torch.load(path, map_location="cpu", weights_only=True)
-    if not isinstance(ckpt, dict) or ckpt.get("format") != CHECKPOINT_FORMAT:
-        got = ckpt.get("format") if isinstance(ckpt, dict) else type(ckpt).__name__
-        raise ValueError(f"{path}: expected checkpoint format {CHECKPOINT_FORMAT!r}, got {got!r}")
+    ckpt = load_typed(path, CHECKPOINT_FORMAT, "train one with `edgemesh detector train`")
     model = CenterNetDetector(DetectorNetConfig.from_dict(ckpt["model_config"]))
     model.load_state_dict(ckpt["state_dict"])
     return model.eval(), ckpt
-
-
-def _save(path: Path, obj: dict) -> None:
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    torch.save(obj, tmp)
-    tmp.replace(path)
 
 
 @torch.no_grad()
@@ -147,8 +136,8 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
         row["elapsed_s"] = round(elapsed, 1)
         metrics.append(row)
         tqdm.write(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in row.items()))
-        _save(out / CKPT_FILE, checkpoint_dict(model, cfg, metrics, command, elapsed, meta))
-        _save(out / STATE_FILE, {"model": model.state_dict(), "opt": opt.state_dict(), "epoch": epoch,
+        save_atomic(out / CKPT_FILE, checkpoint_dict(model, cfg, metrics, command, elapsed, meta))
+        save_atomic(out / STATE_FILE, {"model": model.state_dict(), "opt": opt.state_dict(), "epoch": epoch,
                                  "metrics": metrics, "elapsed_s": elapsed, "config": cfg.to_dict()})
         if out_of_time:
             tqdm.write(f"stopped after {elapsed / 60:.1f} min (max_minutes {cfg.max_minutes})")

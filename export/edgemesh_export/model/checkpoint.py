@@ -11,9 +11,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import torch
 
 from edgemesh.vision.normalise import Normalisation
+from edgemesh_export.checkpoint_io import load_typed, save_atomic
 
 from .config import ModelConfig
 from .network import MultimodalHMR, build_model
@@ -45,22 +45,12 @@ def checkpoint_dict(model: MultimodalHMR, *, body_model_identity: str, normalisa
 
 def save_checkpoint(path: str | Path, ckpt: dict[str, Any]) -> None:
     """Write atomically (temp file then rename) so an interrupted save never leaves half a file."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    torch.save(ckpt, tmp)
-    tmp.replace(path)
+    save_atomic(path, ckpt)
 
 
 def read_checkpoint(path: str | Path) -> dict[str, Any]:
     """Load with ``weights_only=True`` and check the format and keys."""
-    path = Path(path)
-    if not path.exists():
-        raise FileNotFoundError(f"checkpoint: expected a file at {path} (train one with `edgemesh train CONFIG`)")
-    ckpt = torch.load(path, map_location="cpu", weights_only=True)
-    if not isinstance(ckpt, dict) or ckpt.get("format") != CHECKPOINT_FORMAT:
-        got = ckpt.get("format") if isinstance(ckpt, dict) else type(ckpt).__name__
-        raise ValueError(f"{path}: expected checkpoint format {CHECKPOINT_FORMAT!r}, got {got!r}")
+    ckpt = load_typed(path, CHECKPOINT_FORMAT, "train one with `edgemesh train CONFIG`")
     missing = [k for k in REQUIRED_KEYS if k not in ckpt]
     if missing:
         raise ValueError(f"{path}: expected keys {list(REQUIRED_KEYS)}, missing {missing}")
