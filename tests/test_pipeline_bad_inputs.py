@@ -18,18 +18,7 @@ from edgemesh.runtime.budget import BudgetParams
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.config import load_runtime_config
 from edgemesh.runtime.pipeline import Pipeline
-from edgemesh.runtime.sources import RecordingSource
-from pipeline_fixtures import fallback_config, match_ground_truth, models, rendered_recording, replay_index, replayed
-
-
-@pytest.fixture(scope="module")
-def recording(tmp_path_factory) -> RecordingSource:
-    return RecordingSource(rendered_recording(tmp_path_factory))
-
-
-@pytest.fixture(scope="module")
-def graphs(tmp_path_factory):
-    return models(tmp_path_factory)
+from pipeline_fixtures import fallback_config, match_ground_truth, replay_index, replayed
 
 
 def make(recording, graphs, config=None, calibration=None) -> Pipeline:

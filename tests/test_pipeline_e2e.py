@@ -15,7 +15,6 @@ import dataclasses
 import json
 
 import numpy as np
-import pytest
 import yaml
 
 from edgemesh import EdgeMesh
@@ -24,22 +23,11 @@ from edgemesh.modality import Modality
 from edgemesh.runtime.config import load_runtime_config
 from edgemesh.runtime.pipeline import Pipeline
 from edgemesh.runtime.results import read_jsonl
-from edgemesh.runtime.sources import RecordingSource
-from pipeline_fixtures import fallback_config, match_ground_truth, models, rendered_recording, replay_index, replayed
+from pipeline_fixtures import fallback_config, match_ground_truth, replay_index, replayed
 
 PELVIS_BOUND_M = 0.5
 MPJPE_BOUND_M = 1.0
 ALL = (Modality.RGB, Modality.LIDAR, Modality.IR)
-
-
-@pytest.fixture(scope="module")
-def recording(tmp_path_factory) -> RecordingSource:
-    return RecordingSource(rendered_recording(tmp_path_factory))
-
-
-@pytest.fixture(scope="module")
-def graphs(tmp_path_factory):
-    return models(tmp_path_factory)
 
 
 def pipeline(recording, graphs, config=None, **kw) -> Pipeline:

@@ -18,15 +18,9 @@ from edgemesh.runtime.inputs import SkipRecord
 from edgemesh.runtime.outputs import LABEL_BGR, VideoSink, overlay_image, timeline_image
 from edgemesh.runtime.pipeline import Pipeline
 from edgemesh.runtime.results import FrameResult, PersonResult
-from edgemesh.runtime.sources import RecordingSource
 from edgemesh.runtime.triage import TriageBook, reason_key
 from edgemesh.track.tracker import TrackerParams
-from pipeline_fixtures import fallback_config, models, rendered_recording
-
-
-@pytest.fixture(scope="module")
-def recording(tmp_path_factory) -> RecordingSource:
-    return RecordingSource(rendered_recording(tmp_path_factory))
+from pipeline_fixtures import fallback_config, models
 
 
 @pytest.fixture(scope="module")

@@ -24,12 +24,7 @@ from edgemesh.runtime.sources import RecordingSource
 from edgemesh.vision.crop import crop_box_from_xyxy, crop_intrinsics
 from edgemesh.vision.lidar_projection import project_lidar_to_depth, project_points
 from edgemesh_export.model.camera import translation_in_camera
-from pipeline_fixtures import learned_primary_config, models, rendered_recording
-
-
-@pytest.fixture(scope="module")
-def recording(tmp_path_factory) -> RecordingSource:
-    return RecordingSource(rendered_recording(tmp_path_factory))
+from pipeline_fixtures import learned_primary_config, models
 
 
 def test_cam_crop_to_full_equals_the_training_side_translation():
