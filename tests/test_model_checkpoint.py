@@ -59,15 +59,18 @@ def test_checkpoint_validation(tmp_path):
         load_checkpoint(tmp_path / "missing.pt")
 
 
-def test_separate_embedding_starts_as_the_shared_checkpoint(tmp_path):
+@pytest.mark.parametrize("stem", ["linear", "conv"])
+def test_separate_embedding_starts_as_the_shared_checkpoint(tmp_path, stem):
     torch.manual_seed(0)
-    shared = build_model(model_config(**MICRO_MODEL)).eval()
-    with torch.no_grad():  # non-trivial adapters
+    micro = {**MICRO_MODEL, "stem": stem}
+    shared = build_model(model_config(**micro)).eval()
+    with torch.no_grad():  # non-trivial adapters (a conv stem's zero padding would see a bias)
         for adapter in shared.embed.adapters.values():
             adapter.weight.normal_()
-            adapter.bias.normal_()
+            if stem == "linear":
+                adapter.bias.normal_()
     path = _save(shared, tmp_path / "shared.pt")
-    separate = build_model(model_config(**MICRO_MODEL, patch_embed="separate")).eval()
+    separate = build_model(model_config(**micro, patch_embed="separate")).eval()
     report = init_from_checkpoint(separate, path)
     assert report["left"] == []
     x = _inputs()

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 import torch
 
+from edgemesh.errors import ConfigError
 from edgemesh_export.model.attention import EncoderBlock
 from edgemesh_export.model.network import build_model
 from edgemesh_export.model.sizes import SIZES, model_config
@@ -27,9 +28,10 @@ def _inputs(cfg, batch: int, seed: int = 1) -> dict[str, torch.Tensor]:
             "ir": torch.randn(batch, 1, h, w, generator=g)}
 
 
+@pytest.mark.parametrize("stem", ["linear", "conv"])
 @pytest.mark.parametrize("patch_embed", ["shared", "separate"])
-def test_output_shapes_and_keys(patch_embed):
-    model = _micro(patch_embed=patch_embed)
+def test_output_shapes_and_keys(patch_embed, stem):
+    model = _micro(patch_embed=patch_embed, stem=stem)
     x = _inputs(model.cfg, 3)
     presence = torch.tensor([[True, True, True], [True, False, False], [False, True, True]])
     with torch.no_grad():
@@ -53,6 +55,16 @@ def test_tiny_size_shapes():
         out = model(**x, presence=torch.tensor([[True, False, True]]))
     assert out["pred_rotmat"].shape == (1, 24, 3, 3)
     assert model.cfg.tokens_per_modality == 48
+
+
+def test_conv_stem_gives_the_patch_grid_and_checks_its_stride():
+    model = build_model(model_config("tiny", stem="conv")).eval()
+    tokens = model.embed(torch.zeros(2, 2, 128, 96), "lidar")
+    assert tokens.shape == (2, 48, 192)
+    with pytest.raises(ConfigError, match="expected patch 8"):
+        model_config("tiny", stem="conv", stem_channels=[24, 48])
+    with pytest.raises(ConfigError, match="stem: expected one of"):
+        model_config("tiny", stem="resnet")
 
 
 def test_absent_modality_values_do_not_change_output():

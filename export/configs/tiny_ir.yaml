@@ -2,18 +2,18 @@
 # trainable from the start (no frozen phase: there is no pretrained head to protect).
 # Train: edgemesh train export/configs/tiny_ir.yaml --out runs/tiny_ir
 data_dir: data/samples_tiny  # `edgemesh world samples --out data/samples_tiny ...`; override with --data
-model: {size: tiny}
+model: {size: tiny, stem: conv}  # conv stem: see ModelConfig.stem and TRAINING.md
 seed: 0
-threads: 2
+threads: 1  # 1 thread per run: two runs share the 2 cores (OpenMP spin-waits make 2 threads slower)
 batch_size: 32
 phase1_epochs: 0
-phase2_epochs: 6  # ~4.5 min per epoch of 18k samples at batch 32 on 2 idle cores (0.48 s per step)
-lr: 2.0e-4  # 5e-4 oscillated on a 16-sample overfit, 2e-4 fell steadily
-lr_phase2: 2.0e-4
+phase2_epochs: 3  # ~560 steps per epoch of 18k samples, ~1.5 s per step on one core
+lr: 5.0e-4  # 2e-4 left a 400-step run at the mean-body plateau (see TRAINING.md)
+lr_phase2: 5.0e-4
 weight_decay: 1.0e-4
 warmup_steps: 200
 modality_dropout_p: 0.4  # no effect with one modality: it is never dropped
 modalities: [ir]
-# HMR 2.0's loss weights (its ratios). Per-sample sums averaged over the batch; scale 1.
-loss: {keypoints_3d: 0.05, keypoints_2d: 0.01, global_orient: 0.001, body_pose: 0.001, betas: 0.0005,
-       adversarial: 0.0005, scale: 1.0}
+# Per-sample sums averaged over the batch; scale 1.
+loss: {keypoints_3d: 0.05, keypoints_2d: 0.01, global_orient: 0.01, body_pose: 0.01, betas: 0.005,
+       adversarial: 0.0005, scale: 1.0}  # HMR 2.0's, rotation and betas x10 (export/configs/default/rgb.yaml)

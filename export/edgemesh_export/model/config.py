@@ -12,6 +12,7 @@ from edgemesh.modality import MODALITIES
 # Input channels per modality in canonical order: RGB 3, LiDAR depth + validity mask 2, IR 1.
 MODALITY_CHANNELS: dict[str, int] = {"rgb": 3, "lidar": 2, "ir": 1}
 PATCH_EMBED_KINDS = ("shared", "separate")
+STEM_KINDS = ("linear", "conv")
 
 
 @dataclass(frozen=True)
@@ -29,6 +30,10 @@ class ModelConfig:
     patch_padding: int = 0  # patch conv padding (ViTPose/HMR 2.0 uses 2 at 256x192; same token count)
     patch_embed: str = "shared"  # "shared": 1x1 channel adapters + one patch conv; "separate": one per modality
     embed_channels: int = 3  # common channel count the shared patch conv sees (3 = RGB, so RGB weights map)
+    # "linear": one patch conv (ViT, HMR 2.0); "conv": 3x3 stride-2 convs to the patch stride (Xiao et al.
+    # 2021, "Early convolutions help transformers see better"): trains faster from scratch, same tokens.
+    stem: str = "linear"
+    stem_channels: tuple[int, ...] = (24, 48, 96)  # conv stem widths before the last conv to dim
     dim: int = 192  # encoder token width
     depth: int = 4  # fusion transformer blocks
     heads: int = 3  # encoder attention heads
@@ -53,6 +58,12 @@ class ModelConfig:
             raise ConfigError(f"crop_hw: expected multiples of patch {self.patch}, got {self.crop_hw}")
         if self.patch_embed not in PATCH_EMBED_KINDS:
             raise ConfigError(f"patch_embed: expected one of {PATCH_EMBED_KINDS}, got {self.patch_embed!r}")
+        if self.stem not in STEM_KINDS:
+            raise ConfigError(f"stem: expected one of {STEM_KINDS}, got {self.stem!r}")
+        if self.stem == "conv" and (self.patch != 2 ** (len(self.stem_channels) + 1) or self.patch_padding):
+            raise ConfigError(f"stem conv: expected patch {2 ** (len(self.stem_channels) + 1)} (one stride-2 conv "
+                              f"per stem channel plus one) and patch_padding 0, got patch {self.patch}, "
+                              f"padding {self.patch_padding}")
         if self.dim % self.heads:
             raise ConfigError(f"dim: expected a multiple of heads {self.heads}, got {self.dim}")
         if tuple(self.modalities) != tuple(m.value for m in MODALITIES):
@@ -85,5 +96,5 @@ class ModelConfig:
         unknown = sorted(set(d) - set(known))
         if unknown:
             raise ConfigError(f"model config: unknown keys {unknown}; expected some of {sorted(known)}")
-        tuple_keys = {"crop_hw", "mean_cam", "modalities"}
+        tuple_keys = {"crop_hw", "mean_cam", "modalities", "stem_channels"}
         return cls(**{k: tuple(v) if k in tuple_keys else v for k, v in d.items()})

@@ -9,6 +9,11 @@ other modalities start from the same filters. This was chosen over zero-padding 
 a common count because zero-padding would let IR/LiDAR use only the first one or two RGB
 filter planes. ``separate`` gives every modality its own patch conv.
 
+``stem="conv"`` replaces the single patch conv by 3x3 stride-2 convs (GroupNorm, GELU) down
+to the patch stride, the last one to ``dim`` (Xiao et al. 2021): the same token grid, but a
+ViT this small learns far faster from scratch on CPU. Shared: adapters then one stem;
+separate: one stem per modality.
+
 The adapter and the shared conv are both linear, so the forward pass runs their composition
 as one conv on the raw channels (no full-resolution intermediate: about a quarter of a CPU
 training step otherwise). With ``patch_padding`` > 0 the padding is applied to the raw
@@ -37,22 +42,54 @@ def _adapter_init(conv: nn.Conv2d, modality: str) -> None:
             conv.weight[:, 0] = 1.0
 
 
+def conv_stem(in_channels: int, widths: tuple[int, ...], dim: int) -> nn.Sequential:
+    """3x3 stride-2 conv, GroupNorm, GELU per width, then a 3x3 stride-2 conv to ``dim``:
+    (B, in, H, W) -> (B, dim, H / 2^(len + 1), W / 2^(len + 1))."""
+    layers: list[nn.Module] = []
+    c = in_channels
+    for w in widths:
+        layers += [nn.Conv2d(c, w, 3, stride=2, padding=1), nn.GroupNorm(min(8, w), w), nn.GELU()]
+        c = w
+    layers.append(nn.Conv2d(c, dim, 3, stride=2, padding=1))
+    return nn.Sequential(*layers)
+
+
+def compose_adapter(adapter: nn.Conv2d, conv_weight: torch.Tensor, conv_bias: torch.Tensor
+                    ) -> tuple[torch.Tensor, torch.Tensor]:
+    """A 1x1 adapter (E, C_m) then a conv (D, E, k, k) as one conv: (D, C_m, k, k), (D,)."""
+    a_w = adapter.weight[:, :, 0, 0]  # (E, C_m)
+    # d: output channel, e: common channel, c: modality channel, h/w: kernel
+    weight = torch.einsum("dehw,ec->dchw", conv_weight, a_w)
+    return weight, conv_bias + torch.einsum("dehw,e->d", conv_weight, adapter.bias)
+
+
 class ModalityPatchEmbed(nn.Module):
     """Images of one modality (B, C_m, H, W) -> tokens (B, N, dim) with position and modality."""
 
     def __init__(self, cfg: ModelConfig) -> None:
         super().__init__()
         self.shared = cfg.patch_embed == "shared"
+        self.conv_stem = cfg.stem == "conv"
         conv = dict(kernel_size=cfg.patch, stride=cfg.patch, padding=cfg.patch_padding)
+
+        def make(in_channels: int) -> nn.Module:
+            if self.conv_stem:
+                return conv_stem(in_channels, cfg.stem_channels, cfg.dim)
+            return nn.Conv2d(in_channels, cfg.dim, **conv)
+
         if self.shared:
             self.adapters = nn.ModuleDict(
                 {m: nn.Conv2d(MODALITY_CHANNELS[m], cfg.embed_channels, 1) for m in cfg.modalities})
             for m, adapter in self.adapters.items():
                 _adapter_init(adapter, m)
-            self.proj = nn.Conv2d(cfg.embed_channels, cfg.dim, **conv)
+            if self.conv_stem:
+                self.stem = make(cfg.embed_channels)
+            else:
+                self.proj = make(cfg.embed_channels)
+        elif self.conv_stem:
+            self.stems = nn.ModuleDict({m: make(MODALITY_CHANNELS[m]) for m in cfg.modalities})
         else:
-            self.projs = nn.ModuleDict(
-                {m: nn.Conv2d(MODALITY_CHANNELS[m], cfg.dim, **conv) for m in cfg.modalities})
+            self.projs = nn.ModuleDict({m: make(MODALITY_CHANNELS[m]) for m in cfg.modalities})
         self.stride, self.padding = cfg.patch, cfg.patch_padding
         self.index = {m: i for i, m in enumerate(cfg.modalities)}
         self.pos_embed = nn.Parameter(torch.zeros(1, cfg.tokens_per_modality, cfg.dim))
@@ -61,17 +98,16 @@ class ModalityPatchEmbed(nn.Module):
         nn.init.trunc_normal_(self.modality_embed, std=0.02)
 
     def composed_conv(self, modality: str) -> tuple[torch.Tensor, torch.Tensor]:
-        """Adapter (E, C_m, 1, 1) then patch conv (D, E, p, p) as one conv: (D, C_m, p, p), (D,)."""
-        adapter = self.adapters[modality]
-        a_w = adapter.weight[:, :, 0, 0]  # (E, C_m)
-        # d: token channel, e: common channel, c: modality channel, h/w: kernel
-        weight = torch.einsum("dehw,ec->dchw", self.proj.weight, a_w)
-        bias = self.proj.bias + torch.einsum("dehw,e->d", self.proj.weight, adapter.bias)
-        return weight, bias
+        """Adapter then the first (linear stem: only) patch conv as one conv: (D, C_m, k, k), (D,)."""
+        first = self.stem[0] if self.conv_stem else self.proj
+        return compose_adapter(self.adapters[modality], first.weight, first.bias)
 
     def forward(self, image: torch.Tensor, modality: str) -> torch.Tensor:
         """(B, C_m, H, W) normalised image -> (B, N, dim)."""
-        if self.shared:
+        if self.conv_stem:
+            stem = self.stem if self.shared else self.stems[modality]
+            x = stem(self.adapters[modality](image) if self.shared else image)
+        elif self.shared:
             weight, bias = self.composed_conv(modality)
             x = F.conv2d(image, weight, bias, stride=self.stride, padding=self.padding)
         else:
