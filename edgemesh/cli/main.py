@@ -18,6 +18,7 @@ SUBCOMMAND_MODULES: tuple[tuple[str, bool], ...] = (
     ("edgemesh.cli.alertness", False),
     ("edgemesh.cli.run", False),
     ("edgemesh_export.cli.world", True),
+    ("edgemesh_export.cli.label", True),
     ("edgemesh_export.cli.train", True),
     ("edgemesh_export.cli.eval", True),
     ("edgemesh_export.cli.export", True),
