@@ -15,9 +15,11 @@ from edgemesh.detect.camera import CameraView
 from edgemesh.detect.ir_warm import IrWarmDetector, IrWarmParams
 from edgemesh.detect.lidar_cluster import LidarClusterDetector
 from edgemesh.modality import Modality
+from perf_helpers import perf_config, stage_budget
 
-LIDAR_MEDIAN_S = 0.040  # budget per 128-beam sweep (measured 14-26 ms on 2 shared cores): under half a 10 FPS frame
-IR_MEDIAN_S = 0.010  # budget for one 640x512 IR image
+# Budgets: the profile's budget.stages.detect_lidar_cluster_ms / detect_ir_warm_ms, x NOISE_MARGIN.
+LIDAR_BUDGET = stage_budget(perf_config(), "detect_lidar_cluster_ms")
+IR_BUDGET = stage_budget(perf_config(), "detect_ir_warm_ms")
 SENSOR_HEIGHT_M = 0.6
 T_LIDAR_TO_CAM = np.array([[0, -1, 0, 0], [0, 0, -1, 0.5], [1, 0, 0, 0], [0, 0, 0, 1]], np.float64)
 
@@ -56,7 +58,8 @@ def test_lidar_cluster_128_beam_sweep(benchmark, view):
         return
     median_s = benchmark.stats.stats.median
     print(f"\nLiDAR clustering, {points.shape[0]} points: median {median_s * 1e3:.2f} ms, {len(det)} people")
-    assert median_s < LIDAR_MEDIAN_S, f"expected median < {LIDAR_MEDIAN_S * 1e3:.0f} ms, got {median_s * 1e3:.2f} ms"
+    assert median_s * 1e3 < LIDAR_BUDGET.limit, (f"expected median < {LIDAR_BUDGET.limit:.0f} ms "
+                                                 f"({LIDAR_BUDGET.source} x margin), got {median_s * 1e3:.2f} ms")
 
 
 def test_ir_warm_640x512(benchmark):
@@ -71,4 +74,5 @@ def test_ir_warm_640x512(benchmark):
         return
     median_s = benchmark.stats.stats.median
     print(f"\nIR warm regions, 640x512 uint16: median {median_s * 1e3:.2f} ms")
-    assert median_s < IR_MEDIAN_S, f"expected median < {IR_MEDIAN_S * 1e3:.0f} ms, got {median_s * 1e3:.2f} ms"
+    assert median_s * 1e3 < IR_BUDGET.limit, (f"expected median < {IR_BUDGET.limit:.0f} ms "
+                                              f"({IR_BUDGET.source} x margin), got {median_s * 1e3:.2f} ms")

@@ -16,9 +16,10 @@ import numpy as np
 import pytest
 
 from edgemesh.runtime.config import load_runtime_config
+from perf_helpers import perf_config, stage_budget
 
 MODEL_DIR = Path(__file__).resolve().parents[1] / "edgemesh" / "models" / "detector"
-INT8_MEDIAN_S = 0.008  # issue 9: at most 8 ms per frame with INT8 on the 2-core CPU
+INT8_BUDGET = stage_budget(perf_config(), "detect_onnx_ms")  # issue 9: 8 ms per frame with INT8, x NOISE_MARGIN
 
 pytestmark = pytest.mark.skipif(not (MODEL_DIR / "manifest.yaml").is_file(), reason=f"no committed detector in {MODEL_DIR}")
 
@@ -61,4 +62,5 @@ def test_int8_graph_latency(benchmark, frame, subset):
     print(f"\nlearned detector INT8 {subset} at {det.spec.input_hw[1]}x{det.spec.input_hw[0]}: graph median "
           f"{median_s * 1e3:.2f} ms (min {benchmark.stats.stats.min * 1e3:.2f}), whole call median "
           f"{np.median(whole) * 1e3:.2f} ms, {threads} threads")
-    assert median_s <= INT8_MEDIAN_S, f"expected median <= {INT8_MEDIAN_S * 1e3:.0f} ms, got {median_s * 1e3:.2f} ms"
+    assert median_s * 1e3 <= INT8_BUDGET.limit, (f"expected median <= {INT8_BUDGET.limit:.0f} ms "
+                                                 f"({INT8_BUDGET.source} x margin), got {median_s * 1e3:.2f} ms")

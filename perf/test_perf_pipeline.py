@@ -23,12 +23,16 @@ import pytest
 from edgemesh.runtime.config import load_runtime_config
 from edgemesh.runtime.pipeline import DEFAULT_MODELS_DIR, Pipeline
 from edgemesh.runtime.sources import RecordingSource
+from perf_helpers import Budget, perf_config, stage_budget
 
 DEMO = Path(__file__).resolve().parents[1] / "edgemesh" / "data" / "demo"
 MODELS = Path(os.environ.get("EDGEMESH_PERF_MODELS") or DEFAULT_MODELS_DIR)
 FRAMES = 40  # demo frames replayed (the first 40 have every sensor)
 WARMUP = 10  # frames before timing: sessions, caches, tracks confirmed
-TARGET_MS = {1: 1000.0 / 30, 4: 1000.0 / 10}  # median frame time per people count (issue 6)
+# Median frame time per people count: the profile's budget.stages.frame_one_person_ms (30 FPS) and
+# budget.frame_budget_ms (10 FPS for four), x NOISE_MARGIN.
+TARGET = {1: stage_budget(perf_config(), "frame_one_person_ms"),
+          4: Budget(perf_config().budget.frame_budget_ms, "budget.frame_budget_ms")}
 
 pytestmark = pytest.mark.skipif(not (MODELS / "manifest.yaml").is_file(),
                                 reason=f"no export at {MODELS}: set EDGEMESH_PERF_MODELS or run `edgemesh export`")
@@ -77,5 +81,6 @@ def test_frame_loop_on_the_demo(benchmark, people):
           + ", ".join(f"{k} {v:.1f}" for k, v in medians.items()) + " ms (medians)")
     benchmark.pedantic(lambda: pipeline.process(next(frames)), rounds=30, iterations=1)
     assert meshed >= people - 0.5  # the demo shows enough people to mesh this many
-    assert benchmark.stats.stats.median * 1000 <= TARGET_MS[people], (
-        f"median frame {benchmark.stats.stats.median * 1000:.1f} ms > {TARGET_MS[people]:.1f} ms for {people} people")
+    assert benchmark.stats.stats.median * 1000 <= TARGET[people].limit, (
+        f"median frame {benchmark.stats.stats.median * 1000:.1f} ms > {TARGET[people].limit:.1f} ms "
+        f"({TARGET[people].source} x margin) for {people} people")

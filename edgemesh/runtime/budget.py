@@ -25,6 +25,28 @@ Policy = Literal["drop_modality", "detect_less_often", "drop_frames"]
 
 
 @dataclass(frozen=True)
+class StageBudgets:
+    """Per-stage budgets on this profile's machine: ``perf/`` asserts each with a noise margin;
+    ``*_per_person`` figures are multiplied by the people count."""
+
+    frame_one_person_ms: float = param(33.3, "whole frame loop with one person (30 FPS)", lo=0.0, lo_open=True)
+    lidar_projection_ms: float = param(15.0, "one 128-beam sweep into the RGB and IR cameras", lo=0.0, lo_open=True)
+    detect_lidar_cluster_ms: float = param(40.0, "LiDAR ground removal, clustering and gates", lo=0.0, lo_open=True)
+    detect_ir_warm_ms: float = param(10.0, "IR warm-region segmentation", lo=0.0, lo_open=True)
+    detect_fallbacks_ms: float = param(10.0, "the fallback detectors of a frame without the primary", lo=0.0,
+                                       lo_open=True)
+    detect_onnx_ms: float = param(8.0, "one learned / ONNX detector pass at its input size (issue 9: 8 ms INT8)", lo=0.0, lo_open=True)
+    crop_ms_per_person: float = param(2.0, "crops and normalisation of every modality", lo=0.0, lo_open=True)
+    mesh_ms_per_person: float = param(10.0, "the mesh graph at the profile's precision", lo=0.0, lo_open=True)
+    decode_ms_per_person: float = param(0.5, "SMPL decoding, joints only", lo=0.0, lo_open=True)
+    decode_vertices_ms_per_person: float = param(1.5, "SMPL decoding with vertices", lo=0.0, lo_open=True)
+    track_ms: float = param(1.0, "one tracker update for the frame", lo=0.0, lo_open=True)
+    alertness_ms_per_person: float = param(1.0, "one Algorithm 2 update per track", lo=0.0, lo_open=True)
+    max_rss_mb: float = param(400.0, "peak resident memory of `edgemesh run` on the demo", lo=0.0, lo_open=True)
+    cold_start_s: float = param(2.0, "import plus loading every graph, in a fresh process", lo=0.0, lo_open=True)
+
+
+@dataclass(frozen=True)
 class BudgetParams:
     frame_budget_ms: float = param(
         100.0, "target time per frame (100 ms = 10 FPS): lower keeps up with faster streams, sheds work sooner", lo=1.0)
@@ -41,6 +63,7 @@ class BudgetParams:
         ("ir", "lidar"), "modalities given up first to last under drop_modality (never the last present one)")
     max_detect_every_n_frames: int = param(
         16, "ceiling of the detector interval under detect_less_often: higher finds newcomers later", lo=1)
+    stages: StageBudgets = param(StageBudgets, "per-stage budgets, asserted by perf/ with a noise margin")
 
     def __post_init__(self) -> None:
         try:
