@@ -28,11 +28,21 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                         help="'all' or a comma list such as 'rgb,rgb+lidar' (default: every subset of the "
                              "checkpoint's trained modalities)")
     parser.add_argument("--int8", action="store_true", help="also write INT8 graphs (needs --calibration)")
-    parser.add_argument("--calibration", default=None, metavar="N|SAMPLES_DIR",
-                        help="N held-out samples from the checkpoint's training data_dir, or a folder written "
-                             f"by `edgemesh world samples` (at least {limits.min_calibration_samples})")
+    parser.add_argument("--calibration", default=None, metavar="N|SAMPLES_DIR|RECORDING",
+                        help="N held-out samples from the checkpoint's training data_dir, a folder written "
+                             "by `edgemesh world samples`, or an edgemesh recording (docs/recording_format.md: "
+                             "crops cut by the runtime's crop stage, boxes from gt.jsonl or the LiDAR-cluster/IR "
+                             f"detectors); at least {limits.min_calibration_samples}")
     parser.add_argument("--calibration-count", type=int, default=None, metavar="N",
-                        help=f"with a folder: samples to calibrate on (default {limits.default_calibration_samples})")
+                        help="with a folder or recording: samples to calibrate on "
+                             f"(default {limits.default_calibration_samples})")
+    parser.add_argument("--calibration-profile", default="cpu-2core",
+                        help="runtime config whose crop stage and detectors cut a recording's crops")
+    parser.add_argument("--int8-mode", default="static", choices=("static", "dynamic"),
+                        help="static: calibrated QDQ of the fusion blocks (default); dynamic: weights only, "
+                             "blocks and head (docs/int8_findings.md)")
+    parser.add_argument("--no-int8-pre-process", action="store_true",
+                        help="skip onnxruntime's quant_pre_process before quantising (docs/int8_findings.md)")
     parser.add_argument("--calibration-split", default="test", help="held-out split of the folder (default test)")
     parser.add_argument("--calibration-method", default="minmax", choices=CALIBRATION_METHODS)
     parser.add_argument("--activations", default="s8", choices=ACTIVATION_TYPES,
@@ -81,6 +91,8 @@ def run(args: argparse.Namespace) -> int:
             int8=args.int8, calibration=args.calibration, calibration_count=args.calibration_count,
             calibration_split=args.calibration_split, calibration_method=args.calibration_method,
             int8_activation=args.activations, opset=args.opset, body_model=args.body_model,
+            calibration_profile=args.calibration_profile, int8_mode=args.int8_mode,
+            int8_pre_process=not args.no_int8_pre_process,
             overwrite=args.overwrite, measure_latency=not args.no_latency,
             share_weights=not args.no_shared_weights)
         from edgemesh_export.exporter.export import export_checkpoint  # torch from here on

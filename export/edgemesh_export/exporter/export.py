@@ -26,10 +26,11 @@ from edgemesh.runtime.manifest import MANIFEST_FORMAT, write_manifest
 
 from .crops import generated_crops, subset_feed
 from .errors import ExportError
-from .heldout import HeldOut, load_heldout, resolve_calibration
+from .heldout import RECORDING, HeldOut, load_heldout, resolve_calibration
 from .measure import latency_ms, open_session
 from .options import ExportOptions
 from .pack import pack_weights
+from .recording_heldout import load_recording_heldout
 from .source import ExportSource, check_subsets, load_source
 from .targets import TARGETS, Built, ExportContext
 
@@ -120,8 +121,8 @@ def _manifest(ctx: ExportContext, facts: dict[str, Any], graphs: list[Built], co
     raw["check_inputs"] = {"kind": "generated", "seed": opts.limits.parity_seed,
                            "samples": len(next(iter(ctx.check_crops.values())))}
     if ctx.heldout is not None:
-        raw["calibration"] = {**ctx.heldout.describe(), "method": opts.calibration_method,
-                              "activations": opts.int8_activation}
+        raw["calibration"] = {**ctx.heldout.describe(), "int8_mode": opts.int8_mode,
+                              "method": opts.calibration_method, "activations": opts.int8_activation}
     raw["limits"] = dataclasses.asdict(opts.limits) | {"latency_batches": list(opts.limits.latency_batches)}
     raw["created_by"] = {"tool": "edgemesh export", "command": command, "torch": str(torch.__version__),
                          "onnx": str(onnx.__version__), "onnxruntime": str(onnxruntime.__version__),
@@ -142,6 +143,15 @@ def _replace_dir(tmp: Path, target: Path) -> None:
         shutil.rmtree(old, ignore_errors=True)
 
 
+def load_calibration(opts: ExportOptions, source: ExportSource, subsets: tuple[tuple[Modality, ...], ...]) -> HeldOut:
+    """The held-out crops ``--calibration`` names: a samples folder or a recording."""
+    cal = resolve_calibration(opts, source.ckpt)
+    if cal.kind == RECORDING:
+        return load_recording_heldout(cal, subsets, source, opts.calibration_profile, opts.limits)
+    return load_heldout(cal.folder, opts.calibration_split, cal.count, subsets, source.normalisation,
+                        source.cfg.crop_hw, opts.limits)
+
+
 def export_checkpoint(opts: ExportOptions, command: str = "") -> Path:
     """Export ``opts.checkpoint`` into ``opts.output_dir``; returns it. Raises ExportError."""
     source = load_source(opts.checkpoint, opts.body_model)
@@ -154,9 +164,7 @@ def export_checkpoint(opts: ExportOptions, command: str = "") -> Path:
         raise ExportError(f"output {target}: expected a folder, got a file")
     heldout: HeldOut | None = None
     if opts.int8:
-        folder, count = resolve_calibration(opts, source.ckpt)
-        heldout = load_heldout(folder, opts.calibration_split, count, subsets, source.normalisation,
-                               source.cfg.crop_hw, opts.limits)
+        heldout = load_calibration(opts, source, subsets)
     n_check = max(opts.limits.parity_samples, *opts.limits.latency_batches)
     check_crops = generated_crops(n_check, source.cfg.crop_hw, source.normalisation, opts.limits.parity_seed)
     target.parent.mkdir(parents=True, exist_ok=True)

@@ -15,24 +15,33 @@ Activations S8 by default: on this 2-core AVX-512 VNNI machine, single-thread CP
 tiny model's graphs (onnxruntime 1.32) was S8 1.33/1.30/1.25/1.19x faster than FP32 (rgb b1,
 rgb b4, rgb+lidar+ir b1, b4) and U8 1.39/1.32/1.21/1.06x: equal within noise for one modality,
 S8 ahead where the unifier carries more tokens. U8 stays selectable (``--activations u8``).
+
+``mode="dynamic"`` (``ExportOptions.int8_mode``) instead runs ``quantize_dynamic`` on the
+constant-weight MatMuls of the blocks and the head: onnxruntime runs each as one
+``DynamicQuantizeMatMul`` (activation range per run, bias inside), which measured 1.1-1.3x
+faster than the static graph for rgb here and on a par for three modalities
+(docs/int8_findings.md); held-out crops then only score it.
 """
 
 from __future__ import annotations
 
 import logging
+import shutil
 from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 import onnx
 from onnxruntime.quantization import (CalibrationDataReader, CalibrationMethod, QuantFormat, QuantType,
-                                      quant_pre_process, quantize_static)
+                                      quant_pre_process, quantize_dynamic, quantize_static)
 from tqdm import tqdm
 
 from .errors import ExportError
 
 UNIFIER_SCOPES = ("/model/blocks.",)  # node-name prefixes of the fusion transformer blocks
 QUANTISED_OP_TYPES = ("MatMul", "Gemm")  # with a constant weight: the blocks' nn.Linear layers
+# dynamic mode: the blocks' and the decoder head's linear layers (the Gemm read-outs and ScoreNet stay float)
+DYNAMIC_SCOPES = ("/model/blocks.", "/model/head/")
 ACTIVATION_QUANT_TYPES = {"s8": QuantType.QInt8, "u8": QuantType.QUInt8}
 CALIBRATION_METHOD_TYPES = {"minmax": CalibrationMethod.MinMax, "entropy": CalibrationMethod.Entropy,
                             "percentile": CalibrationMethod.Percentile}
@@ -82,11 +91,28 @@ def unifier_nodes(model: onnx.ModelProto) -> list[str]:
             if n.op_type in QUANTISED_OP_TYPES and n.name.startswith(UNIFIER_SCOPES) and n.input[1] in constants]
 
 
+def dynamic_nodes(model: onnx.ModelProto) -> list[str]:
+    """Names of the dynamically quantised nodes: constant-weight MatMul under DYNAMIC_SCOPES."""
+    constants = {t.name for t in model.graph.initializer}
+    return [n.name for n in model.graph.node
+            if n.op_type == "MatMul" and n.name.startswith(DYNAMIC_SCOPES) and n.input[1] in constants]
+
+
 def export_int8(fp32_path: Path, out_path: Path, calibration_feed: dict[str, np.ndarray], *,
-                activation: str, method: str, batch: int, desc: str) -> dict:
-    """Write the INT8 QDQ graph of the FP32 graph at ``fp32_path``; returns what was done."""
+                activation: str, method: str, batch: int, desc: str, mode: str = "static",
+                pre_process: bool = True) -> dict:
+    """Write the INT8 graph of the FP32 graph at ``fp32_path`` (``mode`` in INT8_MODES); returns what was done.
+
+    ``pre_process`` False quantises a copy of the FP32 graph as exported (no ``quant_pre_process``).
+    """
     pre_path = out_path.with_name(out_path.stem + ".pre.onnx")
-    mode = preprocess(fp32_path, pre_path)
+    if pre_process:
+        pre = preprocess(fp32_path, pre_path)
+    else:
+        shutil.copyfile(fp32_path, pre_path)
+        pre = "none"
+    if mode == "dynamic":
+        return _export_dynamic(fp32_path, pre_path, out_path, pre)
     nodes = unifier_nodes(onnx.load(str(pre_path)))
     if not nodes:
         raise ExportError(f"{fp32_path.name}: expected constant-weight MatMul/Gemm nodes under {UNIFIER_SCOPES}, "
@@ -100,6 +126,20 @@ def export_int8(fp32_path: Path, out_path: Path, calibration_feed: dict[str, np.
         extra_options={"OpTypesToExcludeOutputQuantization": list(QUANTISED_OP_TYPES)},
     )
     pre_path.unlink()
-    return {"quantised_nodes": len(nodes), "preprocess": mode, "activations": activation,
+    return {"mode": "static", "quantised_nodes": len(nodes), "preprocess": pre, "activations": activation,
             "weights": "s8_per_channel", "format": "qdq", "calibration_method": method,
             "scopes": list(UNIFIER_SCOPES), "op_types": list(QUANTISED_OP_TYPES)}
+
+
+def _export_dynamic(fp32_path: Path, pre_path: Path, out_path: Path, pre: str) -> dict:
+    """``quantize_dynamic`` of the blocks' and head's MatMuls: U8 activations quantised per run, no calibration."""
+    nodes = dynamic_nodes(onnx.load(str(pre_path)))
+    if not nodes:
+        raise ExportError(f"{fp32_path.name}: expected constant-weight MatMul nodes under {DYNAMIC_SCOPES}, "
+                          "found none (were the model's module names changed?)")
+    quantize_dynamic(str(pre_path), str(out_path), per_channel=True, reduce_range=False, weight_type=QuantType.QInt8,
+                     op_types_to_quantize=["MatMul"], nodes_to_quantize=nodes)
+    pre_path.unlink()
+    return {"mode": "dynamic", "quantised_nodes": len(nodes), "preprocess": pre, "activations": "u8_dynamic",
+            "weights": "s8_per_channel", "format": "dynamic_quantize_matmul", "calibration_method": None,
+            "scopes": list(DYNAMIC_SCOPES), "op_types": ["MatMul"]}

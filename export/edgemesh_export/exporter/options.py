@@ -18,6 +18,7 @@ SUPPORTED_OPSETS = (14, 20)
 DEFAULT_OPSET = 17  # LayerNormalization is one op from 17 on (ORT runs it fused)
 ACTIVATION_TYPES = ("s8", "u8")
 CALIBRATION_METHODS = ("minmax", "entropy", "percentile")
+INT8_MODES = ("static", "dynamic")
 DEFAULT_OUT_NAME = "onnx"  # -o default: CHECKPOINT_DIR/onnx
 
 
@@ -30,7 +31,7 @@ class ExportLimits:
     parity_max_abs: float = 1e-4
     # Fewest held-out samples to calibrate INT8 on: fewer give min/max ranges set by a few outliers.
     min_calibration_samples: int = 32
-    default_calibration_samples: int = 128  # used when --calibration names only a folder
+    default_calibration_samples: int = 128  # used when --calibration names a folder or recording
     # Fewest held-out samples (disjoint from calibration) to score INT8 against FP32 on.
     min_accuracy_samples: int = 16
     max_accuracy_samples: int = 256  # more only costs export time
@@ -58,11 +59,20 @@ class ExportOptions:
     # None: every non-empty subset of the modalities the checkpoint was trained on (seven for a full model).
     subsets: tuple[tuple[Modality, ...], ...] | None = None
     int8: bool = False
-    calibration: str | None = None  # N (samples from the checkpoint's data_dir) or a samples folder
-    calibration_count: int | None = None  # with a folder: how many samples calibrate
-    calibration_split: str = "test"  # held out from training (train uses train and val)
+    # N (samples from the checkpoint's data_dir), a samples folder, or a recording (docs/recording_format.md)
+    calibration: str | None = None
+    calibration_count: int | None = None  # with a folder or recording: how many samples calibrate
+    calibration_split: str = "test"  # of a samples folder: held out from training (train uses train and val)
+    # runtime profile whose input checks, crop validity rules and cheap detectors cut a recording's crops
+    calibration_profile: str = "cpu-2core"
     calibration_method: str = "minmax"
     int8_activation: str = "s8"  # QDQ activation type; s8 measured >= u8 here (int8.py docstring)
+    # static: QDQ unifier calibrated on held-out crops (issue 5); dynamic: blocks' + head's MatMuls quantised
+    # per run, no calibration: 1.1-1.3x faster than static for rgb here, on a par for 3 modalities (int8_findings.md)
+    int8_mode: str = "static"
+    # quant_pre_process (shape inference + basic optimisation) before quantising, as onnxruntime advises;
+    # False measured 8-20 % faster INT8 here with the same kernels, cause not found (docs/int8_findings.md)
+    int8_pre_process: bool = True
     opset: int = DEFAULT_OPSET
     body_model: Path | None = None  # None: the bundled open model (edgemesh.body.load_body_model())
     overwrite: bool = False  # replace an existing output folder
@@ -84,17 +94,20 @@ class ExportOptions:
             raise ExportError("--subsets: expected at least one modality subset, got none")
         if self.int8_activation not in ACTIVATION_TYPES:
             raise ExportError(f"int8 activation type: expected one of {ACTIVATION_TYPES}, got {self.int8_activation!r}")
+        if self.int8_mode not in INT8_MODES:
+            raise ExportError(f"int8 mode: expected one of {INT8_MODES}, got {self.int8_mode!r}")
         if self.calibration_method not in CALIBRATION_METHODS:
             raise ExportError(f"--calibration-method: expected one of {CALIBRATION_METHODS}, "
                               f"got {self.calibration_method!r}")
         if self.int8 and self.calibration is None:
-            raise ExportError("--int8: expected --calibration N|SAMPLES_DIR (held-out crops to calibrate on), got none")
+            raise ExportError("--int8: expected --calibration N|SAMPLES_DIR|RECORDING (held-out crops to "
+                              "calibrate on), got none")
         if not self.int8 and (self.calibration is not None or self.calibration_count is not None):
             raise ExportError("--calibration: only used with --int8; add --int8 or drop --calibration")
         if self.calibration_count is not None and self.calibration_count < 1:
             raise ExportError(f"--calibration-count: expected a positive integer, got {self.calibration_count}")
         if self.calibration is not None and self.calibration.isdigit() and self.calibration_count is not None:
-            raise ExportError("--calibration-count: expected only with --calibration SAMPLES_DIR; "
+            raise ExportError("--calibration-count: expected only with --calibration SAMPLES_DIR|RECORDING; "
                               f"--calibration {self.calibration} already gives the count")
 
     @property

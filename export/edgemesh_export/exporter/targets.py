@@ -106,11 +106,13 @@ def build_int8(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str,
     limits = opts.limits
     info = export_int8(fp32.path, out_dir / entry.file, subset_feed(heldout.crops, subset, rows.calibration),
                        activation=opts.int8_activation, method=opts.calibration_method,
-                       batch=limits.calibration_batch, desc=f"calibrate {subset_name(subset)}")
+                       batch=limits.calibration_batch, desc=f"calibrate {subset_name(subset)}", mode=opts.int8_mode,
+                       pre_process=opts.int8_pre_process)
     entry, sess = _finish(entry, out_dir / entry.file, facts, limits.latency_threads)
     runner = ort_runner(sess)
+    gt = None if heldout.joints_cam is None else heldout.joints_cam[rows.accuracy]
     accuracy = int8_accuracy(fp32.runner, runner, subset_feed(heldout.crops, subset, rows.accuracy), source.body,
-                             heldout.joints_cam[rows.accuracy], limits.calibration_batch)
+                             gt, limits.calibration_batch)
     check = int8_accuracy(fp32.runner, runner, subset_feed(check_crops, subset), source.body, None,
                           limits.calibration_batch)
     bound = limits.int8_max_mpjpe_vs_fp32_mm
@@ -119,15 +121,29 @@ def build_int8(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str,
                           f"{accuracy['samples']} held-out crops; expected <= {bound} mm "
                           "(ExportLimits.int8_max_mpjpe_vs_fp32_mm): the quantised unifier is broken")
     accuracy["max_mpjpe_vs_fp32_mm"] = bound
-    accuracy["goal_mpjpe_delta_mm"] = limits.int8_goal_mpjpe_delta_mm
-    accuracy["meets_goal"] = bool(accuracy["mpjpe_delta_mm"] <= limits.int8_goal_mpjpe_delta_mm)
-    if not accuracy["meets_goal"]:
-        tqdm.write(f"warning: {entry.name} is {accuracy['mpjpe_delta_mm']:.2f} mm MPJPE worse than FP32 against "
-                   f"ground truth; goal <= {limits.int8_goal_mpjpe_delta_mm} mm")
+    _judge_goal(accuracy, entry.name, limits.int8_goal_mpjpe_delta_mm)
     parity_figures = {"vs": "fp32", "inputs": "generated", **check}
     extra = {"parity": parity_figures, "accuracy": accuracy,
-             "quantisation": {**info, "calibration_samples": int(len(rows.calibration))}}
+             "quantisation": {**info, "calibration_samples": int(len(rows.calibration)) if info["mode"] == "static"
+                              else 0}}
     return Built(dataclasses.replace(entry, extra=extra), out_dir / entry.file, runner, sess)
+
+
+def _judge_goal(accuracy: dict[str, Any], name: str, goal_mm: float) -> None:
+    """Store whether INT8 meets the MPJPE goal, and on what it was judged; warn when it does not.
+
+    With ground truth: INT8's MPJPE minus FP32's. Without (a recording with no gt.jsonl): INT8's
+    MPJPE against FP32's joints, an upper bound of that difference (triangle inequality per joint).
+    """
+    with_gt = "mpjpe_delta_mm" in accuracy
+    accuracy["reference"] = "ground_truth" if with_gt else "fp32_predictions"
+    accuracy["goal_basis"] = "mpjpe_delta_mm" if with_gt else "mpjpe_vs_fp32_mm (bounds the delta; no ground truth)"
+    value = accuracy["mpjpe_delta_mm"] if with_gt else accuracy["mpjpe_vs_fp32_mm"]
+    accuracy["goal_mpjpe_delta_mm"] = goal_mm
+    accuracy["meets_goal"] = bool(value <= goal_mm)
+    if not accuracy["meets_goal"]:
+        against = "than FP32 against ground truth" if with_gt else "from FP32's joints (no ground truth)"
+        tqdm.write(f"warning: {name} is {value:.2f} mm MPJPE worse {against}; goal <= {goal_mm} mm")
 
 
 @dataclass(frozen=True)
