@@ -75,6 +75,10 @@ def test_detection_stage(benchmark, demo, case):
             pytest.skip(f"no committed learned detector in {DEFAULT_DETECTOR_DIR}")
         config = dataclasses.replace(config, detector=dataclasses.replace(config.detector, kind="onnx"))
         pipeline = Pipeline(config, demo.source.calibration)
+    if case == "fallbacks":  # time the fallbacks as they run between primary frames when configured to
+        config = dataclasses.replace(config, detector=dataclasses.replace(config.detector,
+                                                                          fallbacks_between_primary=True))
+        pipeline = Pipeline(config, demo.source.calibration)
     stage = pipeline.detection
     due = case != "fallbacks"
     names = stage.plan(demo.frame, None, due)

@@ -1,7 +1,7 @@
 # Two x86 cores (AVX-512 VNNI), no accelerator: the project's reference machine.
 # Fields left out take the defaults listed in runtime_configs/README.md.
 name: cpu-2core
-description: 2-core x86 CPU, INT8 graphs, LiDAR-cluster detector every 3rd frame with tracking between
+description: 2-core x86 CPU, INT8 graphs, learned detector every 2nd frame with tracking between
 
 inference:
   precision: int8                  # INT8 QDQ is ~2x FP32 on VNNI cores; costs a little accuracy
@@ -10,12 +10,12 @@ inference:
   inter_op_threads: 1              # the graphs are sequential; more threads only contend
 
 detector:
-  # LiDAR clustering leads while the committed learned detector is under-trained: on the same 300
-  # held-out frames it scores AP50 0.43 against the learned model's 0.18 (edgemesh/models/detector/
-  # metrics.md). Set `kind: onnx` once a retrained detector beats it.
-  kind: lidar_cluster              # works in the dark; blind while the LiDAR is down (IR covers that)
-  fallbacks: [ir_warm]             # cheap, runs when the LiDAR is missing and between primary frames
-  detect_every_n_frames: 3         # primary detector on every 3rd frame: ~3x cheaper, newcomers found up to 2 frames later
+  # The learned detector leads: on 300 held-out frames it scores AP50 0.65 with every sensor against
+  # LiDAR clustering's 0.43, and beats it in every posture (edgemesh/models/detector/metrics.md).
+  kind: onnx                       # the committed learned detector, on the sensors present
+  fallbacks: [lidar_cluster, ir_warm]  # when the learned detector cannot run or fails
+  fallbacks_between_primary: false # IR-warm proposals between detector frames started phantom tracks on the demo
+  detect_every_n_frames: 2         # learned detector every 2nd frame (~7 ms), tracking in between
 
 budget:
   frame_budget_ms: 100.0           # 10 FPS for up to four people (issue 6); one person fits ~33 ms

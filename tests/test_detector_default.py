@@ -30,11 +30,8 @@ def _detector(rig) -> LearnedDetector:
     return LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig))
 
 
-# The committed model is the one 19-minute run on shared cores (metrics.md: AP50 lying 0.006):
-# its top peak sits on the lying person (IoU 0.5-0.7) but scores 0.19-0.39, mostly under the
-# operating threshold 0.3. strict: a better committed model makes this XPASS, i.e. fail, until
-# the marker is removed.
-@pytest.mark.xfail(strict=True, reason="committed detector under-trained: lying person scores below the threshold")
+# The committed model (metrics.md: AP50 lying 0.37 with every sensor) finds this lying person by
+# day and by night; the model before it (AP50 lying 0.006) did not, under a strict xfail.
 @pytest.mark.parametrize("night", [False, True])
 def test_finds_a_lying_person(model, night):
     frame, rig = placed_frame(model, [("lying_supine", 7.0, 0.4, 0.3)], night=night, seed=5)

@@ -114,7 +114,8 @@ def broken_detector(path: Path) -> Path:
 def test_a_failing_detector_leaves_a_record_and_the_fallbacks_stand_in(recording, graphs, tmp_path):
     config = load_runtime_config("cpu-2core")
     onnx_params = dataclasses.replace(config.detector.onnx, model_path=str(broken_detector(tmp_path / "det.onnx")))
-    detector = dataclasses.replace(config.detector, kind="onnx", fallbacks=("lidar_cluster", "ir_warm"), onnx=onnx_params)
+    detector = dataclasses.replace(config.detector, kind="onnx", fallbacks=("lidar_cluster", "ir_warm"), onnx=onnx_params,
+                                   fallbacks_between_primary=True)
     p = make(recording, graphs, config=dataclasses.replace(config, detector=detector))
     assert p.detection.primary == "onnx" and p.notes == []
     results = [p.process(f) for f in recording]

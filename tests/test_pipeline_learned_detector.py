@@ -24,9 +24,10 @@ def detector_export(tmp_path_factory):
 def test_the_learned_detector_runs_on_the_sensors_present_every_n_frames(tmp_path_factory, detector_export):
     recording = RecordingSource(rendered_recording(tmp_path_factory))
     export, body = models(tmp_path_factory)
-    config = load_runtime_config("cpu-2core")  # every 3rd frame; made kind onnx with LiDAR/IR fallbacks between
+    config = load_runtime_config("cpu-2core")  # made every 3rd frame, kind onnx with LiDAR/IR fallbacks between
     config = dataclasses.replace(config, detector=dataclasses.replace(
-        config.detector, kind="onnx", fallbacks=("lidar_cluster", "ir_warm"), learned_models_dir=str(detector_export)))
+        config.detector, kind="onnx", fallbacks=("lidar_cluster", "ir_warm"), fallbacks_between_primary=True,
+        detect_every_n_frames=3, learned_models_dir=str(detector_export)))
     p = Pipeline(config, recording.calibration, export, body_model=body)
     assert p.detection.primary == "onnx" and p.notes == []
     learned = p.detection.detectors["onnx"]

@@ -116,7 +116,8 @@ def _views(calib: Calibration) -> dict[Modality, CameraView]:
 
 def test_primary_runs_when_due_and_fallbacks_between_and_when_its_sensor_is_missing(recording):
     config = load_runtime_config("cpu-2core")
-    detector = dataclasses.replace(config.detector, kind="lidar_cluster", fallbacks=("ir_warm",))
+    detector = dataclasses.replace(config.detector, kind="lidar_cluster", fallbacks=("ir_warm",),
+                                   fallbacks_between_primary=True)
     stage = DetectionStage(detector, recording.calibration, config.mesh, 4, config.inference)
     frame = recording[0]
     no_lidar = dataclasses.replace(frame, lidar_points=None)
@@ -125,6 +126,10 @@ def test_primary_runs_when_due_and_fallbacks_between_and_when_its_sensor_is_miss
     assert stage.plan(no_lidar, None, primary_due=True) == ["ir_warm"]
     assert stage.plan(frame, np.zeros((1, 4)), primary_due=True) == ["caller", "lidar_cluster"]
     assert stage.notes == []
+    quiet = DetectionStage(dataclasses.replace(detector, fallbacks_between_primary=False), recording.calibration,
+                           config.mesh, 4, config.inference)
+    assert quiet.plan(frame, None, primary_due=False) == []  # the tracker carries the frame
+    assert quiet.plan(no_lidar, None, primary_due=False) == ["ir_warm"]  # the primary cannot run: fallbacks do
     onnx = DetectionStage(learned_primary_config().detector, recording.calibration, config.mesh, 4, config.inference)
     assert onnx.primary is None and any("unavailable" in n for n in onnx.notes)
     assert onnx.plan(frame, None, primary_due=True) == ["lidar_cluster", "ir_warm"]

@@ -76,6 +76,9 @@ class DetectorConfig:
     fallbacks: tuple[str, ...] = param(
         ("lidar_cluster", "ir_warm"),
         "cheap detectors run when the primary's modality is missing and on frames between primary runs")
+    fallbacks_between_primary: bool = param(
+        True, "also run the fallbacks as cheap proposals on frames between primary runs: finds newcomers sooner, "
+              "but their looser boxes can start tracks of their own; false leaves those frames to the tracker")
     detect_every_n_frames: int = param(
         1, "run the primary detector every n-th frame, tracking in between: higher is faster, finds newcomers "
            "later", lo=1, hi=1000)

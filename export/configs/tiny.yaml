@@ -3,18 +3,19 @@
 # ScoreNet with the head frozen, phase 2 trains everything. Modality dropout p = 0.4.
 # Train after tiny_rgb: edgemesh train export/configs/tiny.yaml --out runs/tiny
 data_dir: data/samples_tiny
-model: {size: tiny, patch_embed: shared}
+model: {size: tiny, stem: conv, patch_embed: shared}
 seed: 0
-threads: 2
+threads: 1  # 1 thread per run: tiny and tiny_separate train side by side on the 2 cores
 batch_size: 32
-phase1_epochs: 4  # thesis 60 (head frozen); ~4.5 min per epoch of 18k samples on 2 idle cores
-phase2_epochs: 2  # thesis 30 (everything)
-lr: 2.0e-4  # 5e-4 oscillated on a 16-sample overfit, 2e-4 fell steadily
-lr_phase2: 1.0e-4
+phase1_epochs: 1  # thesis 60 (head frozen); ~280 steps of 9k samples, ~3.5 s a step on one core
+phase2_epochs: 1  # thesis 30 (everything)
+max_train_samples: 9000  # half the train split: what one session's CPU time allows
+lr: 5.0e-4  # as the RGB baseline
+lr_phase2: 3.0e-4
 weight_decay: 1.0e-4
-warmup_steps: 200
+warmup_steps: 50  # per phase: each phase is ~280 steps
 modality_dropout_p: 0.4
 modalities: [rgb, lidar, ir]
 init_checkpoint: runs/tiny_rgb/ckpt.pt
-loss: {keypoints_3d: 0.05, keypoints_2d: 0.01, global_orient: 0.001, body_pose: 0.001, betas: 0.0005,
-       adversarial: 0.0005, scale: 1.0}
+loss: {keypoints_3d: 0.05, keypoints_2d: 0.01, global_orient: 0.01, body_pose: 0.01, betas: 0.005,
+       adversarial: 0.0005, scale: 1.0}  # as export/configs/tiny_rgb.yaml

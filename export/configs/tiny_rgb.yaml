@@ -16,4 +16,4 @@ modality_dropout_p: 0.4  # no effect with one modality: it is never dropped
 modalities: [rgb]
 # Per-sample sums averaged over the batch; scale 1.
 loss: {keypoints_3d: 0.05, keypoints_2d: 0.01, global_orient: 0.01, body_pose: 0.01, betas: 0.005,
-       adversarial: 0.0005, scale: 1.0}  # HMR 2.0's, rotation and betas x10 (export/configs/default/rgb.yaml)
+       adversarial: 0.0005, scale: 1.0}  # HMR 2.0's x10 on rotations, betas (TRAINING.md)

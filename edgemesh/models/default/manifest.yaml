@@ -23,11 +23,11 @@ body_model:
 opset: 17
 source_checkpoint:
   file: /work/main/export/checkpoints/default/ckpt.pt
-  sha256: 68f409b2ad8d7501a35e1f0ed111f46b46a986326820c6b8728acf76d7d088e3
+  sha256: ab70bcccf468d8187eae09a173fbadeb09a3ac8da6476c1b05ff619084f3da9e
 weights:
   file: weights.bin
-  sha256: 4c69ffbb69148cf0df62b07171a6ed292d36ceecfb8f9fedc0e0aeb5d9b9d34c
-  bytes: 16999552
+  sha256: b69fe32695983d503230b7c6b6145cf3499db4defd28b4a04606840c6e37563f
+  bytes: 16103616
 model:
   size: tiny
   config:
@@ -39,6 +39,11 @@ model:
     patch_padding: 0
     patch_embed: shared
     embed_channels: 3
+    stem: conv
+    stem_channels:
+    - 24
+    - 48
+    - 96
     dim: 192
     depth: 4
     heads: 3
@@ -70,8 +75,10 @@ check_inputs:
   seed: 20240
   samples: 8
 calibration:
+  kind: samples
   folder: data/samples_tiny
   split: test
+  accuracy_reference: ground_truth
   per_subset:
     rgb:
       calibration: 256
@@ -94,6 +101,7 @@ calibration:
     rgb+lidar+ir:
       calibration: 256
       accuracy: 256
+  int8_mode: static
   method: minmax
   activations: s8
 limits:
@@ -116,8 +124,8 @@ limits:
   latency_repeats: 20
 created_by:
   tool: edgemesh export
-  command: edgemesh export export/checkpoints/default/ckpt.pt -o edgemesh/models/default
-    --int8 --calibration 256
+  command: edgemesh export export/checkpoints/default/ckpt.pt -o /tmp/export_new --int8
+    --calibration 256
   torch: 2.13.0+cpu
   onnx: 1.23.2
   onnxruntime: 1.32.0
@@ -142,31 +150,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: cb3c956d8ee747836810bcf903240b13fd986a0cc6e0c9a644b8449d6a66bc31
+  sha256: c7e1b04fff54a0ddce79bd2059d329f8d45d4b91c6d7cad4b9d185c1f88becbf
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 4.880130290985107e-07
-    max_abs_betas: 3.5762786865234375e-07
-    max_abs_cam: 1.1920928955078125e-07
-    max_abs_confidences: 1.1920928955078125e-07
+    max_abs_rotmat: 1.0728836059570312e-06
+    max_abs_betas: 7.152557373046875e-07
+    max_abs_cam: 5.960464477539062e-07
+    max_abs_confidences: 2.384185791015625e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 9.621
-    batch_1_min: 3.705
-    batch_4: 34.095
-    batch_4_min: 25.839
-    cpu_1thread_batch_1: 4.81
-    cpu_1thread_batch_1_min: 4.233
-    cpu_1thread_batch_4: 12.038
-    cpu_1thread_batch_4_min: 10.92
+    batch_1: 13.059
+    batch_1_min: 7.385
+    batch_4: 35.225
+    batch_4_min: 26.116
+    cpu_1thread_batch_1: 4.862
+    cpu_1thread_batch_1_min: 4.649
+    cpu_1thread_batch_4: 14.191
+    cpu_1thread_batch_4_min: 13.101
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.71
+    load_average_1min: 2.73
 - name: mesh-rgb-int8
   task: mesh
   subset: rgb
@@ -185,37 +193,40 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 1fdf2c02ecd3b290823d6b4354731ed755508172b667f3e121cfab5037aefd17
+  sha256: ebeac281360037a9eb7fb75f962a157adf87769de99eafe46cc4f161498ca5dc
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.044203102588653564
-    pa_mpjpe_vs_fp32_mm: 0.033456116914749146
-    max_abs_rotmat_vs_fp32: 0.0005475282669067383
-    max_abs_betas_vs_fp32: 0.0012891292572021484
-    max_abs_cam_vs_fp32: 0.0006682276725769043
-    max_abs_confidences_vs_fp32: 0.0008833706378936768
+    mpjpe_vs_fp32_mm: 0.49400389194488525
+    pa_mpjpe_vs_fp32_mm: 0.1124359667301178
+    max_abs_rotmat_vs_fp32: 0.005172759294509888
+    max_abs_betas_vs_fp32: 0.0014642775058746338
+    max_abs_cam_vs_fp32: 0.0028690695762634277
+    max_abs_confidences_vs_fp32: 0.0007542967796325684
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.11933082342147827
-    pa_mpjpe_vs_fp32_mm: 0.09877434372901917
-    max_abs_rotmat_vs_fp32: 0.006823450326919556
-    max_abs_betas_vs_fp32: 0.016686320304870605
-    max_abs_cam_vs_fp32: 0.009706199169158936
-    max_abs_confidences_vs_fp32: 0.0012159943580627441
-    mpjpe_gt_fp32_mm: 385.6145935058594
-    pa_mpjpe_gt_fp32_mm: 189.927978515625
-    mpjpe_gt_int8_mm: 385.60791015625
-    pa_mpjpe_gt_int8_mm: 189.9313201904297
-    mpjpe_delta_mm: -0.006683349609375
-    pa_mpjpe_delta_mm: 0.0033416748046875
+    mpjpe_vs_fp32_mm: 0.3373568058013916
+    pa_mpjpe_vs_fp32_mm: 0.12298522889614105
+    max_abs_rotmat_vs_fp32: 0.028373807668685913
+    max_abs_betas_vs_fp32: 0.009110033512115479
+    max_abs_cam_vs_fp32: 0.009166240692138672
+    max_abs_confidences_vs_fp32: 0.004039406776428223
+    mpjpe_gt_fp32_mm: 376.697021484375
+    pa_mpjpe_gt_fp32_mm: 185.52903747558594
+    mpjpe_gt_int8_mm: 376.6895751953125
+    pa_mpjpe_gt_int8_mm: 185.5397491455078
+    mpjpe_delta_mm: -0.0074462890625
+    pa_mpjpe_delta_mm: 0.010711669921875
     max_mpjpe_vs_fp32_mm: 25.0
+    reference: ground_truth
+    goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
+    mode: static
     quantised_nodes: 16
     preprocess: symbolic_shape
     activations: s8
@@ -229,25 +240,25 @@ graphs:
     - Gemm
     calibration_samples: 256
   latency_ms:
-    batch_1: 8.117
-    batch_1_min: 3.631
-    batch_4: 21.364
-    batch_4_min: 16.279
-    cpu_1thread_batch_1: 3.526
-    cpu_1thread_batch_1_min: 3.054
-    cpu_1thread_batch_4: 8.899
-    cpu_1thread_batch_4_min: 8.091
+    batch_1: 8.305
+    batch_1_min: 3.286
+    batch_4: 29.276
+    batch_4_min: 18.003
+    cpu_1thread_batch_1: 3.703
+    cpu_1thread_batch_1_min: 3.309
+    cpu_1thread_batch_4: 11.007
+    cpu_1thread_batch_4_min: 10.021
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.71
+    load_average_1min: 2.73
     speedup_vs_fp32:
-      batch_1: 1.185
-      batch_1_min: 1.02
-      cpu_1thread_batch_1: 1.364
-      batch_4: 1.596
-      batch_4_min: 1.587
-      cpu_1thread_batch_4: 1.353
+      batch_1: 1.572
+      batch_1_min: 2.247
+      cpu_1thread_batch_1: 1.313
+      batch_4: 1.203
+      batch_4_min: 1.451
+      cpu_1thread_batch_4: 1.289
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar-fp32
@@ -268,31 +279,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 18733355413577a6921321f3773e9ae100744ce2573e7b4957d742d4060ec6e3
+  sha256: 013c3f9127e986e5e523de01da156c28699cc3f3aefbf49d1010799cf0a5702b
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 3.5762786865234375e-07
-    max_abs_betas: 7.152557373046875e-07
-    max_abs_cam: 2.384185791015625e-07
-    max_abs_confidences: 8.940696716308594e-08
+    max_abs_rotmat: 3.159046173095703e-06
+    max_abs_betas: 4.0531158447265625e-06
+    max_abs_cam: 1.7285346984863281e-06
+    max_abs_confidences: 1.5795230865478516e-06
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 11.911
-    batch_1_min: 5.103
-    batch_4: 28.824
-    batch_4_min: 17.246
-    cpu_1thread_batch_1: 4.338
-    cpu_1thread_batch_1_min: 3.994
-    cpu_1thread_batch_4: 11.412
-    cpu_1thread_batch_4_min: 10.279
+    batch_1: 19.722
+    batch_1_min: 9.403
+    batch_4: 38.462
+    batch_4_min: 29.69
+    cpu_1thread_batch_1: 5.089
+    cpu_1thread_batch_1_min: 4.663
+    cpu_1thread_batch_4: 14.999
+    cpu_1thread_batch_4_min: 13.299
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.99
+    load_average_1min: 3.02
 - name: mesh-lidar-int8
   task: mesh
   subset: lidar
@@ -311,37 +322,40 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: ee85e0eeebcb3ce12eb402b948452a549da41da8cda55b967af64b10bb95ea4d
+  sha256: 2fe4e5c27d433337c1b4c8e122dd7fcd18509263c648c06fdc23ed9aa7af475d
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.3139346241950989
-    pa_mpjpe_vs_fp32_mm: 0.2532368004322052
-    max_abs_rotmat_vs_fp32: 0.005060553550720215
-    max_abs_betas_vs_fp32: 0.012112259864807129
-    max_abs_cam_vs_fp32: 0.006780266761779785
-    max_abs_confidences_vs_fp32: 0.0007583498954772949
+    mpjpe_vs_fp32_mm: 0.6038033962249756
+    pa_mpjpe_vs_fp32_mm: 0.16702547669410706
+    max_abs_rotmat_vs_fp32: 0.0035761594772338867
+    max_abs_betas_vs_fp32: 0.003646373748779297
+    max_abs_cam_vs_fp32: 0.002490103244781494
+    max_abs_confidences_vs_fp32: 0.0010461807250976562
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.06582148373126984
-    pa_mpjpe_vs_fp32_mm: 0.0528961680829525
-    max_abs_rotmat_vs_fp32: 0.0032772421836853027
-    max_abs_betas_vs_fp32: 0.00812840461730957
-    max_abs_cam_vs_fp32: 0.004410862922668457
-    max_abs_confidences_vs_fp32: 0.007433116436004639
-    mpjpe_gt_fp32_mm: 390.91180419921875
-    pa_mpjpe_gt_fp32_mm: 186.57928466796875
-    mpjpe_gt_int8_mm: 390.9085693359375
-    pa_mpjpe_gt_int8_mm: 186.57269287109375
-    mpjpe_delta_mm: -0.00323486328125
-    pa_mpjpe_delta_mm: -0.006591796875
+    mpjpe_vs_fp32_mm: 0.22467173635959625
+    pa_mpjpe_vs_fp32_mm: 0.09243518114089966
+    max_abs_rotmat_vs_fp32: 0.01155167818069458
+    max_abs_betas_vs_fp32: 0.010985732078552246
+    max_abs_cam_vs_fp32: 0.00785219669342041
+    max_abs_confidences_vs_fp32: 0.004053086042404175
+    mpjpe_gt_fp32_mm: 388.25909423828125
+    pa_mpjpe_gt_fp32_mm: 184.5686798095703
+    mpjpe_gt_int8_mm: 388.2730407714844
+    pa_mpjpe_gt_int8_mm: 184.5704345703125
+    mpjpe_delta_mm: 0.013946533203125
+    pa_mpjpe_delta_mm: 0.0017547607421875
     max_mpjpe_vs_fp32_mm: 25.0
+    reference: ground_truth
+    goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
+    mode: static
     quantised_nodes: 16
     preprocess: symbolic_shape
     activations: s8
@@ -355,25 +369,25 @@ graphs:
     - Gemm
     calibration_samples: 256
   latency_ms:
-    batch_1: 9.74
-    batch_1_min: 7.311
-    batch_4: 25.102
-    batch_4_min: 11.593
-    cpu_1thread_batch_1: 3.135
-    cpu_1thread_batch_1_min: 2.933
-    cpu_1thread_batch_4: 8.59
-    cpu_1thread_batch_4_min: 7.678
+    batch_1: 12.331
+    batch_1_min: 8.004
+    batch_4: 32.846
+    batch_4_min: 18.299
+    cpu_1thread_batch_1: 3.9
+    cpu_1thread_batch_1_min: 3.409
+    cpu_1thread_batch_4: 11.993
+    cpu_1thread_batch_4_min: 10.318
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.99
+    load_average_1min: 3.02
     speedup_vs_fp32:
-      batch_1: 1.223
-      batch_1_min: 0.698
-      cpu_1thread_batch_1: 1.384
-      batch_4: 1.148
-      batch_4_min: 1.488
-      cpu_1thread_batch_4: 1.329
+      batch_1: 1.599
+      batch_1_min: 1.175
+      cpu_1thread_batch_1: 1.305
+      batch_4: 1.171
+      batch_4_min: 1.622
+      cpu_1thread_batch_4: 1.251
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-ir-fp32
@@ -394,31 +408,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: b862574433ff067fa8da6579fb043ac61e4a7d3fdadc042a42ff16c22b9dfc30
+  sha256: 7cf6a0e9e9754723ceddeb57eda57d10c3b592508844fec3352518d1f602c1c1
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 4.172325134277344e-07
-    max_abs_betas: 9.5367431640625e-07
-    max_abs_cam: 3.5762786865234375e-07
-    max_abs_confidences: 1.1920928955078125e-07
+    max_abs_rotmat: 5.5283308029174805e-06
+    max_abs_betas: 5.841255187988281e-06
+    max_abs_cam: 2.6226043701171875e-06
+    max_abs_confidences: 1.9669532775878906e-06
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 12.726
-    batch_1_min: 5.465
-    batch_4: 31.39
-    batch_4_min: 21.614
-    cpu_1thread_batch_1: 4.795
-    cpu_1thread_batch_1_min: 4.182
-    cpu_1thread_batch_4: 14.683
-    cpu_1thread_batch_4_min: 10.785
+    batch_1: 12.814
+    batch_1_min: 8.284
+    batch_4: 34.306
+    batch_4_min: 25.572
+    cpu_1thread_batch_1: 5.04
+    cpu_1thread_batch_1_min: 4.657
+    cpu_1thread_batch_4: 13.521
+    cpu_1thread_batch_4_min: 12.597
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.38
+    load_average_1min: 3.25
 - name: mesh-ir-int8
   task: mesh
   subset: ir
@@ -437,37 +451,40 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 5181ca5cf64057e8ac5845d706dbb360b611e542c3d173c37af16630b3bfd21a
+  sha256: cb01598cf3498c1ad65cac6dc4abb58c4d5d956ab08c2423d1f6c75e88a7e565
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.16681638360023499
-    pa_mpjpe_vs_fp32_mm: 0.13978566229343414
-    max_abs_rotmat_vs_fp32: 0.0030783414840698242
-    max_abs_betas_vs_fp32: 0.007263779640197754
-    max_abs_cam_vs_fp32: 0.004169940948486328
-    max_abs_confidences_vs_fp32: 0.0022369325160980225
+    mpjpe_vs_fp32_mm: 0.5492554903030396
+    pa_mpjpe_vs_fp32_mm: 0.197721928358078
+    max_abs_rotmat_vs_fp32: 0.005777716636657715
+    max_abs_betas_vs_fp32: 0.005376338958740234
+    max_abs_cam_vs_fp32: 0.0030831098556518555
+    max_abs_confidences_vs_fp32: 0.0025487542152404785
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.09682799875736237
-    pa_mpjpe_vs_fp32_mm: 0.07920324802398682
-    max_abs_rotmat_vs_fp32: 0.007166504859924316
-    max_abs_betas_vs_fp32: 0.016502976417541504
-    max_abs_cam_vs_fp32: 0.00931692123413086
-    max_abs_confidences_vs_fp32: 0.0012966394424438477
-    mpjpe_gt_fp32_mm: 377.1790771484375
-    pa_mpjpe_gt_fp32_mm: 193.26443481445312
-    mpjpe_gt_int8_mm: 377.1811218261719
-    pa_mpjpe_gt_int8_mm: 193.27029418945312
-    mpjpe_delta_mm: 0.002044677734375
-    pa_mpjpe_delta_mm: 0.005859375
+    mpjpe_vs_fp32_mm: 0.36010655760765076
+    pa_mpjpe_vs_fp32_mm: 0.12144513428211212
+    max_abs_rotmat_vs_fp32: 0.017121732234954834
+    max_abs_betas_vs_fp32: 0.01656043529510498
+    max_abs_cam_vs_fp32: 0.006209313869476318
+    max_abs_confidences_vs_fp32: 0.007073521614074707
+    mpjpe_gt_fp32_mm: 365.059814453125
+    pa_mpjpe_gt_fp32_mm: 190.06292724609375
+    mpjpe_gt_int8_mm: 365.0563659667969
+    pa_mpjpe_gt_int8_mm: 190.053955078125
+    mpjpe_delta_mm: -0.003448486328125
+    pa_mpjpe_delta_mm: -0.00897216796875
     max_mpjpe_vs_fp32_mm: 25.0
+    reference: ground_truth
+    goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
+    mode: static
     quantised_nodes: 16
     preprocess: symbolic_shape
     activations: s8
@@ -481,25 +498,25 @@ graphs:
     - Gemm
     calibration_samples: 256
   latency_ms:
-    batch_1: 7.904
-    batch_1_min: 3.381
-    batch_4: 24.795
-    batch_4_min: 17.283
-    cpu_1thread_batch_1: 3.634
-    cpu_1thread_batch_1_min: 2.835
-    cpu_1thread_batch_4: 10.31
-    cpu_1thread_batch_4_min: 8.092
+    batch_1: 8.477
+    batch_1_min: 4.125
+    batch_4: 30.645
+    batch_4_min: 21.364
+    cpu_1thread_batch_1: 3.804
+    cpu_1thread_batch_1_min: 3.438
+    cpu_1thread_batch_4: 10.145
+    cpu_1thread_batch_4_min: 9.675
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.38
+    load_average_1min: 3.25
     speedup_vs_fp32:
-      batch_1: 1.61
-      batch_1_min: 1.616
-      cpu_1thread_batch_1: 1.319
-      batch_4: 1.266
-      batch_4_min: 1.251
-      cpu_1thread_batch_4: 1.424
+      batch_1: 1.512
+      batch_1_min: 2.008
+      cpu_1thread_batch_1: 1.325
+      batch_4: 1.119
+      batch_4_min: 1.197
+      cpu_1thread_batch_4: 1.333
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar-fp32
@@ -527,31 +544,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 836ff739587b86d8ac0623242bdd1ea8b34f38e0ade6efc1bf45f9eeb86376ee
+  sha256: 6b59366c40a3f69dc01fca32c7244e9b43f7fb9f2c30b2978a71ff1068370841
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 3.203749656677246e-07
-    max_abs_betas: 5.364418029785156e-07
-    max_abs_cam: 1.4901161193847656e-07
-    max_abs_confidences: 1.1920928955078125e-07
+    max_abs_rotmat: 1.3262033462524414e-06
+    max_abs_betas: 5.066394805908203e-07
+    max_abs_cam: 4.76837158203125e-07
+    max_abs_confidences: 7.152557373046875e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 21.402
-    batch_1_min: 6.192
-    batch_4: 54.17
-    batch_4_min: 37.868
-    cpu_1thread_batch_1: 6.228
-    cpu_1thread_batch_1_min: 5.861
-    cpu_1thread_batch_4: 21.416
-    cpu_1thread_batch_4_min: 19.44
+    batch_1: 20.897
+    batch_1_min: 10.919
+    batch_4: 59.563
+    batch_4_min: 41.019
+    cpu_1thread_batch_1: 7.659
+    cpu_1thread_batch_1_min: 7.3
+    cpu_1thread_batch_4: 24.913
+    cpu_1thread_batch_4_min: 23.954
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.92
+    load_average_1min: 3.45
 - name: mesh-rgb+lidar-int8
   task: mesh
   subset: rgb+lidar
@@ -577,37 +594,40 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 9bef08833c38199b6e793cd47825bdda54ba8feaaa9b383863d4dc8b82b48522
+  sha256: c13cfef674733a96684179e2332d0ddcd8505c894f48b9deac79cf95d3eb88e7
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.03920004144310951
-    pa_mpjpe_vs_fp32_mm: 0.030319761484861374
-    max_abs_rotmat_vs_fp32: 0.0004087388515472412
-    max_abs_betas_vs_fp32: 0.0008812844753265381
-    max_abs_cam_vs_fp32: 0.0004712343215942383
-    max_abs_confidences_vs_fp32: 0.0027611851692199707
+    mpjpe_vs_fp32_mm: 0.6354807019233704
+    pa_mpjpe_vs_fp32_mm: 0.15513069927692413
+    max_abs_rotmat_vs_fp32: 0.009192496538162231
+    max_abs_betas_vs_fp32: 0.0026695728302001953
+    max_abs_cam_vs_fp32: 0.004583597183227539
+    max_abs_confidences_vs_fp32: 0.0010402798652648926
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.10264149308204651
-    pa_mpjpe_vs_fp32_mm: 0.0839357003569603
-    max_abs_rotmat_vs_fp32: 0.01190754771232605
-    max_abs_betas_vs_fp32: 0.027274250984191895
-    max_abs_cam_vs_fp32: 0.015603244304656982
-    max_abs_confidences_vs_fp32: 0.004357457160949707
-    mpjpe_gt_fp32_mm: 386.1951904296875
-    pa_mpjpe_gt_fp32_mm: 187.33041381835938
-    mpjpe_gt_int8_mm: 386.19110107421875
-    pa_mpjpe_gt_int8_mm: 187.33859252929688
-    mpjpe_delta_mm: -0.00408935546875
-    pa_mpjpe_delta_mm: 0.0081787109375
+    mpjpe_vs_fp32_mm: 0.3441975712776184
+    pa_mpjpe_vs_fp32_mm: 0.11490457504987717
+    max_abs_rotmat_vs_fp32: 0.013277411460876465
+    max_abs_betas_vs_fp32: 0.005821108818054199
+    max_abs_cam_vs_fp32: 0.008231163024902344
+    max_abs_confidences_vs_fp32: 0.006469786167144775
+    mpjpe_gt_fp32_mm: 373.34808349609375
+    pa_mpjpe_gt_fp32_mm: 184.8795928955078
+    mpjpe_gt_int8_mm: 373.36968994140625
+    pa_mpjpe_gt_int8_mm: 184.87615966796875
+    mpjpe_delta_mm: 0.0216064453125
+    pa_mpjpe_delta_mm: -0.0034332275390625
     max_mpjpe_vs_fp32_mm: 25.0
+    reference: ground_truth
+    goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
+    mode: static
     quantised_nodes: 16
     preprocess: symbolic_shape
     activations: s8
@@ -621,25 +641,25 @@ graphs:
     - Gemm
     calibration_samples: 256
   latency_ms:
-    batch_1: 13.557
-    batch_1_min: 9.175
-    batch_4: 49.992
-    batch_4_min: 30.746
-    cpu_1thread_batch_1: 4.616
-    cpu_1thread_batch_1_min: 4.045
-    cpu_1thread_batch_4: 17.015
-    cpu_1thread_batch_4_min: 14.02
+    batch_1: 16.881
+    batch_1_min: 10.676
+    batch_4: 58.255
+    batch_4_min: 38.643
+    cpu_1thread_batch_1: 6.075
+    cpu_1thread_batch_1_min: 5.628
+    cpu_1thread_batch_4: 20.457
+    cpu_1thread_batch_4_min: 19.534
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.92
+    load_average_1min: 3.45
     speedup_vs_fp32:
-      batch_1: 1.579
-      batch_1_min: 0.675
-      cpu_1thread_batch_1: 1.349
-      batch_4: 1.084
-      batch_4_min: 1.232
-      cpu_1thread_batch_4: 1.259
+      batch_1: 1.238
+      batch_1_min: 1.023
+      cpu_1thread_batch_1: 1.261
+      batch_4: 1.022
+      batch_4_min: 1.061
+      cpu_1thread_batch_4: 1.218
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+ir-fp32
@@ -667,31 +687,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 1489953c4fd9894ea61dc267d8c92752648d3c799cf31afe50ead2c63bf35c20
+  sha256: 73debf55a85bd106ef70ee203b1dd419a052cd12c046685ad9f451cf4cc34c3d
   parity:
     vs: torch
     inputs: generated+heldout
     max_abs_rotmat: 3.5762786865234375e-07
-    max_abs_betas: 7.152557373046875e-07
+    max_abs_betas: 5.960464477539062e-07
     max_abs_cam: 2.980232238769531e-07
-    max_abs_confidences: 8.940696716308594e-08
+    max_abs_confidences: 1.1324882507324219e-06
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 13.664
-    batch_1_min: 8.84
-    batch_4: 46.085
-    batch_4_min: 36.086
-    cpu_1thread_batch_1: 5.974
-    cpu_1thread_batch_1_min: 5.565
-    cpu_1thread_batch_4: 22.95
-    cpu_1thread_batch_4_min: 18.193
+    batch_1: 20.159
+    batch_1_min: 10.269
+    batch_4: 61.77
+    batch_4_min: 41.789
+    cpu_1thread_batch_1: 8.205
+    cpu_1thread_batch_1_min: 7.385
+    cpu_1thread_batch_4: 24.691
+    cpu_1thread_batch_4_min: 23.648
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.08
+    load_average_1min: 3.52
 - name: mesh-rgb+ir-int8
   task: mesh
   subset: rgb+ir
@@ -717,37 +737,40 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: c6e9c3d242745fcd7d6a230aefe234146b60961ae01a8654ee46d8a721bb7b1e
+  sha256: 185960207fe04ac9e7a8f7bfc74cf361532d2e389e4c47c5cf7833faf8bc4cac
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.047210756689310074
-    pa_mpjpe_vs_fp32_mm: 0.036633167415857315
-    max_abs_rotmat_vs_fp32: 0.00046706199645996094
-    max_abs_betas_vs_fp32: 0.001086205244064331
-    max_abs_cam_vs_fp32: 0.0005907416343688965
-    max_abs_confidences_vs_fp32: 0.0013796091079711914
+    mpjpe_vs_fp32_mm: 0.17485743761062622
+    pa_mpjpe_vs_fp32_mm: 0.11252739280462265
+    max_abs_rotmat_vs_fp32: 0.004804074764251709
+    max_abs_betas_vs_fp32: 0.006032466888427734
+    max_abs_cam_vs_fp32: 0.0023820996284484863
+    max_abs_confidences_vs_fp32: 0.001608431339263916
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.10114365816116333
-    pa_mpjpe_vs_fp32_mm: 0.08451509475708008
-    max_abs_rotmat_vs_fp32: 0.0034811198711395264
-    max_abs_betas_vs_fp32: 0.00847470760345459
-    max_abs_cam_vs_fp32: 0.004904747009277344
-    max_abs_confidences_vs_fp32: 0.0019342005252838135
-    mpjpe_gt_fp32_mm: 375.66754150390625
-    pa_mpjpe_gt_fp32_mm: 193.04185485839844
-    mpjpe_gt_int8_mm: 375.65802001953125
-    pa_mpjpe_gt_int8_mm: 193.04698181152344
-    mpjpe_delta_mm: -0.009521484375
-    pa_mpjpe_delta_mm: 0.005126953125
+    mpjpe_vs_fp32_mm: 0.34033986926078796
+    pa_mpjpe_vs_fp32_mm: 0.129997119307518
+    max_abs_rotmat_vs_fp32: 0.019098222255706787
+    max_abs_betas_vs_fp32: 0.010718345642089844
+    max_abs_cam_vs_fp32: 0.006106853485107422
+    max_abs_confidences_vs_fp32: 0.010171234607696533
+    mpjpe_gt_fp32_mm: 363.6039123535156
+    pa_mpjpe_gt_fp32_mm: 187.94390869140625
+    mpjpe_gt_int8_mm: 363.6203918457031
+    pa_mpjpe_gt_int8_mm: 187.93980407714844
+    mpjpe_delta_mm: 0.0164794921875
+    pa_mpjpe_delta_mm: -0.0041046142578125
     max_mpjpe_vs_fp32_mm: 25.0
+    reference: ground_truth
+    goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
+    mode: static
     quantised_nodes: 16
     preprocess: symbolic_shape
     activations: s8
@@ -761,25 +784,25 @@ graphs:
     - Gemm
     calibration_samples: 256
   latency_ms:
-    batch_1: 12.971
-    batch_1_min: 8.502
-    batch_4: 41.954
-    batch_4_min: 13.48
-    cpu_1thread_batch_1: 4.071
-    cpu_1thread_batch_1_min: 3.805
-    cpu_1thread_batch_4: 17.799
-    cpu_1thread_batch_4_min: 13.886
+    batch_1: 14.79
+    batch_1_min: 10.547
+    batch_4: 56.464
+    batch_4_min: 37.32
+    cpu_1thread_batch_1: 6.773
+    cpu_1thread_batch_1_min: 6.042
+    cpu_1thread_batch_4: 21.085
+    cpu_1thread_batch_4_min: 19.143
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.08
+    load_average_1min: 3.52
     speedup_vs_fp32:
-      batch_1: 1.053
-      batch_1_min: 1.04
-      cpu_1thread_batch_1: 1.467
-      batch_4: 1.098
-      batch_4_min: 2.677
-      cpu_1thread_batch_4: 1.289
+      batch_1: 1.363
+      batch_1_min: 0.974
+      cpu_1thread_batch_1: 1.211
+      batch_4: 1.094
+      batch_4_min: 1.12
+      cpu_1thread_batch_4: 1.171
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar+ir-fp32
@@ -807,31 +830,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 162a16e1a475fefe8487e5aa1d9945c60e2060e3d98310961aed35449c39f2df
+  sha256: 68a6e44e27a44694808af1ed0867cee01b0c12307340879e48b40ce523841835
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 3.5762786865234375e-07
-    max_abs_betas: 8.344650268554688e-07
-    max_abs_cam: 4.76837158203125e-07
-    max_abs_confidences: 1.4901161193847656e-07
+    max_abs_rotmat: 2.205371856689453e-06
+    max_abs_betas: 1.6689300537109375e-06
+    max_abs_cam: 1.1026859283447266e-06
+    max_abs_confidences: 2.086162567138672e-06
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 16.587
-    batch_1_min: 7.567
-    batch_4: 66.53
-    batch_4_min: 33.379
-    cpu_1thread_batch_1: 11.523
-    cpu_1thread_batch_1_min: 6.375
-    cpu_1thread_batch_4: 19.684
-    cpu_1thread_batch_4_min: 18.806
+    batch_1: 23.55
+    batch_1_min: 10.534
+    batch_4: 66.793
+    batch_4_min: 42.449
+    cpu_1thread_batch_1: 7.973
+    cpu_1thread_batch_1_min: 7.076
+    cpu_1thread_batch_4: 24.121
+    cpu_1thread_batch_4_min: 23.1
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.41
+    load_average_1min: 3.61
 - name: mesh-lidar+ir-int8
   task: mesh
   subset: lidar+ir
@@ -857,37 +880,40 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: a6e128d2202e3a5c6d8eb5681363c1a441a77747112c598ad49eb00c4a1844fa
+  sha256: 72eb466b8503984ea22b658700e85246b7be55b35e43f774f939cc67505f5676
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.20707029104232788
-    pa_mpjpe_vs_fp32_mm: 0.16682147979736328
-    max_abs_rotmat_vs_fp32: 0.003389120101928711
-    max_abs_betas_vs_fp32: 0.008603692054748535
-    max_abs_cam_vs_fp32: 0.0047796666622161865
-    max_abs_confidences_vs_fp32: 0.007624715566635132
+    mpjpe_vs_fp32_mm: 1.1837209463119507
+    pa_mpjpe_vs_fp32_mm: 0.4174363315105438
+    max_abs_rotmat_vs_fp32: 0.005817413330078125
+    max_abs_betas_vs_fp32: 0.007029414176940918
+    max_abs_cam_vs_fp32: 0.005320310592651367
+    max_abs_confidences_vs_fp32: 0.002442300319671631
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.0796496719121933
-    pa_mpjpe_vs_fp32_mm: 0.06417818367481232
-    max_abs_rotmat_vs_fp32: 0.005783796310424805
-    max_abs_betas_vs_fp32: 0.014604330062866211
-    max_abs_cam_vs_fp32: 0.0079670250415802
-    max_abs_confidences_vs_fp32: 0.0017524659633636475
-    mpjpe_gt_fp32_mm: 378.02178955078125
-    pa_mpjpe_gt_fp32_mm: 190.79022216796875
-    mpjpe_gt_int8_mm: 378.02496337890625
-    pa_mpjpe_gt_int8_mm: 190.7892303466797
-    mpjpe_delta_mm: 0.003173828125
-    pa_mpjpe_delta_mm: -0.0009918212890625
+    mpjpe_vs_fp32_mm: 0.3019506633281708
+    pa_mpjpe_vs_fp32_mm: 0.10536693036556244
+    max_abs_rotmat_vs_fp32: 0.016579508781433105
+    max_abs_betas_vs_fp32: 0.009792625904083252
+    max_abs_cam_vs_fp32: 0.007405221462249756
+    max_abs_confidences_vs_fp32: 0.004295229911804199
+    mpjpe_gt_fp32_mm: 360.3663635253906
+    pa_mpjpe_gt_fp32_mm: 188.9226837158203
+    mpjpe_gt_int8_mm: 360.3667297363281
+    pa_mpjpe_gt_int8_mm: 188.9154052734375
+    mpjpe_delta_mm: 0.0003662109375
+    pa_mpjpe_delta_mm: -0.0072784423828125
     max_mpjpe_vs_fp32_mm: 25.0
+    reference: ground_truth
+    goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
+    mode: static
     quantised_nodes: 16
     preprocess: symbolic_shape
     activations: s8
@@ -901,25 +927,25 @@ graphs:
     - Gemm
     calibration_samples: 256
   latency_ms:
-    batch_1: 15.217
-    batch_1_min: 9.138
-    batch_4: 57.412
-    batch_4_min: 32.317
-    cpu_1thread_batch_1: 8.083
-    cpu_1thread_batch_1_min: 4.93
-    cpu_1thread_batch_4: 15.46
-    cpu_1thread_batch_4_min: 13.97
+    batch_1: 18.57
+    batch_1_min: 13.298
+    batch_4: 59.374
+    batch_4_min: 34.347
+    cpu_1thread_batch_1: 6.484
+    cpu_1thread_batch_1_min: 5.67
+    cpu_1thread_batch_4: 20.836
+    cpu_1thread_batch_4_min: 19.318
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.41
+    load_average_1min: 3.61
     speedup_vs_fp32:
-      batch_1: 1.09
-      batch_1_min: 0.828
-      cpu_1thread_batch_1: 1.426
-      batch_4: 1.159
-      batch_4_min: 1.033
-      cpu_1thread_batch_4: 1.273
+      batch_1: 1.268
+      batch_1_min: 0.792
+      cpu_1thread_batch_1: 1.23
+      batch_4: 1.125
+      batch_4_min: 1.236
+      cpu_1thread_batch_4: 1.158
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar+ir-fp32
@@ -954,31 +980,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 44c0f6f4bbf1419e8657342c6ca435fa85e8869c6f8901bc025607c4cc19a833
+  sha256: bab4aa47e697de19e19af4390f508f31e92f10cb1bbf4fc1020f4728c7b7acfe
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 3.825407475233078e-07
-    max_abs_betas: 8.344650268554688e-07
-    max_abs_cam: 1.1920928955078125e-07
-    max_abs_confidences: 1.1920928955078125e-07
+    max_abs_rotmat: 5.960464477539062e-07
+    max_abs_betas: 9.5367431640625e-07
+    max_abs_cam: 5.662441253662109e-07
+    max_abs_confidences: 8.046627044677734e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 22.974
-    batch_1_min: 11.458
-    batch_4: 73.034
-    batch_4_min: 52.843
-    cpu_1thread_batch_1: 9.765
-    cpu_1thread_batch_1_min: 8.593
-    cpu_1thread_batch_4: 34.849
-    cpu_1thread_batch_4_min: 27.947
+    batch_1: 25.864
+    batch_1_min: 17.261
+    batch_4: 87.836
+    batch_4_min: 69.482
+    cpu_1thread_batch_1: 10.488
+    cpu_1thread_batch_1_min: 10.159
+    cpu_1thread_batch_4: 36.829
+    cpu_1thread_batch_4_min: 35.696
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.62
+    load_average_1min: 3.76
 - name: mesh-rgb+lidar+ir-int8
   task: mesh
   subset: rgb+lidar+ir
@@ -1011,37 +1037,40 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 212f172ee8cfcbee1b04d92f94d96251f7e6dbddb31d5f7290b33efabcc97fce
+  sha256: 7732fc8e5aef74753695b465b05055235434bde79503489468a68eec4abaa959
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.07251890003681183
-    pa_mpjpe_vs_fp32_mm: 0.055939678102731705
-    max_abs_rotmat_vs_fp32: 0.0010090172290802002
-    max_abs_betas_vs_fp32: 0.0021678507328033447
-    max_abs_cam_vs_fp32: 0.0011729001998901367
-    max_abs_confidences_vs_fp32: 0.003752589225769043
+    mpjpe_vs_fp32_mm: 0.2362283319234848
+    pa_mpjpe_vs_fp32_mm: 0.13254249095916748
+    max_abs_rotmat_vs_fp32: 0.0029153823852539062
+    max_abs_betas_vs_fp32: 0.00415569543838501
+    max_abs_cam_vs_fp32: 0.001200348138809204
+    max_abs_confidences_vs_fp32: 0.0019779205322265625
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.09039643406867981
-    pa_mpjpe_vs_fp32_mm: 0.07386429607868195
-    max_abs_rotmat_vs_fp32: 0.003322005271911621
-    max_abs_betas_vs_fp32: 0.007568836212158203
-    max_abs_cam_vs_fp32: 0.004303455352783203
-    max_abs_confidences_vs_fp32: 0.0023229122161865234
-    mpjpe_gt_fp32_mm: 376.8368835449219
-    pa_mpjpe_gt_fp32_mm: 190.75357055664062
-    mpjpe_gt_int8_mm: 376.8367614746094
-    pa_mpjpe_gt_int8_mm: 190.75204467773438
-    mpjpe_delta_mm: -0.0001220703125
-    pa_mpjpe_delta_mm: -0.00152587890625
+    mpjpe_vs_fp32_mm: 0.3229202628135681
+    pa_mpjpe_vs_fp32_mm: 0.11985184252262115
+    max_abs_rotmat_vs_fp32: 0.027828961610794067
+    max_abs_betas_vs_fp32: 0.009006261825561523
+    max_abs_cam_vs_fp32: 0.010371983051300049
+    max_abs_confidences_vs_fp32: 0.005330204963684082
+    mpjpe_gt_fp32_mm: 361.81414794921875
+    pa_mpjpe_gt_fp32_mm: 187.80938720703125
+    mpjpe_gt_int8_mm: 361.86541748046875
+    pa_mpjpe_gt_int8_mm: 187.79702758789062
+    mpjpe_delta_mm: 0.05126953125
+    pa_mpjpe_delta_mm: -0.012359619140625
     max_mpjpe_vs_fp32_mm: 25.0
+    reference: ground_truth
+    goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
+    mode: static
     quantised_nodes: 16
     preprocess: symbolic_shape
     activations: s8
@@ -1055,24 +1084,24 @@ graphs:
     - Gemm
     calibration_samples: 256
   latency_ms:
-    batch_1: 15.788
-    batch_1_min: 7.182
-    batch_4: 64.129
-    batch_4_min: 36.982
-    cpu_1thread_batch_1: 8.278
-    cpu_1thread_batch_1_min: 6.309
-    cpu_1thread_batch_4: 28.699
-    cpu_1thread_batch_4_min: 22.195
+    batch_1: 23.149
+    batch_1_min: 16.376
+    batch_4: 71.319
+    batch_4_min: 47.38
+    cpu_1thread_batch_1: 8.594
+    cpu_1thread_batch_1_min: 7.985
+    cpu_1thread_batch_4: 31.346
+    cpu_1thread_batch_4_min: 28.284
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.62
+    load_average_1min: 3.76
     speedup_vs_fp32:
-      batch_1: 1.455
-      batch_1_min: 1.595
-      cpu_1thread_batch_1: 1.18
-      batch_4: 1.139
-      batch_4_min: 1.429
-      cpu_1thread_batch_4: 1.214
+      batch_1: 1.117
+      batch_1_min: 1.054
+      cpu_1thread_batch_1: 1.22
+      batch_4: 1.232
+      batch_4_min: 1.466
+      cpu_1thread_batch_4: 1.175
     goal_speedup: 1.8
     meets_goal: false

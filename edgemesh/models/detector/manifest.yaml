@@ -16,11 +16,11 @@ normalisation:
 body_model: {}
 opset: 17
 source_checkpoint:
-  file: /tmp/detector/run/ckpt.pt
-  sha256: 9aaf4454355db38745cbb54354e999b828e3c1d4e7b29057c42a99dd3fc46342
+  file: runs/detector_3k/ckpt.pt
+  sha256: 129a7946e0f198c6bd2c5409c319bd5d1ddfca03d77444b6b24454d61ef764ab
 weights:
   file: weights.bin
-  sha256: 57aad15759f1d62f9944bf3a7bd1f7243905f8366ae30970963be2cc039ac8d2
+  sha256: d325970c91788a971e8ff40bd552c6a318e35f6e9305696dd9c5188cd55cad96
   bytes: 709184
 detector:
   input_spec:
@@ -60,24 +60,22 @@ model:
     prior_prob: 0.01
     max_log_size: 5.0
   seed: 0
-  train_command: edgemesh detector train export/configs/detector_default.yaml --data
-    /tmp/detector/data --out /tmp/detector/run
+  train_command: edgemesh detector train export/configs/detector_3k.yaml --out runs/detector_3k
   data:
-    dir: /tmp/detector/data
+    dir: data/detector
     counts:
       train: 2610
       val: 90
       test: 300
     seed: 0
 check_inputs:
-  data: /tmp/detector/data
+  data: data/detector
   split: val
   frames: 64
 created_by:
   tool: edgemesh detector export
-  command: edgemesh detector export /tmp/detector/run/ckpt.pt --out edgemesh/models/detector
-    --calibration /tmp/detector/data --calibration-split val --calibration-frames
-    64
+  command: edgemesh detector export runs/detector_3k/ckpt.pt --out /tmp/det_new --calibration
+    data/detector --calibration-split val --calibration-frames 64
   torch: 2.13.0+cpu
   onnx: 1.23.2
   onnxruntime: 1.32.0
@@ -98,17 +96,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: b10daf1c26de3333ba8ec9160a8a228f37725ecf157955db645c0638b9d98b45
+  sha256: cc2b6a61f4b908afb9ccd8b831c648bc4a8fb1d71111232f687e9e09bc84e3a5
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001373291015625
-    max_abs_scores: 2.980232238769531e-07
-    peaks_compared: 309
-    peaks_skipped_near_ties: 11
+    max_abs_boxes_px: 4.57763671875e-05
+    max_abs_scores: 2.384185791015625e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 26.883
-    batch_1_min: 1.719
+    batch_1: 5.689
+    batch_1_min: 1.607
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb-int8
@@ -127,16 +125,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 826183fbdfbcb81e87f75d59fb993278284a4afdc331f07ffcded477383c0ffb
+  sha256: 8d442b16314d010e6b37f738ba7f03ae1c606699c94809890a1ac5551b7f45df
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 39
-    recall_of_fp32: 0.8717948717948718
-    mean_iou: 0.969984979494398
-    max_score_gap: 0.010042846202850342
-    extra_int8_boxes: 0
+    fp32_boxes: 66
+    recall_of_fp32: 0.9696969696969697
+    mean_iou: 0.9594390610793788
+    max_score_gap: 0.034866899251937866
+    extra_int8_boxes: 3
   quantisation:
     op_types:
     - Conv
@@ -149,8 +147,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 27.719
-    batch_1_min: 3.175
+    batch_1: 2.854
+    batch_1_min: 2.289
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar-fp32
@@ -169,17 +167,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 170e2dfbabc605c33de52095f46075f145b45d56f849495b93709db90bf32e8f
+  sha256: 3a8ccc536199e1779fbe7192255cefa7c7d41796583c801ca6279675aaaea89e
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0002288818359375
-    max_abs_scores: 3.5762786865234375e-07
+    max_abs_boxes_px: 5.340576171875e-05
+    max_abs_scores: 3.2782554626464844e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 27.883
-    batch_1_min: 2.233
+    batch_1: 2.785
+    batch_1_min: 1.919
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar-int8
@@ -198,16 +196,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 7ee6ab87f1d171422cb0c96264f695285dd9d3cedc815153511645e93b764f50
+  sha256: 0153480df508b9fee3f3ba7deea03580c11e0b5261ca6f4828d7c46b88a1a23a
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 89
-    recall_of_fp32: 1.0
-    mean_iou: 0.9714839545698926
-    max_score_gap: 0.020019710063934326
-    extra_int8_boxes: 2
+    fp32_boxes: 72
+    recall_of_fp32: 0.9583333333333334
+    mean_iou: 0.9568469973226719
+    max_score_gap: 0.023137807846069336
+    extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
@@ -220,8 +218,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 31.855
-    batch_1_min: 3.47
+    batch_1: 6.581
+    batch_1_min: 2.295
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-ir-fp32
@@ -240,17 +238,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 8c82b0664f7fd10b74ceff9d581972620654b768a4aab6a426c1fcb0fca76b11
+  sha256: ca76cc3788c94f69d2c85db3ee7c36a0daa55f38aef6da52964beff9b5bceefe
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.00042724609375
-    max_abs_scores: 4.172325134277344e-07
+    max_abs_boxes_px: 5.340576171875e-05
+    max_abs_scores: 2.384185791015625e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 23.755
-    batch_1_min: 2.094
+    batch_1: 2.441
+    batch_1_min: 1.594
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-ir-int8
@@ -269,16 +267,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: ab70161e6784debb01ae0b32c8c16559240fe86e42e6090c37943b8e518bf5d1
+  sha256: 368da1c98d551780d3fa0144415983c9dbaf551f5589f4642b2c6d8ada3a97cf
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 58
-    recall_of_fp32: 0.896551724137931
-    mean_iou: 0.9417468263189708
-    max_score_gap: 0.016424715518951416
-    extra_int8_boxes: 0
+    fp32_boxes: 72
+    recall_of_fp32: 0.9722222222222222
+    mean_iou: 0.9361267253383971
+    max_score_gap: 0.035945504903793335
+    extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
@@ -291,8 +289,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 23.33
-    batch_1_min: 3.032
+    batch_1: 4.93
+    batch_1_min: 2.255
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar-fp32
@@ -318,17 +316,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 1eec48515ddc7584838c3711432b3b9ec4d66a8622a0eb4858f37f955245d498
+  sha256: dfbc45f20989597c4443fc65c6cf3f5aeabaa80647bc42e8b97be5d5ee9e7ceb
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 9.1552734375e-05
-    max_abs_scores: 2.980232238769531e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 4.57763671875e-05
+    max_abs_scores: 3.5762786865234375e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 28.254
-    batch_1_min: 2.625
+    batch_1: 3.035
+    batch_1_min: 2.104
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar-int8
@@ -354,16 +352,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: d864290ca2afc6e5690bc01f649d9a0d0069c09f3533941bed27089f4e0d3d40
+  sha256: cc711d09e5a8da29934be2f16fcd5f35043f1dd81c0de9c3ec87fff70ad94858
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 55
-    recall_of_fp32: 1.0
-    mean_iou: 0.973545837663278
-    max_score_gap: 0.012004166841506958
-    extra_int8_boxes: 2
+    fp32_boxes: 73
+    recall_of_fp32: 0.9315068493150684
+    mean_iou: 0.9498091831559977
+    max_score_gap: 0.03197437524795532
+    extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
@@ -376,8 +374,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 35.304
-    batch_1_min: 24.512
+    batch_1: 7.295
+    batch_1_min: 2.854
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+ir-fp32
@@ -403,17 +401,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 0692858a43f0df4b0350f6fe59b8bd9f2ce2020805b02f250ff63b5f42571d5d
+  sha256: 8fb99c026f24aff5a984d100963828a0378ce5b65a0f4f4acb73fb764055edf0
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.000335693359375
-    max_abs_scores: 3.2782554626464844e-07
+    max_abs_boxes_px: 6.103515625e-05
+    max_abs_scores: 2.384185791015625e-07
     peaks_compared: 309
     peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 33.216
-    batch_1_min: 24.662
+    batch_1: 5.207
+    batch_1_min: 2.192
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+ir-int8
@@ -439,16 +437,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 5ca7dd9e6d657ad4d2b8662f8010b127586b0d9f7c328d64d4dce5ca729c861a
+  sha256: f4a5075cd734cd023265fcfd46394ed9495823785bf52f05da301d8635b92fc4
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 53
-    recall_of_fp32: 0.9433962264150944
-    mean_iou: 0.9579087185106414
-    max_score_gap: 0.017332732677459717
-    extra_int8_boxes: 0
+    fp32_boxes: 73
+    recall_of_fp32: 1.0
+    mean_iou: 0.958845969460241
+    max_score_gap: 0.02780735492706299
+    extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
@@ -461,8 +459,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 51.737
-    batch_1_min: 29.119
+    batch_1: 7.199
+    batch_1_min: 2.976
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar+ir-fp32
@@ -488,17 +486,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 4436c3569c65eda6c6ffee0902316e2662176683a4defb6dc379410332bb269f
+  sha256: fbdfb85f3020fd2c53b86b581aeb8f6c4f3fad0c1136385ea27edf1e0082819a
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001220703125
+    max_abs_boxes_px: 7.62939453125e-05
     max_abs_scores: 2.682209014892578e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 30.884
-    batch_1_min: 3.425
+    batch_1: 5.909
+    batch_1_min: 1.72
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar+ir-int8
@@ -524,16 +522,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: ea009fd244b56b0b76e89104ac5f75b2a2325f6f39bd4d27c80280ad083976fb
+  sha256: dae5e402f710553ca5ddb97cc75d0c32f22cafab76a04637eb1604e6bba7bcee
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 63
-    recall_of_fp32: 0.9841269841269841
-    mean_iou: 0.9664512317529245
-    max_score_gap: 0.012271732091903687
-    extra_int8_boxes: 2
+    fp32_boxes: 77
+    recall_of_fp32: 1.0
+    mean_iou: 0.9481223796669537
+    max_score_gap: 0.029667407274246216
+    extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
@@ -546,8 +544,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 32.556
-    batch_1_min: 20.94
+    batch_1: 4.119
+    batch_1_min: 2.76
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar+ir-fp32
@@ -580,17 +578,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 9052d182aecaf843e0d3472f19c6758fea91b12552e331bf4b5c6783e8f980b1
+  sha256: 11612cb164deeef2873f251438d8d87628945257ad55d44988fc7892ecf71252
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001220703125
+    max_abs_boxes_px: 4.57763671875e-05
     max_abs_scores: 2.384185791015625e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 44.758
-    batch_1_min: 20.585
+    batch_1: 8.27
+    batch_1_min: 3.21
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar+ir-int8
@@ -623,15 +621,15 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 33ac82f4f31f6000b6c6f17a885f64ecfce750f5e4467a1da8be2a782d2f2c4d
+  sha256: f4b1b4359d74f94641bd9dc41f9f58ad9cad1ea81b58686ba0f03eadf45ba215
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 55
-    recall_of_fp32: 0.9818181818181818
-    mean_iou: 0.967455563740913
-    max_score_gap: 0.012239664793014526
+    fp32_boxes: 74
+    recall_of_fp32: 0.972972972972973
+    mean_iou: 0.9428797274164629
+    max_score_gap: 0.024943411350250244
     extra_int8_boxes: 0
   quantisation:
     op_types:
@@ -645,7 +643,7 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 54.447
-    batch_1_min: 22.764
+    batch_1: 11.622
+    batch_1_min: 5.124
     threads: 2
     cpu: Intel(R) Xeon(R) Processor

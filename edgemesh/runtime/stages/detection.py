@@ -117,8 +117,11 @@ class DetectionStage:
 
     def plan(self, frame: SensorFrame, boxes, primary_due: bool) -> list[str]:
         """Detector names to run on this frame, in RUN_ORDER."""
-        if self.primary is not None and primary_due and self.can_run(self.primary, frame, boxes):
+        primary_ok = self.primary is not None and self.can_run(self.primary, frame, boxes)
+        if primary_ok and primary_due:
             names = {self.primary}
+        elif primary_ok and not self.config.fallbacks_between_primary:
+            names = set()  # between primary runs: the tracker carries the people
         else:
             names = {f for f in self.config.fallbacks if self.can_run(f, frame, boxes)}
         if boxes is not None:

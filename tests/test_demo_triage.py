@@ -1,0 +1,66 @@
+"""The bundled defaults end to end: the demo recording through the committed mesh graphs and the
+committed learned detector under ``cpu-2core``, as the README's main command runs it.
+
+The demo shows two casualties for 10 s: one walking (ground truth ``normal``) and one lying still
+(``absent``), with the LiDAR gone for frames 40-59. The triage report must hold exactly those two
+casualties, with those labels. This depends on the committed models: retraining either can make
+it fail, which is the point. Both tests are strict xfails today (the reasons say why): they turn
+into failures the day the model gets these right, and must then lose their marks.
+"""
+
+from __future__ import annotations
+
+from collections import Counter, defaultdict
+
+import pytest
+
+from edgemesh.cli.run import DEMO_DIR
+from edgemesh.runtime.pipeline import Pipeline
+from edgemesh.runtime.sources import RecordingSource
+from pipeline_fixtures import match_ground_truth
+
+PELVIS_DEPTH_BOUND_M = 6.0  # the image-only depth of this weak mesh model can be metres off; LiDAR pulls it in
+
+
+@pytest.fixture(scope="module")
+def demo_run():
+    source = RecordingSource(DEMO_DIR)
+    pipeline = Pipeline("cpu-2core", source.calibration)
+    votes: dict[int, Counter] = defaultdict(Counter)  # track id -> ground-truth ids it matched
+    results = []
+    for i, frame in enumerate(source):
+        result = pipeline.process(frame)
+        results.append(result)
+        for gt_id, person in match_ground_truth(result.persons, source.ground_truth(i)["people"]).items():
+            votes[person.track_id][gt_id] += 1
+    return source, results, pipeline.finish(), votes
+
+
+@pytest.mark.xfail(strict=True, reason="the committed mesh model has not learned pose (TRAINING.md): the walker's "
+                   "predicted limbs barely move (absent) while the still casualty's jitter (normal)")
+def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_run):
+    source, results, report, votes = demo_run
+    assert not any(r.skipped for r in results)
+    truth = {p["id"]: p["motor_label"] for p in source.ground_truth(0)["people"]}
+    assert truth == {0: "normal", 1: "absent"}
+    labels = {}
+    for casualty in report.casualties:
+        track = casualty["track_id"]
+        assert track in votes, f"track {track} ({casualty['label']}) never matched a casualty: a phantom"
+        gt_id, _ = votes[track].most_common(1)[0]
+        labels[gt_id] = casualty["label"]
+    assert len(report.casualties) == 2, [(c["track_id"], c["label"]) for c in report.casualties]
+    assert labels == truth
+
+
+@pytest.mark.xfail(strict=True, reason="while the LiDAR is gone (frames 40-59) the weak model's image-only depth "
+                   "of the lying casualty is 25-32 m off")
+def test_the_demo_places_both_casualties_in_depth(demo_run):
+    source, results, _, _ = demo_run
+    for i, result in enumerate(results[5:], start=5):
+        people = source.ground_truth(i)["people"]
+        found = match_ground_truth(result.persons, people)
+        for gt in people:
+            if gt["id"] in found:
+                depth = found[gt["id"]].joints_cam[0][2]
+                assert abs(depth - gt["transl_cam"][2]) < PELVIS_DEPTH_BOUND_M, (i, gt["id"], depth)
