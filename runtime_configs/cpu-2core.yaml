@@ -10,12 +10,12 @@ inference:
   inter_op_threads: 1              # the graphs are sequential; more threads only contend
 
 detector:
-  # The learned detector leads: on 300 held-out frames it scores AP50 0.65 with every sensor against
+  # The learned detector leads: on 300 held-out frames it scores AP50 0.76 with every sensor against
   # LiDAR clustering's 0.43, and beats it in every posture (edgemesh/models/detector/metrics.md).
   kind: onnx                       # the committed learned detector, on the sensors present
   fallbacks: [lidar_cluster, ir_warm]  # when the learned detector cannot run or fails
   fallbacks_between_primary: false # IR-warm proposals between detector frames started phantom tracks on the demo
-  detect_every_n_frames: 2         # learned detector every 2nd frame (~7 ms), tracking in between
+  detect_every_n_frames: 2         # learned detector every 2nd frame (~7-9 ms), tracking in between
 
 budget:
   frame_budget_ms: 100.0           # 10 FPS for up to four people (issue 6); one person fits ~33 ms

@@ -37,7 +37,8 @@ def demo_run():
 
 
 @pytest.mark.xfail(strict=True, reason="the committed mesh model has not learned pose (TRAINING.md): the walker's "
-                   "predicted limbs barely move (absent) while the still casualty's jitter (normal)")
+                   "predicted limbs barely move while the still casualty's jitter; the detector "
+                   "splits the demo into five tracks")
 def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_run):
     source, results, report, votes = demo_run
     assert not any(r.skipped for r in results)

@@ -16,11 +16,11 @@ normalisation:
 body_model: {}
 opset: 17
 source_checkpoint:
-  file: runs/detector_3k/ckpt.pt
-  sha256: 129a7946e0f198c6bd2c5409c319bd5d1ddfca03d77444b6b24454d61ef764ab
+  file: runs/detector_3k24/ckpt.pt
+  sha256: 1a0dc3255f429d857581ff0a28cc64eb694215527fb583e763004530ac275f87
 weights:
   file: weights.bin
-  sha256: d325970c91788a971e8ff40bd552c6a318e35f6e9305696dd9c5188cd55cad96
+  sha256: e0eeb7d18341af7c52799109c2c6637ead4cf346109c3b9d01fc9fb630943de1
   bytes: 709184
 detector:
   input_spec:
@@ -60,7 +60,8 @@ model:
     prior_prob: 0.01
     max_log_size: 5.0
   seed: 0
-  train_command: edgemesh detector train export/configs/detector_3k.yaml --out runs/detector_3k
+  train_command: edgemesh detector train /tmp/detector_3k24.yaml --data data/detector
+    --out runs/detector_3k24
   data:
     dir: data/detector
     counts:
@@ -74,7 +75,7 @@ check_inputs:
   frames: 64
 created_by:
   tool: edgemesh detector export
-  command: edgemesh detector export runs/detector_3k/ckpt.pt --out /tmp/det_new --calibration
+  command: edgemesh detector export runs/detector_3k24/ckpt.pt --out /tmp/det24 --calibration
     data/detector --calibration-split val --calibration-frames 64
   torch: 2.13.0+cpu
   onnx: 1.23.2
@@ -96,17 +97,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: cc2b6a61f4b908afb9ccd8b831c648bc4a8fb1d71111232f687e9e09bc84e3a5
+  sha256: 3fabc35898ee4f53d3cc7168f8738943ebae647130354b5371e3cdffddf04d1e
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 4.57763671875e-05
-    max_abs_scores: 2.384185791015625e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 9.1552734375e-05
+    max_abs_scores: 2.980232238769531e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 5.689
-    batch_1_min: 1.607
+    batch_1: 2.508
+    batch_1_min: 1.39
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb-int8
@@ -125,16 +126,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 8d442b16314d010e6b37f738ba7f03ae1c606699c94809890a1ac5551b7f45df
+  sha256: d0c53616d4d5c0409e7002060b9f1134fe7cae525f906a7dd50f2668ae21f1e8
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 66
-    recall_of_fp32: 0.9696969696969697
-    mean_iou: 0.9594390610793788
-    max_score_gap: 0.034866899251937866
-    extra_int8_boxes: 3
+    fp32_boxes: 71
+    recall_of_fp32: 0.971830985915493
+    mean_iou: 0.9542658939844137
+    max_score_gap: 0.05010858178138733
+    extra_int8_boxes: 2
   quantisation:
     op_types:
     - Conv
@@ -147,8 +148,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 2.854
-    batch_1_min: 2.289
+    batch_1: 4.215
+    batch_1_min: 1.903
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar-fp32
@@ -167,17 +168,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 3a8ccc536199e1779fbe7192255cefa7c7d41796583c801ca6279675aaaea89e
+  sha256: 4e93eca89a729809aeff5afa3727c1f4c3c31c4e574e4506387cd29c0d04499f
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 5.340576171875e-05
-    max_abs_scores: 3.2782554626464844e-07
+    max_abs_boxes_px: 8.392333984375e-05
+    max_abs_scores: 2.980232238769531e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 2.785
-    batch_1_min: 1.919
+    batch_1: 2.071
+    batch_1_min: 1.568
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar-int8
@@ -196,15 +197,15 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 0153480df508b9fee3f3ba7deea03580c11e0b5261ca6f4828d7c46b88a1a23a
+  sha256: e89c4e55e71d83b21b2f00738a27083daab45b132975dc12e092202a42ad459d
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 72
-    recall_of_fp32: 0.9583333333333334
-    mean_iou: 0.9568469973226719
-    max_score_gap: 0.023137807846069336
+    fp32_boxes: 76
+    recall_of_fp32: 1.0
+    mean_iou: 0.9660825223227041
+    max_score_gap: 0.03049933910369873
     extra_int8_boxes: 0
   quantisation:
     op_types:
@@ -218,8 +219,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 6.581
-    batch_1_min: 2.295
+    batch_1: 2.565
+    batch_1_min: 1.962
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-ir-fp32
@@ -238,17 +239,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: ca76cc3788c94f69d2c85db3ee7c36a0daa55f38aef6da52964beff9b5bceefe
+  sha256: 24d6c33533a540c459ac0b1ebb065b4a12a69a09a627fb9036a616488aa04b8e
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 5.340576171875e-05
-    max_abs_scores: 2.384185791015625e-07
+    max_abs_boxes_px: 6.103515625e-05
+    max_abs_scores: 3.5762786865234375e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 2.441
-    batch_1_min: 1.594
+    batch_1: 1.757
+    batch_1_min: 1.338
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-ir-int8
@@ -267,16 +268,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 368da1c98d551780d3fa0144415983c9dbaf551f5589f4642b2c6d8ada3a97cf
+  sha256: bfb8fdb5d314680fe824dfeb40deb69ea5a3f5e16d4fa63137386d4d6d6b3f66
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 72
-    recall_of_fp32: 0.9722222222222222
-    mean_iou: 0.9361267253383971
-    max_score_gap: 0.035945504903793335
-    extra_int8_boxes: 1
+    fp32_boxes: 70
+    recall_of_fp32: 1.0
+    mean_iou: 0.9341458294941357
+    max_score_gap: 0.04933440685272217
+    extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
@@ -289,8 +290,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 4.93
-    batch_1_min: 2.255
+    batch_1: 6.131
+    batch_1_min: 2.075
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar-fp32
@@ -316,17 +317,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: dfbc45f20989597c4443fc65c6cf3f5aeabaa80647bc42e8b97be5d5ee9e7ceb
+  sha256: e81d865211f4195acea846f8f19c5d61a6d39cc7f7875c568807e7bed811f9a8
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 4.57763671875e-05
-    max_abs_scores: 3.5762786865234375e-07
-    peaks_compared: 309
-    peaks_skipped_near_ties: 11
+    max_abs_boxes_px: 7.2479248046875e-05
+    max_abs_scores: 2.384185791015625e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 3.035
-    batch_1_min: 2.104
+    batch_1: 2.782
+    batch_1_min: 2.125
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar-int8
@@ -352,16 +353,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: cc711d09e5a8da29934be2f16fcd5f35043f1dd81c0de9c3ec87fff70ad94858
+  sha256: 1e6fdddc113a18a3223b3176bc0e2c12f663511f88a505e479b9ebdcca578924
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 73
-    recall_of_fp32: 0.9315068493150684
-    mean_iou: 0.9498091831559977
-    max_score_gap: 0.03197437524795532
-    extra_int8_boxes: 1
+    fp32_boxes: 72
+    recall_of_fp32: 0.9861111111111112
+    mean_iou: 0.9532724230572003
+    max_score_gap: 0.029887884855270386
+    extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
@@ -374,8 +375,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 7.295
-    batch_1_min: 2.854
+    batch_1: 6.939
+    batch_1_min: 2.812
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+ir-fp32
@@ -401,17 +402,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 8fb99c026f24aff5a984d100963828a0378ce5b65a0f4f4acb73fb764055edf0
+  sha256: 7df9b56d54606fedfdb9b5be86163e4d0e24f60f08ec0f36c5aecfbfadd594f8
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
     max_abs_boxes_px: 6.103515625e-05
-    max_abs_scores: 2.384185791015625e-07
-    peaks_compared: 309
-    peaks_skipped_near_ties: 11
+    max_abs_scores: 2.5331974029541016e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 5.207
-    batch_1_min: 2.192
+    batch_1: 2.877
+    batch_1_min: 1.723
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+ir-int8
@@ -437,16 +438,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: f4a5075cd734cd023265fcfd46394ed9495823785bf52f05da301d8635b92fc4
+  sha256: d7f4a32e13512b648e8ea1f5f31f387fc46642e64307d3eeb7221f64eadce6f2
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 73
-    recall_of_fp32: 1.0
-    mean_iou: 0.958845969460241
-    max_score_gap: 0.02780735492706299
-    extra_int8_boxes: 1
+    fp32_boxes: 75
+    recall_of_fp32: 0.9733333333333334
+    mean_iou: 0.9526222577431166
+    max_score_gap: 0.050307780504226685
+    extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
@@ -459,8 +460,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 7.199
-    batch_1_min: 2.976
+    batch_1: 6.961
+    batch_1_min: 2.613
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar+ir-fp32
@@ -486,17 +487,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: fbdfb85f3020fd2c53b86b581aeb8f6c4f3fad0c1136385ea27edf1e0082819a
+  sha256: 12595c2ef3795cb7699c2648893f0123f65f4563d516ab519f32162cfe8c35cd
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 7.62939453125e-05
-    max_abs_scores: 2.682209014892578e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 6.103515625e-05
+    max_abs_scores: 3.5762786865234375e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 5.909
-    batch_1_min: 1.72
+    batch_1: 3.704
+    batch_1_min: 2.274
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar+ir-int8
@@ -522,16 +523,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: dae5e402f710553ca5ddb97cc75d0c32f22cafab76a04637eb1604e6bba7bcee
+  sha256: 79d9ddd657c141830d2f134e1e6fff94379fbcfca7aad710f70268df76846415
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 77
+    fp32_boxes: 75
     recall_of_fp32: 1.0
-    mean_iou: 0.9481223796669537
-    max_score_gap: 0.029667407274246216
-    extra_int8_boxes: 0
+    mean_iou: 0.9522489488281404
+    max_score_gap: 0.040214210748672485
+    extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
@@ -544,8 +545,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 4.119
-    batch_1_min: 2.76
+    batch_1: 3.951
+    batch_1_min: 2.887
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar+ir-fp32
@@ -578,17 +579,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 11612cb164deeef2873f251438d8d87628945257ad55d44988fc7892ecf71252
+  sha256: 0d8570f742cb062e68b389298a7316632569a72fb823563709d431c87995a8bb
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
     max_abs_boxes_px: 4.57763671875e-05
-    max_abs_scores: 2.384185791015625e-07
+    max_abs_scores: 4.172325134277344e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 8.27
-    batch_1_min: 3.21
+    batch_1: 3.153
+    batch_1_min: 2.337
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar+ir-int8
@@ -621,16 +622,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: f4b1b4359d74f94641bd9dc41f9f58ad9cad1ea81b58686ba0f03eadf45ba215
+  sha256: 4e456a170165246dcfe91696147b8d5b38e65913b4c196c21a747d6aca09ff91
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
     fp32_boxes: 74
-    recall_of_fp32: 0.972972972972973
-    mean_iou: 0.9428797274164629
-    max_score_gap: 0.024943411350250244
-    extra_int8_boxes: 0
+    recall_of_fp32: 1.0
+    mean_iou: 0.9555191612352159
+    max_score_gap: 0.0336533784866333
+    extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
@@ -643,7 +644,7 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 11.622
-    batch_1_min: 5.124
+    batch_1: 7.229
+    batch_1_min: 4.08
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
