@@ -11,11 +11,10 @@ from edgemesh.body.lbs import lbs
 from edgemesh.body.rotations import axis_angle_to_matrix
 from edgemesh_export.world.lidar_scan import scan_lidar
 from edgemesh_export.world.materials import Surface
-from edgemesh_export.world.people import place_person, sample_appearance, to_camera, world_orientation
-from edgemesh_export.world.posture import sample_posture
+from edgemesh_export.world.people import to_camera
 from edgemesh_export.world.rig import default_rig, invert_rigid
-from edgemesh_export.world.scene import PersonInScene, build_background, build_scene, sample_lighting
-from world_fixtures import body_model
+from edgemesh_export.world.scene import build_background, build_scene, sample_lighting
+from world_fixtures import body_model, placed_people
 
 # (posture, x metres ahead, y metres to the left, yaw) of the labelling scene's people: near and unoccluded
 PEOPLE = (("standing", 5.0, 0.6, 0.4), ("walking", 7.0, -1.4, 2.0), ("lying_supine", 5.5, 2.2, 1.0))
@@ -46,12 +45,7 @@ def label_scene(beams: int):
     model = body_model()
     rng = np.random.default_rng(21)
     rig = default_rig(beams=beams, azimuth_steps=1024)
-    people = []
-    for posture, x, y, yaw in PEOPLE:
-        pose, root = sample_posture(posture, rng)
-        body = place_person(model, np.clip(rng.standard_normal(10), -2, 2).astype(np.float32), pose,
-                            world_orientation(root, yaw), np.array([x, y]))
-        people.append(PersonInScene(sample_appearance(rng), body, posture))
+    people = placed_people(model, PEOPLE, rng)
     lighting = sample_lighting(rng, False)
     return build_scene(model, people, build_background([], Surface.GROUND_DIRT, lighting, rng), lighting, []), rig
 

@@ -23,17 +23,23 @@ def body_model():
     return load_body_model()
 
 
+def placed_people(model, placements, rng) -> list:
+    """PersonInScene per (posture, x, y, yaw): a sampled pose and appearance, betas clipped to +-2."""
+    people = []
+    for posture, x, y, yaw in placements:
+        pose, root = sample_posture(posture, rng)
+        body = place_person(model, np.clip(rng.standard_normal(10), -2, 2).astype(np.float32), pose,
+                            world_orientation(root, yaw), np.array([x, y]))
+        people.append(PersonInScene(sample_appearance(rng), body, posture))
+    return people
+
+
 def fixture_scene(night: bool = False, beams: int = 64, azimuth_steps: int = 1024) -> tuple[Scene, object]:
     """Four people at 6-20 m, a crate half hiding the walker; day or night. Returns (scene, rig)."""
     model = body_model()
     rng = np.random.default_rng(11)
     rig = default_rig(beams=beams, azimuth_steps=azimuth_steps)
-    people = []
-    for posture, x, y, yaw in PEOPLE:
-        pose, root = sample_posture(posture, rng)
-        body = place_person(model, np.clip(rng.standard_normal(10), -2, 2).astype(np.float32), pose,
-                            world_orientation(root, yaw), np.array([x, y]))
-        people.append(PersonInScene(sample_appearance(rng), body, posture))
+    people = placed_people(model, PEOPLE, rng)
     crate = occluders.crate(rng, np.array([5.0, -0.85]), 0.2)
     lighting = sample_lighting(rng, night)
     background = build_background([crate], Surface.GROUND_DIRT, lighting, rng)

@@ -14,20 +14,8 @@ import argparse
 from dataclasses import replace
 from pathlib import Path
 
+from edgemesh_export.cli.arg_types import crop_hw, positive_int
 
-def _positive(text: str) -> int:
-    value = int(text)
-    if value <= 0:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text}")
-    return value
-
-
-def _crop_hw(text: str) -> tuple[int, int]:
-    try:
-        h, w = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected HxW such as 128x96, got {text!r}") from None
-    return h, w
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -37,10 +25,10 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help="edgemesh export folder or an ONNX file under the mesh-graph contract (default: the bundled model)")
     p.add_argument("--teacher-focal-px", type=float, default=None, help="ONNX teacher: crop focal (default HMR 2.0's)")
     p.add_argument("--body-model", type=Path, default=None, help="body model file (default: the bundled open model)")
-    p.add_argument("--crop", type=_crop_hw, default=(128, 96), metavar="HxW", help="crop size of the written samples")
+    p.add_argument("--crop", type=crop_hw, default=(128, 96), metavar="HxW", help="crop size of the written samples")
     p.add_argument("--seed", type=int, default=0, help="split seed")
     p.add_argument("--overlays", type=int, default=4, help="frames drawn as overlay PNGs")
-    p.add_argument("--limit", type=_positive, default=None, help="label at most this many new frames")
+    p.add_argument("--limit", type=positive_int, default=None, help="label at most this many new frames")
     p.add_argument("--no-progress", action="store_true")
 
 
@@ -51,7 +39,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     modes.required = True
     st = modes.add_parser("stcrowd", help="STCrowd: teacher + LiDAR-guided refinement (Algorithm 1)")
     _common(st)
-    st.add_argument("--steps", type=_positive, default=150, help="Adam steps of the refinement")
+    st.add_argument("--steps", type=positive_int, default=150, help="Adam steps of the refinement")
     st.add_argument("--box-origin", choices=("auto", "center", "top_left"), default="auto",
                     help="image boundingbox origin (auto: decided from the projected corners)")
     st.add_argument("--split-unit", choices=("frame", "sequence"), default="frame")

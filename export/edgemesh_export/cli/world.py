@@ -14,20 +14,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from edgemesh_export.cli.arg_types import crop_hw, positive_int
 
-def _positive(text: str) -> int:
-    value = int(text)
-    if value <= 0:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text}")
-    return value
-
-
-def _crop_hw(text: str) -> tuple[int, int]:
-    try:
-        h, w = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected HxW such as 128x96, got {text!r}") from None
-    return h, w
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -37,24 +25,24 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         description="Synthetic multimodal world with exact SMPL ground truth (docs/recording_format.md).",
     )
     parser.add_argument("--out", type=Path, help="recording folder to write")
-    parser.add_argument("--frames", type=_positive, default=50)
-    parser.add_argument("--people", type=_positive, default=2, help="casualties (motor labels cycle normal, absent, abnormal)")
+    parser.add_argument("--frames", type=positive_int, default=50)
+    parser.add_argument("--people", type=positive_int, default=2, help="casualties (motor labels cycle normal, absent, abnormal)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--night", action="store_true", help="night light: dark, noisy RGB; IR unaffected")
     parser.add_argument("--rate-hz", type=float, default=10.0)
-    parser.add_argument("--beams", type=_positive, default=128)
-    parser.add_argument("--azimuth-steps", type=_positive, default=1024)
+    parser.add_argument("--beams", type=positive_int, default=128)
+    parser.add_argument("--azimuth-steps", type=positive_int, default=1024)
     parser.add_argument("--missing-prob", type=float, default=0.0, help="random per-sensor frame drops")
     parser.set_defaults(func=run_recording)
     modes = parser.add_subparsers(dest="world_mode", metavar="MODE")
 
     samples = modes.add_parser("samples", help="person-centred training shards (train/val/test + meta.yaml)")
     samples.add_argument("--out", type=Path, required=True)
-    samples.add_argument("--count", type=_positive, required=True, help="samples over all splits")
+    samples.add_argument("--count", type=positive_int, required=True, help="samples over all splits")
     samples.add_argument("--seed", type=int, default=0, help="train/val seed (the test split is fixed)")
-    samples.add_argument("--workers", type=_positive, default=2)
-    samples.add_argument("--crop", type=_crop_hw, default=(128, 96), metavar="HxW")
-    samples.add_argument("--shard-size", type=_positive, default=1000)
+    samples.add_argument("--workers", type=positive_int, default=2)
+    samples.add_argument("--crop", type=crop_hw, default=(128, 96), metavar="HxW")
+    samples.add_argument("--shard-size", type=positive_int, default=1000)
     samples.add_argument("--val-fraction", type=float, default=0.05)
     samples.add_argument("--test-fraction", type=float, default=0.05)
     samples.set_defaults(func=run_samples)
