@@ -2,7 +2,7 @@
 
 Run: pytest perf/test_perf_frame_stages.py -s
 
-The loop is test_perf_pipeline's (its ``make_pipeline``: the perf profile, detection by the
+The loop is perf/demo_loop.py's (``make_pipeline``: the perf profile, detection by the
 fallbacks on every frame so exactly N people are meshed); here every frame's ``stage_times_ms``
 is kept, the median per stage recorded for the report's plot, and the median frame held to the
 profile's budget: ``budget.frame_budget_ms`` for four people (the profile budgets that case) and
@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from perf_helpers import Budget, is_short_mode, perf_config, persons, record_and_check, stage_budget
-from test_perf_pipeline import MODELS, make_pipeline
+from demo_loop import MODELS, make_pipeline
 
 pytestmark = pytest.mark.skipif(not (MODELS / "manifest.yaml").is_file(), reason=f"no export at {MODELS}")
 ROUNDS = {"short": 15, "full": 100}  # frames timed after make_pipeline's warm-up

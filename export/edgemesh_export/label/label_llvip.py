@@ -20,7 +20,8 @@ from edgemesh_export.label.config import LabelConfig
 from edgemesh_export.label.llvip import iter_frames
 from edgemesh_export.label.overlay import write_overlay
 from edgemesh_export.label.records import MeshLabel, SensorCrops, training_sample
-from edgemesh_export.label.run import FrameResult, is_night, read_gray, read_rgb, run_labelling
+from edgemesh.io.folder_source import read_rgb
+from edgemesh_export.label.run import FrameResult, is_night, read_gray, run_labelling
 from edgemesh_export.label.teacher import HMR2_FOCAL_PER_CROP_PX, Teacher
 from edgemesh_export.label.types import LlvipFrame
 

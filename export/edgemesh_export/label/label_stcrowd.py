@@ -14,7 +14,8 @@ from edgemesh_export.label.lidar_filter import person_points
 from edgemesh_export.label.overlay import write_overlay
 from edgemesh_export.label.records import MeshLabel, SensorCrops, training_sample
 from edgemesh_export.label.refine import RefineResult, refine
-from edgemesh_export.label.run import FrameResult, is_night, read_rgb, run_labelling
+from edgemesh.io.folder_source import read_rgb
+from edgemesh_export.label.run import FrameResult, is_night, run_labelling
 from edgemesh_export.label.stcrowd import iter_frames, read_calibration, read_points
 from edgemesh_export.label.teacher import Teacher
 from edgemesh_export.label.types import StcrowdCalibration, StcrowdFrame, StcrowdPerson

@@ -29,14 +29,6 @@ class FrameResult:
     overlay: Callable[[Path], Any] | None = None  # draws this frame's overlay PNG to the given path
 
 
-def read_rgb(path: Path) -> np.ndarray:
-    """(H, W, 3) uint8 RGB; raises naming the file when OpenCV cannot read it."""
-    image = cv2.imread(str(path), cv2.IMREAD_COLOR)
-    if image is None:
-        raise InputError(f"{path}: expected a readable image, OpenCV could not decode it")
-    return cv2.cvtColor(image, cv2.COLOR_BGR2RGB)
-
-
 def read_gray(path: Path) -> np.ndarray:
     image = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
     if image is None:
