@@ -56,10 +56,10 @@ def test_camera_round_trip():
                           t[:, 2] / 2, rtol=1e-5)
 
 
-def _overfit(body, steps: int, objective) -> tuple[dict[str, float], dict[str, float]]:
+def _overfit(body, steps: int, objective, **model_overrides) -> tuple[dict[str, float], dict[str, float]]:
     """Train a micro model on 6 fixed samples; returns the terms before and after."""
     torch.manual_seed(0)
-    model = build_model(model_config(**MICRO_MODEL))
+    model = build_model(model_config(**{**MICRO_MODEL, **model_overrides}))
     tbm = TorchBodyModel(body)
     batch = _batch(body, 6)
     g = torch.Generator().manual_seed(0)
@@ -87,6 +87,13 @@ def _overfit(body, steps: int, objective) -> tuple[dict[str, float], dict[str, f
 def test_each_loss_term_falls_on_a_tiny_overfit(body, term):
     first, last = _overfit(body, 30, lambda t: t[term])
     assert set(first) == {"keypoints_3d", "keypoints_2d", "global_orient", "body_pose", "betas"}
+    assert last[term] < 0.7 * first[term], f"{term}: {first[term]:.4f} -> {last[term]:.4f}"
+
+
+@pytest.mark.parametrize("term", ["aux_keypoints_3d", "aux_keypoints_2d"])
+def test_auxiliary_joint_terms_fall(body, term):
+    first, last = _overfit(body, 30, lambda t: t[term], aux_joints=True)
+    assert {"aux_keypoints_3d", "aux_keypoints_2d"} <= set(first)
     assert last[term] < 0.7 * first[term], f"{term}: {first[term]:.4f} -> {last[term]:.4f}"
 
 

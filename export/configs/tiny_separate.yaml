@@ -5,7 +5,7 @@
 # ScoreNet with the head frozen, phase 2 trains everything. Modality dropout p = 0.4.
 # Train after tiny_rgb: edgemesh train export/configs/tiny_separate.yaml --out runs/tiny_separate
 data_dir: data/samples_tiny
-model: {size: tiny, stem: conv, patch_embed: separate}
+model: {size: tiny, stem: conv, patch_embed: separate, aux_joints: true}
 seed: 0
 threads: 1  # 1 thread per run: tiny and tiny_separate train side by side on the 2 cores
 batch_size: 32
@@ -20,4 +20,4 @@ modality_dropout_p: 0.4
 modalities: [rgb, lidar, ir]
 init_checkpoint: runs/tiny_rgb/ckpt.pt
 loss: {keypoints_3d: 0.05, keypoints_2d: 0.01, global_orient: 0.01, body_pose: 0.01, betas: 0.005,
-       adversarial: 0.0005, scale: 1.0}  # as export/configs/tiny_rgb.yaml
+       adversarial: 0.0005, aux_keypoints_3d: 0.05, aux_keypoints_2d: 0.05, scale: 1.0}  # as export/configs/tiny_rgb.yaml

@@ -30,6 +30,8 @@ class MeshHead(nn.Module):
         self.decpose = nn.Linear(d, cfg.num_joints * 6)
         self.decshape = nn.Linear(d, cfg.num_betas)
         self.deccam = nn.Linear(d, 3)
+        # Optional train-time read-out: 3D (pelvis-centred, m) and 2D (crop-normalised) joints.
+        self.decaux = nn.Linear(d, cfg.num_joints * 5) if cfg.aux_joints else None
         for readout in (self.decpose, self.decshape, self.deccam):
             nn.init.xavier_uniform_(readout.weight, gain=cfg.readout_init_gain)
             nn.init.zeros_(readout.bias)
@@ -37,8 +39,9 @@ class MeshHead(nn.Module):
         self.register_buffer("init_betas", torch.from_numpy(mean_betas(cfg.num_betas))[None])
         self.register_buffer("init_cam", torch.tensor([cfg.mean_cam], dtype=torch.float32))
 
-    def forward(self, context: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """context (B, N, dim) -> pose 6D (B, J, 6), betas (B, 10), cam (B, 3)."""
+    def forward(self, context: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        """context (B, N, dim) -> pose 6D (B, J, 6), betas (B, 10), cam (B, 3), and with
+        ``aux_joints`` the auxiliary 3D (B, J, 3) and 2D (B, J, 2) joints."""
         b = context.shape[0]
         token = context.new_zeros(b, 1, 1)
         x = self.to_token_embedding(token) + self.pos_embedding  # (B, 1, head_dim)
@@ -48,4 +51,8 @@ class MeshHead(nn.Module):
         pose = self.decpose(x) + self.init_pose
         betas = self.decshape(x) + self.init_betas
         cam = self.deccam(x) + self.init_cam
-        return pose.reshape(b, self.num_joints, 6), betas, cam
+        out = (pose.reshape(b, self.num_joints, 6), betas, cam)
+        if self.decaux is None:
+            return out
+        aux = self.decaux(x).reshape(b, self.num_joints, 5)
+        return (*out, aux[..., :3], aux[..., 3:])

@@ -16,7 +16,8 @@ from .discriminator import Discriminator
 PELVIS = 0
 # joints_fn(betas (B, 10), rotmat (B, 24, 3, 3)) -> joints (B, 24, 3) in the body frame (no translation)
 JointsFn = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
-TERMS = ("keypoints_3d", "keypoints_2d", "global_orient", "body_pose", "betas", "adversarial")
+TERMS = ("keypoints_3d", "keypoints_2d", "global_orient", "body_pose", "betas", "adversarial",
+         "aux_keypoints_3d", "aux_keypoints_2d")
 
 
 def rotmat_mse(pred: torch.Tensor, gt: torch.Tensor) -> torch.Tensor:
@@ -66,7 +67,8 @@ def predicted_joints(output: dict[str, torch.Tensor], joints_fn: JointsFn, focal
 def loss_terms(output: dict[str, torch.Tensor], batch: dict[str, torch.Tensor], joints_fn: JointsFn,
                focal_px: float, crop_hw: tuple[int, int],
                disc: Discriminator | None = None) -> dict[str, torch.Tensor]:
-    """Unweighted terms named as in ``TERMS``; ``adversarial`` only when ``disc`` is given.
+    """Unweighted terms named as in ``TERMS``; ``adversarial`` only when ``disc`` is given, the
+    ``aux_*`` terms only when the model has the auxiliary joint read-out.
 
     batch: ``rotmat (B, 24, 3, 3)``, ``betas (B, 10)``, ``joints_cam (B, 24, 3)``,
     ``joints_2d (B, 24, 2)`` (crop-normalised).
@@ -80,6 +82,9 @@ def loss_terms(output: dict[str, torch.Tensor], batch: dict[str, torch.Tensor], 
         "body_pose": rotmat_mse(rot[:, 1:], gt_rot[:, 1:]),
         "betas": ((output["pred_betas"] - batch["betas"]) ** 2).sum(dim=1).mean(),
     }
+    if "aux_joints_3d" in output:
+        terms["aux_keypoints_3d"] = keypoints_3d_l1(output["aux_joints_3d"], batch["joints_cam"])
+        terms["aux_keypoints_2d"] = keypoints_2d_l1(output["aux_joints_2d"], batch["joints_2d"])
     if disc is not None:
         terms["adversarial"] = generator_adversarial(disc, rot, output["pred_betas"])
     return terms

@@ -88,9 +88,12 @@ class MultimodalHMR(nn.Module):
             check_presence(presence, inputs)
             self._check_images(inputs, presence.shape[0])
         fused, confidences = self.encode(inputs, presence)
-        pose6d, betas, cam = self.head(fused)
-        return {"pred_rotmat": rot6d_to_matrix(pose6d), "pred_betas": betas, "pred_cam": cam,
-                "confidences": confidences}
+        pose6d, betas, cam, *aux = self.head(fused)
+        out = {"pred_rotmat": rot6d_to_matrix(pose6d), "pred_betas": betas, "pred_cam": cam,
+               "confidences": confidences}
+        if aux:  # train-time only (ModelConfig.aux_joints); the exporter keeps OUTPUT_KEYS
+            out["aux_joints_3d"], out["aux_joints_2d"] = aux
+        return out
 
     def _check_images(self, inputs: dict[str, torch.Tensor | None], batch: int) -> None:
         h, w = self.cfg.crop_hw

@@ -30,6 +30,9 @@ class LossWeights:
     body_pose: float = 0.001  # MSE on the 23 body rotation matrices
     betas: float = 0.0005  # MSE on the shape coefficients
     adversarial: float = 0.0005  # LSGAN generator term of the pose+shape discriminator
+    # The auxiliary joint read-out (ModelConfig.aux_joints): L1 like keypoints_3d / keypoints_2d.
+    aux_keypoints_3d: float = 0.0
+    aux_keypoints_2d: float = 0.0
     scale: float = 1.0  # common factor on every term (and on the discriminator loss)
 
 
