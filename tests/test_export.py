@@ -140,7 +140,8 @@ def test_int8_graphs_run_within_bound_and_differ_from_fp32(export_dir):
         assert set(lat["speedup_vs_fp32"]) >= {"batch_1", "batch_4", "cpu_1thread_batch_1"}
 
 
-def test_int8_quantises_only_the_unifier_linear_layers(export_dir):
+def test_int8_default_quantises_the_conv_stem_and_the_linear_layers_only(export_dir):
+    """Mixed mode: Q/DQ feeds only the patch-embedding convs; integer matmuls only in blocks and head."""
     model = onnx.load(str(export_dir / "mesh_rgb+lidar+ir_int8.onnx"))
     consumers = {}
     for node in model.graph.node:
@@ -149,11 +150,15 @@ def test_int8_quantises_only_the_unifier_linear_layers(export_dir):
     dq_outputs = [n.output[0] for n in model.graph.node if n.op_type == "DequantizeLinear"]
     assert dq_outputs
     for out in dq_outputs:
-        for node in consumers[out]:
-            assert node.op_type == "MatMul" and node.name.startswith("/model/blocks."), node.name
+        for node in consumers[out]:  # Shape: the crop's batch size, read after its Q/DQ pair
+            assert node.op_type == "Shape" or node.name.startswith("/model/embed/"), node.name
+    assert any(n.op_type == "Conv" and n.input[0] in dq_outputs for n in model.graph.node)
+    integer = [n for n in model.graph.node if n.op_type == "MatMulInteger"]
+    assert integer and all(n.name.startswith(("/model/blocks.", "/model/head/")) for n in integer)
+    assert not any(n.op_type == "MatMulInteger" and "/head/dec" in n.name for n in model.graph.node)  # read-outs float
     kept = {n.op_type for n in model.graph.node if not n.name.startswith("/model/blocks.")}
     assert "LayerNormalization" in kept or "ReduceMean" in kept
-    assert not any(n.op_type == "QuantizeLinear" and n.name.startswith("/model/head") for n in model.graph.node)
+    assert "Softmax" in {n.op_type for n in model.graph.node}  # attention scores stay float
 
 
 def test_graphs_share_one_deduplicated_weights_file(export_dir):

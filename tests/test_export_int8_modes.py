@@ -1,4 +1,4 @@
-"""INT8 modes of `edgemesh export`: static QDQ (default, tests/test_export.py) and dynamic quantisation."""
+"""INT8 modes of `edgemesh export`: mixed (default, tests/test_export.py), static QDQ and dynamic quantisation."""
 
 from __future__ import annotations
 
@@ -43,7 +43,7 @@ def test_dynamic_mode_quantises_block_and_head_matmuls_only(run, tmp_path):
 def test_static_mode_without_pre_processing_quantises_the_same_nodes(run, tmp_path):
     from edgemesh_export.exporter.export import export_checkpoint
 
-    out = export_checkpoint(export_options(run, tmp_path / "nopre", int8_pre_process=False,
+    out = export_checkpoint(export_options(run, tmp_path / "nopre", int8_pre_process=False, int8_mode="static",
                                            subsets=parse_subsets("rgb"), measure_latency=False))
     entry = load_manifest(out).find("mesh", (Modality.RGB,), "int8")
     q = entry.extra["quantisation"]
@@ -55,6 +55,26 @@ def test_static_mode_without_pre_processing_quantises_the_same_nodes(run, tmp_pa
     assert 0.0 < entry.extra["accuracy"]["mpjpe_vs_fp32_mm"] <= INT8_BOUND_MM
 
 
+def test_mixed_mode_adds_the_calibrated_conv_stem_to_dynamic_matmuls(run, tmp_path):
+    from edgemesh_export.exporter.export import export_checkpoint
+
+    out = export_checkpoint(export_options(run, tmp_path / "mixed", int8_mode="mixed", subsets=parse_subsets("rgb"),
+                                           measure_latency=False))
+    entry = load_manifest(out).find("mesh", (Modality.RGB,), "int8")
+    q = entry.extra["quantisation"]
+    assert q["mode"] == "mixed" and q["quantised_convs"] > 0 and q["calibration_samples"] > 0
+    graph = onnx.load(str(out / entry.file)).graph
+    integer = [n for n in graph.node if n.op_type == "MatMulInteger"]
+    assert len(integer) == q["quantised_nodes"] - q["quantised_convs"] > 0
+    dq = {n.output[0]: n for n in graph.node if n.op_type == "DequantizeLinear"}
+    convs = [n for n in graph.node if n.op_type == "Conv"]
+    quantised = [n for n in convs if n.input[0] in dq and n.input[1] in dq]  # activation and weight through Q/DQ
+    assert len(quantised) == q["quantised_convs"] and all(n.name.startswith("/model/embed/") for n in quantised)
+    assert all(dq[n.input[0]].input[2] for n in quantised)  # a zero point: U8 activations
+    assert 0.0 < entry.extra["accuracy"]["mpjpe_vs_fp32_mm"] <= INT8_BOUND_MM
+
+
 def test_unknown_int8_mode_is_refused(run, tmp_path):
-    with pytest.raises(ExportError, match=r"int8 mode: expected one of \('static', 'dynamic'\), got 'qoperator'"):
+    with pytest.raises(ExportError, match=r"int8 mode: expected one of \('static', 'dynamic', 'mixed'\), "
+                                          r"got 'qoperator'"):
         export_options(run, tmp_path / "o", int8_mode="qoperator")

@@ -7,8 +7,8 @@ import shlex
 import sys
 from pathlib import Path
 
-from edgemesh_export.exporter.options import (ACTIVATION_TYPES, CALIBRATION_METHODS, DEFAULT_OPSET, SUPPORTED_OPSETS,
-                                              ExportLimits)
+from edgemesh_export.exporter.options import (ACTIVATION_TYPES, CALIBRATION_METHODS, DEFAULT_OPSET, INT8_MODES,
+                                              SUPPORTED_OPSETS, ExportLimits)
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -38,9 +38,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                              f"(default {limits.default_calibration_samples})")
     parser.add_argument("--calibration-profile", default="cpu-2core",
                         help="runtime config whose crop stage and detectors cut a recording's crops")
-    parser.add_argument("--int8-mode", default="static", choices=("static", "dynamic"),
-                        help="static: calibrated QDQ of the fusion blocks (default); dynamic: weights only, "
-                             "blocks and head (docs/int8_findings.md)")
+    parser.add_argument("--int8-mode", default="mixed", choices=INT8_MODES,
+                        help="mixed (default, the fastest measured): calibrated U8 QDQ of the conv stem plus "
+                             "dynamic quantisation of the blocks' and head's MatMuls; static: calibrated QDQ "
+                             "of the fusion blocks only; dynamic: the MatMuls only (docs/int8_findings.md)")
     parser.add_argument("--no-int8-pre-process", action="store_true",
                         help="skip onnxruntime's quant_pre_process before quantising (docs/int8_findings.md)")
     parser.add_argument("--calibration-split", default="test", help="held-out split of the folder (default test)")

@@ -21,6 +21,13 @@ constant-weight MatMuls of the blocks and the head: onnxruntime runs each as one
 ``DynamicQuantizeMatMul`` (activation range per run, bias inside), which measured 1.1-1.3x
 faster than the static graph for rgb here and on a par for three modalities
 (docs/int8_findings.md); held-out crops then only score it.
+
+``mode="mixed"`` adds to dynamic mode the patch embedding's convolutions (the conv stem),
+statically quantised (QDQ, S8 weights per channel, U8 activations calibrated on held-out crops),
+which onnxruntime runs as ``QLinearConv``. U8, because S8 activations left the Conv a float
+kernel behind Q/DQ pairs (slower than FP32 here). With the conv stem this was the fastest
+variant measured: 1.56-1.62x over FP32 against 1.29-1.34x for static, single-thread CPU time
+(docs/int8_findings.md, "Conv stem").
 """
 
 from __future__ import annotations
@@ -42,6 +49,8 @@ UNIFIER_SCOPES = ("/model/blocks.",)  # node-name prefixes of the fusion transfo
 QUANTISED_OP_TYPES = ("MatMul", "Gemm")  # with a constant weight: the blocks' nn.Linear layers
 # dynamic mode: the blocks' and the decoder head's linear layers (the Gemm read-outs and ScoreNet stay float)
 DYNAMIC_SCOPES = ("/model/blocks.", "/model/head/")
+# mixed mode: the patch embedding's convolutions, statically quantised with U8 activations
+CONV_SCOPES = ("/model/embed/",)
 ACTIVATION_QUANT_TYPES = {"s8": QuantType.QInt8, "u8": QuantType.QUInt8}
 CALIBRATION_METHOD_TYPES = {"minmax": CalibrationMethod.MinMax, "entropy": CalibrationMethod.Entropy,
                             "percentile": CalibrationMethod.Percentile}
@@ -91,11 +100,16 @@ def unifier_nodes(model: onnx.ModelProto) -> list[str]:
             if n.op_type in QUANTISED_OP_TYPES and n.name.startswith(UNIFIER_SCOPES) and n.input[1] in constants]
 
 
-def dynamic_nodes(model: onnx.ModelProto) -> list[str]:
-    """Names of the dynamically quantised nodes: constant-weight MatMul under DYNAMIC_SCOPES."""
+def constant_weight_nodes(model: onnx.ModelProto, op_type: str, scopes: tuple[str, ...]) -> list[str]:
+    """Names of the ``op_type`` nodes under ``scopes`` whose weight (input 1) is a constant."""
     constants = {t.name for t in model.graph.initializer}
     return [n.name for n in model.graph.node
-            if n.op_type == "MatMul" and n.name.startswith(DYNAMIC_SCOPES) and n.input[1] in constants]
+            if n.op_type == op_type and n.name.startswith(scopes) and len(n.input) > 1 and n.input[1] in constants]
+
+
+def dynamic_nodes(model: onnx.ModelProto) -> list[str]:
+    """Names of the dynamically quantised nodes: constant-weight MatMul under DYNAMIC_SCOPES."""
+    return constant_weight_nodes(model, "MatMul", DYNAMIC_SCOPES)
 
 
 def export_int8(fp32_path: Path, out_path: Path, calibration_feed: dict[str, np.ndarray], *,
@@ -113,6 +127,8 @@ def export_int8(fp32_path: Path, out_path: Path, calibration_feed: dict[str, np.
         pre = "none"
     if mode == "dynamic":
         return _export_dynamic(fp32_path, pre_path, out_path, pre)
+    if mode == "mixed":
+        return _export_mixed(fp32_path, pre_path, out_path, pre, CropReader(calibration_feed, batch, desc), method)
     nodes = unifier_nodes(onnx.load(str(pre_path)))
     if not nodes:
         raise ExportError(f"{fp32_path.name}: expected constant-weight MatMul/Gemm nodes under {UNIFIER_SCOPES}, "
@@ -143,3 +159,21 @@ def _export_dynamic(fp32_path: Path, pre_path: Path, out_path: Path, pre: str) -
     return {"mode": "dynamic", "quantised_nodes": len(nodes), "preprocess": pre, "activations": "u8_dynamic",
             "weights": "s8_per_channel", "format": "dynamic_quantize_matmul", "calibration_method": None,
             "scopes": list(DYNAMIC_SCOPES), "op_types": ["MatMul"]}
+
+
+def _export_mixed(fp32_path: Path, pre_path: Path, out_path: Path, pre: str, reader: CropReader,
+                  method: str) -> dict:
+    """Static U8 QDQ of the patch-embedding convs (calibrated), then dynamic mode's MatMuls."""
+    convs = constant_weight_nodes(onnx.load(str(pre_path)), "Conv", CONV_SCOPES)
+    if convs:
+        conv_path = out_path.with_name(out_path.stem + ".conv.onnx")
+        quantize_static(
+            str(pre_path), str(conv_path), reader, quant_format=QuantFormat.QDQ, per_channel=True,
+            reduce_range=False, activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8,
+            op_types_to_quantize=["Conv"], nodes_to_quantize=convs, calibrate_method=CALIBRATION_METHOD_TYPES[method])
+        shutil.move(conv_path, pre_path)
+    info = _export_dynamic(fp32_path, pre_path, out_path, pre)
+    return {**info, "mode": "mixed", "quantised_nodes": info["quantised_nodes"] + len(convs),
+            "quantised_convs": len(convs), "conv_activations": "u8", "conv_format": "qdq",
+            "calibration_method": method if convs else None, "scopes": [*CONV_SCOPES, *DYNAMIC_SCOPES],
+            "op_types": ["Conv", "MatMul"]}

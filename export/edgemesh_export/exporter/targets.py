@@ -124,8 +124,8 @@ def build_int8(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str,
     _judge_goal(accuracy, entry.name, limits.int8_goal_mpjpe_delta_mm)
     parity_figures = {"vs": "fp32", "inputs": "generated", **check}
     extra = {"parity": parity_figures, "accuracy": accuracy,
-             "quantisation": {**info, "calibration_samples": int(len(rows.calibration)) if info["mode"] == "static"
-                              else 0}}
+             "quantisation": {**info, "calibration_samples": int(len(rows.calibration))
+                              if info["calibration_method"] else 0}}
     return Built(dataclasses.replace(entry, extra=extra), out_dir / entry.file, runner, sess)
 
 

@@ -31,7 +31,8 @@ class SubsetGraph(nn.Module):
         """crops: (B, C_m, H, W) float32 per subset modality, canonical order -> outputs in OUTPUT_KEYS order."""
         given = dict(zip((m.value for m in self.subset), crops))
         presence = self.presence_row[None].expand(crops[0].shape[0], len(MODALITIES))  # (B, 3)
-        out = self.model(given.get("rgb"), given.get("lidar"), given.get("ir"), presence)
+        # Every given crop is present in every row: no attention key mask in the graph.
+        out = self.model(given.get("rgb"), given.get("lidar"), given.get("ir"), presence, all_present=True)
         return tuple(out[k] for k in OUTPUT_KEYS)
 
 

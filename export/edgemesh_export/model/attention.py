@@ -25,6 +25,8 @@ class Attention(nn.Module):
         super().__init__()
         inner = heads * dim_head
         self.heads = heads
+        # A Python float, so the exported graph holds a constant instead of Sqrt/Div on shapes.
+        self.scale = dim_head ** -0.5
         self.is_cross = context_dim is not None
         if self.is_cross:
             self.to_q = nn.Linear(dim, inner, bias=qkv_bias)
@@ -47,7 +49,7 @@ class Attention(nn.Module):
             q, k, v = self.qkv(x).chunk(3, dim=-1)
         q, k, v = self._split(q), self._split(k), self._split(v)
         attn_mask = None if key_mask is None else key_mask[:, None, None, :]  # (B, 1, 1, L_k)
-        out = F.scaled_dot_product_attention(q, k, v, attn_mask=attn_mask)
+        out = F.scaled_dot_product_attention(q, k, v, attn_mask=attn_mask, scale=self.scale)
         b, _, n, _ = out.shape
         return self.proj(out.transpose(1, 2).reshape(b, n, -1))
 

@@ -51,8 +51,13 @@ class MultimodalHMR(nn.Module):
         nn.init.trunc_normal_(self.maf_token, std=0.02)
         nn.init.trunc_normal_(self.maa_token, std=0.02)
 
-    def encode(self, inputs: dict[str, torch.Tensor | None], presence: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Fused tokens X_uni (B, N, dim) and confidences (B, 3) (0 where absent)."""
+    def encode(self, inputs: dict[str, torch.Tensor | None], presence: torch.Tensor,
+               all_present: bool = False) -> tuple[torch.Tensor, torch.Tensor]:
+        """Fused tokens X_uni (B, N, dim) and confidences (B, 3) (0 where absent).
+
+        ``all_present``: the caller guarantees every given modality is present in every sample
+        (a subset graph), so attention runs without a key mask: the same values, fewer nodes.
+        """
         cfg = self.cfg
         b, n = presence.shape[0], cfg.tokens_per_modality
         used = [i for i, m in enumerate(cfg.modalities) if inputs[m] is not None]
@@ -60,14 +65,16 @@ class MultimodalHMR(nn.Module):
         for i in used:
             image = inputs[cfg.modalities[i]]
             # Absent inputs are zeroed so non-finite fill values cannot reach the masked maths.
-            image = torch.where(presence[:, i, None, None, None], image, torch.zeros_like(image))
+            if not all_present:
+                image = torch.where(presence[:, i, None, None, None], image, torch.zeros_like(image))
             tokens.append(self.embed(image, cfg.modalities[i]))
         k = len(used)
         special = torch.cat([self.maf_token.expand(b, -1, -1), self.maa_token.expand(b, -1, -1)], dim=1)
         x = torch.cat([special, *tokens], dim=1)  # (B, 2 + k N, dim)
         used_presence = presence[:, used]  # (B, k)
-        key_mask = torch.cat([torch.ones(b, 2, dtype=torch.bool, device=presence.device),
-                              used_presence[:, :, None].expand(b, k, n).reshape(b, k * n)], dim=1)
+        key_mask = None if all_present else torch.cat(
+            [torch.ones(b, 2, dtype=torch.bool, device=presence.device),
+             used_presence[:, :, None].expand(b, k, n).reshape(b, k * n)], dim=1)
         for block in self.blocks:
             x = block(x, key_mask=key_mask)
         x = self.norm(x)
@@ -76,9 +83,9 @@ class MultimodalHMR(nn.Module):
         return fused, torch.where(presence, confidences, torch.zeros_like(confidences))
 
     def forward(self, rgb: torch.Tensor | None, lidar: torch.Tensor | None, ir: torch.Tensor | None,
-                presence: torch.Tensor) -> dict[str, torch.Tensor]:
+                presence: torch.Tensor, all_present: bool = False) -> dict[str, torch.Tensor]:
         """Images (B, 3|2|1, H, W) normalised (``edgemesh.vision.normalise``) or None;
-        presence (B, 3) bool in order (rgb, lidar, ir).
+        presence (B, 3) bool in order (rgb, lidar, ir); ``all_present`` as in :meth:`encode`.
 
         Returns pred_rotmat (B, 24, 3, 3), pred_betas (B, 10), pred_cam (B, 3) as (s, tx, ty),
         confidences (B, 3). Raises ValueError when a sample has no modality present.
@@ -87,7 +94,7 @@ class MultimodalHMR(nn.Module):
         if not in_graph_capture():
             check_presence(presence, inputs)
             self._check_images(inputs, presence.shape[0])
-        fused, confidences = self.encode(inputs, presence)
+        fused, confidences = self.encode(inputs, presence, all_present)
         pose6d, betas, cam, *aux = self.head(fused)
         out = {"pred_rotmat": rot6d_to_matrix(pose6d), "pred_betas": betas, "pred_cam": cam,
                "confidences": confidences}
