@@ -4,8 +4,8 @@ committed learned detector under ``cpu-2core``, as the README's main command run
 The demo shows two casualties for 10 s: one walking (ground truth ``normal``) and one lying still
 (``absent``), with the LiDAR gone for frames 40-59. The triage report must hold exactly those two
 casualties, with those labels. This depends on the committed models: retraining either can make
-it fail, which is the point. Both tests are strict xfails today (the reasons say why): they turn
-into failures the day the model gets these right, and must then lose their marks.
+it fail, which is the point. The labels test is a strict xfail today (the reason says why): it
+turns into a failure the day the model gets them right, and must then lose its mark.
 """
 
 from __future__ import annotations
@@ -19,7 +19,10 @@ from edgemesh.runtime.pipeline import Pipeline
 from edgemesh.runtime.sources import RecordingSource
 from pipeline_fixtures import match_ground_truth
 
-PELVIS_DEPTH_BOUND_M = 6.0  # the image-only depth of this weak mesh model can be metres off; LiDAR pulls it in
+# LiDAR refines depth to decimetres; through the LiDAR gap the track's carried depth was 0.1-1.3 m
+# off and the size fallback (no LiDAR yet, an implausible image depth) 1.6 m: the weak model's own
+# image-only depth was 25-32 m off.
+PELVIS_DEPTH_BOUND_M = 2.5
 
 
 @pytest.fixture(scope="module")
@@ -54,8 +57,6 @@ def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_ru
     assert labels == truth
 
 
-@pytest.mark.xfail(strict=True, reason="while the LiDAR is gone (frames 40-59) the weak model's image-only depth "
-                   "of the lying casualty is 25-32 m off")
 def test_the_demo_places_both_casualties_in_depth(demo_run):
     source, results, _, _ = demo_run
     for i, result in enumerate(results[5:], start=5):

@@ -35,9 +35,10 @@ from edgemesh.runtime.manifest import Manifest, load_manifest
 from edgemesh.runtime.results import FrameResult, PersonResult
 from edgemesh.runtime.session import limit_blas_threads
 from edgemesh.runtime.stages.alertness import AlertnessBook
-from edgemesh.runtime.stages.crops import CropSpec, CropStage, People
+from edgemesh.runtime.stages.crops import CropSpec, CropStage, People, longest_side
 from edgemesh.runtime.stages.decode import Decoder
 from edgemesh.runtime.stages.depth import lidar_depths
+from edgemesh.track.depth_memory import DepthMemory
 from edgemesh.runtime.stages.detection import DetectionStage, FrameDetections
 from edgemesh.runtime.stages.mesh import MeshStage
 from edgemesh.runtime.triage import TriageBook, TriageReport
@@ -91,6 +92,7 @@ class Pipeline:
         self.decoder = Decoder(self.body, spec.focal_px, spec.crop_hw, cfg.mesh, return_vertices)
         self.tracker = Tracker(cfg.tracker)
         self.alertness = AlertnessBook(cfg.alertness)
+        self.depth_memory = DepthMemory(cfg.mesh.lidar_depth_carry_s)
         self.governor = BudgetGovernor(cfg.budget, cfg.detector.detect_every_n_frames)
         self.book = TriageBook()
         self.notes = list(self.detection.notes) + ([blas_note] if blas_note else [])
@@ -211,13 +213,20 @@ class Pipeline:
         with self._clock("mesh", times, state):
             mesh = self.mesh(crops.inputs, crops.valid, skips)
         ran = mesh.ran()
-        decoded = None
+        decoded, source = None, np.array([None] * len(people), object)
         with self._clock("decode", times, state):
             if ran.any():
+                t, ids, box = clean.timestamp_s, people.track_id[ran], people.box_xyxy[ran]
+                measured = crops.person_depth_m[ran]
+                depth, carried = self.depth_memory.fill(ids, box, measured, t)
                 decoded = self.decoder(mesh.rotmat[ran], mesh.betas[ran], mesh.cam[ran], crops.crop_K[ran],
-                                       crops.person_depth_m[ran])
+                                       depth, trusted=carried, box_long_px=longest_side(box),
+                                       fx_px=float(view.K[0, 0]) if (view := views.get(self.box_space)) else None)
+                self.depth_memory.store(ids, box, measured, decoded.lidar_refined & ~carried, t)
+                source[ran] = np.where(decoded.lidar_refined, np.where(carried, "carried", "lidar"),
+                                       np.where(decoded.size_placed, "size", "image"))
         with self._clock("alertness", times, state):
-            return self._results(people, det, mesh, decoded, clean.timestamp_s, skips)
+            return self._results(people, det, mesh, decoded, source, clean.timestamp_s, skips)
 
     def _track(self, det: FrameDetections | None, t: float) -> People:
         if det is not None:
@@ -225,6 +234,7 @@ class Pipeline:
         else:
             snap = self.tracker.predict(t)
         self.alertness.forget(snap.track_id.tolist())
+        self.depth_memory.forget(snap.track_id.tolist())
         rows = snap.confirmed()[: self.config.inputs.max_people_per_frame]
         index = snap.detection_index[rows] if det is not None else np.full(len(rows), -1, np.int64)
         box = snap.box_xyxy[rows].copy()
@@ -237,14 +247,15 @@ class Pipeline:
             depth[hit] = det.proposals.depth_m[index[hit]]
         return People(snap.track_id[rows], box, ir_box, depth, index)
 
-    def _results(self, people: People, det: FrameDetections | None, mesh, decoded, t: float,
-                 skips: list[SkipRecord]) -> list[PersonResult]:
+    def _results(self, people: People, det: FrameDetections | None, mesh, decoded, depth_source: np.ndarray,
+                 t: float, skips: list[SkipRecord]) -> list[PersonResult]:
         out, q = [], 0
         for i in range(len(people)):
             tid = int(people.track_id[i])
             fields: dict[str, Any] = {"modalities_used": mesh.subset[i] or ()}
             if mesh.subset[i] is not None:
                 fields.update(pose_rotmat=mesh.rotmat[i], betas=mesh.betas[i], cam_t=decoded.cam_t[q],
+                              depth_source=str(depth_source[i]),
                               joints_cam=decoded.joints_cam[q],
                               vertices_cam=None if decoded.vertices_cam is None else decoded.vertices_cam[q])
                 q += 1

@@ -21,6 +21,7 @@ from edgemesh.runtime.budget import BudgetAction
 from edgemesh.runtime.inputs import SkipRecord
 
 MESH_FIELDS = {"pose_rotmat": (24, 3, 3), "betas": (10,), "cam_t": (3,), "joints_cam": (24, 3)}
+DEPTH_SOURCES = ("lidar", "carried", "size", "image")
 
 
 def _array(name: str, value: Any, shape: tuple[int, ...] | None) -> np.ndarray:
@@ -53,6 +54,10 @@ class PersonResult:
       ``pose_rotmat`` (24,3,3) local rotations, ``betas`` (10,), ``cam_t`` (3,) body translation
       in the RGB camera frame (m), ``joints_cam`` (24,3) (m); ``vertices_cam`` (V,3) on request.
     - ``alertness``: the motor alertness result's ``to_dict()`` (or an object that has one).
+    - ``depth_source``: with the mesh, where ``cam_t``'s depth came from: ``lidar`` (this frame's
+      returns), ``carried`` (the track's last LiDAR depth, scaled by its box size: a LiDAR gap),
+      ``size`` (no LiDAR, and the image estimate was implausible: the depth at which the body's
+      size spans its box) or ``image`` (the graph's weak-perspective camera alone).
     """
 
     track_id: int
@@ -67,6 +72,7 @@ class PersonResult:
     vertices_cam: np.ndarray | None = None
     alertness: Any = None
     box_space: Modality = Modality.RGB
+    depth_source: str | None = None
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -90,6 +96,9 @@ class PersonResult:
             if v.ndim != 2 or v.shape[1] != 3:
                 raise InputError(f"PersonResult.vertices_cam: expected (V, 3), got {v.shape}")
             set_(self, "vertices_cam", v)
+        if self.depth_source is not None and self.depth_source not in DEPTH_SOURCES:
+            raise InputError(f"PersonResult.depth_source: expected one of {DEPTH_SOURCES} or None, "
+                             f"got {self.depth_source!r}")
         if self.alertness is not None and hasattr(self.alertness, "to_dict"):
             set_(self, "alertness", self.alertness.to_dict())
 
@@ -105,6 +114,7 @@ class PersonResult:
         for name in (*MESH_FIELDS, "vertices_cam"):
             value = getattr(self, name)
             out[name] = None if value is None else value.tolist()
+        out["depth_source"] = self.depth_source
         out["alertness"] = self.alertness
         return out
 
@@ -126,7 +136,8 @@ class PersonResult:
             track_id=int(d["track_id"]), boxes_xyxy=dict(d["boxes_xyxy"]),
             fused_box_xyxy=np.asarray(d["fused_box_xyxy"], np.float32),
             modalities_used=tuple(d["modalities_used"]), confidences=dict(d["confidences"]),
-            alertness=d.get("alertness"), box_space=parse_modality(d.get("box_space", "rgb")), **arrays,
+            alertness=d.get("alertness"), box_space=parse_modality(d.get("box_space", "rgb")),
+            depth_source=d.get("depth_source"), **arrays,
         )
 
 

@@ -41,7 +41,7 @@ def cam_crop_to_full(pred_cam: np.ndarray, crop_K: np.ndarray, focal_px: float, 
 
 
 def refine_with_depth(transl: np.ndarray, joints_body: np.ndarray, depth_m: np.ndarray,
-                      params: MeshParams) -> tuple[np.ndarray, np.ndarray]:
+                      params: MeshParams, trusted: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Slide each body (B) along the ray through its joint centroid so the centroid's depth becomes
     ``depth_m + lidar_surface_offset_m`` (blended by ``lidar_refine_weight``); an image depth beyond
     ``max_image_depth_m`` takes LiDAR's depth whatever the ratio, or without LiDAR is pulled in to
@@ -55,6 +55,8 @@ def refine_with_depth(transl: np.ndarray, joints_body: np.ndarray, depth_m: np.n
     in_front = centre[:, 2] > 0
     implausible = in_front & (centre[:, 2] > params.max_image_depth_m)  # an image estimate LiDAR should overrule
     agrees = (ratio > 1 / params.lidar_refine_max_ratio) & (ratio < params.lidar_refine_max_ratio)
+    if trusted is not None:
+        agrees = agrees | np.asarray(trusted, bool)
     ok = np.isfinite(ratio) & (target > 0) & in_front & (agrees | implausible)
     scale = np.where(ok, 1.0 + params.lidar_refine_weight * (ratio - 1.0), 1.0)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -62,19 +64,52 @@ def refine_with_depth(transl: np.ndarray, joints_body: np.ndarray, depth_m: np.n
     return centre * (scale * pull_in)[:, None] - centre_body, ok
 
 
+# Added to the joints' extent for the body's outline in the image: the head's top above the head
+# joint and the soles below the ankles.
+BODY_OUTLINE_MARGIN_M = 0.2
+
+
+def size_depth(joints_body: np.ndarray, box_long_px: np.ndarray, fx_px: float) -> np.ndarray:
+    """The depth (B,) at which each body's longest joint extent (plus BODY_OUTLINE_MARGIN_M) spans
+    its box's longest side: fx * L / l. Exact for a body seen side-on; too far for one
+    foreshortened along the view (it then spans fewer pixels)."""
+    extent = np.ptp(np.asarray(joints_body, np.float64), axis=1).max(axis=1) + BODY_OUTLINE_MARGIN_M
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(np.asarray(box_long_px) > 0, fx_px * extent / np.asarray(box_long_px, np.float64), np.nan)
+
+
+def size_fallback(transl: np.ndarray, joints_body: np.ndarray, sized_m: np.ndarray, refined: np.ndarray,
+                  params: MeshParams) -> tuple[np.ndarray, np.ndarray]:
+    """Without a LiDAR depth, slide a body whose image-only depth is implausible (beyond
+    ``max_image_depth_m``, behind the camera, or off its size depth ``sized_m`` by more than
+    ``lidar_refine_max_ratio``) to its size depth -> (transl (B,3), moved (B,) bool)."""
+    centre_body = joints_body.mean(axis=1).astype(np.float64)
+    centre = centre_body + transl
+    z = centre[:, 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = sized_m / z
+    r = params.lidar_refine_max_ratio
+    off = (z <= 0) | (z > params.max_image_depth_m) | ~((ratio > 1 / r) & (ratio < r))
+    moved = ~np.asarray(refined, bool) & np.isfinite(sized_m) & (sized_m > 0) & off & (z > 0)
+    scale = np.where(moved, ratio, 1.0)
+    return np.where(moved[:, None], centre * scale[:, None] - centre_body, transl), moved
+
+
 @dataclass(frozen=True)
 class Decoded:
     """Q people: ``joints_cam`` (Q,24,3), ``cam_t`` (Q,3), ``vertices_cam`` (Q,V,3) or None,
-    ``lidar_refined`` (Q,) bool."""
+    ``lidar_refined`` (Q,) bool, ``size_placed`` (Q,) bool: moved to its size depth
+    (:func:`size_fallback`)."""
 
     joints_cam: np.ndarray
     cam_t: np.ndarray
     vertices_cam: np.ndarray | None
     lidar_refined: np.ndarray
+    size_placed: np.ndarray
 
 
 class Decoder:
-    """``__call__(rotmat, betas, cam, crop_K, depth_m) -> Decoded`` in the box-space camera."""
+    """``__call__(rotmat, betas, cam, crop_K, depth_m, trusted) -> Decoded`` in the box-space camera."""
 
     def __init__(self, body: BodyModel, focal_px: float, crop_hw: tuple[int, int], params: MeshParams,
                  return_vertices: bool = False) -> None:
@@ -82,10 +117,17 @@ class Decoder:
         self.params, self.return_vertices = params, return_vertices
 
     def __call__(self, rotmat: np.ndarray, betas: np.ndarray, cam: np.ndarray, crop_K: np.ndarray,
-                 depth_m: np.ndarray) -> Decoded:
+                 depth_m: np.ndarray, trusted: np.ndarray | None = None, box_long_px: np.ndarray | None = None,
+                 fx_px: float | None = None) -> Decoded:
+        """``trusted`` as in :func:`refine_with_depth`; with ``box_long_px`` (Q,) and the full
+        camera's ``fx_px``, bodies without LiDAR get :func:`size_fallback`."""
         out = lbs(self.body, betas, rotmat, return_vertices=self.return_vertices)  # body frame, no translation
         transl = cam_crop_to_full(cam, crop_K, self.focal_px, self.crop_hw)
-        transl, refined = refine_with_depth(transl, out.joints, depth_m, self.params)
+        transl, refined = refine_with_depth(transl, out.joints, depth_m, self.params, trusted)
+        placed = np.zeros(len(transl), bool)
+        if box_long_px is not None and fx_px is not None:
+            sized = size_depth(out.joints, box_long_px, fx_px)
+            transl, placed = size_fallback(transl, out.joints, sized, refined, self.params)
         transl = transl.astype(np.float32)
         vertices = None if out.vertices is None else out.vertices + transl[:, None]
-        return Decoded(out.joints + transl[:, None], transl, vertices, refined)
+        return Decoded(out.joints + transl[:, None], transl, vertices, refined, placed)

@@ -26,7 +26,13 @@ class MeshParams:
              "(an occluder): no refinement", lo=1.0, lo_open=True)
     max_image_depth_m: float = param(
         40.0, "an image-only depth beyond this is implausible for the rig: LiDAR's depth then wins whatever "
-              "the ratio, and without LiDAR the body is pulled in to this depth along its ray", lo=1.0)
+              "the ratio; without LiDAR the body goes to the depth at which its size spans its box "
+              "(decode.size_fallback; also when the image depth is off that by more than "
+              "lidar_refine_max_ratio), or is pulled in to this depth along its ray", lo=1.0)
+    lidar_depth_carry_s: float = param(
+        3.0, "for this long after a track's last LiDAR-refined depth, a frame without LiDAR for that person "
+             "takes that depth scaled by the change in box size (edgemesh.track.depth_memory) instead of the "
+             "image-only estimate: 0 turns it off", lo=0.0)
     box_core_fraction: float = param(
         0.5, "central fraction of a box whose LiDAR returns give its depth when no LiDAR cluster matched: "
              "lower avoids the background, finds fewer returns", lo=0.05, hi=1.0)
