@@ -11,14 +11,41 @@ from edgemesh.track.depth_memory import DepthMemory, box_diagonal
 
 
 def test_a_carried_depth_scales_with_the_box_and_expires():
-    memory = DepthMemory(max_age_s=2.0)
+    memory = DepthMemory(max_age_s=2.0, max_rate_mps=10.0)
     box = np.array([[100, 100, 140, 200]], np.float32)
     memory.store([7], box, np.array([8.0]), np.array([True]), t=1.0)
     half = np.array([[110, 125, 130, 175]], np.float32)  # half the size: twice as far
-    depth, carried = memory.fill([7], half, np.array([np.nan]), t=2.5)
+    for t in (1.5, 2.0, 2.5):  # the median of the anchor's box and these three is the half size
+        depth, carried = memory.fill([7], half, np.array([np.nan]), t=t)
     assert carried.tolist() == [True] and depth[0] == pytest.approx(16.0)
     depth, carried = memory.fill([7], half, np.array([np.nan]), t=3.5)  # 2.5 s after the anchor
     assert not carried[0] and np.isnan(depth[0])
+
+
+def test_another_detectors_box_restarts_the_scale_and_the_rate_is_bounded():
+    memory = DepthMemory(max_age_s=5.0, max_rate_mps=1.0)
+    lidar_box = np.array([[100, 100, 160, 200]], np.float32)
+    memory.store([4], lidar_box, np.array([8.0]), np.array([True]), t=0.0, box_source=[(1, 2)])
+    ir_box = np.array([[110, 110, 150, 190]], np.float32)  # smaller: another detector, not further away
+    depth, _ = memory.fill([4], ir_box, np.array([np.nan]), t=0.1, box_source=[(2,)])
+    assert depth[0] == pytest.approx(8.0)
+    half = np.array([[120, 130, 140, 170]], np.float32)  # the IR box halves: twice as far, but 1 m/s
+    for t in (0.2, 0.3, 0.4, 0.5):
+        depth, _ = memory.fill([4], half, np.array([np.nan]), t=t, box_source=[(2,)])
+    assert depth[0] == pytest.approx(8.5)  # the median of the IR boxes says 16 m; 0.5 s at 1 m/s allows 8.5
+    with pytest.raises(ValueError, match="max_rate_mps: expected > 0, got 0"):
+        DepthMemory(1.0, max_rate_mps=0.0)
+
+
+def test_a_box_of_another_shape_drops_the_anchor():
+    memory = DepthMemory(max_age_s=5.0)
+    lying = np.array([[200, 200, 300, 225]], np.float32)  # 4:1
+    memory.store([9], lying, np.array([7.5]), np.array([True]), t=0.0)
+    standing = np.array([[240, 150, 270, 240]], np.float32)  # 1:3: the track now outlines an upright body
+    depth, carried = memory.fill([9], standing, np.array([np.nan]), t=0.5)
+    assert not carried[0] and np.isnan(depth[0])
+    depth, carried = memory.fill([9], lying, np.array([np.nan]), t=0.6)
+    assert not carried[0]  # dropped for good, until LiDAR anchors the track again
 
 
 def test_measured_depths_win_and_only_used_depths_anchor():
@@ -58,9 +85,12 @@ def test_size_depth_and_the_fallback_for_implausible_image_depths():
     sized = size_depth(joints, box_long, fx)
     np.testing.assert_allclose(sized, 500.0 * (1.5 + BODY_OUTLINE_MARGIN_M) / 100.0)  # 8.5 m
     transl = np.array([[0.3, 0.1, 60.0], [0.3, 0.1, 9.0], [0.3, 0.1, 60.0]])  # far off; plausible; LiDAR-refined
-    params = MeshParams(max_image_depth_m=40.0, lidar_refine_max_ratio=3.0)
+    params = MeshParams(max_image_depth_m=40.0, lidar_refine_max_ratio=3.0, depth_without_lidar="model")
     out, moved = size_fallback(transl, joints, sized, np.array([False, False, True]), params)
     assert moved.tolist() == [True, False, False]
     assert out[0, 2] == pytest.approx(8.5)
     np.testing.assert_allclose(out[0, :2] / out[0, 2], transl[0, :2] / transl[0, 2])  # along the ray
     np.testing.assert_array_equal(out[1:], transl[1:])
+    out, moved = size_fallback(transl, joints, sized, np.array([False, False, True]), MeshParams())  # "size"
+    assert moved.tolist() == [True, True, False] and out[1, 2] == pytest.approx(8.5)
+    np.testing.assert_array_equal(out[2], transl[2])

@@ -88,6 +88,7 @@ def test_lidar_gone_for_20_frames_and_back(recording, graphs):
     gone = range(5, 25)
     ids: dict[int, set[int]] = {0: set(), 1: set()}
     used: dict[str, set] = {"before": set(), "gone": set(), "after": set()}
+    depth_sources: dict[int, set] = {}
     for k, frame in enumerate(frames):
         if k in gone:
             stamps = {m: t for m, t in frame.sensor_timestamps_s.items() if m is not Modality.LIDAR}
@@ -101,7 +102,14 @@ def test_lidar_gone_for_20_frames_and_back(recording, graphs):
         for gid, person in found.items():
             ids[gid].add(person.track_id)
             used[phase].add(person.modalities_used)
+            depth_sources.setdefault(k, set()).add(person.depth_source)
+            if k >= 3:
+                truth = recording.ground_truth(replay_index(k, len(recording)))["people"][gid]["transl_cam"]
+                # LiDAR: within PELVIS_BOUND_M; carried through the gap: 0.8 m at worst here (IR boxes jitter)
+                assert abs(person.cam_t[2] - truth[2]) < PELVIS_BOUND_M + 0.5, (k, gid, person.depth_source)
     assert ids[0] != ids[1] and all(len(v) == 1 for v in ids.values()), ids  # one id each throughout
+    assert depth_sources[4] == {"lidar"} and depth_sources[25] == {"lidar"}
+    assert all(depth_sources[k] == {"carried"} for k in range(5, 10)), depth_sources  # the gap's first 5 frames
     assert used["before"] == used["after"] == {ALL}
     assert used["gone"] == {(Modality.RGB, Modality.IR)}
     assert p.mesh.pool.sessions_created == loads  # the graphs switched without a reload

@@ -218,15 +218,24 @@ class Pipeline:
             if ran.any():
                 t, ids, box = clean.timestamp_s, people.track_id[ran], people.box_xyxy[ran]
                 measured = crops.person_depth_m[ran]
-                depth, carried = self.depth_memory.fill(ids, box, measured, t)
+                found_by = self._box_sources(det, people.proposal_index[ran])
+                depth, carried = self.depth_memory.fill(ids, box, measured, t, found_by)
                 decoded = self.decoder(mesh.rotmat[ran], mesh.betas[ran], mesh.cam[ran], crops.crop_K[ran],
                                        depth, trusted=carried, box_long_px=longest_side(box),
                                        fx_px=float(view.K[0, 0]) if (view := views.get(self.box_space)) else None)
-                self.depth_memory.store(ids, box, measured, decoded.lidar_refined & ~carried, t)
+                self.depth_memory.store(ids, box, measured, decoded.lidar_refined & ~carried, t, found_by)
                 source[ran] = np.where(decoded.lidar_refined, np.where(carried, "carried", "lidar"),
                                        np.where(decoded.size_placed, "size", "image"))
         with self._clock("alertness", times, state):
             return self._results(people, det, mesh, decoded, source, clean.timestamp_s, skips)
+
+    @staticmethod
+    def _box_sources(det: FrameDetections | None, proposal_index: np.ndarray) -> list[tuple[int, ...]]:
+        """Per person, the modality columns whose detectors found its box (() for a tracker prediction)."""
+        if det is None:
+            return [()] * len(proposal_index)
+        found = det.proposals.source_index >= 0
+        return [tuple(np.flatnonzero(found[j]).tolist()) if j >= 0 else () for j in proposal_index.tolist()]
 
     def _track(self, det: FrameDetections | None, t: float) -> People:
         if det is not None:

@@ -80,9 +80,10 @@ def size_depth(joints_body: np.ndarray, box_long_px: np.ndarray, fx_px: float) -
 
 def size_fallback(transl: np.ndarray, joints_body: np.ndarray, sized_m: np.ndarray, refined: np.ndarray,
                   params: MeshParams) -> tuple[np.ndarray, np.ndarray]:
-    """Without a LiDAR depth, slide a body whose image-only depth is implausible (beyond
-    ``max_image_depth_m``, behind the camera, or off its size depth ``sized_m`` by more than
-    ``lidar_refine_max_ratio``) to its size depth -> (transl (B,3), moved (B,) bool)."""
+    """Without a LiDAR depth, slide a body to its size depth ``sized_m``: every such body with
+    ``depth_without_lidar: size``, and with ``model`` one whose image-only depth is implausible
+    (beyond ``max_image_depth_m``, behind the camera, or off its size depth by more than
+    ``lidar_refine_max_ratio``) -> (transl (B,3), moved (B,) bool)."""
     centre_body = joints_body.mean(axis=1).astype(np.float64)
     centre = centre_body + transl
     z = centre[:, 2]
@@ -90,7 +91,12 @@ def size_fallback(transl: np.ndarray, joints_body: np.ndarray, sized_m: np.ndarr
         ratio = sized_m / z
     r = params.lidar_refine_max_ratio
     off = (z <= 0) | (z > params.max_image_depth_m) | ~((ratio > 1 / r) & (ratio < r))
+    if params.depth_without_lidar == "size":
+        off = np.ones_like(off)
     moved = ~np.asarray(refined, bool) & np.isfinite(sized_m) & (sized_m > 0) & off & (z > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):  # behind the camera: along the ray to the body's centre
+        ratio = np.where(moved & (z <= 0), np.nan, ratio)
+    moved &= np.isfinite(ratio)
     scale = np.where(moved, ratio, 1.0)
     return np.where(moved[:, None], centre * scale[:, None] - centre_body, transl), moved
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 from edgemesh.runtime.schema import param
 
@@ -33,6 +34,11 @@ class MeshParams:
         3.0, "for this long after a track's last LiDAR-refined depth, a frame without LiDAR for that person "
              "takes that depth scaled by the change in box size (edgemesh.track.depth_memory) instead of the "
              "image-only estimate: 0 turns it off", lo=0.0)
+    depth_without_lidar: Literal["size", "model"] = param(
+        "size", "a person with neither LiDAR nor a carried depth: 'size' places the body where its joint "
+                "extent spans its box (robust while the mesh model's camera is weak; too far for a body "
+                "foreshortened along the view), 'model' keeps the graph's weak-perspective camera and uses "
+                "the size depth only when that is implausible")
     box_core_fraction: float = param(
         0.5, "central fraction of a box whose LiDAR returns give its depth when no LiDAR cluster matched: "
              "lower avoids the background, finds fewer returns", lo=0.05, hi=1.0)
