@@ -7,13 +7,13 @@ model: {size: tiny, stem: conv, patch_embed: shared, aux_joints: true}
 seed: 0
 threads: 1  # 1 thread per run: tiny and tiny_separate train side by side on the 2 cores
 batch_size: 32
-phase1_epochs: 1  # thesis 60 (head frozen); ~280 steps of 9k samples, ~3.5 s a step on one core
+phase1_epochs: 1  # thesis 60 (head frozen); ~560 steps of 18k samples, ~1.4 s a step on one core
 phase2_epochs: 1  # thesis 30 (everything)
-max_train_samples: 9000  # half the train split: what one session's CPU time allows
+max_train_samples: null  # the whole train split (18k): 1 + 1 epochs is what one session's CPU time allows
 lr: 5.0e-4  # as the RGB baseline
 lr_phase2: 3.0e-4
 weight_decay: 1.0e-4
-warmup_steps: 50  # per phase: each phase is ~280 steps
+warmup_steps: 50  # per phase: each phase is ~560 steps
 modality_dropout_p: 0.4
 modalities: [rgb, lidar, ir]
 init_checkpoint: runs/tiny_rgb/ckpt.pt
