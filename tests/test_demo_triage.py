@@ -45,9 +45,9 @@ def demo_run():
     return source, results, pipeline.finish(), votes
 
 
-@pytest.mark.xfail(strict=True, reason="the committed mesh model has not learned pose (TRAINING.md): the walker's "
-                   "predicted limbs barely move while the still casualty's jitter; the detector "
-                   "splits the demo into five tracks")
+@pytest.mark.xfail(strict=True, reason="the committed mesh model's predictions jitter on the still, lying casualty "
+                   "(knee rotations move up to 85 deg between 1-s samples), so every track reads normal; the "
+                   "detector also splits the demo into five tracks, one of them on a pile of debris")
 def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_run):
     source, results, report, votes = demo_run
     assert not any(r.skipped for r in results)

@@ -23,11 +23,11 @@ body_model:
 opset: 17
 source_checkpoint:
   file: /work/main/export/checkpoints/default/ckpt.pt
-  sha256: ab70bcccf468d8187eae09a173fbadeb09a3ac8da6476c1b05ff619084f3da9e
+  sha256: 46cd20b5712e245eed6b485ba6952b99b78a083753a8d1a1e5287afa6a106910
 weights:
   file: weights.bin
-  sha256: b69fe32695983d503230b7c6b6145cf3499db4defd28b4a04606840c6e37563f
-  bytes: 16103616
+  sha256: a56063b8f7836658e2af514055644e5d318671a92affe00920f39ab914fbc595
+  bytes: 18087872
 model:
   size: tiny
   config:
@@ -56,6 +56,7 @@ model:
     head_mlp_dim: 512
     num_joints: 24
     num_betas: 10
+    aux_joints: true
     readout_init_gain: 0.01
     mean_cam:
     - 0.9
@@ -101,7 +102,7 @@ calibration:
     rgb+lidar+ir:
       calibration: 256
       accuracy: 256
-  int8_mode: static
+  int8_mode: mixed
   method: minmax
   activations: s8
 limits:
@@ -124,8 +125,8 @@ limits:
   latency_repeats: 20
 created_by:
   tool: edgemesh export
-  command: edgemesh export export/checkpoints/default/ckpt.pt -o /tmp/export_new --int8
-    --calibration 256
+  command: edgemesh export export/checkpoints/default/ckpt.pt -o /tmp/probe/models_default
+    --int8 --calibration 256
   torch: 2.13.0+cpu
   onnx: 1.23.2
   onnxruntime: 1.32.0
@@ -150,31 +151,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: c7e1b04fff54a0ddce79bd2059d329f8d45d4b91c6d7cad4b9d185c1f88becbf
+  sha256: 8e2eb3e861eb804c576c13471c025c0e021e78cf618f71f273a90d55d0598fd8
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.0728836059570312e-06
-    max_abs_betas: 7.152557373046875e-07
-    max_abs_cam: 5.960464477539062e-07
-    max_abs_confidences: 2.384185791015625e-07
+    max_abs_rotmat: 3.248453140258789e-06
+    max_abs_betas: 1.5497207641601562e-06
+    max_abs_cam: 4.991888999938965e-07
+    max_abs_confidences: 8.940696716308594e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 13.059
-    batch_1_min: 7.385
-    batch_4: 35.225
-    batch_4_min: 26.116
-    cpu_1thread_batch_1: 4.862
-    cpu_1thread_batch_1_min: 4.649
-    cpu_1thread_batch_4: 14.191
-    cpu_1thread_batch_4_min: 13.101
+    batch_1: 9.294
+    batch_1_min: 4.221
+    batch_4: 20.334
+    batch_4_min: 14.727
+    cpu_1thread_batch_1: 5.153
+    cpu_1thread_batch_1_min: 4.776
+    cpu_1thread_batch_4: 14.922
+    cpu_1thread_batch_4_min: 12.862
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.73
+    load_average_1min: 1.99
 - name: mesh-rgb-int8
   task: mesh
   subset: rgb
@@ -193,72 +194,77 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: ebeac281360037a9eb7fb75f962a157adf87769de99eafe46cc4f161498ca5dc
+  sha256: e9d6cc35c9a478443ebb3d9f4e01eaf3fecca4c57e1a7071f300561d5c3412e0
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.49400389194488525
-    pa_mpjpe_vs_fp32_mm: 0.1124359667301178
-    max_abs_rotmat_vs_fp32: 0.005172759294509888
-    max_abs_betas_vs_fp32: 0.0014642775058746338
-    max_abs_cam_vs_fp32: 0.0028690695762634277
-    max_abs_confidences_vs_fp32: 0.0007542967796325684
+    mpjpe_vs_fp32_mm: 4.962584972381592
+    pa_mpjpe_vs_fp32_mm: 3.4445853233337402
+    max_abs_rotmat_vs_fp32: 0.06754058599472046
+    max_abs_betas_vs_fp32: 0.07622230052947998
+    max_abs_cam_vs_fp32: 0.033704519271850586
+    max_abs_confidences_vs_fp32: 0.003957569599151611
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.3373568058013916
-    pa_mpjpe_vs_fp32_mm: 0.12298522889614105
-    max_abs_rotmat_vs_fp32: 0.028373807668685913
-    max_abs_betas_vs_fp32: 0.009110033512115479
-    max_abs_cam_vs_fp32: 0.009166240692138672
-    max_abs_confidences_vs_fp32: 0.004039406776428223
-    mpjpe_gt_fp32_mm: 376.697021484375
-    pa_mpjpe_gt_fp32_mm: 185.52903747558594
-    mpjpe_gt_int8_mm: 376.6895751953125
-    pa_mpjpe_gt_int8_mm: 185.5397491455078
-    mpjpe_delta_mm: -0.0074462890625
-    pa_mpjpe_delta_mm: 0.010711669921875
+    mpjpe_vs_fp32_mm: 8.437091827392578
+    pa_mpjpe_vs_fp32_mm: 2.9107213020324707
+    max_abs_rotmat_vs_fp32: 0.5146572589874268
+    max_abs_betas_vs_fp32: 0.1853073239326477
+    max_abs_cam_vs_fp32: 0.08755528926849365
+    max_abs_confidences_vs_fp32: 0.008865714073181152
+    mpjpe_gt_fp32_mm: 382.34735107421875
+    pa_mpjpe_gt_fp32_mm: 188.2086639404297
+    mpjpe_gt_int8_mm: 381.50982666015625
+    pa_mpjpe_gt_int8_mm: 188.31240844726562
+    mpjpe_delta_mm: -0.8375244140625
+    pa_mpjpe_delta_mm: 0.1037445068359375
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: static
-    quantised_nodes: 16
+    mode: mixed
+    quantised_nodes: 36
     preprocess: symbolic_shape
-    activations: s8
+    activations: u8_dynamic
     weights: s8_per_channel
-    format: qdq
+    format: dynamic_quantize_matmul
     calibration_method: minmax
     scopes:
+    - /model/embed/
     - /model/blocks.
+    - /model/head/
     op_types:
+    - Conv
     - MatMul
-    - Gemm
+    quantised_convs: 5
+    conv_activations: u8
+    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 8.305
-    batch_1_min: 3.286
-    batch_4: 29.276
-    batch_4_min: 18.003
-    cpu_1thread_batch_1: 3.703
-    cpu_1thread_batch_1_min: 3.309
-    cpu_1thread_batch_4: 11.007
-    cpu_1thread_batch_4_min: 10.021
+    batch_1: 7.701
+    batch_1_min: 3.057
+    batch_4: 15.227
+    batch_4_min: 8.42
+    cpu_1thread_batch_1: 3.117
+    cpu_1thread_batch_1_min: 2.803
+    cpu_1thread_batch_4: 9.64
+    cpu_1thread_batch_4_min: 8.068
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.73
+    load_average_1min: 1.99
     speedup_vs_fp32:
-      batch_1: 1.572
-      batch_1_min: 2.247
-      cpu_1thread_batch_1: 1.313
-      batch_4: 1.203
-      batch_4_min: 1.451
-      cpu_1thread_batch_4: 1.289
+      batch_1: 1.207
+      batch_1_min: 1.381
+      cpu_1thread_batch_1: 1.653
+      batch_4: 1.335
+      batch_4_min: 1.749
+      cpu_1thread_batch_4: 1.548
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar-fp32
@@ -279,31 +285,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 013c3f9127e986e5e523de01da156c28699cc3f3aefbf49d1010799cf0a5702b
+  sha256: 1b1e659b1539458b02262cf6d1c0be499b622e0309bf8c9f771b4c90be55447d
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 3.159046173095703e-06
-    max_abs_betas: 4.0531158447265625e-06
-    max_abs_cam: 1.7285346984863281e-06
-    max_abs_confidences: 1.5795230865478516e-06
+    max_abs_rotmat: 9.47713851928711e-06
+    max_abs_betas: 1.2516975402832031e-05
+    max_abs_cam: 9.059906005859375e-06
+    max_abs_confidences: 6.332993507385254e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 19.722
-    batch_1_min: 9.403
-    batch_4: 38.462
-    batch_4_min: 29.69
-    cpu_1thread_batch_1: 5.089
-    cpu_1thread_batch_1_min: 4.663
-    cpu_1thread_batch_4: 14.999
-    cpu_1thread_batch_4_min: 13.299
+    batch_1: 4.745
+    batch_1_min: 3.403
+    batch_4: 16.955
+    batch_4_min: 10.375
+    cpu_1thread_batch_1: 5.805
+    cpu_1thread_batch_1_min: 5.28
+    cpu_1thread_batch_4: 12.929
+    cpu_1thread_batch_4_min: 12.631
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.02
+    load_average_1min: 1.84
 - name: mesh-lidar-int8
   task: mesh
   subset: lidar
@@ -322,72 +328,77 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 2fe4e5c27d433337c1b4c8e122dd7fcd18509263c648c06fdc23ed9aa7af475d
+  sha256: caac6dbe3008fb096aba5c425dd8b7b54e37b08498bbfd0cf02ce57c716cf5f8
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.6038033962249756
-    pa_mpjpe_vs_fp32_mm: 0.16702547669410706
-    max_abs_rotmat_vs_fp32: 0.0035761594772338867
-    max_abs_betas_vs_fp32: 0.003646373748779297
-    max_abs_cam_vs_fp32: 0.002490103244781494
-    max_abs_confidences_vs_fp32: 0.0010461807250976562
+    mpjpe_vs_fp32_mm: 6.824522495269775
+    pa_mpjpe_vs_fp32_mm: 3.3324644565582275
+    max_abs_rotmat_vs_fp32: 0.07449564337730408
+    max_abs_betas_vs_fp32: 0.06822633743286133
+    max_abs_cam_vs_fp32: 0.028173863887786865
+    max_abs_confidences_vs_fp32: 0.0003441274166107178
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.22467173635959625
-    pa_mpjpe_vs_fp32_mm: 0.09243518114089966
-    max_abs_rotmat_vs_fp32: 0.01155167818069458
-    max_abs_betas_vs_fp32: 0.010985732078552246
-    max_abs_cam_vs_fp32: 0.00785219669342041
-    max_abs_confidences_vs_fp32: 0.004053086042404175
-    mpjpe_gt_fp32_mm: 388.25909423828125
-    pa_mpjpe_gt_fp32_mm: 184.5686798095703
-    mpjpe_gt_int8_mm: 388.2730407714844
-    pa_mpjpe_gt_int8_mm: 184.5704345703125
-    mpjpe_delta_mm: 0.013946533203125
-    pa_mpjpe_delta_mm: 0.0017547607421875
+    mpjpe_vs_fp32_mm: 14.560822486877441
+    pa_mpjpe_vs_fp32_mm: 3.407869815826416
+    max_abs_rotmat_vs_fp32: 0.7866817712783813
+    max_abs_betas_vs_fp32: 0.1541813611984253
+    max_abs_cam_vs_fp32: 0.11190778017044067
+    max_abs_confidences_vs_fp32: 0.004070192575454712
+    mpjpe_gt_fp32_mm: 384.18035888671875
+    pa_mpjpe_gt_fp32_mm: 187.3824462890625
+    mpjpe_gt_int8_mm: 386.0169372558594
+    pa_mpjpe_gt_int8_mm: 187.3573760986328
+    mpjpe_delta_mm: 1.836578369140625
+    pa_mpjpe_delta_mm: -0.0250701904296875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: static
-    quantised_nodes: 16
+    mode: mixed
+    quantised_nodes: 36
     preprocess: symbolic_shape
-    activations: s8
+    activations: u8_dynamic
     weights: s8_per_channel
-    format: qdq
+    format: dynamic_quantize_matmul
     calibration_method: minmax
     scopes:
+    - /model/embed/
     - /model/blocks.
+    - /model/head/
     op_types:
+    - Conv
     - MatMul
-    - Gemm
+    quantised_convs: 5
+    conv_activations: u8
+    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 12.331
-    batch_1_min: 8.004
-    batch_4: 32.846
-    batch_4_min: 18.299
-    cpu_1thread_batch_1: 3.9
-    cpu_1thread_batch_1_min: 3.409
-    cpu_1thread_batch_4: 11.993
-    cpu_1thread_batch_4_min: 10.318
+    batch_1: 3.244
+    batch_1_min: 2.813
+    batch_4: 13.874
+    batch_4_min: 8.008
+    cpu_1thread_batch_1: 3.469
+    cpu_1thread_batch_1_min: 3.161
+    cpu_1thread_batch_4: 8.23
+    cpu_1thread_batch_4_min: 7.75
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.02
+    load_average_1min: 1.84
     speedup_vs_fp32:
-      batch_1: 1.599
-      batch_1_min: 1.175
-      cpu_1thread_batch_1: 1.305
-      batch_4: 1.171
-      batch_4_min: 1.622
-      cpu_1thread_batch_4: 1.251
+      batch_1: 1.463
+      batch_1_min: 1.21
+      cpu_1thread_batch_1: 1.673
+      batch_4: 1.222
+      batch_4_min: 1.296
+      cpu_1thread_batch_4: 1.571
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-ir-fp32
@@ -408,31 +419,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 7cf6a0e9e9754723ceddeb57eda57d10c3b592508844fec3352518d1f602c1c1
+  sha256: a86f60423632e55952fddd868a1d708b6c02e86ea391a14e089dedfc9e6faf27
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 5.5283308029174805e-06
-    max_abs_betas: 5.841255187988281e-06
-    max_abs_cam: 2.6226043701171875e-06
-    max_abs_confidences: 1.9669532775878906e-06
+    max_abs_rotmat: 1.7136335372924805e-06
+    max_abs_betas: 5.960464477539062e-07
+    max_abs_cam: 4.76837158203125e-07
+    max_abs_confidences: 9.313225746154785e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 12.814
-    batch_1_min: 8.284
-    batch_4: 34.306
-    batch_4_min: 25.572
-    cpu_1thread_batch_1: 5.04
-    cpu_1thread_batch_1_min: 4.657
-    cpu_1thread_batch_4: 13.521
-    cpu_1thread_batch_4_min: 12.597
+    batch_1: 4.847
+    batch_1_min: 4.07
+    batch_4: 20.753
+    batch_4_min: 10.272
+    cpu_1thread_batch_1: 4.46
+    cpu_1thread_batch_1_min: 4.151
+    cpu_1thread_batch_4: 12.905
+    cpu_1thread_batch_4_min: 12.258
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.25
+    load_average_1min: 1.93
 - name: mesh-ir-int8
   task: mesh
   subset: ir
@@ -451,72 +462,77 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: cb01598cf3498c1ad65cac6dc4abb58c4d5d956ab08c2423d1f6c75e88a7e565
+  sha256: 33743c6b8f1eabb5fa6861d0cbcc8dfb3502ac2067cec7b5535fb9d8d1b791f8
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.5492554903030396
-    pa_mpjpe_vs_fp32_mm: 0.197721928358078
-    max_abs_rotmat_vs_fp32: 0.005777716636657715
-    max_abs_betas_vs_fp32: 0.005376338958740234
-    max_abs_cam_vs_fp32: 0.0030831098556518555
-    max_abs_confidences_vs_fp32: 0.0025487542152404785
+    mpjpe_vs_fp32_mm: 6.951107025146484
+    pa_mpjpe_vs_fp32_mm: 4.359006881713867
+    max_abs_rotmat_vs_fp32: 0.09659826755523682
+    max_abs_betas_vs_fp32: 0.20047259330749512
+    max_abs_cam_vs_fp32: 0.093464195728302
+    max_abs_confidences_vs_fp32: 0.00033843517303466797
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.36010655760765076
-    pa_mpjpe_vs_fp32_mm: 0.12144513428211212
-    max_abs_rotmat_vs_fp32: 0.017121732234954834
-    max_abs_betas_vs_fp32: 0.01656043529510498
-    max_abs_cam_vs_fp32: 0.006209313869476318
-    max_abs_confidences_vs_fp32: 0.007073521614074707
-    mpjpe_gt_fp32_mm: 365.059814453125
-    pa_mpjpe_gt_fp32_mm: 190.06292724609375
-    mpjpe_gt_int8_mm: 365.0563659667969
-    pa_mpjpe_gt_int8_mm: 190.053955078125
-    mpjpe_delta_mm: -0.003448486328125
-    pa_mpjpe_delta_mm: -0.00897216796875
+    mpjpe_vs_fp32_mm: 9.75124740600586
+    pa_mpjpe_vs_fp32_mm: 3.4006292819976807
+    max_abs_rotmat_vs_fp32: 0.7156413197517395
+    max_abs_betas_vs_fp32: 0.08923506736755371
+    max_abs_cam_vs_fp32: 0.09523886442184448
+    max_abs_confidences_vs_fp32: 0.0028303563594818115
+    mpjpe_gt_fp32_mm: 371.0001220703125
+    pa_mpjpe_gt_fp32_mm: 189.08102416992188
+    mpjpe_gt_int8_mm: 370.7198486328125
+    pa_mpjpe_gt_int8_mm: 189.0582275390625
+    mpjpe_delta_mm: -0.2802734375
+    pa_mpjpe_delta_mm: -0.022796630859375
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: static
-    quantised_nodes: 16
+    mode: mixed
+    quantised_nodes: 36
     preprocess: symbolic_shape
-    activations: s8
+    activations: u8_dynamic
     weights: s8_per_channel
-    format: qdq
+    format: dynamic_quantize_matmul
     calibration_method: minmax
     scopes:
+    - /model/embed/
     - /model/blocks.
+    - /model/head/
     op_types:
+    - Conv
     - MatMul
-    - Gemm
+    quantised_convs: 5
+    conv_activations: u8
+    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 8.477
-    batch_1_min: 4.125
-    batch_4: 30.645
-    batch_4_min: 21.364
-    cpu_1thread_batch_1: 3.804
-    cpu_1thread_batch_1_min: 3.438
-    cpu_1thread_batch_4: 10.145
-    cpu_1thread_batch_4_min: 9.675
+    batch_1: 3.494
+    batch_1_min: 2.779
+    batch_4: 16.349
+    batch_4_min: 7.7
+    cpu_1thread_batch_1: 2.579
+    cpu_1thread_batch_1_min: 2.354
+    cpu_1thread_batch_4: 8.73
+    cpu_1thread_batch_4_min: 7.791
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.25
+    load_average_1min: 1.93
     speedup_vs_fp32:
-      batch_1: 1.512
-      batch_1_min: 2.008
-      cpu_1thread_batch_1: 1.325
-      batch_4: 1.119
-      batch_4_min: 1.197
-      cpu_1thread_batch_4: 1.333
+      batch_1: 1.387
+      batch_1_min: 1.465
+      cpu_1thread_batch_1: 1.729
+      batch_4: 1.269
+      batch_4_min: 1.334
+      cpu_1thread_batch_4: 1.478
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar-fp32
@@ -544,31 +560,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 6b59366c40a3f69dc01fca32c7244e9b43f7fb9f2c30b2978a71ff1068370841
+  sha256: 25caa7e0d3da4dfb56517c8b2c1c298071fab139c2f32352ceb6cd4b80460626
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.3262033462524414e-06
-    max_abs_betas: 5.066394805908203e-07
-    max_abs_cam: 4.76837158203125e-07
-    max_abs_confidences: 7.152557373046875e-07
+    max_abs_rotmat: 6.079673767089844e-06
+    max_abs_betas: 1.7285346984863281e-06
+    max_abs_cam: 9.834766387939453e-07
+    max_abs_confidences: 1.1548399925231934e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 20.897
-    batch_1_min: 10.919
-    batch_4: 59.563
-    batch_4_min: 41.019
-    cpu_1thread_batch_1: 7.659
-    cpu_1thread_batch_1_min: 7.3
-    cpu_1thread_batch_4: 24.913
-    cpu_1thread_batch_4_min: 23.954
+    batch_1: 19.129
+    batch_1_min: 10.481
+    batch_4: 45.135
+    batch_4_min: 29.281
+    cpu_1thread_batch_1: 7.954
+    cpu_1thread_batch_1_min: 7.498
+    cpu_1thread_batch_4: 29.516
+    cpu_1thread_batch_4_min: 25.356
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.45
+    load_average_1min: 1.95
 - name: mesh-rgb+lidar-int8
   task: mesh
   subset: rgb+lidar
@@ -594,72 +610,77 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: c13cfef674733a96684179e2332d0ddcd8505c894f48b9deac79cf95d3eb88e7
+  sha256: 1816ba5d529336691eaaa636ef71109d3b6b50d3d7e2e9649bb7264d2229ba93
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.6354807019233704
-    pa_mpjpe_vs_fp32_mm: 0.15513069927692413
-    max_abs_rotmat_vs_fp32: 0.009192496538162231
-    max_abs_betas_vs_fp32: 0.0026695728302001953
-    max_abs_cam_vs_fp32: 0.004583597183227539
-    max_abs_confidences_vs_fp32: 0.0010402798652648926
+    mpjpe_vs_fp32_mm: 7.403723239898682
+    pa_mpjpe_vs_fp32_mm: 4.903287887573242
+    max_abs_rotmat_vs_fp32: 0.07337695360183716
+    max_abs_betas_vs_fp32: 0.14947378635406494
+    max_abs_cam_vs_fp32: 0.06456777453422546
+    max_abs_confidences_vs_fp32: 0.005207479000091553
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.3441975712776184
-    pa_mpjpe_vs_fp32_mm: 0.11490457504987717
-    max_abs_rotmat_vs_fp32: 0.013277411460876465
-    max_abs_betas_vs_fp32: 0.005821108818054199
-    max_abs_cam_vs_fp32: 0.008231163024902344
-    max_abs_confidences_vs_fp32: 0.006469786167144775
-    mpjpe_gt_fp32_mm: 373.34808349609375
-    pa_mpjpe_gt_fp32_mm: 184.8795928955078
-    mpjpe_gt_int8_mm: 373.36968994140625
-    pa_mpjpe_gt_int8_mm: 184.87615966796875
-    mpjpe_delta_mm: 0.0216064453125
-    pa_mpjpe_delta_mm: -0.0034332275390625
+    mpjpe_vs_fp32_mm: 8.441061019897461
+    pa_mpjpe_vs_fp32_mm: 2.997499465942383
+    max_abs_rotmat_vs_fp32: 0.36125892400741577
+    max_abs_betas_vs_fp32: 0.13449931144714355
+    max_abs_cam_vs_fp32: 0.053682923316955566
+    max_abs_confidences_vs_fp32: 0.009667366743087769
+    mpjpe_gt_fp32_mm: 376.3922424316406
+    pa_mpjpe_gt_fp32_mm: 189.75645446777344
+    mpjpe_gt_int8_mm: 376.32855224609375
+    pa_mpjpe_gt_int8_mm: 189.81597900390625
+    mpjpe_delta_mm: -0.063690185546875
+    pa_mpjpe_delta_mm: 0.0595245361328125
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: static
-    quantised_nodes: 16
+    mode: mixed
+    quantised_nodes: 41
     preprocess: symbolic_shape
-    activations: s8
+    activations: u8_dynamic
     weights: s8_per_channel
-    format: qdq
+    format: dynamic_quantize_matmul
     calibration_method: minmax
     scopes:
+    - /model/embed/
     - /model/blocks.
+    - /model/head/
     op_types:
+    - Conv
     - MatMul
-    - Gemm
+    quantised_convs: 10
+    conv_activations: u8
+    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 16.881
-    batch_1_min: 10.676
-    batch_4: 58.255
-    batch_4_min: 38.643
-    cpu_1thread_batch_1: 6.075
-    cpu_1thread_batch_1_min: 5.628
-    cpu_1thread_batch_4: 20.457
-    cpu_1thread_batch_4_min: 19.534
+    batch_1: 13.894
+    batch_1_min: 7.732
+    batch_4: 29.846
+    batch_4_min: 16.702
+    cpu_1thread_batch_1: 5.531
+    cpu_1thread_batch_1_min: 5.191
+    cpu_1thread_batch_4: 20.062
+    cpu_1thread_batch_4_min: 18.325
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.45
+    load_average_1min: 1.95
     speedup_vs_fp32:
-      batch_1: 1.238
-      batch_1_min: 1.023
-      cpu_1thread_batch_1: 1.261
-      batch_4: 1.022
-      batch_4_min: 1.061
-      cpu_1thread_batch_4: 1.218
+      batch_1: 1.377
+      batch_1_min: 1.356
+      cpu_1thread_batch_1: 1.438
+      batch_4: 1.512
+      batch_4_min: 1.753
+      cpu_1thread_batch_4: 1.471
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+ir-fp32
@@ -687,31 +708,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 73debf55a85bd106ef70ee203b1dd419a052cd12c046685ad9f451cf4cc34c3d
+  sha256: fcb921cf91823cb1470afeae9a5de0750e2462b162959cca2d9067976050288d
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 3.5762786865234375e-07
-    max_abs_betas: 5.960464477539062e-07
-    max_abs_cam: 2.980232238769531e-07
-    max_abs_confidences: 1.1324882507324219e-06
+    max_abs_rotmat: 2.86102294921875e-06
+    max_abs_betas: 1.0728836059570312e-06
+    max_abs_cam: 3.5762786865234375e-07
+    max_abs_confidences: 6.705522537231445e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 20.159
-    batch_1_min: 10.269
-    batch_4: 61.77
-    batch_4_min: 41.789
-    cpu_1thread_batch_1: 8.205
-    cpu_1thread_batch_1_min: 7.385
-    cpu_1thread_batch_4: 24.691
-    cpu_1thread_batch_4_min: 23.648
+    batch_1: 14.966
+    batch_1_min: 8.209
+    batch_4: 40.066
+    batch_4_min: 24.717
+    cpu_1thread_batch_1: 8.67
+    cpu_1thread_batch_1_min: 8.199
+    cpu_1thread_batch_4: 30.7
+    cpu_1thread_batch_4_min: 24.919
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.52
+    load_average_1min: 1.96
 - name: mesh-rgb+ir-int8
   task: mesh
   subset: rgb+ir
@@ -737,72 +758,77 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 185960207fe04ac9e7a8f7bfc74cf361532d2e389e4c47c5cf7833faf8bc4cac
+  sha256: 9f4035a897d0a77b29898c6389e870f76df2fc07f8b2c932eb60130c4fa6838e
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.17485743761062622
-    pa_mpjpe_vs_fp32_mm: 0.11252739280462265
-    max_abs_rotmat_vs_fp32: 0.004804074764251709
-    max_abs_betas_vs_fp32: 0.006032466888427734
-    max_abs_cam_vs_fp32: 0.0023820996284484863
-    max_abs_confidences_vs_fp32: 0.001608431339263916
+    mpjpe_vs_fp32_mm: 2.6398351192474365
+    pa_mpjpe_vs_fp32_mm: 1.7533940076828003
+    max_abs_rotmat_vs_fp32: 0.0316864550113678
+    max_abs_betas_vs_fp32: 0.041100144386291504
+    max_abs_cam_vs_fp32: 0.02088165283203125
+    max_abs_confidences_vs_fp32: 0.0030139386653900146
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.34033986926078796
-    pa_mpjpe_vs_fp32_mm: 0.129997119307518
-    max_abs_rotmat_vs_fp32: 0.019098222255706787
-    max_abs_betas_vs_fp32: 0.010718345642089844
-    max_abs_cam_vs_fp32: 0.006106853485107422
-    max_abs_confidences_vs_fp32: 0.010171234607696533
-    mpjpe_gt_fp32_mm: 363.6039123535156
-    pa_mpjpe_gt_fp32_mm: 187.94390869140625
-    mpjpe_gt_int8_mm: 363.6203918457031
-    pa_mpjpe_gt_int8_mm: 187.93980407714844
-    mpjpe_delta_mm: 0.0164794921875
-    pa_mpjpe_delta_mm: -0.0041046142578125
+    mpjpe_vs_fp32_mm: 6.224236011505127
+    pa_mpjpe_vs_fp32_mm: 2.668344736099243
+    max_abs_rotmat_vs_fp32: 0.26190897822380066
+    max_abs_betas_vs_fp32: 0.1159524917602539
+    max_abs_cam_vs_fp32: 0.05881702899932861
+    max_abs_confidences_vs_fp32: 0.006743878126144409
+    mpjpe_gt_fp32_mm: 364.326171875
+    pa_mpjpe_gt_fp32_mm: 188.36912536621094
+    mpjpe_gt_int8_mm: 364.44427490234375
+    pa_mpjpe_gt_int8_mm: 188.29794311523438
+    mpjpe_delta_mm: 0.11810302734375
+    pa_mpjpe_delta_mm: -0.0711822509765625
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: static
-    quantised_nodes: 16
+    mode: mixed
+    quantised_nodes: 41
     preprocess: symbolic_shape
-    activations: s8
+    activations: u8_dynamic
     weights: s8_per_channel
-    format: qdq
+    format: dynamic_quantize_matmul
     calibration_method: minmax
     scopes:
+    - /model/embed/
     - /model/blocks.
+    - /model/head/
     op_types:
+    - Conv
     - MatMul
-    - Gemm
+    quantised_convs: 10
+    conv_activations: u8
+    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 14.79
-    batch_1_min: 10.547
-    batch_4: 56.464
-    batch_4_min: 37.32
-    cpu_1thread_batch_1: 6.773
-    cpu_1thread_batch_1_min: 6.042
-    cpu_1thread_batch_4: 21.085
-    cpu_1thread_batch_4_min: 19.143
+    batch_1: 10.115
+    batch_1_min: 5.932
+    batch_4: 29.586
+    batch_4_min: 17.49
+    cpu_1thread_batch_1: 5.893
+    cpu_1thread_batch_1_min: 5.292
+    cpu_1thread_batch_4: 20.885
+    cpu_1thread_batch_4_min: 18.034
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.52
+    load_average_1min: 1.96
     speedup_vs_fp32:
-      batch_1: 1.363
-      batch_1_min: 0.974
-      cpu_1thread_batch_1: 1.211
-      batch_4: 1.094
-      batch_4_min: 1.12
-      cpu_1thread_batch_4: 1.171
+      batch_1: 1.48
+      batch_1_min: 1.384
+      cpu_1thread_batch_1: 1.471
+      batch_4: 1.354
+      batch_4_min: 1.413
+      cpu_1thread_batch_4: 1.47
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar+ir-fp32
@@ -830,31 +856,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 68a6e44e27a44694808af1ed0867cee01b0c12307340879e48b40ce523841835
+  sha256: fccbda2b0c603cfbd8efb28ae7a8b67dd7acce0694489dc76869629539c4822e
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 2.205371856689453e-06
-    max_abs_betas: 1.6689300537109375e-06
-    max_abs_cam: 1.1026859283447266e-06
-    max_abs_confidences: 2.086162567138672e-06
+    max_abs_rotmat: 6.884336471557617e-06
+    max_abs_betas: 2.175569534301758e-06
+    max_abs_cam: 2.6226043701171875e-06
+    max_abs_confidences: 1.3783574104309082e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 23.55
-    batch_1_min: 10.534
-    batch_4: 66.793
-    batch_4_min: 42.449
-    cpu_1thread_batch_1: 7.973
-    cpu_1thread_batch_1_min: 7.076
-    cpu_1thread_batch_4: 24.121
-    cpu_1thread_batch_4_min: 23.1
+    batch_1: 13.282
+    batch_1_min: 7.157
+    batch_4: 36.137
+    batch_4_min: 25.345
+    cpu_1thread_batch_1: 7.873
+    cpu_1thread_batch_1_min: 7.433
+    cpu_1thread_batch_4: 25.331
+    cpu_1thread_batch_4_min: 23.996
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.61
+    load_average_1min: 2.04
 - name: mesh-lidar+ir-int8
   task: mesh
   subset: lidar+ir
@@ -880,72 +906,77 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 72eb466b8503984ea22b658700e85246b7be55b35e43f774f939cc67505f5676
+  sha256: 7aee1eb3996412d9e45caa487f0ae6fe4808f7a1930916d637c14dbc348af79a
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 1.1837209463119507
-    pa_mpjpe_vs_fp32_mm: 0.4174363315105438
-    max_abs_rotmat_vs_fp32: 0.005817413330078125
-    max_abs_betas_vs_fp32: 0.007029414176940918
-    max_abs_cam_vs_fp32: 0.005320310592651367
-    max_abs_confidences_vs_fp32: 0.002442300319671631
+    mpjpe_vs_fp32_mm: 5.528707981109619
+    pa_mpjpe_vs_fp32_mm: 3.075674295425415
+    max_abs_rotmat_vs_fp32: 0.05085727572441101
+    max_abs_betas_vs_fp32: 0.08329552412033081
+    max_abs_cam_vs_fp32: 0.04236710071563721
+    max_abs_confidences_vs_fp32: 0.0004692375659942627
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.3019506633281708
-    pa_mpjpe_vs_fp32_mm: 0.10536693036556244
-    max_abs_rotmat_vs_fp32: 0.016579508781433105
-    max_abs_betas_vs_fp32: 0.009792625904083252
-    max_abs_cam_vs_fp32: 0.007405221462249756
-    max_abs_confidences_vs_fp32: 0.004295229911804199
-    mpjpe_gt_fp32_mm: 360.3663635253906
-    pa_mpjpe_gt_fp32_mm: 188.9226837158203
-    mpjpe_gt_int8_mm: 360.3667297363281
-    pa_mpjpe_gt_int8_mm: 188.9154052734375
-    mpjpe_delta_mm: 0.0003662109375
-    pa_mpjpe_delta_mm: -0.0072784423828125
+    mpjpe_vs_fp32_mm: 7.727130889892578
+    pa_mpjpe_vs_fp32_mm: 2.83095645904541
+    max_abs_rotmat_vs_fp32: 0.4836477041244507
+    max_abs_betas_vs_fp32: 0.11108386516571045
+    max_abs_cam_vs_fp32: 0.07602974772453308
+    max_abs_confidences_vs_fp32: 0.003494054079055786
+    mpjpe_gt_fp32_mm: 370.43194580078125
+    pa_mpjpe_gt_fp32_mm: 189.34429931640625
+    mpjpe_gt_int8_mm: 370.1336669921875
+    pa_mpjpe_gt_int8_mm: 189.26455688476562
+    mpjpe_delta_mm: -0.29827880859375
+    pa_mpjpe_delta_mm: -0.079742431640625
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: static
-    quantised_nodes: 16
+    mode: mixed
+    quantised_nodes: 41
     preprocess: symbolic_shape
-    activations: s8
+    activations: u8_dynamic
     weights: s8_per_channel
-    format: qdq
+    format: dynamic_quantize_matmul
     calibration_method: minmax
     scopes:
+    - /model/embed/
     - /model/blocks.
+    - /model/head/
     op_types:
+    - Conv
     - MatMul
-    - Gemm
+    quantised_convs: 10
+    conv_activations: u8
+    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 18.57
-    batch_1_min: 13.298
-    batch_4: 59.374
-    batch_4_min: 34.347
-    cpu_1thread_batch_1: 6.484
-    cpu_1thread_batch_1_min: 5.67
-    cpu_1thread_batch_4: 20.836
-    cpu_1thread_batch_4_min: 19.318
+    batch_1: 9.819
+    batch_1_min: 5.428
+    batch_4: 32.329
+    batch_4_min: 17.897
+    cpu_1thread_batch_1: 5.244
+    cpu_1thread_batch_1_min: 4.96
+    cpu_1thread_batch_4: 17.932
+    cpu_1thread_batch_4_min: 17.134
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.61
+    load_average_1min: 2.04
     speedup_vs_fp32:
-      batch_1: 1.268
-      batch_1_min: 0.792
-      cpu_1thread_batch_1: 1.23
-      batch_4: 1.125
-      batch_4_min: 1.236
-      cpu_1thread_batch_4: 1.158
+      batch_1: 1.353
+      batch_1_min: 1.319
+      cpu_1thread_batch_1: 1.501
+      batch_4: 1.118
+      batch_4_min: 1.416
+      cpu_1thread_batch_4: 1.413
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar+ir-fp32
@@ -980,31 +1011,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: bab4aa47e697de19e19af4390f508f31e92f10cb1bbf4fc1020f4728c7b7acfe
+  sha256: a09e4a90535bb13d4cbc24b4673d36849af4b1abab38e65399d7f4c73f01ee46
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 5.960464477539062e-07
+    max_abs_rotmat: 1.0579824447631836e-05
     max_abs_betas: 9.5367431640625e-07
-    max_abs_cam: 5.662441253662109e-07
-    max_abs_confidences: 8.046627044677734e-07
+    max_abs_cam: 8.344650268554688e-07
+    max_abs_confidences: 1.7508864402770996e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 25.864
-    batch_1_min: 17.261
-    batch_4: 87.836
-    batch_4_min: 69.482
-    cpu_1thread_batch_1: 10.488
-    cpu_1thread_batch_1_min: 10.159
-    cpu_1thread_batch_4: 36.829
-    cpu_1thread_batch_4_min: 35.696
+    batch_1: 21.19
+    batch_1_min: 12.605
+    batch_4: 54.866
+    batch_4_min: 40.625
+    cpu_1thread_batch_1: 11.032
+    cpu_1thread_batch_1_min: 10.377
+    cpu_1thread_batch_4: 42.383
+    cpu_1thread_batch_4_min: 37.526
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.76
+    load_average_1min: 2.05
 - name: mesh-rgb+lidar+ir-int8
   task: mesh
   subset: rgb+lidar+ir
@@ -1037,71 +1068,76 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 7732fc8e5aef74753695b465b05055235434bde79503489468a68eec4abaa959
+  sha256: 1efc9a495a4edd39375b86dfe3e63a3f113c605fea2e2792e7667ec071c1e8ef
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.2362283319234848
-    pa_mpjpe_vs_fp32_mm: 0.13254249095916748
-    max_abs_rotmat_vs_fp32: 0.0029153823852539062
-    max_abs_betas_vs_fp32: 0.00415569543838501
-    max_abs_cam_vs_fp32: 0.001200348138809204
-    max_abs_confidences_vs_fp32: 0.0019779205322265625
+    mpjpe_vs_fp32_mm: 3.6114909648895264
+    pa_mpjpe_vs_fp32_mm: 2.4551501274108887
+    max_abs_rotmat_vs_fp32: 0.039720386266708374
+    max_abs_betas_vs_fp32: 0.04898369312286377
+    max_abs_cam_vs_fp32: 0.02913200855255127
+    max_abs_confidences_vs_fp32: 0.00423121452331543
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 0.3229202628135681
-    pa_mpjpe_vs_fp32_mm: 0.11985184252262115
-    max_abs_rotmat_vs_fp32: 0.027828961610794067
-    max_abs_betas_vs_fp32: 0.009006261825561523
-    max_abs_cam_vs_fp32: 0.010371983051300049
-    max_abs_confidences_vs_fp32: 0.005330204963684082
-    mpjpe_gt_fp32_mm: 361.81414794921875
-    pa_mpjpe_gt_fp32_mm: 187.80938720703125
-    mpjpe_gt_int8_mm: 361.86541748046875
-    pa_mpjpe_gt_int8_mm: 187.79702758789062
-    mpjpe_delta_mm: 0.05126953125
-    pa_mpjpe_delta_mm: -0.012359619140625
+    mpjpe_vs_fp32_mm: 5.740848541259766
+    pa_mpjpe_vs_fp32_mm: 2.3827266693115234
+    max_abs_rotmat_vs_fp32: 0.30805495381355286
+    max_abs_betas_vs_fp32: 0.07585769891738892
+    max_abs_cam_vs_fp32: 0.039346933364868164
+    max_abs_confidences_vs_fp32: 0.0067268311977386475
+    mpjpe_gt_fp32_mm: 361.32537841796875
+    pa_mpjpe_gt_fp32_mm: 188.9674530029297
+    mpjpe_gt_int8_mm: 361.5977783203125
+    pa_mpjpe_gt_int8_mm: 189.06578063964844
+    mpjpe_delta_mm: 0.27239990234375
+    pa_mpjpe_delta_mm: 0.09832763671875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: static
-    quantised_nodes: 16
+    mode: mixed
+    quantised_nodes: 46
     preprocess: symbolic_shape
-    activations: s8
+    activations: u8_dynamic
     weights: s8_per_channel
-    format: qdq
+    format: dynamic_quantize_matmul
     calibration_method: minmax
     scopes:
+    - /model/embed/
     - /model/blocks.
+    - /model/head/
     op_types:
+    - Conv
     - MatMul
-    - Gemm
+    quantised_convs: 15
+    conv_activations: u8
+    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 23.149
-    batch_1_min: 16.376
-    batch_4: 71.319
-    batch_4_min: 47.38
-    cpu_1thread_batch_1: 8.594
-    cpu_1thread_batch_1_min: 7.985
-    cpu_1thread_batch_4: 31.346
-    cpu_1thread_batch_4_min: 28.284
+    batch_1: 15.596
+    batch_1_min: 9.767
+    batch_4: 39.684
+    batch_4_min: 25.614
+    cpu_1thread_batch_1: 7.614
+    cpu_1thread_batch_1_min: 7.131
+    cpu_1thread_batch_4: 29.929
+    cpu_1thread_batch_4_min: 26.4
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 3.76
+    load_average_1min: 2.05
     speedup_vs_fp32:
-      batch_1: 1.117
-      batch_1_min: 1.054
-      cpu_1thread_batch_1: 1.22
-      batch_4: 1.232
-      batch_4_min: 1.466
-      cpu_1thread_batch_4: 1.175
+      batch_1: 1.359
+      batch_1_min: 1.291
+      cpu_1thread_batch_1: 1.449
+      batch_4: 1.383
+      batch_4_min: 1.586
+      cpu_1thread_batch_4: 1.416
     goal_speedup: 1.8
     meets_goal: false

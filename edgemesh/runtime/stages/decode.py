@@ -126,14 +126,17 @@ class Decoder:
                  depth_m: np.ndarray, trusted: np.ndarray | None = None, box_long_px: np.ndarray | None = None,
                  fx_px: float | None = None) -> Decoded:
         """``trusted`` as in :func:`refine_with_depth`; with ``box_long_px`` (Q,) and the full
-        camera's ``fx_px``, bodies without LiDAR get :func:`size_fallback`."""
+        camera's ``fx_px``, :func:`size_fallback` sets the no-LiDAR estimate first, and LiDAR then
+        refines that (its occluder check compares against the size depth, not a weak camera's)."""
         out = lbs(self.body, betas, rotmat, return_vertices=self.return_vertices)  # body frame, no translation
         transl = cam_crop_to_full(cam, crop_K, self.focal_px, self.crop_hw)
-        transl, refined = refine_with_depth(transl, out.joints, depth_m, self.params, trusted)
         placed = np.zeros(len(transl), bool)
         if box_long_px is not None and fx_px is not None:
+            # The no-LiDAR estimate first, so that LiDAR's occluder check compares against it.
             sized = size_depth(out.joints, box_long_px, fx_px)
-            transl, placed = size_fallback(transl, out.joints, sized, refined, self.params)
+            transl, placed = size_fallback(transl, out.joints, sized, placed, self.params)
+        transl, refined = refine_with_depth(transl, out.joints, depth_m, self.params, trusted)
+        placed &= ~refined
         transl = transl.astype(np.float32)
         vertices = None if out.vertices is None else out.vertices + transl[:, None]
         return Decoded(out.joints + transl[:, None], transl, vertices, refined, placed)
