@@ -86,11 +86,11 @@ def test_size_depth_and_the_fallback_for_implausible_image_depths():
     np.testing.assert_allclose(sized, 500.0 * (1.5 + BODY_OUTLINE_MARGIN_M) / 100.0)  # 8.5 m
     transl = np.array([[0.3, 0.1, 60.0], [0.3, 0.1, 9.0], [0.3, 0.1, 60.0]])  # far off; plausible; LiDAR-refined
     params = MeshParams(max_image_depth_m=40.0, lidar_refine_max_ratio=3.0, depth_without_lidar="model")
-    out, moved = size_fallback(transl, joints, sized, np.array([False, False, True]), params)
+    out, moved = size_fallback(transl, joints, sized, params, refined=np.array([False, False, True]))
     assert moved.tolist() == [True, False, False]
     assert out[0, 2] == pytest.approx(8.5)
     np.testing.assert_allclose(out[0, :2] / out[0, 2], transl[0, :2] / transl[0, 2])  # along the ray
     np.testing.assert_array_equal(out[1:], transl[1:])
-    out, moved = size_fallback(transl, joints, sized, np.array([False, False, True]), MeshParams())  # "size"
+    out, moved = size_fallback(transl, joints, sized, MeshParams(), refined=np.array([False, False, True]))  # "size"
     assert moved.tolist() == [True, True, False] and out[1, 2] == pytest.approx(8.5)
     np.testing.assert_array_equal(out[2], transl[2])

@@ -36,7 +36,7 @@ from edgemesh.runtime.results import FrameResult, PersonResult
 from edgemesh.runtime.session import limit_blas_threads
 from edgemesh.runtime.stages.alertness import AlertnessBook
 from edgemesh.runtime.stages.crops import CropSpec, CropStage, People, longest_side
-from edgemesh.runtime.stages.decode import Decoder
+from edgemesh.runtime.stages.decode import Decoded, Decoder
 from edgemesh.runtime.stages.depth import lidar_depths
 from edgemesh.track.depth_memory import DepthMemory
 from edgemesh.runtime.stages.detection import DetectionStage, FrameDetections
@@ -216,18 +216,25 @@ class Pipeline:
         decoded, source = None, np.array([None] * len(people), object)
         with self._clock("decode", times, state):
             if ran.any():
-                t, ids, box = clean.timestamp_s, people.track_id[ran], people.box_xyxy[ran]
-                measured = crops.person_depth_m[ran]
-                found_by = self._box_sources(det, people.proposal_index[ran])
-                depth, carried = self.depth_memory.fill(ids, box, measured, t, found_by)
-                decoded = self.decoder(mesh.rotmat[ran], mesh.betas[ran], mesh.cam[ran], crops.crop_K[ran],
-                                       depth, trusted=carried, box_long_px=longest_side(box),
-                                       fx_px=float(view.K[0, 0]) if (view := views.get(self.box_space)) else None)
-                self.depth_memory.store(ids, box, measured, decoded.lidar_refined & ~carried, t, found_by)
-                source[ran] = np.where(decoded.lidar_refined, np.where(carried, "carried", "lidar"),
-                                       np.where(decoded.size_placed, "size", "image"))
+                decoded, source[ran] = self._decode(people, det, mesh, crops, views, ran, clean.timestamp_s)
         with self._clock("alertness", times, state):
             return self._results(people, det, mesh, decoded, source, clean.timestamp_s, skips)
+
+    def _decode(self, people: People, det: FrameDetections | None, mesh, crops, views: dict, ran: np.ndarray,
+                t: float | None) -> tuple[Decoded, np.ndarray]:
+        """SMPL decoding of the meshed people ``ran``, with depth from LiDAR, the track's carried
+        LiDAR depth or the body's size; returns it and each one's ``depth_source`` (Q,)."""
+        ids, box, measured = people.track_id[ran], people.box_xyxy[ran], crops.person_depth_m[ran]
+        found_by = self._box_sources(det, people.proposal_index[ran])
+        depth, carried = self.depth_memory.fill(ids, box, measured, t, found_by)
+        view = views.get(self.box_space)
+        decoded = self.decoder(mesh.rotmat[ran], mesh.betas[ran], mesh.cam[ran], crops.crop_K[ran], depth,
+                               trusted=carried, box_long_px=longest_side(box),
+                               fx_px=None if view is None else float(view.K[0, 0]))
+        self.depth_memory.store(ids, box, measured, decoded.lidar_refined & ~carried, t, found_by)
+        source = np.where(decoded.lidar_refined, np.where(carried, "carried", "lidar"),
+                          np.where(decoded.size_placed, "size", "image"))
+        return decoded, source
 
     @staticmethod
     def _box_sources(det: FrameDetections | None, proposal_index: np.ndarray) -> list[tuple[int, ...]]:

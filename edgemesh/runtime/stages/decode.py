@@ -40,6 +40,12 @@ def cam_crop_to_full(pred_cam: np.ndarray, crop_K: np.ndarray, focal_px: float, 
     return np.stack([x, y, z], axis=-1)
 
 
+def _centres(transl: np.ndarray, joints_body: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The joint centroid (B, 3) in the body frame and in the camera (with ``transl``)."""
+    centre_body = joints_body.mean(axis=1).astype(np.float64)
+    return centre_body, centre_body + transl
+
+
 def refine_with_depth(transl: np.ndarray, joints_body: np.ndarray, depth_m: np.ndarray,
                       params: MeshParams, trusted: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Slide each body (B) along the ray through its joint centroid so the centroid's depth becomes
@@ -47,8 +53,7 @@ def refine_with_depth(transl: np.ndarray, joints_body: np.ndarray, depth_m: np.n
     ``max_image_depth_m`` takes LiDAR's depth whatever the ratio, or without LiDAR is pulled in to
     ``max_image_depth_m``. transl (B,3),
     joints_body (B,24,3) without translation, depth_m (B,) NaN = none -> (transl (B,3), refined (B,) bool)."""
-    centre_body = joints_body.mean(axis=1).astype(np.float64)  # (B, 3)
-    centre = centre_body + transl
+    centre_body, centre = _centres(transl, joints_body)
     target = np.asarray(depth_m, np.float64) + params.lidar_surface_offset_m
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = target / centre[:, 2]
@@ -78,27 +83,23 @@ def size_depth(joints_body: np.ndarray, box_long_px: np.ndarray, fx_px: float) -
         return np.where(np.asarray(box_long_px) > 0, fx_px * extent / np.asarray(box_long_px, np.float64), np.nan)
 
 
-def size_fallback(transl: np.ndarray, joints_body: np.ndarray, sized_m: np.ndarray, refined: np.ndarray,
-                  params: MeshParams) -> tuple[np.ndarray, np.ndarray]:
-    """Without a LiDAR depth, slide a body to its size depth ``sized_m``: every such body with
-    ``depth_without_lidar: size``, and with ``model`` one whose image-only depth is implausible
-    (beyond ``max_image_depth_m``, behind the camera, or off its size depth by more than
-    ``lidar_refine_max_ratio``) -> (transl (B,3), moved (B,) bool)."""
-    centre_body = joints_body.mean(axis=1).astype(np.float64)
-    centre = centre_body + transl
+def size_fallback(transl: np.ndarray, joints_body: np.ndarray, sized_m: np.ndarray, params: MeshParams,
+                  refined: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Slide a body in front of the camera and not ``refined`` by LiDAR along its ray to its size
+    depth ``sized_m``: every such body with ``depth_without_lidar: size``; with ``model`` only one
+    whose image-only depth is implausible (beyond ``max_image_depth_m``, or off its size depth by
+    more than ``lidar_refine_max_ratio``) -> (transl (B,3), moved (B,) bool)."""
+    centre_body, centre = _centres(transl, joints_body)
     z = centre[:, 2]
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = sized_m / z
-    r = params.lidar_refine_max_ratio
-    off = (z <= 0) | (z > params.max_image_depth_m) | ~((ratio > 1 / r) & (ratio < r))
-    if params.depth_without_lidar == "size":
-        off = np.ones_like(off)
-    moved = ~np.asarray(refined, bool) & np.isfinite(sized_m) & (sized_m > 0) & off & (z > 0)
-    with np.errstate(divide="ignore", invalid="ignore"):  # behind the camera: along the ray to the body's centre
-        ratio = np.where(moved & (z <= 0), np.nan, ratio)
-    moved &= np.isfinite(ratio)
-    scale = np.where(moved, ratio, 1.0)
-    return np.where(moved[:, None], centre * scale[:, None] - centre_body, transl), moved
+    moved = np.isfinite(ratio) & (sized_m > 0) & (z > 0)
+    if refined is not None:
+        moved &= ~np.asarray(refined, bool)
+    if params.depth_without_lidar == "model":
+        r = params.lidar_refine_max_ratio
+        moved &= (z > params.max_image_depth_m) | ~((ratio > 1 / r) & (ratio < r))
+    return np.where(moved[:, None], centre * ratio[:, None] - centre_body, transl), moved
 
 
 @dataclass(frozen=True)
@@ -134,7 +135,7 @@ class Decoder:
         if box_long_px is not None and fx_px is not None:
             # The no-LiDAR estimate first, so that LiDAR's occluder check compares against it.
             sized = size_depth(out.joints, box_long_px, fx_px)
-            transl, placed = size_fallback(transl, out.joints, sized, placed, self.params)
+            transl, placed = size_fallback(transl, out.joints, sized, self.params)
         transl, refined = refine_with_depth(transl, out.joints, depth_m, self.params, trusted)
         placed &= ~refined
         transl = transl.astype(np.float32)

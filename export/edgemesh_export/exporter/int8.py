@@ -93,23 +93,21 @@ def preprocess(fp32_path: Path, out_path: Path) -> str:
         return "onnx_shape_only"
 
 
+def constant_weight_nodes(model: onnx.ModelProto, op_types: tuple[str, ...], scopes: tuple[str, ...]) -> list[str]:
+    """Names of the nodes of ``op_types`` under ``scopes`` whose weight (input 1) is a constant."""
+    constants = {t.name for t in model.graph.initializer}
+    return [n.name for n in model.graph.node
+            if n.op_type in op_types and n.name.startswith(scopes) and len(n.input) > 1 and n.input[1] in constants]
+
+
 def unifier_nodes(model: onnx.ModelProto) -> list[str]:
-    """Names of the quantised nodes: constant-weight MatMul/Gemm under UNIFIER_SCOPES."""
-    constants = {t.name for t in model.graph.initializer}
-    return [n.name for n in model.graph.node
-            if n.op_type in QUANTISED_OP_TYPES and n.name.startswith(UNIFIER_SCOPES) and n.input[1] in constants]
-
-
-def constant_weight_nodes(model: onnx.ModelProto, op_type: str, scopes: tuple[str, ...]) -> list[str]:
-    """Names of the ``op_type`` nodes under ``scopes`` whose weight (input 1) is a constant."""
-    constants = {t.name for t in model.graph.initializer}
-    return [n.name for n in model.graph.node
-            if n.op_type == op_type and n.name.startswith(scopes) and len(n.input) > 1 and n.input[1] in constants]
+    """Names of the statically quantised nodes: constant-weight MatMul/Gemm under UNIFIER_SCOPES."""
+    return constant_weight_nodes(model, QUANTISED_OP_TYPES, UNIFIER_SCOPES)
 
 
 def dynamic_nodes(model: onnx.ModelProto) -> list[str]:
     """Names of the dynamically quantised nodes: constant-weight MatMul under DYNAMIC_SCOPES."""
-    return constant_weight_nodes(model, "MatMul", DYNAMIC_SCOPES)
+    return constant_weight_nodes(model, ("MatMul",), DYNAMIC_SCOPES)
 
 
 def export_int8(fp32_path: Path, out_path: Path, calibration_feed: dict[str, np.ndarray], *,
@@ -164,7 +162,7 @@ def _export_dynamic(fp32_path: Path, pre_path: Path, out_path: Path, pre: str) -
 def _export_mixed(fp32_path: Path, pre_path: Path, out_path: Path, pre: str, reader: CropReader,
                   method: str) -> dict:
     """Static U8 QDQ of the patch-embedding convs (calibrated), then dynamic mode's MatMuls."""
-    convs = constant_weight_nodes(onnx.load(str(pre_path)), "Conv", CONV_SCOPES)
+    convs = constant_weight_nodes(onnx.load(str(pre_path)), ("Conv",), CONV_SCOPES)
     if convs:
         conv_path = out_path.with_name(out_path.stem + ".conv.onnx")
         quantize_static(
