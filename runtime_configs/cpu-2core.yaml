@@ -15,15 +15,17 @@ detector:
   kind: onnx                       # the committed learned detector, on the sensors present
   fallbacks: [lidar_cluster, ir_warm]  # when the learned detector cannot run or fails
   fallbacks_between_primary: false # IR-warm proposals between detector frames started phantom tracks on the demo
-  detect_every_n_frames: 2         # learned detector every 2nd frame (~7-9 ms), tracking in between
+  detect_every_n_frames: 2         # learned detector every 2nd frame (~9 ms), tracking in between
+  learned_precision: fp32          # its small conv graphs: FP32 8.7 ms vs INT8 9.7 ms a stage here (median, 2 threads)
 
 budget:
   frame_budget_ms: 100.0           # 10 FPS for up to four people (issue 6); one person fits ~33 ms
   over_budget_policy: detect_less_often  # keeps every modality; the tracker covers the longer gaps
   max_detect_every_n_frames: 12    # at most 1.2 s between learned detections at 10 FPS
   stages:
-    # The learned detector's stage (resize, normalise, graph, decode) measures 9-10 ms at 2 threads
-    # here (perf/README.md): issue 9's 8 ms goal is not met, and asserting it flaked at the 1.5x margin.
+    # The learned detector's stage (resize, normalise, FP32 graph, decode) measures 8.7-9 ms at 2 threads
+    # here (perf/README.md): issue 9's 8 ms goal is not met. INT8 and the old arithmetic normalisation
+    # measured 13-16 ms on a busy machine and failed CI's 1.5x margin.
     detect_onnx_ms: 10.0
 
 inputs:

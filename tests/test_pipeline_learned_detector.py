@@ -43,4 +43,21 @@ def test_the_learned_detector_runs_on_the_sensors_present_every_n_frames(tmp_pat
         ran.append(result.detectors)
     assert ran == [("onnx",), ("lidar_cluster", "ir_warm"), ("lidar_cluster", "ir_warm"), ("onnx",),
                    ("lidar_cluster", "ir_warm"), ("lidar_cluster", "ir_warm")]
-    assert {"detector-rgb+lidar+ir-int8", "detector-rgb-int8"} <= set(learned.detector.pool.loaded)
+    precision = config.detector.learned_precision or config.inference.precision
+    assert {f"detector-rgb+lidar+ir-{precision}", f"detector-rgb-{precision}"} == set(learned.detector.pool.loaded)
+
+
+@pytest.mark.parametrize("precision, threads", [("int8", 1), ("fp32", None)])
+def test_the_learned_detector_takes_its_own_precision_and_threads(tmp_path_factory, detector_export, precision,
+                                                                  threads):
+    recording = RecordingSource(rendered_recording(tmp_path_factory))
+    export, body = models(tmp_path_factory)
+    config = load_runtime_config("cpu-2core")
+    config = dataclasses.replace(config, detector=dataclasses.replace(
+        config.detector, kind="onnx", learned_models_dir=str(detector_export), learned_precision=precision,
+        learned_intra_op_threads=threads))
+    p = Pipeline(config, recording.calibration, export, body_model=body)
+    learned = p.detection.detectors["onnx"]
+    assert p.process(recording[0]).detectors == ("onnx",)
+    assert set(learned.detector.pool.loaded) == {f"detector-rgb+lidar+ir-{precision}"}
+    assert learned.detector.pool.intra_op_threads == (threads or config.inference.intra_op_threads)

@@ -51,3 +51,15 @@ def test_constants_round_trip_through_a_manifest_dict():
 def test_bad_shapes_raise():
     with pytest.raises(InputError, match=r"expected \(H, W, 3\)"):
         normalise_rgb(np.zeros((4, 4), np.uint8))
+
+
+def test_uint8_tables_match_the_arithmetic_for_every_level():
+    """The uint8 look-up path and the float path give the same values, for a non-default normalisation too."""
+    norm = Normalisation(rgb_mean=(0.1, 0.5, 0.9), rgb_std=(0.3, 0.2, 0.1), ir_mean=0.3, ir_std=0.5)
+    levels = np.arange(256, dtype=np.uint8)
+    rgb = np.stack([levels, levels[::-1], np.roll(levels, 7)], axis=-1).reshape(2, 8, 16, 3)
+    for n in (DEFAULT_NORMALISATION, norm):
+        np.testing.assert_allclose(normalise_rgb(rgb, n), normalise_rgb(rgb.astype(np.float32), n), atol=1e-6)
+        ir = levels.reshape(16, 16)
+        np.testing.assert_allclose(normalise_ir(ir, n), normalise_ir(ir.astype(np.float32), n), atol=1e-6)
+    assert not np.allclose(normalise_rgb(rgb, norm), normalise_rgb(rgb))

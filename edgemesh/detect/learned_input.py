@@ -155,10 +155,13 @@ def normalise_lidar_log(depth_m: np.ndarray, spec: DetectorInputSpec) -> np.ndar
     d = d[None] if d.ndim == 2 else d
     if d.ndim != 3:
         raise InputError(f"lidar depth: expected (h, w) or (B, h, w), got {np.shape(depth_m)}")
+    out = np.zeros((d.shape[0], 2) + d.shape[1:], dtype=np.float32)
     valid = np.isfinite(d) & (d > 0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        rel = np.log(np.where(valid, d, spec.lidar_log_ref_m) / spec.lidar_log_ref_m) / spec.lidar_log_scale
-    return np.stack([np.clip(rel, -1.0, 1.0) * valid, valid], axis=1).astype(np.float32)
+    b, y, x = np.nonzero(valid)  # sparse: the log runs on the returns only
+    rel = np.log(d[b, y, x] * (1.0 / spec.lidar_log_ref_m)) * (1.0 / spec.lidar_log_scale)
+    out[b, 0, y, x] = np.clip(rel, -1.0, 1.0)
+    out[:, 1] = valid
+    return out
 
 
 def network_inputs(rgb: np.ndarray | None, lidar_depth_m: np.ndarray | None, ir: np.ndarray | None,

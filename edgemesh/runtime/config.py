@@ -87,6 +87,12 @@ class DetectorConfig:
         None, "export folder of the learned multimodal detector (`edgemesh detector export`); null: the mesh "
               "export's detector graphs if it lists any, else edgemesh/models/detector if it exists")
     learned: LearnedDetectorParams = param(LearnedDetectorParams, "the learned multimodal detector's thresholds")
+    learned_precision: Literal["fp32", "int8"] | None = param(
+        None, "the learned detector's graph precision; null: inference.precision. Its small convolutional graphs "
+              "can run faster in FP32 than in INT8 (perf/README.md)")
+    learned_intra_op_threads: int | None = param(
+        None, "threads inside each of the learned detector's operators; null: inference.intra_op_threads",
+        lo=1, hi=256)
     lidar_cluster: LidarClusterParams = param(LidarClusterParams, "LiDAR ground removal, clustering and person gates")
     ir_warm: IrWarmParams = param(IrWarmParams, "IR warm-region segmentation")
     hog: HogParams = param(HogParams, "OpenCV HOG people detector (OpenCV 4.x only)")

@@ -12,6 +12,7 @@ batched: a leading batch axis is optional on input and always present on output.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -71,11 +72,32 @@ def _batched(images: np.ndarray, per_item_ndim: int, name: str, shape_text: str)
     return images
 
 
+@functools.lru_cache(maxsize=8)
+def _uint8_tables(norm: Normalisation) -> tuple[np.ndarray, np.ndarray]:
+    """Look-up tables uint8 -> normalised float32: RGB (3, 256) per channel, IR (256,)."""
+    levels = np.arange(256, dtype=np.float32)
+    mean = np.asarray(norm.rgb_mean, dtype=np.float32)[:, None]
+    scale = 1.0 / (255.0 * np.asarray(norm.rgb_std, dtype=np.float32))[:, None]
+    rgb = (levels[None] - 255.0 * mean) * scale
+    ir = (levels * (1.0 / 255.0) - norm.ir_mean) * (1.0 / norm.ir_std)
+    return rgb.astype(np.float32), ir.astype(np.float32)
+
+
 def normalise_rgb(rgb: np.ndarray, norm: Normalisation = DEFAULT_NORMALISATION) -> np.ndarray:
-    """uint8 RGB (B, H, W, 3) or (H, W, 3) -> float32 (B, 3, H, W)."""
+    """uint8 RGB (B, H, W, 3) or (H, W, 3) -> float32 (B, 3, H, W).
+
+    uint8 input goes through a per-channel look-up table (a quarter of the arithmetic's time on a
+    detector grid); other dtypes are normalised arithmetically, to the same values."""
     rgb = _batched(rgb, 3, "rgb", "(H, W, 3)")
     if rgb.shape[-1] != 3:
         raise InputError(f"rgb: expected 3 channels last, got {rgb.shape}")
+    if rgb.dtype == np.uint8:
+        table = _uint8_tables(norm)[0]
+        planes = np.ascontiguousarray(rgb.transpose(0, 3, 1, 2))  # (B, 3, H, W) uint8: a cheap copy
+        out = np.empty(planes.shape, dtype=np.float32)
+        for c in range(3):
+            np.take(table[c], planes[:, c], out=out[:, c])
+        return out
     mean = np.asarray(norm.rgb_mean, dtype=np.float32)
     scale = 1.0 / (255.0 * np.asarray(norm.rgb_std, dtype=np.float32))
     out = (rgb.astype(np.float32) - 255.0 * mean) * scale  # (B, H, W, 3)
@@ -83,8 +105,10 @@ def normalise_rgb(rgb: np.ndarray, norm: Normalisation = DEFAULT_NORMALISATION) 
 
 
 def normalise_ir(ir: np.ndarray, norm: Normalisation = DEFAULT_NORMALISATION) -> np.ndarray:
-    """uint8 IR (B, H, W) or (H, W) -> float32 (B, 1, H, W)."""
+    """uint8 IR (B, H, W) or (H, W) -> float32 (B, 1, H, W) (uint8 through a look-up table)."""
     ir = _batched(ir, 2, "ir", "(H, W)")
+    if ir.dtype == np.uint8:
+        return _uint8_tables(norm)[1][ir[:, None]]
     out = (ir.astype(np.float32) * (1.0 / 255.0) - norm.ir_mean) * (1.0 / norm.ir_std)
     return out[:, None]
 

@@ -91,8 +91,10 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
     rig = DetectorRig(calib.K_rgb, (h, w), eye if calib.T_lidar_to_cam is None else calib.T_lidar_to_cam,
                       calib.K_rgb if calib.K_ir is None else calib.K_ir,  # without an IR camera IR never arrives
                       eye if calib.T_rgb_to_ir is None else calib.T_rgb_to_ir)
-    pool = SpinControlledPool(manifest, inference, task="detector")
-    detector = LearnedDetector(pool, detector_spec(manifest), rig, config.learned, inference.precision)
+    threads = inference.intra_op_threads if config.learned_intra_op_threads is None else config.learned_intra_op_threads
+    precision = inference.precision if config.learned_precision is None else config.learned_precision
+    pool = SpinControlledPool(manifest, dataclasses.replace(inference, intra_op_threads=threads), task="detector")
+    detector = LearnedDetector(pool, detector_spec(manifest), rig, config.learned, precision)
     if not detector.subsets():
-        return None, f"the detector export {manifest.root} has no {inference.precision} graphs"
+        return None, f"the detector export {manifest.root} has no {precision} graphs"
     return LearnedOnFrame(detector), None
