@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from edgemesh.detect.associate import AssociationParams, associate
+from edgemesh.detect.associate import AssociationParams, associate, suppress_duplicates
 from edgemesh.detect.types import Detections, iou_matrix
 from edgemesh.errors import InputError
 from edgemesh.modality import Modality
@@ -76,3 +76,26 @@ def test_mixed_pixel_spaces_refused():
     ir_space = Detections(np.zeros((1, 4)), np.ones(1), Modality.IR, Modality.IR)
     with pytest.raises(InputError, match="one image's pixels"):
         associate([dets(Modality.RGB, [[0, 0, 1, 1]], [0.9]), ir_space], AssociationParams(), 6)
+
+
+def _proposals(boxes, scores):
+    return associate([dets(Modality.RGB, boxes, scores)], AssociationParams(min_score=0.0), max_people=10)
+
+
+def test_second_boxes_on_one_body_are_dropped_at_the_same_depth():
+    """Two peaks on one lying body (the demo's case: 0.69 of the smaller box inside the better one,
+    depths 0.27 m apart) become one; bodies lying side by side 0.5 m apart in depth stay two; without
+    depth only near-full containment merges."""
+    params = AssociationParams()
+    body, legs = [250, 215, 347, 241], [234, 220, 335, 250]
+    props = _proposals([body, legs, [400, 100, 440, 200]], [0.5, 0.4, 0.3])  # kept in this (score) order
+    assert props.box_xyxy[:2].tolist() == [body, legs]
+    kept = suppress_duplicates(props, np.array([7.66, 7.39, 5.0]), params)
+    assert kept.box_xyxy.tolist() == [body, [400, 100, 440, 200]]  # the better box stays
+    two = suppress_duplicates(props, np.array([7.0, 7.5, 5.0]), params)
+    assert len(two) == 3  # side by side: same box region, 0.5 m apart
+    assert len(suppress_duplicates(props, np.array([np.nan, 7.39, 5.0]), params)) == 3  # 0.69 < 0.85 without depth
+    inner = _proposals([[100, 100, 200, 300], [120, 150, 180, 290]], [0.9, 0.4])  # IoU 0.42, wholly inside
+    assert len(inner) == 2 and len(suppress_duplicates(inner, np.array([np.nan, np.nan]), params)) == 1
+    off = AssociationParams(duplicate_containment=1.0, duplicate_containment_without_depth=1.0)
+    assert len(suppress_duplicates(props, np.array([7.66, 7.39, 5.0]), off)) == 3  # 1: only boxes wholly inside

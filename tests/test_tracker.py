@@ -105,3 +105,31 @@ def test_bad_updates_raise():
         tracker.update(np.array([box(1, 1)]), 0.5)
     with pytest.raises(InputError, match="finite"):
         tracker.update(np.array([[0, 0, np.nan, 1]]), 2.0)
+
+
+def test_confirmed_tracks_match_before_tentative_ones():
+    """A second box on a person starts a tentative track; next frame the person's one box goes to the
+    person's confirmed track even though the tentative track sits closer to it."""
+    tracker = Tracker(TrackerParams(min_hits=2))
+    for k in range(3):
+        tracker.update(np.array([box(100, 100)]), k / RATE_HZ)
+    snap = tracker.update(np.array([box(100, 100), box(112, 100)]), 0.3)  # a duplicate box beside it
+    assert list(snap.state) == [CONFIRMED, TENTATIVE]
+    first, dup = (int(i) for i in snap.track_id)
+    snap = tracker.update(np.array([box(112, 100)]), 0.4)  # the one box now lies on the duplicate's spot
+    assert snap.track_of_detection.tolist() == [first]
+    assert dup not in snap.track_id.tolist()  # the tentative duplicate died on its first miss
+
+
+def test_a_track_never_matches_a_box_of_another_size():
+    """A lost track on a large box (a pile of debris) does not take a small box nearby."""
+    params = TrackerParams(min_hits=1)
+    tracker = Tracker(params)
+    tracker.update(np.array([box(300, 300, 220, 180)]), 0.0)
+    tracker.update(np.zeros((0, 4)), 0.1)
+    snap = tracker.update(np.array([box(280, 250, 70, 24)]), 0.2)  # centre 0.2 diagonals away, 3x narrower
+    assert snap.track_of_detection.tolist() != [1]
+    within = box(280, 250, 220 / params.max_size_ratio * 1.05, 180 / params.max_size_ratio * 1.05)
+    tracker = Tracker(params)
+    tracker.update(np.array([box(300, 300, 220, 180)]), 0.0)
+    assert tracker.update(np.array([within]), 0.1).track_of_detection.tolist() == [1]

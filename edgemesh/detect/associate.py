@@ -16,7 +16,7 @@ from typing import Sequence
 
 import numpy as np
 
-from edgemesh.detect.types import Detections, iou_matrix, nms
+from edgemesh.detect.types import Detections, containment_matrix, iou_matrix, nms
 from edgemesh.errors import InputError
 from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.schema import param
@@ -36,6 +36,16 @@ class AssociationParams:
     box_weight_lidar: float = param(
         1.0, "weight of the LiDAR box (projected cluster: good extent, misses unseen parts)", lo=0.0)
     box_weight_ir: float = param(0.5, "weight of the IR box (moved into RGB at a guessed depth: parallax)", lo=0.0)
+    duplicate_containment: float = param(
+        0.6, "a proposal lying this fraction inside a better one at the same LiDAR depth is a second box on the "
+             "same person (a detector's two peaks on a lying body) and is dropped: lower removes more, risks "
+             "merging people lying side by side; 1 drops only boxes wholly inside another", lo=0.0, hi=1.0)
+    duplicate_depth_m: float = param(
+        0.4, "LiDAR depths of two such boxes closer than this are the same person: one lying body's boxes "
+             "measured 0.27 m apart on the demo; larger merges neighbours lying side by side", lo=0.0)
+    duplicate_containment_without_depth: float = param(
+        0.85, "the containment that alone makes a duplicate when either box has no LiDAR depth: higher keeps "
+              "more duplicates, lower merges neighbours it cannot tell apart", lo=0.0, hi=1.0)
 
     def weight(self, modality: Modality) -> float:
         return {Modality.RGB: self.box_weight_rgb, Modality.LIDAR: self.box_weight_lidar, Modality.IR: self.box_weight_ir}[modality]
@@ -129,3 +139,23 @@ def _to_arrays(members: list[dict[int, tuple[int, Detections]]], fused: list[np.
     box = np.stack(fused).astype(np.float32) if p else np.zeros((0, 4), np.float32)
     score = (1.0 - np.prod(1.0 - conf, axis=1)).astype(np.float32)
     return PersonProposals(box, score, conf, mbox, src, depth, centroid)
+
+
+def suppress_duplicates(proposals: PersonProposals, depth_m: np.ndarray, params: AssociationParams) -> PersonProposals:
+    """Drop proposals lying inside a better-scoring kept one: by ``duplicate_containment`` where both
+    LiDAR depths (``depth_m`` (P,), NaN unknown) are known and within ``duplicate_depth_m``, by
+    ``duplicate_containment_without_depth`` where either is unknown. Order and the rest unchanged."""
+    if len(proposals) < 2:
+        return proposals
+    depth = np.asarray(depth_m, np.float64).reshape(len(proposals))
+    inside = containment_matrix(proposals.box_xyxy, proposals.box_xyxy)
+    gap = np.abs(depth[:, None] - depth[None])  # NaN where either is unknown
+    with np.errstate(invalid="ignore"):
+        same = np.where(np.isnan(gap), inside >= params.duplicate_containment_without_depth,
+                        (inside >= params.duplicate_containment) & (gap <= params.duplicate_depth_m))
+    keep: list[int] = []
+    for i in np.argsort(-proposals.score, kind="stable"):
+        if not any(same[i, k] for k in keep):
+            keep.append(int(i))
+    return proposals[np.sort(keep)]
+

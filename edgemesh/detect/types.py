@@ -102,14 +102,26 @@ def nms(box_xyxy: np.ndarray, score: np.ndarray, score_threshold: float, iou_thr
     return keep[np.argsort(-np.asarray(score)[keep], kind="stable")]
 
 
-def iou_matrix(a_xyxy: np.ndarray, b_xyxy: np.ndarray) -> np.ndarray:
-    """Pairwise intersection over union (A,B) of boxes (A,4) and (B,4)."""
+def _overlaps(a_xyxy: np.ndarray, b_xyxy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Pairwise intersection areas (A,B) and the areas (A,1), (1,B) of boxes (A,4) and (B,4)."""
     a = np.asarray(a_xyxy, dtype=np.float64)[:, None, :]
     b = np.asarray(b_xyxy, dtype=np.float64)[None, :, :]
     iw = np.clip(np.minimum(a[..., 2], b[..., 2]) - np.maximum(a[..., 0], b[..., 0]), 0, None)
     ih = np.clip(np.minimum(a[..., 3], b[..., 3]) - np.maximum(a[..., 1], b[..., 1]), 0, None)
-    inter = iw * ih
     area_a = (a[..., 2] - a[..., 0]) * (a[..., 3] - a[..., 1])
     area_b = (b[..., 2] - b[..., 0]) * (b[..., 3] - b[..., 1])
+    return iw * ih, area_a, area_b
+
+
+def iou_matrix(a_xyxy: np.ndarray, b_xyxy: np.ndarray) -> np.ndarray:
+    """Pairwise intersection over union (A,B) of boxes (A,4) and (B,4)."""
+    inter, area_a, area_b = _overlaps(a_xyxy, b_xyxy)
     union = area_a + area_b - inter
     return np.where(union > 0, inter / np.maximum(union, 1e-12), 0.0)
+
+
+def containment_matrix(a_xyxy: np.ndarray, b_xyxy: np.ndarray) -> np.ndarray:
+    """Pairwise intersection over the smaller box's area (A,B): 1 when one box lies inside the other."""
+    inter, area_a, area_b = _overlaps(a_xyxy, b_xyxy)
+    smaller = np.minimum(area_a, area_b)
+    return np.where(smaller > 0, inter / np.maximum(smaller, 1e-12), 0.0)

@@ -5,8 +5,12 @@
   box centre and in metres for the 3D centroid; box size is smoothed, not extrapolated.
 - Matching: cost ``1 - IoU + centre_weight * centre distance / predicted box diagonal``,
   gated (IoU >= ``min_iou`` or centre distance <= ``max_centre_distance`` diagonals, and the
-  centroids within ``max_distance_3d_m`` where both exist), solved exactly by the Hungarian
-  method (``edgemesh.track.assignment``).
+  centroids within ``max_distance_3d_m`` where both exist, and width and height within
+  ``max_size_ratio`` of the track's), solved exactly by the Hungarian
+  method (``edgemesh.track.assignment``) in two rounds, as DeepSORT's matching cascade does:
+  confirmed and lost tracks first, then tentative tracks on the detections left. A tentative
+  track born of a second box on a person thus cannot take that person's detection from the
+  person's own track.
 - States: ``tentative`` until ``min_hits`` matches (deleted on its first miss), then
   ``confirmed``; a missed confirmed track is ``lost`` and keeps its id while it is unseen for
   at most ``max_age_s`` seconds and ``max_age_frames`` updates (occlusions, sensor dropouts).
@@ -46,6 +50,10 @@ class TrackerParams:
     max_centroid_age_s: float = param(
         0.5, "a LiDAR centroid not measured for longer is forgotten (3D gate off until LiDAR returns): longer "
              "keeps the gate through short gaps on an ever staler extrapolation", lo=0.0)
+    max_size_ratio: float = param(
+        3.0, "a box more than this factor wider or taller (or narrower, shorter) than a track's never matches it: "
+             "keeps a track on a large box (debris, a group) from jumping to a small one nearby; lower breaks "
+             "tracks on occlusions that halve a box", lo=1.0)
     centre_weight: float = param(1.0, "weight of centre distance against 1 - IoU in the matching cost", lo=0.0)
     position_gain: float = param(
         0.7, "alpha: how far a match pulls the position: higher follows faster, passes on more jitter", lo=0.0, hi=1.0)
@@ -122,7 +130,10 @@ class Tracker:
         centre = lambda b: (b[..., :2] + b[..., 2:]) / 2  # noqa: E731
         dist = np.linalg.norm(centre(pred_box)[:, None] - centre(box_xyxy)[None], axis=2) / np.maximum(diag, 1.0)
         d3 = np.linalg.norm(pred_c3[:, None] - centroid[None], axis=2)  # NaN where either lacks LiDAR
-        allowed = ((iou >= p.min_iou) | (dist <= p.max_centre_distance)) & ~(d3 > p.max_distance_3d_m)
+        size = lambda b: np.maximum(b[..., 2:] - b[..., :2], 1e-6)  # noqa: E731
+        ratio = np.abs(np.log(size(pred_box)[:, None] / size(box_xyxy)[None])).max(axis=2)  # (T, N) worst side
+        allowed = (((iou >= p.min_iou) | (dist <= p.max_centre_distance)) & ~(d3 > p.max_distance_3d_m)
+                   & (ratio <= np.log(p.max_size_ratio)))
         return np.where(allowed, 1.0 - iou + p.centre_weight * dist, np.inf)
 
     def update(self, box_xyxy: np.ndarray, timestamp_s: float, centroid_cam: np.ndarray | None = None) -> TrackSnapshot:
@@ -134,15 +145,13 @@ class Tracker:
             raise InputError(f"tracker update: expected finite boxes and timestamp, got timestamp {timestamp_s}")
         if self.tracks and timestamp_s < max(t.last_update_s for t in self.tracks):
             raise InputError(f"tracker update: timestamps must not go back, got {timestamp_s}")
-        pairs = linear_assignment(self.cost(boxes, cen, timestamp_s))
-        det_index = np.full(len(self.tracks), -1, np.int64)
-        det_index[pairs[:, 0]] = pairs[:, 1]
+        det_index = self._match(self.cost(boxes, cen, timestamp_s))
         for track, d in zip(self.tracks, det_index):
             if d >= 0:
                 self._correct(track, boxes[d], cen[d], timestamp_s)
             else:
                 self._miss(track, timestamp_s)
-        matched = set(pairs[:, 1].tolist())
+        matched = set(det_index[det_index >= 0].tolist())
         new = [d for d in range(n) if d not in matched]
         for d in new:
             self.tracks.append(self._spawn(boxes[d], cen[d], timestamp_s))
@@ -150,6 +159,21 @@ class Tracker:
         alive = [k for k, t in enumerate(self.tracks) if t.state != DELETED]
         self.tracks = [self.tracks[k] for k in alive]
         return self._snapshot(timestamp_s, det_index[alive], n)
+
+    def _match(self, cost: np.ndarray) -> np.ndarray:
+        """(T,) detection row per track or -1: confirmed and lost tracks are matched first, tentative
+        ones only to the detections left (a second box on a person never outbids its track)."""
+        det_index = np.full(len(self.tracks), -1, np.int64)
+        tentative = np.array([t.state == TENTATIVE for t in self.tracks], bool)
+        free = np.ones(cost.shape[1], bool)
+        for group in (np.flatnonzero(~tentative), np.flatnonzero(tentative)):
+            cols = np.flatnonzero(free)
+            if group.size == 0 or cols.size == 0:
+                continue
+            pairs = linear_assignment(cost[np.ix_(group, cols)])
+            det_index[group[pairs[:, 0]]] = cols[pairs[:, 1]]
+            free[cols[pairs[:, 1]]] = False
+        return det_index
 
     def predict(self, timestamp_s: float) -> TrackSnapshot:
         """Tracks extrapolated to ``timestamp_s`` without a detector: nothing ages or updates."""

@@ -22,7 +22,7 @@ from typing import Callable
 
 import numpy as np
 
-from edgemesh.detect.associate import PersonProposals, associate
+from edgemesh.detect.associate import PersonProposals, associate, suppress_duplicates
 from edgemesh.detect.camera import CameraView, map_boxes
 from edgemesh.detect.hog import HogDetector
 from edgemesh.detect.ir_warm import IrWarmDetector, ir_box_depths, ir_boxes_to_rgb
@@ -138,9 +138,20 @@ class DetectionStage:
             self._run_all(backup, frame, views, depths, boxes, found, skips)
         if not found:
             return None
-        proposals = associate(list(found.values()), self.config.association, self.max_people)
+        proposals = associate(list(found.values()), self.config.association, len(found) * self.max_people)
+        proposals = suppress_duplicates(proposals, self._depths(proposals, depths), self.config.association)
+        proposals = proposals[: self.max_people]
         return FrameDetections(proposals, self._ir_boxes(proposals, found), tuple(found),
                                self.primary is not None and self.primary in found)
+
+    def _depths(self, proposals: PersonProposals, depths: dict[Modality, CameraDepth]) -> np.ndarray:
+        """(P,) each proposal's LiDAR depth: its cluster's, else the median return in its box core, else NaN."""
+        depth = proposals.depth_m.astype(np.float64)
+        if self.box_space in depths and np.isnan(depth).any():
+            core = box_depths(depths[self.box_space].depth.depth_m, proposals.box_xyxy, self.mesh.box_core_fraction,
+                              self.mesh.box_min_returns)
+            depth = np.where(np.isnan(depth), core, depth)
+        return depth
 
     def _run_all(self, names: list[str], frame: SensorFrame, views: Views, depths: dict[Modality, CameraDepth],
                  boxes, found: dict[str, Detections], skips: list[SkipRecord]) -> None:
