@@ -45,9 +45,10 @@ def demo_run():
     return source, results, pipeline.finish(), votes
 
 
-@pytest.mark.xfail(strict=True, reason="the committed mesh model's predictions jitter on the still, lying casualty "
-                   "(knee rotations move up to 85 deg between 1-s samples), so every track reads normal; the "
-                   "detector also splits the demo into five tracks, one of them on a pile of debris")
+@pytest.mark.xfail(strict=True, reason="the committed detector fires on a pile of debris (score 0.38-0.42, above "
+                   "the lying casualty's 0.31-0.38): its tracks are phantoms, and one takes the casualty's box for "
+                   "8 frames while the walker hides it and reads abnormal. The walker's and the casualty's own "
+                   "tracks read normal and absent")
 def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_run):
     source, results, report, votes = demo_run
     assert not any(r.skipped for r in results)
@@ -75,3 +76,21 @@ def test_the_demo_places_both_casualties_in_depth(demo_run):
                 depth = found[gt["id"]].joints_cam[0][2]
                 assert abs(depth - gt["transl_cam"][2]) < PELVIS_DEPTH_BOUND_M, (i, gt["id"], depth,
                                                                                  found[gt["id"]].depth_source)
+
+
+def test_the_demo_flags_the_casualty_the_walker_hides(demo_run):
+    """While the walker passes in front of the lying casualty (ground truth: occlusion >= 1) the
+    casualty, where found, is flagged ``occluded`` and its mesh kept out of the alertness evidence;
+    before the walker comes near (frames 5-40) nobody is flagged."""
+    source, results, _, _ = demo_run
+    hidden, flagged = 0, 0
+    for i, result in enumerate(results):
+        people = source.ground_truth(i)["people"]
+        found = match_ground_truth(result.persons, people)
+        if 5 <= i <= 40:
+            assert not any(p.occluded for p in result.persons), i
+        for gt in people:
+            if gt["rgb"]["occlusion"] >= 1 and gt["id"] in found:
+                hidden += 1
+                flagged += found[gt["id"]].occluded
+    assert hidden >= 3 and flagged >= hidden / 2, (hidden, flagged)

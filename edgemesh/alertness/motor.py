@@ -64,6 +64,11 @@ class MotorAlertnessConfig:
     # Tracker only: samples older than this are dropped; longer gathers evidence but remembers
     # movement the casualty made long ago.
     window_s: float = 30.0
+    # Runtime only: a frame on which a nearer person's box covers at least this fraction of the
+    # person's box is left out of the evidence, as a dropout is (the occluder's limbs in the crop
+    # read as movement: the demo's still casualty "moved" 87 deg while the walker passed). Lower
+    # drops more frames; 1 keeps every frame but full cover.
+    occluded_fraction: float = 0.25
 
     def __post_init__(self) -> None:
         if not self.sample_rate_hz > 0:
@@ -85,6 +90,8 @@ class MotorAlertnessConfig:
                      "min_samples", "min_compared_pairs"):
             if getattr(self, name) < 1:
                 raise ConfigError(f"{name}: expected >= 1, got {getattr(self, name)}")
+        if not 0 < self.occluded_fraction <= 1:
+            raise ConfigError(f"occluded_fraction: expected in (0, 1], got {self.occluded_fraction}")
         if not 0 <= self.min_duration_s <= self.window_s:
             raise ConfigError(f"expected 0 <= min_duration_s <= window_s, got {self.min_duration_s}, {self.window_s}")
 

@@ -34,7 +34,7 @@ from edgemesh.runtime.inputs import SensorFrame, SkipRecord, validate_frame
 from edgemesh.runtime.manifest import Manifest, load_manifest
 from edgemesh.runtime.results import FrameResult, PersonResult
 from edgemesh.runtime.session import limit_blas_threads
-from edgemesh.runtime.stages.alertness import AlertnessBook
+from edgemesh.runtime.stages.alertness import AlertnessBook, occluded_by_nearer
 from edgemesh.runtime.stages.crops import CropSpec, CropStage, People, longest_side
 from edgemesh.runtime.stages.decode import Decoded, Decoder
 from edgemesh.runtime.stages.depth import lidar_depths
@@ -266,15 +266,20 @@ class Pipeline:
     def _results(self, people: People, det: FrameDetections | None, mesh, decoded, depth_source: np.ndarray,
                  t: float, skips: list[SkipRecord]) -> list[PersonResult]:
         out, q = [], 0
+        depth = np.full(len(people), np.nan)
+        if decoded is not None:
+            depth[mesh.ran()] = decoded.cam_t[:, 2]
+        occluded = occluded_by_nearer(people.box_xyxy, depth, self.config.alertness.occluded_fraction)
         for i in range(len(people)):
             tid = int(people.track_id[i])
-            fields: dict[str, Any] = {"modalities_used": mesh.subset[i] or ()}
+            fields: dict[str, Any] = {"modalities_used": mesh.subset[i] or (), "occluded": bool(occluded[i])}
             if mesh.subset[i] is not None:
                 fields.update(pose_rotmat=mesh.rotmat[i], betas=mesh.betas[i], cam_t=decoded.cam_t[q],
                               depth_source=str(depth_source[i]),
                               joints_cam=decoded.joints_cam[q],
                               vertices_cam=None if decoded.vertices_cam is None else decoded.vertices_cam[q])
                 q += 1
+            if mesh.subset[i] is not None and not occluded[i]:
                 try:
                     fields["alertness"] = self.alertness.update(tid, t, mesh.rotmat[i])
                 except Exception as exc:

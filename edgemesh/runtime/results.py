@@ -58,6 +58,8 @@ class PersonResult:
       returns), ``carried`` (the track's last LiDAR depth, scaled by its box size: a LiDAR gap),
       ``size`` (no LiDAR, and the image estimate was implausible: the depth at which the body's
       size spans its box) or ``image`` (the graph's weak-perspective camera alone).
+    - ``occluded``: a nearer person's box covers this one's (``alertness.occluded_fraction``): the
+      frame's mesh is reported but left out of the alertness evidence.
     """
 
     track_id: int
@@ -73,6 +75,7 @@ class PersonResult:
     alertness: Any = None
     box_space: Modality = Modality.RGB
     depth_source: str | None = None
+    occluded: bool = False
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -115,6 +118,7 @@ class PersonResult:
             value = getattr(self, name)
             out[name] = None if value is None else value.tolist()
         out["depth_source"] = self.depth_source
+        out["occluded"] = bool(self.occluded)
         out["alertness"] = self.alertness
         return out
 
@@ -137,7 +141,7 @@ class PersonResult:
             fused_box_xyxy=np.asarray(d["fused_box_xyxy"], np.float32),
             modalities_used=tuple(d["modalities_used"]), confidences=dict(d["confidences"]),
             alertness=d.get("alertness"), box_space=parse_modality(d.get("box_space", "rgb")),
-            depth_source=d.get("depth_source"), **arrays,
+            depth_source=d.get("depth_source"), occluded=bool(d.get("occluded", False)), **arrays,
         )
 
 
