@@ -3,6 +3,8 @@ seconds, its ONNX export (FP32 + INT8, shared weights), the runtime wrapper and 
 
 from __future__ import annotations
 
+import dataclasses
+
 import shutil
 import subprocess
 import sys
@@ -11,7 +13,7 @@ import numpy as np
 import pytest
 import torch
 
-from detector_fixtures import placed_frame, rig_of, tiny_data, tiny_export, tiny_train_config
+from detector_fixtures import TINY_NET, placed_frame, rig_of, tiny_data, tiny_export, tiny_train_config
 from edgemesh.body import load_body_model
 from edgemesh.detect.learned import LearnedDetector, LearnedDetectorParams
 from edgemesh.errors import InputError, ManifestError
@@ -108,6 +110,20 @@ def test_resumed_training_equals_a_straight_run(artifacts, tmp_path):
     a = torch.load(straight, weights_only=True)["state_dict"]
     b = torch.load(resumed, weights_only=True)["state_dict"]
     assert all(torch.equal(a[k], b[k]) for k in a)
+
+
+def test_fine_tuning_starts_from_the_checkpoint_and_refuses_another_network(artifacts, tmp_path):
+    start = torch.load(artifacts["ckpt"], weights_only=True)["state_dict"]
+    cfg = dataclasses.replace(tiny_train_config(artifacts["data"]), init_checkpoint=str(artifacts["ckpt"]), lr=0.0)
+    tuned = torch.load(train_detector(cfg, tmp_path / "tuned"), weights_only=True)["state_dict"]
+    weights = [k for k in start if start[k].is_floating_point() and "running" not in k]
+    assert all(torch.equal(start[k], tuned[k]) for k in weights)  # lr 0: the start's weights, unchanged
+    fresh = torch.load(train_detector(dataclasses.replace(cfg, init_checkpoint=None), tmp_path / "fresh"),
+                       weights_only=True)["state_dict"]
+    assert not all(torch.equal(start[k], fresh[k]) for k in weights)
+    other = dataclasses.replace(cfg, model=dataclasses.replace(TINY_NET, head_channels=16))
+    with pytest.raises(ValueError, match="init_checkpoint .*expected network config"):
+        train_detector(other, tmp_path / "other")
 
 
 def test_cli_module_imports_without_torch():

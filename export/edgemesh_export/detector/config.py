@@ -63,6 +63,9 @@ class DetectorTrainConfig:
     threads: int = 2  # torch intra-op threads
     max_minutes: float | None = None  # stop (and checkpoint) after this much training wall time
     eval_every: int = 1  # epochs between val AP50 evaluations
+    # Start from this detector checkpoint's weights (fine-tuning; its network config must equal
+    # ``model``); null trains from random weights. The optimiser and schedule start afresh.
+    init_checkpoint: str | None = None
     model: DetectorNetConfig = field(default_factory=DetectorNetConfig)
 
     def to_dict(self) -> dict[str, Any]:

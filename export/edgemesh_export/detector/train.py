@@ -51,6 +51,15 @@ def load_detector(path: str | Path) -> tuple[CenterNetDetector, dict[str, Any]]:
     return model.eval(), ckpt
 
 
+def init_weights(model: CenterNetDetector, path: str | Path) -> None:
+    """Load a detector checkpoint's weights into ``model``; its network config must equal the model's."""
+    ckpt = load_typed(path, CHECKPOINT_FORMAT, "train one with `edgemesh detector train`")
+    if DetectorNetConfig.from_dict(ckpt["model_config"]) != model.cfg:
+        raise ValueError(f"init_checkpoint {path}: expected network config {model.cfg.to_dict()}, "
+                         f"got {ckpt['model_config']}")
+    model.load_state_dict(ckpt["state_dict"])
+
+
 @torch.no_grad()
 def predict_frames(model: CenterNetDetector, data: DetectorFrames, presence: tuple[bool, bool, bool],
                    batch: int = 32) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -88,6 +97,8 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
     val = DetectorFrames(cfg.data_dir, "val", stride, False) if (Path(cfg.data_dir) / "val").is_dir() else None
     meta = {"spec": train.spec.to_dict(), **_data_facts(cfg.data_dir)}
     model = CenterNetDetector(cfg.model)
+    if cfg.init_checkpoint is not None:
+        init_weights(model, cfg.init_checkpoint)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start_epoch, metrics, elapsed = 0, [], 0.0
     if resume and (out / STATE_FILE).is_file():
