@@ -10,8 +10,8 @@ inference:
   inter_op_threads: 1              # the graphs are sequential; more threads only contend
 
 detector:
-  # The learned detector leads: on 300 held-out frames it scores AP50 0.76 with every sensor against
-  # LiDAR clustering's 0.43, and beats it in every posture (edgemesh/models/detector/metrics.md).
+  # The learned detector leads: on 800 held-out frames it scores AP50 0.74 with every sensor against
+  # LiDAR clustering's 0.39, and beats it in every posture (edgemesh/models/detector/metrics.md).
   kind: onnx                       # the committed learned detector, on the sensors present
   fallbacks: [lidar_cluster, ir_warm]  # when the learned detector cannot run or fails
   fallbacks_between_primary: false # IR-warm proposals between detector frames started phantom tracks on the demo

@@ -45,10 +45,10 @@ def demo_run():
     return source, results, pipeline.finish(), votes
 
 
-@pytest.mark.xfail(strict=True, reason="the committed detector fires on a pile of debris (score 0.38-0.42, above "
-                   "the lying casualty's 0.31-0.38): its tracks are phantoms, and one takes the casualty's box for "
-                   "8 frames while the walker hides it and reads abnormal. The walker's and the casualty's own "
-                   "tracks read normal and absent")
+@pytest.mark.xfail(strict=True, reason="the walker reads absent: the committed mesh model's knee rotations change "
+                   "at most ~5 deg between its 1-s samples while it walks (it has not learned leg articulation, "
+                   "MPJPE ~320 mm). The two casualties are found, with one track each and no phantom, and the "
+                   "still one reads absent")
 def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_run):
     source, results, report, votes = demo_run
     assert not any(r.skipped for r in results)
@@ -78,19 +78,30 @@ def test_the_demo_places_both_casualties_in_depth(demo_run):
                                                                                  found[gt["id"]].depth_source)
 
 
-def test_the_demo_flags_the_casualty_the_walker_hides(demo_run):
-    """While the walker passes in front of the lying casualty (ground truth: occlusion >= 1) the
-    casualty, where found, is flagged ``occluded`` and its mesh kept out of the alertness evidence;
-    before the walker comes near (frames 5-40) nobody is flagged."""
-    source, results, _, _ = demo_run
-    hidden, flagged = 0, 0
-    for i, result in enumerate(results):
-        people = source.ground_truth(i)["people"]
+def test_the_casualty_the_walker_hides_is_kept_out_of_its_evidence():
+    """The demo with the ground truth's boxes as caller boxes (detection taken out of the question):
+    while the walker passes in front of the lying casualty (ground truth occlusion >= 1) the casualty
+    is flagged ``occluded`` and those frames never become alertness samples; before the walker comes
+    near (frames 5-40) nobody is flagged."""
+    source = RecordingSource(DEMO_DIR)
+    config = load_runtime_config("cpu-2core")
+    config = dataclasses.replace(config, budget=dataclasses.replace(config.budget, frame_budget_ms=1e9),
+                                 detector=dataclasses.replace(config.detector, kind="caller", fallbacks=()))
+    pipeline = Pipeline(config, source.calibration)
+    hidden, flagged, occluded_times = 0, 0, defaultdict(set)
+    for i, frame in enumerate(source):
+        people = [p for p in source.ground_truth(i)["people"] if p["rgb"]["box_xyxy"] is not None]
+        result = pipeline.process(frame, boxes=[p["rgb"]["box_xyxy"] for p in people])
         found = match_ground_truth(result.persons, people)
         if 5 <= i <= 40:
             assert not any(p.occluded for p in result.persons), i
         for gt in people:
+            if gt["id"] in found and found[gt["id"]].occluded:
+                occluded_times[found[gt["id"]].track_id].add(result.timestamp_s)
             if gt["rgb"]["occlusion"] >= 1 and gt["id"] in found:
                 hidden += 1
                 flagged += found[gt["id"]].occluded
-    assert hidden >= 3 and flagged >= hidden / 2, (hidden, flagged)
+    assert hidden >= 5 and flagged >= 0.8 * hidden, (hidden, flagged)
+    for track, times in occluded_times.items():
+        samples = pipeline.alertness.trackers[track].result().sample_timestamps_s
+        assert not times & set(samples.tolist()), (track, sorted(times & set(samples.tolist())))

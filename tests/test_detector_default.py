@@ -1,7 +1,7 @@
 """The committed learned detector (edgemesh/models/detector) on hand-placed rendered frames.
 
 Full 640x480 frames of the default rig through the whole runtime path (grid resize, LiDAR
-projection, IR warp, INT8 graph, NMS). HOG, the issue's comparison, is absent from OpenCV 5.x:
+projection, IR warp, graph, NMS), in both precisions (``cpu-2core`` runs FP32). HOG, the issue's comparison, is absent from OpenCV 5.x:
 where the installed OpenCV has it, the test also checks that HOG misses the lying person.
 """
 
@@ -26,17 +26,18 @@ def model():
     return load_body_model()
 
 
-def _detector(rig) -> LearnedDetector:
-    return LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig))
+def _detector(rig, precision: str = "fp32") -> LearnedDetector:
+    return LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig), precision=precision)
 
 
-# The committed model (metrics.md: AP50 lying 0.37 with every sensor) finds this lying person by
-# day and by night; the model before it (AP50 lying 0.006) did not, under a strict xfail.
+# The committed model (metrics.md: AP50 lying 0.54 with every sensor) finds this lying person by
+# day and by night; the session-1 model (AP50 lying 0.006) did not, under a strict xfail.
+@pytest.mark.parametrize("precision", ["fp32", "int8"])
 @pytest.mark.parametrize("night", [False, True])
-def test_finds_a_lying_person(model, night):
+def test_finds_a_lying_person(model, night, precision):
     frame, rig = placed_frame(model, [("lying_supine", 7.0, 0.4, 0.3)], night=night, seed=5)
     truth = np.array([frame.people[0]["rgb"]["box_xyxy"]])
-    det = _detector(rig)
+    det = _detector(rig, precision)
     for inputs in ({"rgb": frame.rgb.image, "points": frame.lidar.points},
                    {"rgb": frame.rgb.image, "points": frame.lidar.points, "ir": frame.ir.image}):
         out = det(**inputs)
@@ -47,10 +48,11 @@ def test_finds_a_lying_person(model, night):
         assert len(hog) == 0 or iou_matrix(hog.box_xyxy, truth).max() < MATCH_IOU
 
 
+@pytest.mark.parametrize("precision", ["fp32", "int8"])
 @pytest.mark.parametrize("night", [False, True])
-def test_nobody_gives_no_box_above_the_threshold(model, night):
+def test_nobody_gives_no_box_above_the_threshold(model, night, precision):
     frame, rig = placed_frame(model, [], night=night, seed=2)
-    det = _detector(rig)
+    det = _detector(rig, precision)
     out = det(rgb=frame.rgb.image, points=frame.lidar.points, ir=frame.ir.image)
     assert len(out) == 0, (out.box_xyxy, out.score)
     assert len(det(rgb=frame.rgb.image)) == 0

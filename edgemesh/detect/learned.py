@@ -40,7 +40,8 @@ BOXES, SCORES = "boxes", "scores"
 @dataclass(frozen=True)
 class LearnedDetectorParams:
     score_threshold: float = param(
-        0.3, "peaks scoring lower are dropped: lower finds more hidden and far casualties, more false alarms",
+        0.35, "peaks scoring lower are dropped: lower finds more hidden and far casualties, more false alarms "
+              "(0.35: the committed detector's best F1 on its validation frames, `edgemesh detector threshold`)",
         lo=0.0, hi=1.0)
     nms_iou_threshold: float = param(
         0.5, "a box overlapping a better one by more is suppressed: higher keeps people lying side by side, "

@@ -23,10 +23,10 @@ body_model:
 opset: 17
 source_checkpoint:
   file: /work/main/export/checkpoints/default/ckpt.pt
-  sha256: 46cd20b5712e245eed6b485ba6952b99b78a083753a8d1a1e5287afa6a106910
+  sha256: 32803d5143c32bb0def230056338813a4241d717aec2a0fce30105d6058a98db
 weights:
   file: weights.bin
-  sha256: a56063b8f7836658e2af514055644e5d318671a92affe00920f39ab914fbc595
+  sha256: 04e1b149fe24c836db2a4da1a5c8444275e6263341075600e037a59c286792af
   bytes: 18087872
 model:
   size: tiny
@@ -125,7 +125,7 @@ limits:
   latency_repeats: 20
 created_by:
   tool: edgemesh export
-  command: edgemesh export export/checkpoints/default/ckpt.pt -o /tmp/probe/models_default
+  command: edgemesh export export/checkpoints/default/ckpt.pt -o /tmp/mesh_ir_export
     --int8 --calibration 256
   torch: 2.13.0+cpu
   onnx: 1.23.2
@@ -151,31 +151,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 8e2eb3e861eb804c576c13471c025c0e021e78cf618f71f273a90d55d0598fd8
+  sha256: 45b3e21f96c7bfeab0bf717af28c10d20442d322fec2064a2389c7deffe00b37
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 3.248453140258789e-06
-    max_abs_betas: 1.5497207641601562e-06
-    max_abs_cam: 4.991888999938965e-07
-    max_abs_confidences: 8.940696716308594e-08
+    max_abs_rotmat: 1.4603137969970703e-06
+    max_abs_betas: 4.76837158203125e-07
+    max_abs_cam: 2.384185791015625e-07
+    max_abs_confidences: 5.21540641784668e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 9.294
-    batch_1_min: 4.221
-    batch_4: 20.334
-    batch_4_min: 14.727
-    cpu_1thread_batch_1: 5.153
-    cpu_1thread_batch_1_min: 4.776
-    cpu_1thread_batch_4: 14.922
-    cpu_1thread_batch_4_min: 12.862
+    batch_1: 8.968
+    batch_1_min: 4.689
+    batch_4: 23.394
+    batch_4_min: 14.903
+    cpu_1thread_batch_1: 6.41
+    cpu_1thread_batch_1_min: 5.909
+    cpu_1thread_batch_4: 13.285
+    cpu_1thread_batch_4_min: 12.638
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.99
+    load_average_1min: 2.58
 - name: mesh-rgb-int8
   task: mesh
   subset: rgb
@@ -194,33 +194,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: e9d6cc35c9a478443ebb3d9f4e01eaf3fecca4c57e1a7071f300561d5c3412e0
+  sha256: 5ba31f5883080c75acdd265064506d9ab92d9c4e525d03be9961b6b41589637e
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 4.962584972381592
-    pa_mpjpe_vs_fp32_mm: 3.4445853233337402
-    max_abs_rotmat_vs_fp32: 0.06754058599472046
-    max_abs_betas_vs_fp32: 0.07622230052947998
-    max_abs_cam_vs_fp32: 0.033704519271850586
-    max_abs_confidences_vs_fp32: 0.003957569599151611
+    mpjpe_vs_fp32_mm: 4.526350021362305
+    pa_mpjpe_vs_fp32_mm: 2.245954751968384
+    max_abs_rotmat_vs_fp32: 0.08633899688720703
+    max_abs_betas_vs_fp32: 0.12666690349578857
+    max_abs_cam_vs_fp32: 0.04478335380554199
+    max_abs_confidences_vs_fp32: 0.0006091892719268799
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 8.437091827392578
-    pa_mpjpe_vs_fp32_mm: 2.9107213020324707
-    max_abs_rotmat_vs_fp32: 0.5146572589874268
-    max_abs_betas_vs_fp32: 0.1853073239326477
-    max_abs_cam_vs_fp32: 0.08755528926849365
-    max_abs_confidences_vs_fp32: 0.008865714073181152
-    mpjpe_gt_fp32_mm: 382.34735107421875
-    pa_mpjpe_gt_fp32_mm: 188.2086639404297
-    mpjpe_gt_int8_mm: 381.50982666015625
-    pa_mpjpe_gt_int8_mm: 188.31240844726562
-    mpjpe_delta_mm: -0.8375244140625
-    pa_mpjpe_delta_mm: 0.1037445068359375
+    mpjpe_vs_fp32_mm: 13.628524780273438
+    pa_mpjpe_vs_fp32_mm: 3.150698661804199
+    max_abs_rotmat_vs_fp32: 0.616614580154419
+    max_abs_betas_vs_fp32: 0.24435150623321533
+    max_abs_cam_vs_fp32: 0.11769223213195801
+    max_abs_confidences_vs_fp32: 0.003384828567504883
+    mpjpe_gt_fp32_mm: 379.60009765625
+    pa_mpjpe_gt_fp32_mm: 179.4270782470703
+    mpjpe_gt_int8_mm: 377.884033203125
+    pa_mpjpe_gt_int8_mm: 179.4581298828125
+    mpjpe_delta_mm: -1.716064453125
+    pa_mpjpe_delta_mm: 0.0310516357421875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -246,25 +246,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 7.701
-    batch_1_min: 3.057
-    batch_4: 15.227
-    batch_4_min: 8.42
-    cpu_1thread_batch_1: 3.117
-    cpu_1thread_batch_1_min: 2.803
-    cpu_1thread_batch_4: 9.64
-    cpu_1thread_batch_4_min: 8.068
+    batch_1: 7.134
+    batch_1_min: 2.935
+    batch_4: 18.167
+    batch_4_min: 15.314
+    cpu_1thread_batch_1: 3.862
+    cpu_1thread_batch_1_min: 3.338
+    cpu_1thread_batch_4: 8.486
+    cpu_1thread_batch_4_min: 8.092
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.99
+    load_average_1min: 2.58
     speedup_vs_fp32:
-      batch_1: 1.207
-      batch_1_min: 1.381
-      cpu_1thread_batch_1: 1.653
-      batch_4: 1.335
-      batch_4_min: 1.749
-      cpu_1thread_batch_4: 1.548
+      batch_1: 1.257
+      batch_1_min: 1.598
+      cpu_1thread_batch_1: 1.66
+      batch_4: 1.288
+      batch_4_min: 0.973
+      cpu_1thread_batch_4: 1.566
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar-fp32
@@ -285,31 +285,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 1b1e659b1539458b02262cf6d1c0be499b622e0309bf8c9f771b4c90be55447d
+  sha256: 75868f579ebe8761fe8ea8d0018b5c3a2e1d8f99acf7482e1072e7bacecedadf
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 9.47713851928711e-06
-    max_abs_betas: 1.2516975402832031e-05
-    max_abs_cam: 9.059906005859375e-06
-    max_abs_confidences: 6.332993507385254e-08
+    max_abs_rotmat: 1.8894672393798828e-05
+    max_abs_betas: 7.68899917602539e-06
+    max_abs_cam: 2.4437904357910156e-06
+    max_abs_confidences: 1.4901161193847656e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 4.745
-    batch_1_min: 3.403
-    batch_4: 16.955
-    batch_4_min: 10.375
-    cpu_1thread_batch_1: 5.805
-    cpu_1thread_batch_1_min: 5.28
-    cpu_1thread_batch_4: 12.929
-    cpu_1thread_batch_4_min: 12.631
+    batch_1: 9.344
+    batch_1_min: 7.809
+    batch_4: 26.842
+    batch_4_min: 16.854
+    cpu_1thread_batch_1: 5.906
+    cpu_1thread_batch_1_min: 5.638
+    cpu_1thread_batch_4: 13.12
+    cpu_1thread_batch_4_min: 12.491
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.84
+    load_average_1min: 2.72
 - name: mesh-lidar-int8
   task: mesh
   subset: lidar
@@ -328,33 +328,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: caac6dbe3008fb096aba5c425dd8b7b54e37b08498bbfd0cf02ce57c716cf5f8
+  sha256: 68aaabbf6136bcbc6887200eda8350b815ecdd45f6a1794b9ebe82a5f7984129
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 6.824522495269775
-    pa_mpjpe_vs_fp32_mm: 3.3324644565582275
-    max_abs_rotmat_vs_fp32: 0.07449564337730408
-    max_abs_betas_vs_fp32: 0.06822633743286133
-    max_abs_cam_vs_fp32: 0.028173863887786865
-    max_abs_confidences_vs_fp32: 0.0003441274166107178
+    mpjpe_vs_fp32_mm: 2.3607332706451416
+    pa_mpjpe_vs_fp32_mm: 1.092678427696228
+    max_abs_rotmat_vs_fp32: 0.026848256587982178
+    max_abs_betas_vs_fp32: 0.048408687114715576
+    max_abs_cam_vs_fp32: 0.018391132354736328
+    max_abs_confidences_vs_fp32: 0.00044482946395874023
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 14.560822486877441
-    pa_mpjpe_vs_fp32_mm: 3.407869815826416
-    max_abs_rotmat_vs_fp32: 0.7866817712783813
-    max_abs_betas_vs_fp32: 0.1541813611984253
-    max_abs_cam_vs_fp32: 0.11190778017044067
-    max_abs_confidences_vs_fp32: 0.004070192575454712
-    mpjpe_gt_fp32_mm: 384.18035888671875
-    pa_mpjpe_gt_fp32_mm: 187.3824462890625
-    mpjpe_gt_int8_mm: 386.0169372558594
-    pa_mpjpe_gt_int8_mm: 187.3573760986328
-    mpjpe_delta_mm: 1.836578369140625
-    pa_mpjpe_delta_mm: -0.0250701904296875
+    mpjpe_vs_fp32_mm: 8.241994857788086
+    pa_mpjpe_vs_fp32_mm: 2.122687816619873
+    max_abs_rotmat_vs_fp32: 0.6077985763549805
+    max_abs_betas_vs_fp32: 0.35325706005096436
+    max_abs_cam_vs_fp32: 0.14729154109954834
+    max_abs_confidences_vs_fp32: 0.003600180149078369
+    mpjpe_gt_fp32_mm: 391.37744140625
+    pa_mpjpe_gt_fp32_mm: 174.59764099121094
+    mpjpe_gt_int8_mm: 390.8311767578125
+    pa_mpjpe_gt_int8_mm: 174.5035858154297
+    mpjpe_delta_mm: -0.5462646484375
+    pa_mpjpe_delta_mm: -0.09405517578125
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -380,25 +380,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 3.244
-    batch_1_min: 2.813
-    batch_4: 13.874
-    batch_4_min: 8.008
-    cpu_1thread_batch_1: 3.469
-    cpu_1thread_batch_1_min: 3.161
-    cpu_1thread_batch_4: 8.23
-    cpu_1thread_batch_4_min: 7.75
+    batch_1: 7.337
+    batch_1_min: 2.974
+    batch_4: 18.399
+    batch_4_min: 12.731
+    cpu_1thread_batch_1: 3.729
+    cpu_1thread_batch_1_min: 3.534
+    cpu_1thread_batch_4: 8.281
+    cpu_1thread_batch_4_min: 7.673
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.84
+    load_average_1min: 2.72
     speedup_vs_fp32:
-      batch_1: 1.463
-      batch_1_min: 1.21
-      cpu_1thread_batch_1: 1.673
-      batch_4: 1.222
-      batch_4_min: 1.296
-      cpu_1thread_batch_4: 1.571
+      batch_1: 1.274
+      batch_1_min: 2.626
+      cpu_1thread_batch_1: 1.584
+      batch_4: 1.459
+      batch_4_min: 1.324
+      cpu_1thread_batch_4: 1.584
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-ir-fp32
@@ -419,31 +419,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: a86f60423632e55952fddd868a1d708b6c02e86ea391a14e089dedfc9e6faf27
+  sha256: 62484284757f9d7f5e3191e142368f34d326e239a0b56e2b8f228b61ecfc1e44
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.7136335372924805e-06
-    max_abs_betas: 5.960464477539062e-07
-    max_abs_cam: 4.76837158203125e-07
-    max_abs_confidences: 9.313225746154785e-08
+    max_abs_rotmat: 4.649162292480469e-06
+    max_abs_betas: 5.364418029785156e-07
+    max_abs_cam: 4.470348358154297e-07
+    max_abs_confidences: 8.568167686462402e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 4.847
-    batch_1_min: 4.07
-    batch_4: 20.753
-    batch_4_min: 10.272
-    cpu_1thread_batch_1: 4.46
-    cpu_1thread_batch_1_min: 4.151
-    cpu_1thread_batch_4: 12.905
-    cpu_1thread_batch_4_min: 12.258
+    batch_1: 14.573
+    batch_1_min: 10.486
+    batch_4: 38.589
+    batch_4_min: 24.801
+    cpu_1thread_batch_1: 6.331
+    cpu_1thread_batch_1_min: 5.928
+    cpu_1thread_batch_4: 14.378
+    cpu_1thread_batch_4_min: 12.654
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.93
+    load_average_1min: 2.77
 - name: mesh-ir-int8
   task: mesh
   subset: ir
@@ -462,33 +462,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 33743c6b8f1eabb5fa6861d0cbcc8dfb3502ac2067cec7b5535fb9d8d1b791f8
+  sha256: 201f744f58d25f9982a55a0401486a5cff002ec68d132cb0e1c6e6922cf75cf8
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 6.951107025146484
-    pa_mpjpe_vs_fp32_mm: 4.359006881713867
-    max_abs_rotmat_vs_fp32: 0.09659826755523682
-    max_abs_betas_vs_fp32: 0.20047259330749512
-    max_abs_cam_vs_fp32: 0.093464195728302
-    max_abs_confidences_vs_fp32: 0.00033843517303466797
+    mpjpe_vs_fp32_mm: 7.371237277984619
+    pa_mpjpe_vs_fp32_mm: 4.288288116455078
+    max_abs_rotmat_vs_fp32: 0.13352859020233154
+    max_abs_betas_vs_fp32: 0.2544761896133423
+    max_abs_cam_vs_fp32: 0.09278935194015503
+    max_abs_confidences_vs_fp32: 0.001590639352798462
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 9.75124740600586
-    pa_mpjpe_vs_fp32_mm: 3.4006292819976807
-    max_abs_rotmat_vs_fp32: 0.7156413197517395
-    max_abs_betas_vs_fp32: 0.08923506736755371
-    max_abs_cam_vs_fp32: 0.09523886442184448
-    max_abs_confidences_vs_fp32: 0.0028303563594818115
-    mpjpe_gt_fp32_mm: 371.0001220703125
-    pa_mpjpe_gt_fp32_mm: 189.08102416992188
-    mpjpe_gt_int8_mm: 370.7198486328125
-    pa_mpjpe_gt_int8_mm: 189.0582275390625
-    mpjpe_delta_mm: -0.2802734375
-    pa_mpjpe_delta_mm: -0.022796630859375
+    mpjpe_vs_fp32_mm: 8.260820388793945
+    pa_mpjpe_vs_fp32_mm: 3.4238014221191406
+    max_abs_rotmat_vs_fp32: 0.41309523582458496
+    max_abs_betas_vs_fp32: 0.245796799659729
+    max_abs_cam_vs_fp32: 0.14796024560928345
+    max_abs_confidences_vs_fp32: 0.01780521869659424
+    mpjpe_gt_fp32_mm: 314.38409423828125
+    pa_mpjpe_gt_fp32_mm: 164.72076416015625
+    mpjpe_gt_int8_mm: 313.8455810546875
+    pa_mpjpe_gt_int8_mm: 164.37588500976562
+    mpjpe_delta_mm: -0.53851318359375
+    pa_mpjpe_delta_mm: -0.344879150390625
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -514,25 +514,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 3.494
-    batch_1_min: 2.779
-    batch_4: 16.349
-    batch_4_min: 7.7
-    cpu_1thread_batch_1: 2.579
-    cpu_1thread_batch_1_min: 2.354
-    cpu_1thread_batch_4: 8.73
-    cpu_1thread_batch_4_min: 7.791
+    batch_1: 7.952
+    batch_1_min: 3.548
+    batch_4: 23.289
+    batch_4_min: 16.834
+    cpu_1thread_batch_1: 3.835
+    cpu_1thread_batch_1_min: 3.548
+    cpu_1thread_batch_4: 8.806
+    cpu_1thread_batch_4_min: 7.717
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.93
+    load_average_1min: 2.77
     speedup_vs_fp32:
-      batch_1: 1.387
-      batch_1_min: 1.465
-      cpu_1thread_batch_1: 1.729
-      batch_4: 1.269
-      batch_4_min: 1.334
-      cpu_1thread_batch_4: 1.478
+      batch_1: 1.833
+      batch_1_min: 2.955
+      cpu_1thread_batch_1: 1.651
+      batch_4: 1.657
+      batch_4_min: 1.473
+      cpu_1thread_batch_4: 1.633
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar-fp32
@@ -560,31 +560,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 25caa7e0d3da4dfb56517c8b2c1c298071fab139c2f32352ceb6cd4b80460626
+  sha256: 61a4f57a5623466b2102b354cfda05713a2ce98ddb5a924255331092ad72c497
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 6.079673767089844e-06
-    max_abs_betas: 1.7285346984863281e-06
-    max_abs_cam: 9.834766387939453e-07
-    max_abs_confidences: 1.1548399925231934e-07
+    max_abs_rotmat: 1.7583370208740234e-06
+    max_abs_betas: 9.5367431640625e-07
+    max_abs_cam: 2.980232238769531e-07
+    max_abs_confidences: 8.940696716308594e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 19.129
-    batch_1_min: 10.481
-    batch_4: 45.135
-    batch_4_min: 29.281
-    cpu_1thread_batch_1: 7.954
-    cpu_1thread_batch_1_min: 7.498
-    cpu_1thread_batch_4: 29.516
-    cpu_1thread_batch_4_min: 25.356
+    batch_1: 18.242
+    batch_1_min: 16.496
+    batch_4: 54.243
+    batch_4_min: 49.348
+    cpu_1thread_batch_1: 7.836
+    cpu_1thread_batch_1_min: 7.288
+    cpu_1thread_batch_4: 25.267
+    cpu_1thread_batch_4_min: 24.657
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.95
+    load_average_1min: 2.98
 - name: mesh-rgb+lidar-int8
   task: mesh
   subset: rgb+lidar
@@ -610,33 +610,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 1816ba5d529336691eaaa636ef71109d3b6b50d3d7e2e9649bb7264d2229ba93
+  sha256: b423feb2a3503a99b5b1eadcb5b058bdb8e30c290e03741c9fa056454cdaa24e
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 7.403723239898682
-    pa_mpjpe_vs_fp32_mm: 4.903287887573242
-    max_abs_rotmat_vs_fp32: 0.07337695360183716
-    max_abs_betas_vs_fp32: 0.14947378635406494
-    max_abs_cam_vs_fp32: 0.06456777453422546
-    max_abs_confidences_vs_fp32: 0.005207479000091553
+    mpjpe_vs_fp32_mm: 3.456637382507324
+    pa_mpjpe_vs_fp32_mm: 1.8061717748641968
+    max_abs_rotmat_vs_fp32: 0.04521912336349487
+    max_abs_betas_vs_fp32: 0.07716208696365356
+    max_abs_cam_vs_fp32: 0.026543796062469482
+    max_abs_confidences_vs_fp32: 0.001784294843673706
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 8.441061019897461
-    pa_mpjpe_vs_fp32_mm: 2.997499465942383
-    max_abs_rotmat_vs_fp32: 0.36125892400741577
-    max_abs_betas_vs_fp32: 0.13449931144714355
-    max_abs_cam_vs_fp32: 0.053682923316955566
-    max_abs_confidences_vs_fp32: 0.009667366743087769
-    mpjpe_gt_fp32_mm: 376.3922424316406
-    pa_mpjpe_gt_fp32_mm: 189.75645446777344
-    mpjpe_gt_int8_mm: 376.32855224609375
-    pa_mpjpe_gt_int8_mm: 189.81597900390625
-    mpjpe_delta_mm: -0.063690185546875
-    pa_mpjpe_delta_mm: 0.0595245361328125
+    mpjpe_vs_fp32_mm: 12.760717391967773
+    pa_mpjpe_vs_fp32_mm: 3.0328304767608643
+    max_abs_rotmat_vs_fp32: 0.5973501205444336
+    max_abs_betas_vs_fp32: 0.5384536385536194
+    max_abs_cam_vs_fp32: 0.20811516046524048
+    max_abs_confidences_vs_fp32: 0.004509091377258301
+    mpjpe_gt_fp32_mm: 377.9125061035156
+    pa_mpjpe_gt_fp32_mm: 178.54556274414062
+    mpjpe_gt_int8_mm: 376.99371337890625
+    pa_mpjpe_gt_int8_mm: 178.3355712890625
+    mpjpe_delta_mm: -0.918792724609375
+    pa_mpjpe_delta_mm: -0.209991455078125
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -662,25 +662,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 13.894
-    batch_1_min: 7.732
-    batch_4: 29.846
-    batch_4_min: 16.702
-    cpu_1thread_batch_1: 5.531
-    cpu_1thread_batch_1_min: 5.191
-    cpu_1thread_batch_4: 20.062
-    cpu_1thread_batch_4_min: 18.325
+    batch_1: 14.787
+    batch_1_min: 10.477
+    batch_4: 39.958
+    batch_4_min: 35.141
+    cpu_1thread_batch_1: 5.23
+    cpu_1thread_batch_1_min: 4.785
+    cpu_1thread_batch_4: 17.725
+    cpu_1thread_batch_4_min: 16.628
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.95
+    load_average_1min: 2.98
     speedup_vs_fp32:
-      batch_1: 1.377
-      batch_1_min: 1.356
-      cpu_1thread_batch_1: 1.438
-      batch_4: 1.512
-      batch_4_min: 1.753
-      cpu_1thread_batch_4: 1.471
+      batch_1: 1.234
+      batch_1_min: 1.574
+      cpu_1thread_batch_1: 1.498
+      batch_4: 1.358
+      batch_4_min: 1.404
+      cpu_1thread_batch_4: 1.426
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+ir-fp32
@@ -708,31 +708,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: fcb921cf91823cb1470afeae9a5de0750e2462b162959cca2d9067976050288d
+  sha256: 50fdddc23141493a11f957fe2a4986c56e6fa4f951be3f03aac551e5ec271404
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 2.86102294921875e-06
-    max_abs_betas: 1.0728836059570312e-06
-    max_abs_cam: 3.5762786865234375e-07
-    max_abs_confidences: 6.705522537231445e-08
+    max_abs_rotmat: 1.043081283569336e-05
+    max_abs_betas: 8.344650268554688e-07
+    max_abs_cam: 5.960464477539062e-07
+    max_abs_confidences: 7.450580596923828e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 14.966
-    batch_1_min: 8.209
-    batch_4: 40.066
-    batch_4_min: 24.717
-    cpu_1thread_batch_1: 8.67
-    cpu_1thread_batch_1_min: 8.199
-    cpu_1thread_batch_4: 30.7
-    cpu_1thread_batch_4_min: 24.919
+    batch_1: 15.377
+    batch_1_min: 9.812
+    batch_4: 48.581
+    batch_4_min: 32.658
+    cpu_1thread_batch_1: 8.205
+    cpu_1thread_batch_1_min: 7.506
+    cpu_1thread_batch_4: 25.308
+    cpu_1thread_batch_4_min: 24.656
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.96
+    load_average_1min: 2.84
 - name: mesh-rgb+ir-int8
   task: mesh
   subset: rgb+ir
@@ -758,33 +758,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 9f4035a897d0a77b29898c6389e870f76df2fc07f8b2c932eb60130c4fa6838e
+  sha256: d715eaf30a38d4945fbc89779122cf82dfd88a083c049f6775302efcec9d147e
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 2.6398351192474365
-    pa_mpjpe_vs_fp32_mm: 1.7533940076828003
-    max_abs_rotmat_vs_fp32: 0.0316864550113678
-    max_abs_betas_vs_fp32: 0.041100144386291504
-    max_abs_cam_vs_fp32: 0.02088165283203125
-    max_abs_confidences_vs_fp32: 0.0030139386653900146
+    mpjpe_vs_fp32_mm: 3.8409512042999268
+    pa_mpjpe_vs_fp32_mm: 2.0815253257751465
+    max_abs_rotmat_vs_fp32: 0.08585929870605469
+    max_abs_betas_vs_fp32: 0.11784237623214722
+    max_abs_cam_vs_fp32: 0.036078691482543945
+    max_abs_confidences_vs_fp32: 0.0007741153240203857
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 6.224236011505127
-    pa_mpjpe_vs_fp32_mm: 2.668344736099243
-    max_abs_rotmat_vs_fp32: 0.26190897822380066
-    max_abs_betas_vs_fp32: 0.1159524917602539
-    max_abs_cam_vs_fp32: 0.05881702899932861
-    max_abs_confidences_vs_fp32: 0.006743878126144409
-    mpjpe_gt_fp32_mm: 364.326171875
-    pa_mpjpe_gt_fp32_mm: 188.36912536621094
-    mpjpe_gt_int8_mm: 364.44427490234375
-    pa_mpjpe_gt_int8_mm: 188.29794311523438
-    mpjpe_delta_mm: 0.11810302734375
-    pa_mpjpe_delta_mm: -0.0711822509765625
+    mpjpe_vs_fp32_mm: 8.224671363830566
+    pa_mpjpe_vs_fp32_mm: 3.389854907989502
+    max_abs_rotmat_vs_fp32: 0.2612917721271515
+    max_abs_betas_vs_fp32: 0.35993826389312744
+    max_abs_cam_vs_fp32: 0.2124301791191101
+    max_abs_confidences_vs_fp32: 0.008358985185623169
+    mpjpe_gt_fp32_mm: 314.21551513671875
+    pa_mpjpe_gt_fp32_mm: 165.1912841796875
+    mpjpe_gt_int8_mm: 313.67730712890625
+    pa_mpjpe_gt_int8_mm: 164.9296875
+    mpjpe_delta_mm: -0.5382080078125
+    pa_mpjpe_delta_mm: -0.2615966796875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -810,25 +810,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 10.115
-    batch_1_min: 5.932
-    batch_4: 29.586
-    batch_4_min: 17.49
-    cpu_1thread_batch_1: 5.893
-    cpu_1thread_batch_1_min: 5.292
-    cpu_1thread_batch_4: 20.885
-    cpu_1thread_batch_4_min: 18.034
+    batch_1: 13.664
+    batch_1_min: 9.016
+    batch_4: 37.437
+    batch_4_min: 26.422
+    cpu_1thread_batch_1: 5.495
+    cpu_1thread_batch_1_min: 4.824
+    cpu_1thread_batch_4: 17.955
+    cpu_1thread_batch_4_min: 16.712
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 1.96
+    load_average_1min: 2.84
     speedup_vs_fp32:
-      batch_1: 1.48
-      batch_1_min: 1.384
-      cpu_1thread_batch_1: 1.471
-      batch_4: 1.354
-      batch_4_min: 1.413
-      cpu_1thread_batch_4: 1.47
+      batch_1: 1.125
+      batch_1_min: 1.088
+      cpu_1thread_batch_1: 1.493
+      batch_4: 1.298
+      batch_4_min: 1.236
+      cpu_1thread_batch_4: 1.41
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar+ir-fp32
@@ -856,31 +856,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: fccbda2b0c603cfbd8efb28ae7a8b67dd7acce0694489dc76869629539c4822e
+  sha256: 8a7846b733a138629ac25ae457773fd07efcb6dc7eb26d76a3d44c72e154340e
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 6.884336471557617e-06
-    max_abs_betas: 2.175569534301758e-06
-    max_abs_cam: 2.6226043701171875e-06
-    max_abs_confidences: 1.3783574104309082e-07
+    max_abs_rotmat: 8.910894393920898e-06
+    max_abs_betas: 1.7881393432617188e-06
+    max_abs_cam: 7.897615432739258e-07
+    max_abs_confidences: 1.0617077350616455e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 13.282
-    batch_1_min: 7.157
-    batch_4: 36.137
-    batch_4_min: 25.345
-    cpu_1thread_batch_1: 7.873
-    cpu_1thread_batch_1_min: 7.433
-    cpu_1thread_batch_4: 25.331
-    cpu_1thread_batch_4_min: 23.996
+    batch_1: 16.842
+    batch_1_min: 14.831
+    batch_4: 46.157
+    batch_4_min: 32.106
+    cpu_1thread_batch_1: 7.815
+    cpu_1thread_batch_1_min: 7.148
+    cpu_1thread_batch_4: 25.267
+    cpu_1thread_batch_4_min: 24.132
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.04
+    load_average_1min: 2.75
 - name: mesh-lidar+ir-int8
   task: mesh
   subset: lidar+ir
@@ -906,33 +906,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 7aee1eb3996412d9e45caa487f0ae6fe4808f7a1930916d637c14dbc348af79a
+  sha256: 6561d2edf215f82a535dcd050fe6a40422c044c34bd5db5e117be383846a07b4
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 5.528707981109619
-    pa_mpjpe_vs_fp32_mm: 3.075674295425415
-    max_abs_rotmat_vs_fp32: 0.05085727572441101
-    max_abs_betas_vs_fp32: 0.08329552412033081
-    max_abs_cam_vs_fp32: 0.04236710071563721
-    max_abs_confidences_vs_fp32: 0.0004692375659942627
+    mpjpe_vs_fp32_mm: 3.4435386657714844
+    pa_mpjpe_vs_fp32_mm: 1.843098521232605
+    max_abs_rotmat_vs_fp32: 0.04152023792266846
+    max_abs_betas_vs_fp32: 0.0847930908203125
+    max_abs_cam_vs_fp32: 0.032305002212524414
+    max_abs_confidences_vs_fp32: 0.0010054409503936768
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 7.727130889892578
-    pa_mpjpe_vs_fp32_mm: 2.83095645904541
-    max_abs_rotmat_vs_fp32: 0.4836477041244507
-    max_abs_betas_vs_fp32: 0.11108386516571045
-    max_abs_cam_vs_fp32: 0.07602974772453308
-    max_abs_confidences_vs_fp32: 0.003494054079055786
-    mpjpe_gt_fp32_mm: 370.43194580078125
-    pa_mpjpe_gt_fp32_mm: 189.34429931640625
-    mpjpe_gt_int8_mm: 370.1336669921875
-    pa_mpjpe_gt_int8_mm: 189.26455688476562
-    mpjpe_delta_mm: -0.29827880859375
-    pa_mpjpe_delta_mm: -0.079742431640625
+    mpjpe_vs_fp32_mm: 7.919085502624512
+    pa_mpjpe_vs_fp32_mm: 3.0778121948242188
+    max_abs_rotmat_vs_fp32: 0.4774306118488312
+    max_abs_betas_vs_fp32: 0.25956833362579346
+    max_abs_cam_vs_fp32: 0.15591606497764587
+    max_abs_confidences_vs_fp32: 0.005688130855560303
+    mpjpe_gt_fp32_mm: 314.15875244140625
+    pa_mpjpe_gt_fp32_mm: 165.56231689453125
+    mpjpe_gt_int8_mm: 314.6923828125
+    pa_mpjpe_gt_int8_mm: 165.4517059326172
+    mpjpe_delta_mm: 0.53363037109375
+    pa_mpjpe_delta_mm: -0.1106109619140625
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -958,25 +958,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 9.819
-    batch_1_min: 5.428
-    batch_4: 32.329
-    batch_4_min: 17.897
-    cpu_1thread_batch_1: 5.244
-    cpu_1thread_batch_1_min: 4.96
-    cpu_1thread_batch_4: 17.932
-    cpu_1thread_batch_4_min: 17.134
+    batch_1: 13.92
+    batch_1_min: 8.919
+    batch_4: 38.602
+    batch_4_min: 33.461
+    cpu_1thread_batch_1: 5.092
+    cpu_1thread_batch_1_min: 4.811
+    cpu_1thread_batch_4: 18.425
+    cpu_1thread_batch_4_min: 17.473
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.04
+    load_average_1min: 2.75
     speedup_vs_fp32:
-      batch_1: 1.353
-      batch_1_min: 1.319
-      cpu_1thread_batch_1: 1.501
-      batch_4: 1.118
-      batch_4_min: 1.416
-      cpu_1thread_batch_4: 1.413
+      batch_1: 1.21
+      batch_1_min: 1.663
+      cpu_1thread_batch_1: 1.535
+      batch_4: 1.196
+      batch_4_min: 0.96
+      cpu_1thread_batch_4: 1.371
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar+ir-fp32
@@ -1011,31 +1011,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: a09e4a90535bb13d4cbc24b4673d36849af4b1abab38e65399d7f4c73f01ee46
+  sha256: 448f1b93862f7555280076878ffac0922bf491d575a7633791507a63550ee4b1
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.0579824447631836e-05
-    max_abs_betas: 9.5367431640625e-07
-    max_abs_cam: 8.344650268554688e-07
-    max_abs_confidences: 1.7508864402770996e-07
+    max_abs_rotmat: 1.773238182067871e-05
+    max_abs_betas: 1.7881393432617188e-06
+    max_abs_cam: 6.705522537231445e-07
+    max_abs_confidences: 7.82310962677002e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 21.19
-    batch_1_min: 12.605
-    batch_4: 54.866
-    batch_4_min: 40.625
-    cpu_1thread_batch_1: 11.032
-    cpu_1thread_batch_1_min: 10.377
-    cpu_1thread_batch_4: 42.383
-    cpu_1thread_batch_4_min: 37.526
+    batch_1: 21.668
+    batch_1_min: 15.954
+    batch_4: 56.256
+    batch_4_min: 46.05
+    cpu_1thread_batch_1: 10.295
+    cpu_1thread_batch_1_min: 9.741
+    cpu_1thread_batch_4: 40.23
+    cpu_1thread_batch_4_min: 36.455
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.05
+    load_average_1min: 2.9
 - name: mesh-rgb+lidar+ir-int8
   task: mesh
   subset: rgb+lidar+ir
@@ -1068,33 +1068,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 1efc9a495a4edd39375b86dfe3e63a3f113c605fea2e2792e7667ec071c1e8ef
+  sha256: 50c7b6c366e2752abb4e9b5ef35db0ebbb4d87c3abd09e49c4c744b0f8776424
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 3.6114909648895264
-    pa_mpjpe_vs_fp32_mm: 2.4551501274108887
-    max_abs_rotmat_vs_fp32: 0.039720386266708374
-    max_abs_betas_vs_fp32: 0.04898369312286377
-    max_abs_cam_vs_fp32: 0.02913200855255127
-    max_abs_confidences_vs_fp32: 0.00423121452331543
+    mpjpe_vs_fp32_mm: 3.2609052658081055
+    pa_mpjpe_vs_fp32_mm: 1.6802339553833008
+    max_abs_rotmat_vs_fp32: 0.044615864753723145
+    max_abs_betas_vs_fp32: 0.07186633348464966
+    max_abs_cam_vs_fp32: 0.02363795042037964
+    max_abs_confidences_vs_fp32: 0.0009334087371826172
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 5.740848541259766
-    pa_mpjpe_vs_fp32_mm: 2.3827266693115234
-    max_abs_rotmat_vs_fp32: 0.30805495381355286
-    max_abs_betas_vs_fp32: 0.07585769891738892
-    max_abs_cam_vs_fp32: 0.039346933364868164
-    max_abs_confidences_vs_fp32: 0.0067268311977386475
-    mpjpe_gt_fp32_mm: 361.32537841796875
-    pa_mpjpe_gt_fp32_mm: 188.9674530029297
-    mpjpe_gt_int8_mm: 361.5977783203125
-    pa_mpjpe_gt_int8_mm: 189.06578063964844
-    mpjpe_delta_mm: 0.27239990234375
-    pa_mpjpe_delta_mm: 0.09832763671875
+    mpjpe_vs_fp32_mm: 7.820376396179199
+    pa_mpjpe_vs_fp32_mm: 3.187795400619507
+    max_abs_rotmat_vs_fp32: 0.24965792894363403
+    max_abs_betas_vs_fp32: 0.2832205295562744
+    max_abs_cam_vs_fp32: 0.18160662055015564
+    max_abs_confidences_vs_fp32: 0.009762704372406006
+    mpjpe_gt_fp32_mm: 314.1766662597656
+    pa_mpjpe_gt_fp32_mm: 165.67813110351562
+    mpjpe_gt_int8_mm: 313.9593505859375
+    pa_mpjpe_gt_int8_mm: 165.56826782226562
+    mpjpe_delta_mm: -0.217315673828125
+    pa_mpjpe_delta_mm: -0.10986328125
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -1120,24 +1120,24 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 15.596
-    batch_1_min: 9.767
-    batch_4: 39.684
-    batch_4_min: 25.614
-    cpu_1thread_batch_1: 7.614
-    cpu_1thread_batch_1_min: 7.131
-    cpu_1thread_batch_4: 29.929
-    cpu_1thread_batch_4_min: 26.4
+    batch_1: 16.093
+    batch_1_min: 11.456
+    batch_4: 56.417
+    batch_4_min: 48.399
+    cpu_1thread_batch_1: 7.04
+    cpu_1thread_batch_1_min: 6.431
+    cpu_1thread_batch_4: 28.286
+    cpu_1thread_batch_4_min: 26.528
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.05
+    load_average_1min: 2.9
     speedup_vs_fp32:
-      batch_1: 1.359
-      batch_1_min: 1.291
-      cpu_1thread_batch_1: 1.449
-      batch_4: 1.383
-      batch_4_min: 1.586
-      cpu_1thread_batch_4: 1.416
+      batch_1: 1.346
+      batch_1_min: 1.393
+      cpu_1thread_batch_1: 1.462
+      batch_4: 0.997
+      batch_4_min: 0.951
+      cpu_1thread_batch_4: 1.422
     goal_speedup: 1.8
     meets_goal: false

@@ -16,11 +16,11 @@ normalisation:
 body_model: {}
 opset: 17
 source_checkpoint:
-  file: runs/detector_3k24/ckpt.pt
-  sha256: 1a0dc3255f429d857581ff0a28cc64eb694215527fb583e763004530ac275f87
+  file: runs/detector_8k/ckpt.pt
+  sha256: 422a07780f32cae0fb2e28783cfcf322b7f23cba5e5582f3f66b101febad8f9d
 weights:
   file: weights.bin
-  sha256: e0eeb7d18341af7c52799109c2c6637ead4cf346109c3b9d01fc9fb630943de1
+  sha256: 3bb23863a72c97daf5a83e46f116d31fea99acde7490abfef89d2960dde0246e
   bytes: 709184
 detector:
   input_spec:
@@ -59,24 +59,24 @@ model:
     top_k: 32
     prior_prob: 0.01
     max_log_size: 5.0
-  seed: 0
-  train_command: edgemesh detector train /tmp/detector_3k24.yaml --data data/detector
-    --out runs/detector_3k24
+  seed: 1
+  train_command: edgemesh detector train export/configs/detector_8k.yaml --out runs/detector_8k
   data:
-    dir: data/detector
+    dir: data/detector_full
     counts:
-      train: 2610
-      val: 90
-      test: 300
+      train: 6960
+      val: 240
+      test: 800
     seed: 0
 check_inputs:
-  data: data/detector
+  data: data/detector_full
   split: val
   frames: 64
 created_by:
   tool: edgemesh detector export
-  command: edgemesh detector export runs/detector_3k24/ckpt.pt --out /tmp/det24 --calibration
-    data/detector --calibration-split val --calibration-frames 64
+  command: edgemesh detector export runs/detector_8k/ckpt.pt --out /tmp/det8k_export
+    --calibration data/detector_full --calibration-split val --calibration-frames
+    64
   torch: 2.13.0+cpu
   onnx: 1.23.2
   onnxruntime: 1.32.0
@@ -97,17 +97,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 3fabc35898ee4f53d3cc7168f8738943ebae647130354b5371e3cdffddf04d1e
+  sha256: e9a091b48a41ba63d7df7a588fa25ea1d322572003bfd0e7f9ba1f86de0af151
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 9.1552734375e-05
-    max_abs_scores: 2.980232238769531e-07
-    peaks_compared: 309
-    peaks_skipped_near_ties: 11
+    max_abs_boxes_px: 6.866455078125e-05
+    max_abs_scores: 3.5762786865234375e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 2.508
-    batch_1_min: 1.39
+    batch_1: 5.966
+    batch_1_min: 1.635
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb-int8
@@ -126,15 +126,15 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: d0c53616d4d5c0409e7002060b9f1134fe7cae525f906a7dd50f2668ae21f1e8
+  sha256: 0ed08ca7d041e9c21abc6db8d89d1ec6bea3b5e4095dc450ee0b2cb87edf9ec3
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 71
-    recall_of_fp32: 0.971830985915493
-    mean_iou: 0.9542658939844137
-    max_score_gap: 0.05010858178138733
+    fp32_boxes: 76
+    recall_of_fp32: 1.0
+    mean_iou: 0.9500627247720989
+    max_score_gap: 0.038410961627960205
     extra_int8_boxes: 2
   quantisation:
     op_types:
@@ -148,8 +148,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 4.215
-    batch_1_min: 1.903
+    batch_1: 10.163
+    batch_1_min: 2.238
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar-fp32
@@ -168,17 +168,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 4e93eca89a729809aeff5afa3727c1f4c3c31c4e574e4506387cd29c0d04499f
+  sha256: 4b672ed498c5ed9fead099fcefd0b670b22fc74af8f2183e3836ccf1c059e9b1
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 8.392333984375e-05
-    max_abs_scores: 2.980232238769531e-07
+    max_abs_boxes_px: 0.0001220703125
+    max_abs_scores: 4.172325134277344e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 2.071
-    batch_1_min: 1.568
+    batch_1: 6.345
+    batch_1_min: 2.169
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar-int8
@@ -197,16 +197,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: e89c4e55e71d83b21b2f00738a27083daab45b132975dc12e092202a42ad459d
+  sha256: f14a8db4a3b17cf0d90d57b6c9c78ae74ea594b0ac92f26ee1556e6dea0cb8b5
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 76
+    fp32_boxes: 77
     recall_of_fp32: 1.0
-    mean_iou: 0.9660825223227041
-    max_score_gap: 0.03049933910369873
-    extra_int8_boxes: 0
+    mean_iou: 0.9506930545382934
+    max_score_gap: 0.03197968006134033
+    extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
@@ -219,8 +219,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 2.565
-    batch_1_min: 1.962
+    batch_1: 6.78
+    batch_1_min: 2.153
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-ir-fp32
@@ -239,17 +239,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 24d6c33533a540c459ac0b1ebb065b4a12a69a09a627fb9036a616488aa04b8e
+  sha256: 126c6af2c27d12e7d81819f9144068844ba61a293cf5deaa40f16da93d7b99cc
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 6.103515625e-05
-    max_abs_scores: 3.5762786865234375e-07
+    max_abs_boxes_px: 7.62939453125e-05
+    max_abs_scores: 3.8743019104003906e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 1.757
-    batch_1_min: 1.338
+    batch_1: 6.349
+    batch_1_min: 1.404
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-ir-int8
@@ -268,16 +268,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: bfb8fdb5d314680fe824dfeb40deb69ea5a3f5e16d4fa63137386d4d6d6b3f66
+  sha256: 7c87a9da595dce46135c5e490e9d64dea0eb7bb551bbd8b891378ac9da50ad87
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
     fp32_boxes: 70
-    recall_of_fp32: 1.0
-    mean_iou: 0.9341458294941357
-    max_score_gap: 0.04933440685272217
-    extra_int8_boxes: 0
+    recall_of_fp32: 0.9285714285714286
+    mean_iou: 0.9444576464374299
+    max_score_gap: 0.06745970249176025
+    extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
@@ -290,8 +290,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 6.131
-    batch_1_min: 2.075
+    batch_1: 6.894
+    batch_1_min: 1.963
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar-fp32
@@ -317,17 +317,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: e81d865211f4195acea846f8f19c5d61a6d39cc7f7875c568807e7bed811f9a8
+  sha256: 1d920a497331be9a7939b88379b90d94323350092892ae81002b5b3750aa1ba7
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 7.2479248046875e-05
-    max_abs_scores: 2.384185791015625e-07
+    max_abs_boxes_px: 6.103515625e-05
+    max_abs_scores: 3.5762786865234375e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 2.782
-    batch_1_min: 2.125
+    batch_1: 10.318
+    batch_1_min: 7.354
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar-int8
@@ -353,16 +353,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 1e6fdddc113a18a3223b3176bc0e2c12f663511f88a505e479b9ebdcca578924
+  sha256: 642a8ee7a9e58117764a0a6447c82b5afc6dbb98389d178439ee13c9f6cb729b
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 72
-    recall_of_fp32: 0.9861111111111112
-    mean_iou: 0.9532724230572003
-    max_score_gap: 0.029887884855270386
-    extra_int8_boxes: 0
+    fp32_boxes: 73
+    recall_of_fp32: 0.9726027397260274
+    mean_iou: 0.9592963847351341
+    max_score_gap: 0.024219751358032227
+    extra_int8_boxes: 2
   quantisation:
     op_types:
     - Conv
@@ -375,8 +375,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 6.939
-    batch_1_min: 2.812
+    batch_1: 14.112
+    batch_1_min: 8.761
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+ir-fp32
@@ -402,17 +402,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 7df9b56d54606fedfdb9b5be86163e4d0e24f60f08ec0f36c5aecfbfadd594f8
+  sha256: 75e5aaef1b409ff3768f35e712eedb7d069bde73d8dfb05c0e4a8df98e993472
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 6.103515625e-05
-    max_abs_scores: 2.5331974029541016e-07
+    max_abs_boxes_px: 4.57763671875e-05
+    max_abs_scores: 2.980232238769531e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 2.877
-    batch_1_min: 1.723
+    batch_1: 11.606
+    batch_1_min: 7.537
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+ir-int8
@@ -438,15 +438,15 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: d7f4a32e13512b648e8ea1f5f31f387fc46642e64307d3eeb7221f64eadce6f2
+  sha256: 6275ee44c2bc21d0ff9a41fe8a8fc3dc817c88e6cb8d16116852ba2ceca9427c
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
     fp32_boxes: 75
     recall_of_fp32: 0.9733333333333334
-    mean_iou: 0.9526222577431166
-    max_score_gap: 0.050307780504226685
+    mean_iou: 0.9462580651014498
+    max_score_gap: 0.04052707552909851
     extra_int8_boxes: 0
   quantisation:
     op_types:
@@ -460,8 +460,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 6.961
-    batch_1_min: 2.613
+    batch_1: 12.928
+    batch_1_min: 7.715
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar+ir-fp32
@@ -487,17 +487,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 12595c2ef3795cb7699c2648893f0123f65f4563d516ab519f32162cfe8c35cd
+  sha256: 691ee32a133e0135b0646d435089655409dab4a76de084dad7eebfd4878ea17f
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
     max_abs_boxes_px: 6.103515625e-05
-    max_abs_scores: 3.5762786865234375e-07
-    peaks_compared: 309
-    peaks_skipped_near_ties: 11
+    max_abs_scores: 2.980232238769531e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 3.704
-    batch_1_min: 2.274
+    batch_1: 11.799
+    batch_1_min: 3.313
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-lidar+ir-int8
@@ -523,16 +523,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 79d9ddd657c141830d2f134e1e6fff94379fbcfca7aad710f70268df76846415
+  sha256: 36e6e26aa3db929f51e7c90eef2c33c361aada4a5151559a0e9a8cd41cdd2c10
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 75
-    recall_of_fp32: 1.0
-    mean_iou: 0.9522489488281404
-    max_score_gap: 0.040214210748672485
-    extra_int8_boxes: 1
+    fp32_boxes: 73
+    recall_of_fp32: 0.9863013698630136
+    mean_iou: 0.9573144701562204
+    max_score_gap: 0.04140359163284302
+    extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
@@ -545,8 +545,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 3.951
-    batch_1_min: 2.887
+    batch_1: 12.529
+    batch_1_min: 8.519
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar+ir-fp32
@@ -579,17 +579,17 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 0d8570f742cb062e68b389298a7316632569a72fb823563709d431c87995a8bb
+  sha256: a2d8e8012595e99a84d5ece823572a706140677d8cadbabdc03a594ba741cf14
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 4.57763671875e-05
-    max_abs_scores: 4.172325134277344e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 6.103515625e-05
+    max_abs_scores: 2.980232238769531e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 3.153
-    batch_1_min: 2.337
+    batch_1: 12.086
+    batch_1_min: 2.708
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
 - name: detector-rgb+lidar+ir-int8
@@ -622,16 +622,16 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 4e456a170165246dcfe91696147b8d5b38e65913b4c196c21a747d6aca09ff91
+  sha256: f42ae84f2ce4f1e36855dc6769f13e34ea2df2b71f8469c39801df0e17bc47b4
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 74
-    recall_of_fp32: 1.0
-    mean_iou: 0.9555191612352159
-    max_score_gap: 0.0336533784866333
-    extra_int8_boxes: 1
+    fp32_boxes: 77
+    recall_of_fp32: 0.961038961038961
+    mean_iou: 0.9469728973233439
+    max_score_gap: 0.04039984941482544
+    extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
@@ -644,7 +644,7 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 7.229
-    batch_1_min: 4.08
+    batch_1: 14.914
+    batch_1_min: 9.529
     threads: 2
     cpu: Intel(R) Xeon(R) Processor

@@ -4,6 +4,7 @@
     edgemesh detector train CONFIG [--out DIR] [--resume] [--data DIR] [--stop-after N]
     edgemesh detector export CKPT --out DIR --calibration DATA_DIR [--no-int8] [--subsets all]
     edgemesh detector eval --model DIR --data DIR --out REPORT_DIR [--precision int8]
+    edgemesh detector threshold --model DIR --data DIR [--split val] [--out DIR]
 
 torch and the world's heavy modules are imported inside the run functions.
 """
@@ -71,6 +72,15 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     ev.add_argument("--precision", default="int8", choices=("fp32", "int8"))
     ev.add_argument("--out", type=Path, required=True, help="folder for metrics.json and metrics.md")
     ev.set_defaults(func=run_eval)
+
+    th = modes.add_parser("threshold", help="precision / recall / F1 per score threshold on the val split: "
+                                            "the operating point by F1")
+    th.add_argument("--model", type=Path, required=True, help="export folder with manifest.yaml")
+    th.add_argument("--data", type=Path, required=True)
+    th.add_argument("--split", default="val", help="held-out frames to choose on (not the reported test split)")
+    th.add_argument("--precision", default="fp32", choices=("fp32", "int8"))
+    th.add_argument("--out", type=Path, help="also write threshold.md here")
+    th.set_defaults(func=run_threshold)
     return parser
 
 
@@ -122,3 +132,17 @@ def run_eval(args: argparse.Namespace) -> int:
     json_path, md_path = write_report(results, args.out)
     print(f"detector metrics: {json_path} {md_path}")
     return 0
+
+
+def run_threshold(args: argparse.Namespace) -> int:
+    from edgemesh_export.detector.operating_point import sweep_markdown, threshold_sweep
+
+    result = threshold_sweep(args.model, args.data, args.split, args.precision)
+    text = sweep_markdown(result)
+    print(text + f"best F1 {result['best']['f1']:.3f} at threshold {result['best']['threshold']:.3f} "
+                 f"(runtime default {result['current']:g})")
+    if args.out is not None:
+        args.out.mkdir(parents=True, exist_ok=True)
+        (args.out / "threshold.md").write_text(text)
+    return 0
+
