@@ -23,9 +23,9 @@ budget:
   over_budget_policy: detect_less_often  # keeps every modality; the tracker covers the longer gaps
   max_detect_every_n_frames: 12    # at most 1.2 s between learned detections at 10 FPS
   stages:
-    # The learned detector's stage (resize, normalise, FP32 graph, decode) measures 8.7-9 ms at 2 threads
-    # here (perf/README.md): issue 9's 8 ms goal is not met. INT8 and the old arithmetic normalisation
-    # measured 13-16 ms on a busy machine and failed CI's 1.5x margin.
+    # The learned detector's stage (resize, normalise, FP32 graph, decode) measures 5.8-6.1 ms at 2
+    # threads idle (perf/README.md), within issue 9's 8 ms. The budget keeps 10 ms: CI measured the
+    # old stage (INT8, arithmetic normalisation; 9 ms here) at 16 ms, so CI's machine can be ~1.8x slower.
     detect_onnx_ms: 10.0
 
 inputs:
