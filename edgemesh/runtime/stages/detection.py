@@ -138,7 +138,8 @@ class DetectionStage:
             self._run_all(backup, frame, views, depths, boxes, found, skips)
         if not found:
             return None
-        proposals = associate(list(found.values()), self.config.association, len(found) * self.max_people)
+        every = sum(len(d) for d in found.values())  # cap after duplicates go: they must not push people out
+        proposals = associate(list(found.values()), self.config.association, max(every, 1))
         proposals = suppress_duplicates(proposals, self._depths(proposals, depths), self.config.association)
         proposals = proposals[: self.max_people]
         return FrameDetections(proposals, self._ir_boxes(proposals, found), tuple(found),
