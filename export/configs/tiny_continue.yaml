@@ -1,5 +1,7 @@
 # The default multimodal model, continued: four more phase-2 epochs (everything trains) from the
 # 1 + 1-epoch run of export/configs/tiny.yaml, which left validation error still falling.
+# Session 4: stopped after 2 of its 4 epochs (val MPJPE 348.0, then 351.1 mm: no gain); the default
+# now starts from the IR baseline instead (tiny_from_ir.yaml, export/checkpoints/default/TRAINING.md).
 # Train after tiny: edgemesh train export/configs/tiny_continue.yaml --out runs/tiny_continue
 data_dir: data/samples_tiny
 model: {size: tiny, stem: conv, patch_embed: shared, aux_joints: true}
