@@ -120,6 +120,12 @@ def iou_matrix(a_xyxy: np.ndarray, b_xyxy: np.ndarray) -> np.ndarray:
     return np.where(union > 0, inter / np.maximum(union, 1e-12), 0.0)
 
 
+def cover_matrix(a_xyxy: np.ndarray, b_xyxy: np.ndarray) -> np.ndarray:
+    """Pairwise fraction (A,B) of each box of ``a`` that the box of ``b`` covers (intersection / area of a)."""
+    inter, area_a, _ = _overlaps(a_xyxy, b_xyxy)
+    return np.where(area_a > 0, inter / np.maximum(area_a, 1e-12), 0.0)
+
+
 def containment_matrix(a_xyxy: np.ndarray, b_xyxy: np.ndarray) -> np.ndarray:
     """Pairwise intersection over the smaller box's area (A,B): 1 when one box lies inside the other."""
     inter, area_a, area_b = _overlaps(a_xyxy, b_xyxy)

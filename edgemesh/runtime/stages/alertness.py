@@ -3,8 +3,8 @@
 One ``MotorAlertnessTracker`` per track id; its verdict is ``not_testable`` until the track
 has enough 1-FPS samples. Frames on which a nearer person covers the person's box
 (``occluded_by_nearer``, ``alertness.occluded_fraction``) are not fed to it: they count as a
-dropout, so no movement is read across them. Trackers of tracks the tracker has deleted are dropped (their last
-verdict lives on in the triage report).
+dropout, so no movement is read across them. Trackers of tracks the tracker has deleted are
+dropped (their last verdict lives on in the triage report).
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ import numpy as np
 
 from edgemesh.alertness.motor import MotorAlertnessConfig
 from edgemesh.alertness.tracker import MotorAlertnessTracker
+from edgemesh.detect.types import cover_matrix
 
 
 def occluded_by_nearer(box_xyxy: np.ndarray, depth_m: np.ndarray, fraction: float) -> np.ndarray:
@@ -27,10 +28,7 @@ def occluded_by_nearer(box_xyxy: np.ndarray, depth_m: np.ndarray, fraction: floa
     depth = np.asarray(depth_m, np.float64).reshape(len(boxes))
     if len(boxes) < 2:
         return np.zeros(len(boxes), bool)
-    lo, hi = np.maximum(boxes[:, None, :2], boxes[None, :, :2]), np.minimum(boxes[:, None, 2:], boxes[None, :, 2:])
-    inter = np.clip(hi - lo, 0, None).prod(axis=2)  # (P, P)
-    area = np.clip(boxes[:, 2:] - boxes[:, :2], 0, None).prod(axis=1)
-    cover = inter / np.maximum(area, 1e-9)[:, None]  # row: the covered person, column: the other
+    cover = cover_matrix(boxes, boxes)  # row: the covered person, column: the other
     both = np.isfinite(depth)[:, None] & np.isfinite(depth)[None]
     nearer = np.where(both, depth[None] < depth[:, None], boxes[None, :, 3] > boxes[:, None, 3])
     np.fill_diagonal(nearer, False)

@@ -100,9 +100,16 @@ def score_frames(preds: list[tuple[np.ndarray, np.ndarray]], gt: dict[str, np.nd
                  cfg: EvalConfig, threshold: float, group: np.ndarray | None = None) -> dict[str, float]:
     """AP50 and the threshold figures of predictions (per frame (boxes (K,4), scores (K,))) on ``frames``,
     counting the people of ``group`` (N, P) bool (None: everyone)."""
-    matches = []
-    for i in frames:
-        counted, ignored = counted_people(gt, int(i), cfg, group)
-        b, s = preds[int(i)]
-        matches.append(match_frame(b, s, gt["gt_box"][int(i)], counted, ignored, cfg.iou_threshold))
+    matches = frame_matches(preds, gt, frames, cfg, group)
     return {"ap50": average_precision(matches), **at_threshold(matches, threshold)}
+
+
+def frame_matches(preds: list[tuple[np.ndarray, np.ndarray]], gt: dict[str, np.ndarray], frames: np.ndarray,
+                  cfg: EvalConfig, group: np.ndarray | None = None) -> list[FrameMatch]:
+    """Each of ``frames``' predictions matched to its counted people (``group``: None, everyone)."""
+    matches = []
+    for i in (int(f) for f in frames):
+        counted, ignored = counted_people(gt, i, cfg, group)
+        b, s = preds[i]
+        matches.append(match_frame(b, s, gt["gt_box"][i], counted, ignored, cfg.iou_threshold))
+    return matches

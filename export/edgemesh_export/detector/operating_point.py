@@ -22,7 +22,7 @@ from edgemesh.vision.normalise import Normalisation
 
 from .dataset import load_split
 from .evaluate import learned_predictions
-from .metrics import EvalConfig, at_threshold, counted_people, match_frame
+from .metrics import EvalConfig, at_threshold, frame_matches
 
 SUBSET = (Modality.RGB, Modality.LIDAR, Modality.IR)
 THRESHOLDS = tuple(np.round(np.arange(0.20, 0.651, 0.025), 3))
@@ -31,10 +31,7 @@ THRESHOLDS = tuple(np.round(np.arange(0.20, 0.651, 0.025), 3))
 def sweep(preds: list[tuple[np.ndarray, np.ndarray]], gt: dict[str, np.ndarray], thresholds=THRESHOLDS,
           cfg: EvalConfig = EvalConfig()) -> list[dict[str, float]]:
     """Precision, recall and F1 of per-frame predictions (boxes (K,4), scores (K,)) at each threshold."""
-    matches = []
-    for i, (b, s) in enumerate(preds):
-        counted, ignored = counted_people(gt, i, cfg)
-        matches.append(match_frame(b, s, gt["gt_box"][i], counted, ignored, cfg.iou_threshold))
+    matches = frame_matches(preds, gt, np.arange(len(preds)), cfg)
     rows = []
     for t in thresholds:
         r = at_threshold(matches, float(t))
@@ -63,7 +60,7 @@ def sweep_markdown(result: dict[str, Any]) -> str:
              f"({result['frames']} frames): precision / recall / F1 per score threshold.", "",
              "| threshold | precision | recall | F1 | hits | false alarms |", "|---|---|---|---|---|---|"]
     for r in result["rows"]:
-        mark = " **best F1**" if r is result["best"] or r == result["best"] else ""
+        mark = " **best F1**" if r is result["best"] else ""
         lines.append(f"| {r['threshold']:.3f}{mark} | {r['precision']:.3f} | {r['recall']:.3f} | {r['f1']:.3f} | "
                      f"{r['hits']} | {r['false_alarms']} |")
     return "\n".join(lines) + "\n"
