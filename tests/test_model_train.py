@@ -168,3 +168,12 @@ def test_torchrun_ddp_on_cpu(world, tmp_path):
     subprocess.run([str(torchrun), "--nproc_per_node", "2", str(script)], check=True, timeout=300)
     ckpt = torch.load(tmp_path / "run" / "ckpt.pt", weights_only=True)
     assert [m["phase"] for m in ckpt["metrics"]] == [1.0, 2.0]
+
+
+def test_config_normalisation_overrides_reach_the_checkpoint(world, tmp_path):
+    """normalisation: {lidar_fill_px: 3} in the config is what the run trains on and records."""
+    ckpt = torch.load(train(_cfg(world, phase1_epochs=0, phase2_epochs=1, normalisation={"lidar_fill_px": 3}),
+                            tmp_path / "fill"), weights_only=True)
+    assert ckpt["normalisation"]["lidar_fill_px"] == 3 and ckpt["normalisation"]["ir_std"] == 0.25
+    with pytest.raises(Exception, match="lidar_fill_px"):
+        train(_cfg(world, normalisation={"lidar_fill_px": 4}), tmp_path / "bad")

@@ -63,3 +63,32 @@ def test_uint8_tables_match_the_arithmetic_for_every_level():
         ir = levels.reshape(16, 16)
         np.testing.assert_allclose(normalise_ir(ir, n), normalise_ir(ir.astype(np.float32), n), atol=1e-6)
     assert not np.allclose(normalise_rgb(rgb, norm), normalise_rgb(rgb))
+
+
+def test_lidar_fill_spreads_the_nearest_return_and_keeps_the_reference():
+    """lidar_fill_px: each empty pixel within the window takes the nearest return's depth; pixels
+    out of reach stay empty; ref_m is the median of the returns themselves, not of the filled crop."""
+    depth = np.zeros((1, 9, 9), np.float32)
+    depth[0, 2, 2], depth[0, 2, 4], depth[0, 8, 8] = 6.0, 4.0, 8.0
+    norm = Normalisation(lidar_fill_px=3)
+    x, ref = normalise_lidar(depth, norm)
+    assert ref[0] == pytest.approx(6.0)
+    mask = x[0, 1]
+    assert mask[1:4, 1:6].all() and mask[7:9, 7:9].all()
+    assert mask.sum() == 15 + 4 and not mask[5, 5] and not mask[0, 0]
+    rel = x[0, 0] * 2.0 + 6.0  # back to metres
+    assert rel[2, 3] == pytest.approx(4.0)  # between the 6 m and the 4 m return: the nearer wins
+    assert rel[2, 1] == pytest.approx(6.0) and rel[8, 7] == pytest.approx(8.0)
+    unfilled, _ = normalise_lidar(depth)
+    assert unfilled[0, 1].sum() == 3
+
+
+def test_lidar_fill_is_validated_and_defaults_to_off_for_older_manifests():
+    data = DEFAULT_NORMALISATION.to_dict()
+    assert data["lidar_fill_px"] == 0
+    older = {k: v for k, v in data.items() if k != "lidar_fill_px"}
+    assert Normalisation.from_dict(older).lidar_fill_px == 0
+    assert Normalisation.from_dict({**data, "lidar_fill_px": 7}).lidar_fill_px == 7
+    for bad in (4, -1, 2.5, True):
+        with pytest.raises(ConfigError, match="lidar_fill_px"):
+            Normalisation.from_dict({**data, "lidar_fill_px": bad})

@@ -4,6 +4,9 @@
 - IR: ``(x / 255 - mean) / std`` with mean 0.5 and std 0.25, one channel.
 - LiDAR: two channels. Depth: ``clip((depth_m - ref_m) / depth_scale_m, -1, 1)`` on valid
   pixels, where ``ref_m`` is the median valid depth of the crop, 0 elsewhere; mask: 1 valid.
+  With ``lidar_fill_px`` k > 1 the returns are first spread to their k x k neighbourhood, the
+  nearest return winning (a min filter over depth), so that a sparse scan becomes a coarse depth
+  silhouette a convolution can see; ``ref_m`` stays the median of the returns themselves.
 
 The constants live in one frozen ``Normalisation``; the exporter writes ``to_dict()`` into
 the manifest and the runtime rebuilds it with ``Normalisation.from_dict``. All functions are
@@ -15,6 +18,7 @@ from __future__ import annotations
 import functools
 from dataclasses import asdict, dataclass
 
+import cv2
 import numpy as np
 
 from edgemesh.errors import ConfigError, InputError
@@ -32,6 +36,9 @@ class Normalisation:
     # wider keeps occluders distinguishable in front of it.
     lidar_depth_scale_m: float = 2.0
     lidar_clip: float = 1.0  # bound of the normalised depth channel
+    # Window (pixels, odd) over which each return fills the empty pixels around it, nearest return
+    # first; 0 or 1: returns only. Manifests written before this field existed mean 0.
+    lidar_fill_px: int = 0
 
     def to_dict(self) -> dict:
         """Plain dict (lists, floats) for a manifest."""
@@ -42,8 +49,10 @@ class Normalisation:
 
     @classmethod
     def from_dict(cls, data: dict) -> Normalisation:
-        """Rebuild from ``to_dict()``'s output; unknown or missing keys raise ConfigError."""
+        """Rebuild from ``to_dict()``'s output; unknown or missing keys raise ConfigError
+        (except ``lidar_fill_px``, absent from older manifests, which then means 0)."""
         expected = set(asdict(cls()).keys())
+        data = {"lidar_fill_px": 0, **data}
         got = set(data.keys())
         if got != expected:
             raise ConfigError(
@@ -57,6 +66,9 @@ class Normalisation:
             values[key] = tuple(float(v) for v in values[key])
         for key in ("ir_mean", "ir_std", "lidar_depth_scale_m", "lidar_clip"):
             values[key] = float(values[key])
+        fill = values["lidar_fill_px"]
+        if isinstance(fill, bool) or not isinstance(fill, int) or fill < 0 or (fill > 1 and fill % 2 == 0):
+            raise ConfigError(f"normalisation.lidar_fill_px: expected 0, 1 or an odd window in pixels, got {fill!r}")
         return cls(**values)
 
 
@@ -128,7 +140,25 @@ def normalise_lidar(
     ref = np.zeros(len(depth), dtype=np.float32)
     if has_any.any():
         ref[has_any] = np.nanmedian(masked[has_any], axis=1)
+    if norm.lidar_fill_px > 1:
+        depth, valid = fill_nearest_return(depth, valid, norm.lidar_fill_px)
     rel = (depth - ref[:, None, None]) * (1.0 / norm.lidar_depth_scale_m)
     rel = np.clip(rel, -norm.lidar_clip, norm.lidar_clip)
     out = np.stack([np.where(valid, rel, 0.0), valid], axis=1).astype(np.float32)
     return out, ref
+
+
+_NO_RETURN = np.float32(1e9)  # stands for "no return" in the min filter (larger than any depth)
+
+
+def fill_nearest_return(depth: np.ndarray, valid: np.ndarray, window: int) -> tuple[np.ndarray, np.ndarray]:
+    """(B, H, W) depth and validity -> the same with every pixel taking the nearest (smallest)
+    valid depth within the ``window`` x ``window`` square around it; pixels with no return in
+    reach stay invalid."""
+    kernel = np.ones((window, window), np.uint8)
+    filled = np.empty_like(depth)
+    for i in range(len(depth)):
+        filled[i] = cv2.erode(np.where(valid[i], depth[i], _NO_RETURN), kernel,
+                              borderType=cv2.BORDER_CONSTANT, borderValue=float(_NO_RETURN))
+    reached = filled < _NO_RETURN
+    return np.where(reached, filled, 0.0).astype(np.float32), reached

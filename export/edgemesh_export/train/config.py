@@ -58,6 +58,9 @@ class TrainConfig:
     body_model: str | None = None  # .npz/.pkl body model; None: the bundled open model
     init_checkpoint: str | None = None  # start from these weights (e.g. the RGB-only baseline)
     loss: LossWeights = field(default_factory=LossWeights)
+    # Overrides of the samples' input normalisation (meta.yaml), e.g. {lidar_fill_px: 7}; the
+    # checkpoint records the result, so export and runtime use the same.
+    normalisation: dict[str, Any] = field(default_factory=dict)
     max_train_samples: int | None = None  # cut the train split (quick runs, tests)
     max_val_samples: int | None = 512  # validation samples scored per epoch
     deterministic: bool = True  # torch.use_deterministic_algorithms (warn_only on unsupported ops)

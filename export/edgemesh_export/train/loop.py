@@ -56,8 +56,10 @@ class Run:
         return self.body(betas, rotmat).joints
 
 
-def _normalisation(meta: dict) -> Normalisation:
-    return Normalisation.from_dict(meta["normalisation"]) if "normalisation" in meta else DEFAULT_NORMALISATION
+def _normalisation(meta: dict, overrides: dict) -> Normalisation:
+    """The samples' normalisation (meta.yaml, else the default) with the config's overrides."""
+    base = meta["normalisation"] if "normalisation" in meta else DEFAULT_NORMALISATION.to_dict()
+    return Normalisation.from_dict({**Normalisation.from_dict(base).to_dict(), **overrides})
 
 
 def build_run(cfg: TrainConfig) -> Run:
@@ -77,7 +79,7 @@ def build_run(cfg: TrainConfig) -> Run:
     disc_opt = torch.optim.AdamW(disc.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     allowed = torch.tensor([m.value in cfg.modalities for m in MODALITIES], device=env.device)
     return Run(cfg, env, model, disc, opt, disc_opt, TorchBodyModel(body_model).to(env.device),
-               body_model.identity, _normalisation(meta), allowed)
+               body_model.identity, _normalisation(meta, cfg.normalisation), allowed)
 
 
 def _wrap(module: torch.nn.Module, env: ProcessEnv) -> torch.nn.Module:
