@@ -10,7 +10,8 @@ import pytest
 import torch
 
 from edgemesh.body import load_body_model
-from edgemesh.vision.normalise import normalise_ir, normalise_lidar, normalise_rgb
+from edgemesh.vision.normalise import (DEFAULT_NORMALISATION, Normalisation, normalise_ir, normalise_lidar,
+                                       normalise_rgb)
 from edgemesh_export.model.network import build_model
 from edgemesh_export.model.sizes import model_config
 from edgemesh_export.train.config import TrainConfig, load_train_config
@@ -132,10 +133,12 @@ def test_yaml_configs_load():
     from pathlib import Path
 
     folder = Path(__file__).parents[1] / "export" / "configs"
-    configs = [folder / f"{name}.yaml" for name in ("tiny", "tiny_rgb", "tiny_ir", "tiny_separate", "small", "base", "hmr2")]
+    configs = sorted(p for p in folder.glob("*.yaml") if not p.name.startswith("detector"))
+    assert len(configs) >= 7, configs
     for path in configs:
         cfg = load_train_config(path)
         model_config(**cfg.model)  # every config names a valid model
+        Normalisation.from_dict({**DEFAULT_NORMALISATION.to_dict(), **cfg.normalisation})  # and valid overrides
     with pytest.raises(Exception, match="unknown keys"):
         TrainConfig.from_dict({"data_dir": "x", "epochz": 3})
 
