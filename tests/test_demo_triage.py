@@ -4,8 +4,9 @@ committed learned detector under ``cpu-2core``, as the README's main command run
 The demo shows two casualties for 10 s: one walking (ground truth ``normal``) and one lying still
 (``absent``), with the LiDAR gone for frames 40-59. The triage report must hold exactly those two
 casualties, with those labels. This depends on the committed models: retraining either can make
-it fail, which is the point. The labels test is a strict xfail today (the reason says why): it
-turns into a failure the day the model gets them right, and must then lose its mark.
+it fail, which is the point. Session 5's default (started from a LiDAR baseline) is the first
+mesh model to pass the labels test: the walker's predicted knees change 38-41 deg between 1-s
+samples (truth 49), the still casualty's largest change is 4.4 deg.
 """
 
 from __future__ import annotations
@@ -45,10 +46,6 @@ def demo_run():
     return source, results, pipeline.finish(), votes
 
 
-@pytest.mark.xfail(strict=True, reason="the walker reads absent: the committed mesh model's knee rotations change "
-                   "at most ~5 deg between its 1-s samples while it walks (it has not learned leg articulation, "
-                   "MPJPE ~320 mm). The two casualties are found, with one track each and no phantom, and the "
-                   "still one reads absent")
 def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_run):
     source, results, report, votes = demo_run
     assert not any(r.skipped for r in results)

@@ -17,17 +17,18 @@ normalisation:
   ir_std: 0.25
   lidar_depth_scale_m: 2.0
   lidar_clip: 1.0
+  lidar_fill_px: 7
 body_model:
   name: edgemesh-anny-smpl-v1
   identity: 1ef6a99074b58334
 opset: 17
 source_checkpoint:
   file: /work/main/export/checkpoints/default/ckpt.pt
-  sha256: 32803d5143c32bb0def230056338813a4241d717aec2a0fce30105d6058a98db
+  sha256: 5cba03cb70f60407d931ec7123423b285c0e336fd5afd7666d892c23f426e650
 weights:
   file: weights.bin
-  sha256: 04e1b149fe24c836db2a4da1a5c8444275e6263341075600e037a59c286792af
-  bytes: 18087872
+  sha256: c5286bbf3e5237a6b56cecd7e63882d43c0a70c0db56bb48291cbcd91cfb6c2f
+  bytes: 17870144
 model:
   size: tiny
   config:
@@ -102,7 +103,7 @@ calibration:
     rgb+lidar+ir:
       calibration: 256
       accuracy: 256
-  int8_mode: mixed
+  int8_mode: dynamic
   method: minmax
   activations: s8
 limits:
@@ -125,8 +126,8 @@ limits:
   latency_repeats: 20
 created_by:
   tool: edgemesh export
-  command: edgemesh export export/checkpoints/default/ckpt.pt -o /tmp/mesh_ir_export
-    --int8 --calibration 256
+  command: edgemesh export export/checkpoints/default/ckpt.pt -o edgemesh/models/default
+    --int8 --calibration 256 --int8-mode dynamic --overwrite
   torch: 2.13.0+cpu
   onnx: 1.23.2
   onnxruntime: 1.32.0
@@ -151,31 +152,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 45b3e21f96c7bfeab0bf717af28c10d20442d322fec2064a2389c7deffe00b37
+  sha256: be355db03e8fc7ea4939fd4f065ceefe4cad733f2f3651ebc982321fc6e83625
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.4603137969970703e-06
-    max_abs_betas: 4.76837158203125e-07
-    max_abs_cam: 2.384185791015625e-07
-    max_abs_confidences: 5.21540641784668e-08
+    max_abs_rotmat: 1.1920928955078125e-06
+    max_abs_betas: 3.5762786865234375e-07
+    max_abs_cam: 1.6391277313232422e-07
+    max_abs_confidences: 5.029141902923584e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 8.968
-    batch_1_min: 4.689
-    batch_4: 23.394
-    batch_4_min: 14.903
-    cpu_1thread_batch_1: 6.41
-    cpu_1thread_batch_1_min: 5.909
-    cpu_1thread_batch_4: 13.285
-    cpu_1thread_batch_4_min: 12.638
+    batch_1: 4.576
+    batch_1_min: 3.635
+    batch_4: 21.868
+    batch_4_min: 11.327
+    cpu_1thread_batch_1: 4.253
+    cpu_1thread_batch_1_min: 4.114
+    cpu_1thread_batch_4: 12.435
+    cpu_1thread_batch_4_min: 12.13
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.58
+    load_average_1min: 1.32
 - name: mesh-rgb-int8
   task: mesh
   subset: rgb
@@ -194,77 +195,72 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 5ba31f5883080c75acdd265064506d9ab92d9c4e525d03be9961b6b41589637e
+  sha256: 68db5b0cd48f4b89d46245f1fbbbe856a4cd317e3046077e776582132539fb9d
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 4.526350021362305
-    pa_mpjpe_vs_fp32_mm: 2.245954751968384
-    max_abs_rotmat_vs_fp32: 0.08633899688720703
-    max_abs_betas_vs_fp32: 0.12666690349578857
-    max_abs_cam_vs_fp32: 0.04478335380554199
-    max_abs_confidences_vs_fp32: 0.0006091892719268799
+    mpjpe_vs_fp32_mm: 0.9732884168624878
+    pa_mpjpe_vs_fp32_mm: 0.6648086309432983
+    max_abs_rotmat_vs_fp32: 0.011307716369628906
+    max_abs_betas_vs_fp32: 0.007680058479309082
+    max_abs_cam_vs_fp32: 0.002178749069571495
+    max_abs_confidences_vs_fp32: 9.742379188537598e-05
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 13.628524780273438
-    pa_mpjpe_vs_fp32_mm: 3.150698661804199
-    max_abs_rotmat_vs_fp32: 0.616614580154419
-    max_abs_betas_vs_fp32: 0.24435150623321533
-    max_abs_cam_vs_fp32: 0.11769223213195801
-    max_abs_confidences_vs_fp32: 0.003384828567504883
-    mpjpe_gt_fp32_mm: 379.60009765625
-    pa_mpjpe_gt_fp32_mm: 179.4270782470703
-    mpjpe_gt_int8_mm: 377.884033203125
-    pa_mpjpe_gt_int8_mm: 179.4581298828125
-    mpjpe_delta_mm: -1.716064453125
-    pa_mpjpe_delta_mm: 0.0310516357421875
+    mpjpe_vs_fp32_mm: 1.8088364601135254
+    pa_mpjpe_vs_fp32_mm: 0.5597360134124756
+    max_abs_rotmat_vs_fp32: 0.08083748817443848
+    max_abs_betas_vs_fp32: 0.026371359825134277
+    max_abs_cam_vs_fp32: 0.008907675743103027
+    max_abs_confidences_vs_fp32: 0.0014459192752838135
+    mpjpe_gt_fp32_mm: 380.3785400390625
+    pa_mpjpe_gt_fp32_mm: 182.91354370117188
+    mpjpe_gt_int8_mm: 380.19256591796875
+    pa_mpjpe_gt_int8_mm: 182.95611572265625
+    mpjpe_delta_mm: -0.18597412109375
+    pa_mpjpe_delta_mm: 0.042572021484375
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: mixed
-    quantised_nodes: 36
+    mode: dynamic
+    quantised_nodes: 31
     preprocess: symbolic_shape
     activations: u8_dynamic
     weights: s8_per_channel
     format: dynamic_quantize_matmul
-    calibration_method: minmax
+    calibration_method: null
     scopes:
-    - /model/embed/
     - /model/blocks.
     - /model/head/
     op_types:
-    - Conv
     - MatMul
-    quantised_convs: 5
-    conv_activations: u8
-    conv_format: qdq
-    calibration_samples: 256
+    calibration_samples: 0
   latency_ms:
-    batch_1: 7.134
-    batch_1_min: 2.935
-    batch_4: 18.167
-    batch_4_min: 15.314
-    cpu_1thread_batch_1: 3.862
-    cpu_1thread_batch_1_min: 3.338
-    cpu_1thread_batch_4: 8.486
-    cpu_1thread_batch_4_min: 8.092
+    batch_1: 3.085
+    batch_1_min: 2.676
+    batch_4: 14.118
+    batch_4_min: 8.015
+    cpu_1thread_batch_1: 2.644
+    cpu_1thread_batch_1_min: 2.418
+    cpu_1thread_batch_4: 8.3
+    cpu_1thread_batch_4_min: 8.028
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.58
+    load_average_1min: 1.32
     speedup_vs_fp32:
-      batch_1: 1.257
-      batch_1_min: 1.598
-      cpu_1thread_batch_1: 1.66
-      batch_4: 1.288
-      batch_4_min: 0.973
-      cpu_1thread_batch_4: 1.566
+      batch_1: 1.483
+      batch_1_min: 1.358
+      cpu_1thread_batch_1: 1.609
+      batch_4: 1.549
+      batch_4_min: 1.413
+      cpu_1thread_batch_4: 1.498
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar-fp32
@@ -285,31 +281,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 75868f579ebe8761fe8ea8d0018b5c3a2e1d8f99acf7482e1072e7bacecedadf
+  sha256: 6d2906a66d3d5804c37376cbc7fe261e250b8c370c49cfa508e3f34ce1ab01b7
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.8894672393798828e-05
-    max_abs_betas: 7.68899917602539e-06
-    max_abs_cam: 2.4437904357910156e-06
-    max_abs_confidences: 1.4901161193847656e-07
+    max_abs_rotmat: 6.5267086029052734e-06
+    max_abs_betas: 2.0191073417663574e-06
+    max_abs_cam: 3.039836883544922e-06
+    max_abs_confidences: 4.6566128730773926e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 9.344
-    batch_1_min: 7.809
-    batch_4: 26.842
-    batch_4_min: 16.854
-    cpu_1thread_batch_1: 5.906
-    cpu_1thread_batch_1_min: 5.638
-    cpu_1thread_batch_4: 13.12
-    cpu_1thread_batch_4_min: 12.491
+    batch_1: 9.041
+    batch_1_min: 5.199
+    batch_4: 17.201
+    batch_4_min: 9.87
+    cpu_1thread_batch_1: 4.477
+    cpu_1thread_batch_1_min: 4.166
+    cpu_1thread_batch_4: 12.476
+    cpu_1thread_batch_4_min: 12.187
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.72
+    load_average_1min: 1.29
 - name: mesh-lidar-int8
   task: mesh
   subset: lidar
@@ -328,77 +324,72 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 68aaabbf6136bcbc6887200eda8350b815ecdd45f6a1794b9ebe82a5f7984129
+  sha256: 2a559851de738b42590e16eb8876c7eb4db4dcedb9a75319a810d662ac3478b1
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 2.3607332706451416
-    pa_mpjpe_vs_fp32_mm: 1.092678427696228
-    max_abs_rotmat_vs_fp32: 0.026848256587982178
-    max_abs_betas_vs_fp32: 0.048408687114715576
-    max_abs_cam_vs_fp32: 0.018391132354736328
-    max_abs_confidences_vs_fp32: 0.00044482946395874023
+    mpjpe_vs_fp32_mm: 2.1947295665740967
+    pa_mpjpe_vs_fp32_mm: 0.557365894317627
+    max_abs_rotmat_vs_fp32: 0.011835157871246338
+    max_abs_betas_vs_fp32: 0.003957271575927734
+    max_abs_cam_vs_fp32: 0.0035763978958129883
+    max_abs_confidences_vs_fp32: 3.325939178466797e-05
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 8.241994857788086
-    pa_mpjpe_vs_fp32_mm: 2.122687816619873
-    max_abs_rotmat_vs_fp32: 0.6077985763549805
-    max_abs_betas_vs_fp32: 0.35325706005096436
-    max_abs_cam_vs_fp32: 0.14729154109954834
-    max_abs_confidences_vs_fp32: 0.003600180149078369
-    mpjpe_gt_fp32_mm: 391.37744140625
-    pa_mpjpe_gt_fp32_mm: 174.59764099121094
-    mpjpe_gt_int8_mm: 390.8311767578125
-    pa_mpjpe_gt_int8_mm: 174.5035858154297
-    mpjpe_delta_mm: -0.5462646484375
-    pa_mpjpe_delta_mm: -0.09405517578125
+    mpjpe_vs_fp32_mm: 1.8076156377792358
+    pa_mpjpe_vs_fp32_mm: 0.6130291223526001
+    max_abs_rotmat_vs_fp32: 0.16457709670066833
+    max_abs_betas_vs_fp32: 0.015750527381896973
+    max_abs_cam_vs_fp32: 0.008642196655273438
+    max_abs_confidences_vs_fp32: 0.00018966197967529297
+    mpjpe_gt_fp32_mm: 367.23590087890625
+    pa_mpjpe_gt_fp32_mm: 171.46612548828125
+    mpjpe_gt_int8_mm: 367.47802734375
+    pa_mpjpe_gt_int8_mm: 171.4608612060547
+    mpjpe_delta_mm: 0.24212646484375
+    pa_mpjpe_delta_mm: -0.0052642822265625
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: mixed
-    quantised_nodes: 36
+    mode: dynamic
+    quantised_nodes: 31
     preprocess: symbolic_shape
     activations: u8_dynamic
     weights: s8_per_channel
     format: dynamic_quantize_matmul
-    calibration_method: minmax
+    calibration_method: null
     scopes:
-    - /model/embed/
     - /model/blocks.
     - /model/head/
     op_types:
-    - Conv
     - MatMul
-    quantised_convs: 5
-    conv_activations: u8
-    conv_format: qdq
-    calibration_samples: 256
+    calibration_samples: 0
   latency_ms:
-    batch_1: 7.337
-    batch_1_min: 2.974
-    batch_4: 18.399
-    batch_4_min: 12.731
-    cpu_1thread_batch_1: 3.729
-    cpu_1thread_batch_1_min: 3.534
-    cpu_1thread_batch_4: 8.281
-    cpu_1thread_batch_4_min: 7.673
+    batch_1: 8.172
+    batch_1_min: 3.413
+    batch_4: 13.259
+    batch_4_min: 6.968
+    cpu_1thread_batch_1: 2.654
+    cpu_1thread_batch_1_min: 2.499
+    cpu_1thread_batch_4: 8.289
+    cpu_1thread_batch_4_min: 8.052
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.72
+    load_average_1min: 1.29
     speedup_vs_fp32:
-      batch_1: 1.274
-      batch_1_min: 2.626
-      cpu_1thread_batch_1: 1.584
-      batch_4: 1.459
-      batch_4_min: 1.324
-      cpu_1thread_batch_4: 1.584
+      batch_1: 1.106
+      batch_1_min: 1.523
+      cpu_1thread_batch_1: 1.687
+      batch_4: 1.297
+      batch_4_min: 1.416
+      cpu_1thread_batch_4: 1.505
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-ir-fp32
@@ -419,31 +410,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 62484284757f9d7f5e3191e142368f34d326e239a0b56e2b8f228b61ecfc1e44
+  sha256: 4622feb110b20b87b49a1bb26c435a7941a33e14e3ad7a45c2572bb6b6f73990
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 4.649162292480469e-06
-    max_abs_betas: 5.364418029785156e-07
-    max_abs_cam: 4.470348358154297e-07
-    max_abs_confidences: 8.568167686462402e-08
+    max_abs_rotmat: 2.8014183044433594e-06
+    max_abs_betas: 1.0728836059570312e-06
+    max_abs_cam: 9.94652509689331e-07
+    max_abs_confidences: 7.450580596923828e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 14.573
-    batch_1_min: 10.486
-    batch_4: 38.589
-    batch_4_min: 24.801
-    cpu_1thread_batch_1: 6.331
-    cpu_1thread_batch_1_min: 5.928
-    cpu_1thread_batch_4: 14.378
-    cpu_1thread_batch_4_min: 12.654
+    batch_1: 4.767
+    batch_1_min: 4.358
+    batch_4: 17.122
+    batch_4_min: 12.741
+    cpu_1thread_batch_1: 4.788
+    cpu_1thread_batch_1_min: 4.287
+    cpu_1thread_batch_4: 13.407
+    cpu_1thread_batch_4_min: 12.153
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.77
+    load_average_1min: 1.27
 - name: mesh-ir-int8
   task: mesh
   subset: ir
@@ -462,77 +453,72 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 201f744f58d25f9982a55a0401486a5cff002ec68d132cb0e1c6e6922cf75cf8
+  sha256: de32d9bc7c736b669e0c6c70c6527fac192cf46e1109ad10a934340862bcf9dc
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 7.371237277984619
-    pa_mpjpe_vs_fp32_mm: 4.288288116455078
-    max_abs_rotmat_vs_fp32: 0.13352859020233154
-    max_abs_betas_vs_fp32: 0.2544761896133423
-    max_abs_cam_vs_fp32: 0.09278935194015503
-    max_abs_confidences_vs_fp32: 0.001590639352798462
+    mpjpe_vs_fp32_mm: 1.0672357082366943
+    pa_mpjpe_vs_fp32_mm: 0.6407442688941956
+    max_abs_rotmat_vs_fp32: 0.006636828184127808
+    max_abs_betas_vs_fp32: 0.005808472633361816
+    max_abs_cam_vs_fp32: 0.0031793713569641113
+    max_abs_confidences_vs_fp32: 4.06801700592041e-05
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 8.260820388793945
-    pa_mpjpe_vs_fp32_mm: 3.4238014221191406
-    max_abs_rotmat_vs_fp32: 0.41309523582458496
-    max_abs_betas_vs_fp32: 0.245796799659729
-    max_abs_cam_vs_fp32: 0.14796024560928345
-    max_abs_confidences_vs_fp32: 0.01780521869659424
-    mpjpe_gt_fp32_mm: 314.38409423828125
-    pa_mpjpe_gt_fp32_mm: 164.72076416015625
-    mpjpe_gt_int8_mm: 313.8455810546875
-    pa_mpjpe_gt_int8_mm: 164.37588500976562
-    mpjpe_delta_mm: -0.53851318359375
-    pa_mpjpe_delta_mm: -0.344879150390625
+    mpjpe_vs_fp32_mm: 1.8136636018753052
+    pa_mpjpe_vs_fp32_mm: 0.5789762735366821
+    max_abs_rotmat_vs_fp32: 0.12784025073051453
+    max_abs_betas_vs_fp32: 0.01412874460220337
+    max_abs_cam_vs_fp32: 0.0076220035552978516
+    max_abs_confidences_vs_fp32: 0.0010709166526794434
+    mpjpe_gt_fp32_mm: 338.38922119140625
+    pa_mpjpe_gt_fp32_mm: 167.146484375
+    mpjpe_gt_int8_mm: 338.55767822265625
+    pa_mpjpe_gt_int8_mm: 167.1302032470703
+    mpjpe_delta_mm: 0.16845703125
+    pa_mpjpe_delta_mm: -0.0162811279296875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: mixed
-    quantised_nodes: 36
+    mode: dynamic
+    quantised_nodes: 31
     preprocess: symbolic_shape
     activations: u8_dynamic
     weights: s8_per_channel
     format: dynamic_quantize_matmul
-    calibration_method: minmax
+    calibration_method: null
     scopes:
-    - /model/embed/
     - /model/blocks.
     - /model/head/
     op_types:
-    - Conv
     - MatMul
-    quantised_convs: 5
-    conv_activations: u8
-    conv_format: qdq
-    calibration_samples: 256
+    calibration_samples: 0
   latency_ms:
-    batch_1: 7.952
-    batch_1_min: 3.548
-    batch_4: 23.289
-    batch_4_min: 16.834
-    cpu_1thread_batch_1: 3.835
-    cpu_1thread_batch_1_min: 3.548
-    cpu_1thread_batch_4: 8.806
-    cpu_1thread_batch_4_min: 7.717
+    batch_1: 3.668
+    batch_1_min: 2.967
+    batch_4: 16.103
+    batch_4_min: 7.975
+    cpu_1thread_batch_1: 2.999
+    cpu_1thread_batch_1_min: 2.634
+    cpu_1thread_batch_4: 8.699
+    cpu_1thread_batch_4_min: 8.022
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.77
+    load_average_1min: 1.27
     speedup_vs_fp32:
-      batch_1: 1.833
-      batch_1_min: 2.955
-      cpu_1thread_batch_1: 1.651
-      batch_4: 1.657
-      batch_4_min: 1.473
-      cpu_1thread_batch_4: 1.633
+      batch_1: 1.3
+      batch_1_min: 1.469
+      cpu_1thread_batch_1: 1.597
+      batch_4: 1.063
+      batch_4_min: 1.598
+      cpu_1thread_batch_4: 1.541
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar-fp32
@@ -560,31 +546,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 61a4f57a5623466b2102b354cfda05713a2ce98ddb5a924255331092ad72c497
+  sha256: eaf8a1d137f1e42020616dc31deb860f33719c38792d78361996a2a7323f1666
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.7583370208740234e-06
-    max_abs_betas: 9.5367431640625e-07
-    max_abs_cam: 2.980232238769531e-07
-    max_abs_confidences: 8.940696716308594e-08
+    max_abs_rotmat: 1.7881393432617188e-06
+    max_abs_betas: 2.1457672119140625e-06
+    max_abs_cam: 8.381903171539307e-07
+    max_abs_confidences: 1.0058283805847168e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 18.242
-    batch_1_min: 16.496
-    batch_4: 54.243
-    batch_4_min: 49.348
-    cpu_1thread_batch_1: 7.836
-    cpu_1thread_batch_1_min: 7.288
-    cpu_1thread_batch_4: 25.267
-    cpu_1thread_batch_4_min: 24.657
+    batch_1: 9.748
+    batch_1_min: 5.722
+    batch_4: 29.799
+    batch_4_min: 20.606
+    cpu_1thread_batch_1: 9.215
+    cpu_1thread_batch_1_min: 6.951
+    cpu_1thread_batch_4: 25.306
+    cpu_1thread_batch_4_min: 22.764
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.98
+    load_average_1min: 1.41
 - name: mesh-rgb+lidar-int8
   task: mesh
   subset: rgb+lidar
@@ -610,77 +596,72 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: b423feb2a3503a99b5b1eadcb5b058bdb8e30c290e03741c9fa056454cdaa24e
+  sha256: 4b5ae1282ef0fbc112b81fa4de4fe381b9696a8a5e744ad3bf2d6d2709282b50
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 3.456637382507324
-    pa_mpjpe_vs_fp32_mm: 1.8061717748641968
-    max_abs_rotmat_vs_fp32: 0.04521912336349487
-    max_abs_betas_vs_fp32: 0.07716208696365356
-    max_abs_cam_vs_fp32: 0.026543796062469482
-    max_abs_confidences_vs_fp32: 0.001784294843673706
+    mpjpe_vs_fp32_mm: 0.8960729837417603
+    pa_mpjpe_vs_fp32_mm: 0.39952677488327026
+    max_abs_rotmat_vs_fp32: 0.007252037525177002
+    max_abs_betas_vs_fp32: 0.006054997444152832
+    max_abs_cam_vs_fp32: 0.002036958932876587
+    max_abs_confidences_vs_fp32: 0.00010722875595092773
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 12.760717391967773
-    pa_mpjpe_vs_fp32_mm: 3.0328304767608643
-    max_abs_rotmat_vs_fp32: 0.5973501205444336
-    max_abs_betas_vs_fp32: 0.5384536385536194
-    max_abs_cam_vs_fp32: 0.20811516046524048
-    max_abs_confidences_vs_fp32: 0.004509091377258301
-    mpjpe_gt_fp32_mm: 377.9125061035156
-    pa_mpjpe_gt_fp32_mm: 178.54556274414062
-    mpjpe_gt_int8_mm: 376.99371337890625
-    pa_mpjpe_gt_int8_mm: 178.3355712890625
-    mpjpe_delta_mm: -0.918792724609375
-    pa_mpjpe_delta_mm: -0.209991455078125
+    mpjpe_vs_fp32_mm: 1.6225461959838867
+    pa_mpjpe_vs_fp32_mm: 0.5284563899040222
+    max_abs_rotmat_vs_fp32: 0.04368308186531067
+    max_abs_betas_vs_fp32: 0.016530394554138184
+    max_abs_cam_vs_fp32: 0.008460849523544312
+    max_abs_confidences_vs_fp32: 0.0011833608150482178
+    mpjpe_gt_fp32_mm: 362.40985107421875
+    pa_mpjpe_gt_fp32_mm: 172.0184783935547
+    mpjpe_gt_int8_mm: 362.50640869140625
+    pa_mpjpe_gt_int8_mm: 172.0494842529297
+    mpjpe_delta_mm: 0.0965576171875
+    pa_mpjpe_delta_mm: 0.031005859375
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: mixed
-    quantised_nodes: 41
+    mode: dynamic
+    quantised_nodes: 31
     preprocess: symbolic_shape
     activations: u8_dynamic
     weights: s8_per_channel
     format: dynamic_quantize_matmul
-    calibration_method: minmax
+    calibration_method: null
     scopes:
-    - /model/embed/
     - /model/blocks.
     - /model/head/
     op_types:
-    - Conv
     - MatMul
-    quantised_convs: 10
-    conv_activations: u8
-    conv_format: qdq
-    calibration_samples: 256
+    calibration_samples: 0
   latency_ms:
-    batch_1: 14.787
-    batch_1_min: 10.477
-    batch_4: 39.958
-    batch_4_min: 35.141
-    cpu_1thread_batch_1: 5.23
-    cpu_1thread_batch_1_min: 4.785
-    cpu_1thread_batch_4: 17.725
-    cpu_1thread_batch_4_min: 16.628
+    batch_1: 5.291
+    batch_1_min: 4.207
+    batch_4: 23.83
+    batch_4_min: 14.427
+    cpu_1thread_batch_1: 6.263
+    cpu_1thread_batch_1_min: 4.956
+    cpu_1thread_batch_4: 19.397
+    cpu_1thread_batch_4_min: 16.332
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.98
+    load_average_1min: 1.41
     speedup_vs_fp32:
-      batch_1: 1.234
-      batch_1_min: 1.574
-      cpu_1thread_batch_1: 1.498
-      batch_4: 1.358
-      batch_4_min: 1.404
-      cpu_1thread_batch_4: 1.426
+      batch_1: 1.842
+      batch_1_min: 1.36
+      cpu_1thread_batch_1: 1.471
+      batch_4: 1.25
+      batch_4_min: 1.428
+      cpu_1thread_batch_4: 1.305
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+ir-fp32
@@ -708,31 +689,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 50fdddc23141493a11f957fe2a4986c56e6fa4f951be3f03aac551e5ec271404
+  sha256: ded30a256250ed160d7083d4aaef57f82fd2457038fd420a31fa281e3e63ee44
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.043081283569336e-05
-    max_abs_betas: 8.344650268554688e-07
-    max_abs_cam: 5.960464477539062e-07
+    max_abs_rotmat: 1.7881393432617188e-06
+    max_abs_betas: 4.76837158203125e-07
+    max_abs_cam: 6.407499313354492e-07
     max_abs_confidences: 7.450580596923828e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 15.377
-    batch_1_min: 9.812
-    batch_4: 48.581
-    batch_4_min: 32.658
-    cpu_1thread_batch_1: 8.205
-    cpu_1thread_batch_1_min: 7.506
-    cpu_1thread_batch_4: 25.308
-    cpu_1thread_batch_4_min: 24.656
+    batch_1: 14.733
+    batch_1_min: 9.632
+    batch_4: 34.42
+    batch_4_min: 20.937
+    cpu_1thread_batch_1: 9.816
+    cpu_1thread_batch_1_min: 9.343
+    cpu_1thread_batch_4: 22.849
+    cpu_1thread_batch_4_min: 22.331
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.84
+    load_average_1min: 1.53
 - name: mesh-rgb+ir-int8
   task: mesh
   subset: rgb+ir
@@ -758,77 +739,72 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: d715eaf30a38d4945fbc89779122cf82dfd88a083c049f6775302efcec9d147e
+  sha256: 711aa4c3e9635c31193ddce9cca9d322f1d430470ec7d2f801e1569ca4803348
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 3.8409512042999268
-    pa_mpjpe_vs_fp32_mm: 2.0815253257751465
-    max_abs_rotmat_vs_fp32: 0.08585929870605469
-    max_abs_betas_vs_fp32: 0.11784237623214722
-    max_abs_cam_vs_fp32: 0.036078691482543945
-    max_abs_confidences_vs_fp32: 0.0007741153240203857
+    mpjpe_vs_fp32_mm: 0.9677616953849792
+    pa_mpjpe_vs_fp32_mm: 0.5173592567443848
+    max_abs_rotmat_vs_fp32: 0.010257422924041748
+    max_abs_betas_vs_fp32: 0.003834247589111328
+    max_abs_cam_vs_fp32: 0.001929938793182373
+    max_abs_confidences_vs_fp32: 0.00011458992958068848
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 8.224671363830566
-    pa_mpjpe_vs_fp32_mm: 3.389854907989502
-    max_abs_rotmat_vs_fp32: 0.2612917721271515
-    max_abs_betas_vs_fp32: 0.35993826389312744
-    max_abs_cam_vs_fp32: 0.2124301791191101
-    max_abs_confidences_vs_fp32: 0.008358985185623169
-    mpjpe_gt_fp32_mm: 314.21551513671875
-    pa_mpjpe_gt_fp32_mm: 165.1912841796875
-    mpjpe_gt_int8_mm: 313.67730712890625
-    pa_mpjpe_gt_int8_mm: 164.9296875
-    mpjpe_delta_mm: -0.5382080078125
-    pa_mpjpe_delta_mm: -0.2615966796875
+    mpjpe_vs_fp32_mm: 1.3588721752166748
+    pa_mpjpe_vs_fp32_mm: 0.5571855902671814
+    max_abs_rotmat_vs_fp32: 0.047439008951187134
+    max_abs_betas_vs_fp32: 0.014423489570617676
+    max_abs_cam_vs_fp32: 0.007387280464172363
+    max_abs_confidences_vs_fp32: 0.002847999334335327
+    mpjpe_gt_fp32_mm: 332.72161865234375
+    pa_mpjpe_gt_fp32_mm: 168.67269897460938
+    mpjpe_gt_int8_mm: 332.824951171875
+    pa_mpjpe_gt_int8_mm: 168.69662475585938
+    mpjpe_delta_mm: 0.10333251953125
+    pa_mpjpe_delta_mm: 0.02392578125
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: mixed
-    quantised_nodes: 41
+    mode: dynamic
+    quantised_nodes: 31
     preprocess: symbolic_shape
     activations: u8_dynamic
     weights: s8_per_channel
     format: dynamic_quantize_matmul
-    calibration_method: minmax
+    calibration_method: null
     scopes:
-    - /model/embed/
     - /model/blocks.
     - /model/head/
     op_types:
-    - Conv
     - MatMul
-    quantised_convs: 10
-    conv_activations: u8
-    conv_format: qdq
-    calibration_samples: 256
+    calibration_samples: 0
   latency_ms:
-    batch_1: 13.664
-    batch_1_min: 9.016
-    batch_4: 37.437
-    batch_4_min: 26.422
-    cpu_1thread_batch_1: 5.495
-    cpu_1thread_batch_1_min: 4.824
-    cpu_1thread_batch_4: 17.955
-    cpu_1thread_batch_4_min: 16.712
+    batch_1: 10.771
+    batch_1_min: 9.275
+    batch_4: 31.35
+    batch_4_min: 21.656
+    cpu_1thread_batch_1: 6.315
+    cpu_1thread_batch_1_min: 5.829
+    cpu_1thread_batch_4: 16.576
+    cpu_1thread_batch_4_min: 16.026
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.84
+    load_average_1min: 1.53
     speedup_vs_fp32:
-      batch_1: 1.125
-      batch_1_min: 1.088
-      cpu_1thread_batch_1: 1.493
-      batch_4: 1.298
-      batch_4_min: 1.236
-      cpu_1thread_batch_4: 1.41
+      batch_1: 1.368
+      batch_1_min: 1.038
+      cpu_1thread_batch_1: 1.554
+      batch_4: 1.098
+      batch_4_min: 0.967
+      cpu_1thread_batch_4: 1.378
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar+ir-fp32
@@ -856,31 +832,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 8a7846b733a138629ac25ae457773fd07efcb6dc7eb26d76a3d44c72e154340e
+  sha256: a6e38e345fced32777fb8ecc4c240822ac4d4ab211226e7888cda6d0c61f1a35
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 8.910894393920898e-06
-    max_abs_betas: 1.7881393432617188e-06
-    max_abs_cam: 7.897615432739258e-07
-    max_abs_confidences: 1.0617077350616455e-07
+    max_abs_rotmat: 4.9173831939697266e-06
+    max_abs_betas: 3.6954879760742188e-06
+    max_abs_cam: 1.1026859283447266e-06
+    max_abs_confidences: 5.587935447692871e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 16.842
-    batch_1_min: 14.831
-    batch_4: 46.157
-    batch_4_min: 32.106
-    cpu_1thread_batch_1: 7.815
-    cpu_1thread_batch_1_min: 7.148
-    cpu_1thread_batch_4: 25.267
-    cpu_1thread_batch_4_min: 24.132
+    batch_1: 15.467
+    batch_1_min: 5.59
+    batch_4: 28.771
+    batch_4_min: 20.644
+    cpu_1thread_batch_1: 7.292
+    cpu_1thread_batch_1_min: 6.86
+    cpu_1thread_batch_4: 23.651
+    cpu_1thread_batch_4_min: 22.711
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.75
+    load_average_1min: 1.61
 - name: mesh-lidar+ir-int8
   task: mesh
   subset: lidar+ir
@@ -906,77 +882,72 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 6561d2edf215f82a535dcd050fe6a40422c044c34bd5db5e117be383846a07b4
+  sha256: f82320d7b753f47bc05a68fda640259e867d9494008cbeda71bf13113dabf297
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 3.4435386657714844
-    pa_mpjpe_vs_fp32_mm: 1.843098521232605
-    max_abs_rotmat_vs_fp32: 0.04152023792266846
-    max_abs_betas_vs_fp32: 0.0847930908203125
-    max_abs_cam_vs_fp32: 0.032305002212524414
-    max_abs_confidences_vs_fp32: 0.0010054409503936768
+    mpjpe_vs_fp32_mm: 0.9095442891120911
+    pa_mpjpe_vs_fp32_mm: 0.5751693248748779
+    max_abs_rotmat_vs_fp32: 0.008820712566375732
+    max_abs_betas_vs_fp32: 0.007299184799194336
+    max_abs_cam_vs_fp32: 0.0027025938034057617
+    max_abs_confidences_vs_fp32: 3.445148468017578e-05
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 7.919085502624512
-    pa_mpjpe_vs_fp32_mm: 3.0778121948242188
-    max_abs_rotmat_vs_fp32: 0.4774306118488312
-    max_abs_betas_vs_fp32: 0.25956833362579346
-    max_abs_cam_vs_fp32: 0.15591606497764587
-    max_abs_confidences_vs_fp32: 0.005688130855560303
-    mpjpe_gt_fp32_mm: 314.15875244140625
-    pa_mpjpe_gt_fp32_mm: 165.56231689453125
-    mpjpe_gt_int8_mm: 314.6923828125
-    pa_mpjpe_gt_int8_mm: 165.4517059326172
-    mpjpe_delta_mm: 0.53363037109375
-    pa_mpjpe_delta_mm: -0.1106109619140625
+    mpjpe_vs_fp32_mm: 1.4192686080932617
+    pa_mpjpe_vs_fp32_mm: 0.6018857359886169
+    max_abs_rotmat_vs_fp32: 0.04050755500793457
+    max_abs_betas_vs_fp32: 0.01739102602005005
+    max_abs_cam_vs_fp32: 0.009209871292114258
+    max_abs_confidences_vs_fp32: 0.0007274448871612549
+    mpjpe_gt_fp32_mm: 327.9004211425781
+    pa_mpjpe_gt_fp32_mm: 167.05715942382812
+    mpjpe_gt_int8_mm: 327.9033203125
+    pa_mpjpe_gt_int8_mm: 167.07589721679688
+    mpjpe_delta_mm: 0.002899169921875
+    pa_mpjpe_delta_mm: 0.01873779296875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: mixed
-    quantised_nodes: 41
+    mode: dynamic
+    quantised_nodes: 31
     preprocess: symbolic_shape
     activations: u8_dynamic
     weights: s8_per_channel
     format: dynamic_quantize_matmul
-    calibration_method: minmax
+    calibration_method: null
     scopes:
-    - /model/embed/
     - /model/blocks.
     - /model/head/
     op_types:
-    - Conv
     - MatMul
-    quantised_convs: 10
-    conv_activations: u8
-    conv_format: qdq
-    calibration_samples: 256
+    calibration_samples: 0
   latency_ms:
-    batch_1: 13.92
-    batch_1_min: 8.919
-    batch_4: 38.602
-    batch_4_min: 33.461
-    cpu_1thread_batch_1: 5.092
-    cpu_1thread_batch_1_min: 4.811
-    cpu_1thread_batch_4: 18.425
-    cpu_1thread_batch_4_min: 17.473
+    batch_1: 8.698
+    batch_1_min: 4.197
+    batch_4: 25.6
+    batch_4_min: 14.213
+    cpu_1thread_batch_1: 5.018
+    cpu_1thread_batch_1_min: 4.674
+    cpu_1thread_batch_4: 17.153
+    cpu_1thread_batch_4_min: 16.698
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.75
+    load_average_1min: 1.61
     speedup_vs_fp32:
-      batch_1: 1.21
-      batch_1_min: 1.663
-      cpu_1thread_batch_1: 1.535
-      batch_4: 1.196
-      batch_4_min: 0.96
-      cpu_1thread_batch_4: 1.371
+      batch_1: 1.778
+      batch_1_min: 1.332
+      cpu_1thread_batch_1: 1.453
+      batch_4: 1.124
+      batch_4_min: 1.452
+      cpu_1thread_batch_4: 1.379
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar+ir-fp32
@@ -1011,31 +982,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 448f1b93862f7555280076878ffac0922bf491d575a7633791507a63550ee4b1
+  sha256: 78f7590fcfd29d7da66fd2f71e78638d6169f2bef0f444974453ccc4031470ff
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.773238182067871e-05
-    max_abs_betas: 1.7881393432617188e-06
-    max_abs_cam: 6.705522537231445e-07
-    max_abs_confidences: 7.82310962677002e-08
+    max_abs_rotmat: 3.1888484954833984e-06
+    max_abs_betas: 2.6226043701171875e-06
+    max_abs_cam: 6.556510925292969e-07
+    max_abs_confidences: 8.940696716308594e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 21.668
-    batch_1_min: 15.954
-    batch_4: 56.256
-    batch_4_min: 46.05
-    cpu_1thread_batch_1: 10.295
-    cpu_1thread_batch_1_min: 9.741
-    cpu_1thread_batch_4: 40.23
-    cpu_1thread_batch_4_min: 36.455
+    batch_1: 15.902
+    batch_1_min: 8.085
+    batch_4: 61.396
+    batch_4_min: 54.283
+    cpu_1thread_batch_1: 10.153
+    cpu_1thread_batch_1_min: 9.677
+    cpu_1thread_batch_4: 33.958
+    cpu_1thread_batch_4_min: 33.209
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.9
+    load_average_1min: 1.59
 - name: mesh-rgb+lidar+ir-int8
   task: mesh
   subset: rgb+lidar+ir
@@ -1068,76 +1039,71 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 50c7b6c366e2752abb4e9b5ef35db0ebbb4d87c3abd09e49c4c744b0f8776424
+  sha256: ce518a7c85bee1018449c7729a3a894a46f14efdce0dcc24eef03e65fb4ec1aa
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 3.2609052658081055
-    pa_mpjpe_vs_fp32_mm: 1.6802339553833008
-    max_abs_rotmat_vs_fp32: 0.044615864753723145
-    max_abs_betas_vs_fp32: 0.07186633348464966
-    max_abs_cam_vs_fp32: 0.02363795042037964
-    max_abs_confidences_vs_fp32: 0.0009334087371826172
+    mpjpe_vs_fp32_mm: 0.6607497930526733
+    pa_mpjpe_vs_fp32_mm: 0.34248828887939453
+    max_abs_rotmat_vs_fp32: 0.006172388792037964
+    max_abs_betas_vs_fp32: 0.005913496017456055
+    max_abs_cam_vs_fp32: 0.0016878247261047363
+    max_abs_confidences_vs_fp32: 9.98377799987793e-05
   accuracy:
     samples: 256
     joints: 24
-    mpjpe_vs_fp32_mm: 7.820376396179199
-    pa_mpjpe_vs_fp32_mm: 3.187795400619507
-    max_abs_rotmat_vs_fp32: 0.24965792894363403
-    max_abs_betas_vs_fp32: 0.2832205295562744
-    max_abs_cam_vs_fp32: 0.18160662055015564
-    max_abs_confidences_vs_fp32: 0.009762704372406006
-    mpjpe_gt_fp32_mm: 314.1766662597656
-    pa_mpjpe_gt_fp32_mm: 165.67813110351562
-    mpjpe_gt_int8_mm: 313.9593505859375
-    pa_mpjpe_gt_int8_mm: 165.56826782226562
-    mpjpe_delta_mm: -0.217315673828125
-    pa_mpjpe_delta_mm: -0.10986328125
+    mpjpe_vs_fp32_mm: 1.7001501321792603
+    pa_mpjpe_vs_fp32_mm: 0.5425831079483032
+    max_abs_rotmat_vs_fp32: 0.11292588710784912
+    max_abs_betas_vs_fp32: 0.01957911252975464
+    max_abs_cam_vs_fp32: 0.00926351547241211
+    max_abs_confidences_vs_fp32: 0.0016714930534362793
+    mpjpe_gt_fp32_mm: 325.8565673828125
+    pa_mpjpe_gt_fp32_mm: 167.22280883789062
+    mpjpe_gt_int8_mm: 325.96734619140625
+    pa_mpjpe_gt_int8_mm: 167.24249267578125
+    mpjpe_delta_mm: 0.11077880859375
+    pa_mpjpe_delta_mm: 0.019683837890625
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
   quantisation:
-    mode: mixed
-    quantised_nodes: 46
+    mode: dynamic
+    quantised_nodes: 31
     preprocess: symbolic_shape
     activations: u8_dynamic
     weights: s8_per_channel
     format: dynamic_quantize_matmul
-    calibration_method: minmax
+    calibration_method: null
     scopes:
-    - /model/embed/
     - /model/blocks.
     - /model/head/
     op_types:
-    - Conv
     - MatMul
-    quantised_convs: 15
-    conv_activations: u8
-    conv_format: qdq
-    calibration_samples: 256
+    calibration_samples: 0
   latency_ms:
-    batch_1: 16.093
-    batch_1_min: 11.456
-    batch_4: 56.417
-    batch_4_min: 48.399
-    cpu_1thread_batch_1: 7.04
-    cpu_1thread_batch_1_min: 6.431
-    cpu_1thread_batch_4: 28.286
-    cpu_1thread_batch_4_min: 26.528
+    batch_1: 15.378
+    batch_1_min: 6.373
+    batch_4: 49.51
+    batch_4_min: 31.098
+    cpu_1thread_batch_1: 7.09
+    cpu_1thread_batch_1_min: 6.763
+    cpu_1thread_batch_4: 24.682
+    cpu_1thread_batch_4_min: 23.262
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
     cpu_count: 2
-    load_average_1min: 2.9
+    load_average_1min: 1.59
     speedup_vs_fp32:
-      batch_1: 1.346
-      batch_1_min: 1.393
-      cpu_1thread_batch_1: 1.462
-      batch_4: 0.997
-      batch_4_min: 0.951
-      cpu_1thread_batch_4: 1.422
+      batch_1: 1.034
+      batch_1_min: 1.269
+      cpu_1thread_batch_1: 1.432
+      batch_4: 1.24
+      batch_4_min: 1.746
+      cpu_1thread_batch_4: 1.376
     goal_speedup: 1.8
     meets_goal: false
