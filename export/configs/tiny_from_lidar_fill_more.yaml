@@ -1,5 +1,6 @@
 # Three more phase-2 epochs of tiny_from_lidar_fill (which learned LiDAR first, IR only partly: 350 mm
 # on IR against the IR-started default's 319), on both cores: does IR catch up while LiDAR stays?
+# It did (333 mm on IR, LiDAR kept at 361): this is session 5's committed default (TRAINING.md).
 # Train after tiny_from_lidar_fill: edgemesh train export/configs/tiny_from_lidar_fill_more.yaml --out runs/tiny_from_lidar_fill_more
 data_dir: data/samples_tiny
 model: {size: tiny, stem: conv, patch_embed: shared, aux_joints: true}
