@@ -117,9 +117,12 @@ def build_int8(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str,
                           limits.calibration_batch)
     bound = limits.int8_max_mpjpe_vs_fp32_mm
     if accuracy["mpjpe_vs_fp32_mm"] > bound:
+        # Seen with mixed mode on session 5's default, whose stem uses the LiDAR crop: 29.9 mm.
+        hint = (" (mode mixed: the conv stem's U8 activations are the usual cause; --int8-mode dynamic "
+                "keeps the convs in float)" if opts.int8_mode == "mixed" else "")
         raise ExportError(f"graph {entry.name}: INT8 vs FP32 MPJPE {accuracy['mpjpe_vs_fp32_mm']:.1f} mm on "
                           f"{accuracy['samples']} held-out crops; expected <= {bound} mm "
-                          "(ExportLimits.int8_max_mpjpe_vs_fp32_mm): the quantised unifier is broken")
+                          f"(ExportLimits.int8_max_mpjpe_vs_fp32_mm): the quantised graph is broken{hint}")
     accuracy["max_mpjpe_vs_fp32_mm"] = bound
     _judge_goal(accuracy, entry.name, limits.int8_goal_mpjpe_delta_mm)
     parity_figures = {"vs": "fp32", "inputs": "generated", **check}
