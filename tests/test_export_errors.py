@@ -12,7 +12,7 @@ import torch
 from edgemesh_export.exporter.errors import ExportError
 from edgemesh_export.exporter.options import ExportOptions, parse_subsets
 from model_shards import make_samples, write_body_model
-from test_export import export_options, trained_run, write_heldout
+from test_export import FAST_LATENCY, export_options, trained_run, write_heldout
 
 
 @pytest.fixture(scope="module")
@@ -154,3 +154,14 @@ def test_failed_graph_leaves_previous_export_in_place(run, tmp_path):
                                subsets=parse_subsets("ir"), limits=impossible, measure_latency=False))
     assert sorted(p.name for p in out.iterdir()) == before
     assert not [p for p in tmp_path.iterdir() if ".partial-" in p.name or ".old-" in p.name]
+
+
+@pytest.mark.parametrize("mode", ["mixed", "dynamic"])
+def test_int8_accuracy_guard_names_the_graph_and_in_mixed_mode_the_remedy(run, tmp_path, mode):
+    from edgemesh_export.exporter.options import ExportLimits
+
+    strict = ExportLimits(int8_max_mpjpe_vs_fp32_mm=-1.0, **FAST_LATENCY)  # no INT8 graph can pass
+    with pytest.raises(ExportError, match=r"graph mesh-rgb-int8: INT8 vs FP32 MPJPE") as err:
+        _export(export_options(run, tmp_path / mode, int8_mode=mode, subsets=parse_subsets("rgb"),
+                               limits=strict, measure_latency=False))
+    assert ("--int8-mode dynamic" in str(err.value)) == (mode == "mixed")
