@@ -6,7 +6,8 @@ The demo shows two casualties for 10 s: one walking (ground truth ``normal``) an
 casualties, with those labels. This depends on the committed models: retraining either can make
 it fail, which is the point. Session 5's default (started from a LiDAR baseline) is the first
 mesh model to pass the labels test: the walker's predicted knees change 38-41 deg between 1-s
-samples (truth 49), the still casualty's largest change is 4.4 deg.
+samples (truth 49), the still casualty's largest change is 4.4 deg. With RGB and LiDAR alone the
+labels are still wrong (a strict xfail below).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from collections import Counter, defaultdict
 import pytest
 
 from edgemesh.cli.run import DEMO_DIR
+from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.config import load_runtime_config
 from edgemesh.runtime.pipeline import Pipeline
 from edgemesh.runtime.sources import RecordingSource
@@ -28,14 +30,13 @@ from pipeline_fixtures import match_ground_truth
 PELVIS_DEPTH_BOUND_M = 2.5
 
 
-@pytest.fixture(scope="module")
-def demo_run():
-    """The demo under cpu-2core, with its frame budget lifted: on a loaded machine the budget policy
-    (detect less often) would make the run depend on the machine's speed, not on the models."""
-    source = RecordingSource(DEMO_DIR)
+def _run_demo(sensors=MODALITIES):
+    """The demo under cpu-2core with ``sensors``, its frame budget lifted: on a loaded machine the
+    budget policy (detect less often) would make the run depend on the machine's speed, not on the models."""
+    source = RecordingSource(DEMO_DIR, sensors)
     config = load_runtime_config("cpu-2core")
     config = dataclasses.replace(config, budget=dataclasses.replace(config.budget, frame_budget_ms=1e9))
-    pipeline = Pipeline(config, source.calibration)
+    pipeline = Pipeline(config, source.calibration, sensors=sensors)
     votes: dict[int, Counter] = defaultdict(Counter)  # track id -> ground-truth ids it matched
     results = []
     for i, frame in enumerate(source):
@@ -46,8 +47,13 @@ def demo_run():
     return source, results, pipeline.finish(), votes
 
 
-def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_run):
-    source, results, report, votes = demo_run
+@pytest.fixture(scope="module")
+def demo_run():
+    return _run_demo()
+
+
+def _assert_truth_labels(demo) -> None:
+    source, results, report, votes = demo
     assert not any(r.skipped for r in results)
     truth = {p["id"]: p["motor_label"] for p in source.ground_truth(0)["people"]}
     assert truth == {0: "normal", 1: "absent"}
@@ -59,6 +65,17 @@ def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_ru
         labels[gt_id] = casualty["label"]
     assert len(report.casualties) == 2, [(c["track_id"], c["label"]) for c in report.casualties]
     assert labels == truth
+
+
+def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_run):
+    _assert_truth_labels(demo_run)
+
+
+@pytest.mark.xfail(strict=True, reason="without IR the default mesh model's legs are wrong both ways: the "
+                   "walker's knees change at most 9.8 deg between 1-s samples (absent) and the still casualty's "
+                   "jitter 51-52 deg (abnormal); and a two-frame track that matches no casualty is listed (not_testable)")
+def test_the_demo_labels_hold_with_rgb_and_lidar_alone():
+    _assert_truth_labels(_run_demo((Modality.RGB, Modality.LIDAR)))
 
 
 def test_the_demo_places_both_casualties_in_depth(demo_run):
