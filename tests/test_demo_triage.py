@@ -73,7 +73,8 @@ def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_ru
 
 @pytest.mark.xfail(strict=True, reason="without IR the default mesh model's legs are wrong both ways: the "
                    "walker's knees change at most 9.8 deg between 1-s samples (absent) and the still casualty's "
-                   "jitter 51-52 deg (abnormal); and a two-frame track that matches no casualty is listed (not_testable)")
+                   "jitter 51-52 deg (abnormal); and a two-frame track that matches no casualty is listed "
+                   "(not_testable)")
 def test_the_demo_labels_hold_with_rgb_and_lidar_alone():
     _assert_truth_labels(_run_demo((Modality.RGB, Modality.LIDAR)))
 

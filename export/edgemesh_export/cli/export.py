@@ -41,8 +41,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     parser.add_argument("--int8-mode", default="mixed", choices=INT8_MODES,
                         help="mixed (default, the fastest measured): calibrated U8 QDQ of the conv stem plus "
                              "dynamic quantisation of the blocks' and head's MatMuls; static: calibrated QDQ "
-                             "of the fusion blocks only; dynamic: the MatMuls only, what the committed default uses (mixed loses "
-                             "its LiDAR graph: docs/int8_findings.md)")
+                             "of the fusion blocks only; dynamic: the MatMuls only, what the committed default "
+                             "uses (mixed loses its LiDAR graph: docs/int8_findings.md)")
     parser.add_argument("--no-int8-pre-process", action="store_true",
                         help="skip onnxruntime's quant_pre_process before quantising (docs/int8_findings.md)")
     parser.add_argument("--calibration-split", default="test", help="held-out split of the folder (default test)")

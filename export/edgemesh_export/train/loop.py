@@ -58,8 +58,7 @@ class Run:
 
 def _normalisation(meta: dict, overrides: dict) -> Normalisation:
     """The samples' normalisation (meta.yaml, else the default) with the config's overrides."""
-    base = meta["normalisation"] if "normalisation" in meta else DEFAULT_NORMALISATION.to_dict()
-    return Normalisation.from_dict({**Normalisation.from_dict(base).to_dict(), **overrides})
+    return Normalisation.from_dict({**meta.get("normalisation", DEFAULT_NORMALISATION.to_dict()), **overrides})
 
 
 def build_run(cfg: TrainConfig) -> Run:
