@@ -27,8 +27,10 @@ REPO = Path(__file__).resolve().parents[1]
 DEMO = REPO / "edgemesh" / "data" / "demo"
 MODELS = REPO / "edgemesh" / "models" / "default"  # the committed export (FP32 + INT8 mesh graphs)
 PROFILE = os.environ.get("EDGEMESH_PERF_PROFILE", "cpu-2core")  # the runtime config every benchmark runs under
-# Asserted limit = budget x this: absorbs a busy shared 2-core machine, still catches a 2x regression.
+# Asserted limit = budget x this x the machine's speed factor (perf/machine_speed.py): absorbs a busy
+# shared 2-core machine, still catches a 2x regression.
 NOISE_MARGIN = float(os.environ.get("EDGEMESH_PERF_MARGIN", "1.5"))
+UNSCALED_FIELDS = ("max_rss_mb",)  # budgets that are not times: a slower machine needs no more memory
 SHORT_MAX_TIME_S = 0.5  # --benchmark-max-time below this is CI's short mode: heavy cases run fewer rounds
 DEMO_FRAME = 5  # demo frame used for single-frame stages (every sensor present, both casualties in view)
 
@@ -41,16 +43,35 @@ def perf_config(**inference: Any) -> RuntimeConfig:
     return config
 
 
+@functools.lru_cache(maxsize=1)
+def machine_factor() -> float:
+    """This machine's speed factor against the perf profile's reference machine (>= 1; perf/machine_speed.py)."""
+    from machine_speed import speed_factor
+
+    return speed_factor(perf_config().budget.stages.machine_calibration_ms)
+
+
 @dataclass(frozen=True)
 class Budget:
-    """A budget, where it came from, and the asserted limit (budget x NOISE_MARGIN)."""
+    """A budget, where it came from, and the asserted limit: budget x NOISE_MARGIN, and for a time
+    (``scaled``) x the machine's speed factor too."""
 
     value: float  # ms, or the unit of the figure it bounds (MB, s)
     source: str
+    scaled: bool = True  # a time: scaled by how much slower this machine is than the profile's reference
+
+    @property
+    def factor(self) -> float:
+        return machine_factor() if self.scaled else 1.0
 
     @property
     def limit(self) -> float:
-        return self.value * NOISE_MARGIN
+        return self.value * NOISE_MARGIN * self.factor
+
+    @property
+    def how(self) -> str:
+        """How the limit follows from the budget, for messages: ``x1.5 margin x2.10 machine``."""
+        return f"x{NOISE_MARGIN:g} margin" + (f" x{self.factor:.2f} machine" if self.scaled else "")
 
 
 def stage_budget(config: RuntimeConfig, field: str, people: int = 1, fallback: Budget | None = None) -> Budget:
@@ -60,10 +81,10 @@ def stage_budget(config: RuntimeConfig, field: str, people: int = 1, fallback: B
     if stages is not None and hasattr(stages, field):
         scale = people if field.endswith("_per_person") else 1
         return Budget(float(getattr(stages, field)) * scale, f"{config.name}: budget.stages.{field}"
-                                                               + (f" x {people}" if scale > 1 else ""))
+                      + (f" x {people}" if scale > 1 else ""), scaled=field not in UNSCALED_FIELDS)
     missing = f"schema has no budget.stages.{field} yet"
     if fallback is not None:
-        return Budget(fallback.value, f"{fallback.source} ({missing})")
+        return Budget(fallback.value, f"{fallback.source} ({missing})", fallback.scaled)
     return Budget(config.budget.frame_budget_ms, f"{config.name}: budget.frame_budget_ms ({missing})")
 
 
@@ -87,11 +108,11 @@ def record_and_check(benchmark, label: str, budget: Budget, value: float | None 
         value = benchmark.stats.stats.median * 1e3
         extra["min_ms"] = benchmark.stats.stats.min * 1e3
     benchmark.extra_info.update(label=label, value=value, unit=unit, budget=budget.value, limit=budget.limit,
-                                budget_source=budget.source, **extra)
+                                budget_source=budget.source, machine_factor=budget.factor, **extra)
     print(f"\n{label}: {value:.3f} {unit} (budget {budget.value:g} {unit} from {budget.source}, "
-          f"limit x{NOISE_MARGIN:g} = {budget.limit:g} {unit})")
-    assert value <= budget.limit, (f"{label}: expected <= {budget.limit:g} {unit} "
-                                   f"({budget.source} x {NOISE_MARGIN:g}), got {value:.2f} {unit}")
+          f"limit {budget.how} = {budget.limit:.4g} {unit})")
+    assert value <= budget.limit, (f"{label}: expected <= {budget.limit:.4g} {unit} "
+                                   f"({budget.source} {budget.how}), got {value:.2f} {unit}")
     return value
 
 

@@ -51,6 +51,12 @@ def machine() -> dict:
     info["loadavg"] = Path("/proc/loadavg").read_text().split()[:3] if Path("/proc/loadavg").is_file() else []
     import onnxruntime
 
+    from machine_speed import calibration_ms, speed_factor
+    from perf_helpers import perf_config
+
+    info["calibration_ms"] = calibration_ms()
+    info["reference_calibration_ms"] = perf_config().budget.stages.machine_calibration_ms
+    info["machine_factor"] = speed_factor(info["reference_calibration_ms"])
     info["onnxruntime"] = onnxruntime.__version__
     info["numpy"] = np.__version__
     try:

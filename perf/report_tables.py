@@ -107,6 +107,9 @@ def markdown_report(info: dict, outcome: dict, benchmarks: list[dict], targets: 
            f"{', '.join(info['int8_flags']) or 'none'}; memory {info.get('memory_gb', '?')} GB",
            f"- load average before / after: {' '.join(info['loadavg'])} / {' '.join(info['loadavg_after'])} "
            "(timings are only comparable on an idle machine)",
+           f"- speed: perf/machine_speed.py's calibration workload took {info['calibration_ms']:.1f} ms against the "
+           f"profile's reference {info['reference_calibration_ms']} ms, so time limits are scaled "
+           f"x{info['machine_factor']:.2f} (never below 1)",
            f"- onnxruntime {info['onnxruntime']}, numpy {info['numpy']}, torch {info['torch']}, Python "
            f"{info['python']}, {info['platform']}; run {info.get('date', '')}",
            f"- pytest: {outcome['summary']}", ""]
@@ -115,7 +118,8 @@ def markdown_report(info: dict, outcome: dict, benchmarks: list[dict], targets: 
     out += _table(["target", "goal", "measured", "verdict", "how"],
                   [[t["what"], t["target"], t["figure"], t["verdict"], t["how"]] for t in targets])
     out += ["", "## Stages against the runtime config's budgets", "",
-            "Asserted limit = budget x the noise margin (perf/perf_helpers.py `NOISE_MARGIN`). Where the config "
+            "Asserted limit = budget x the noise margin (perf/perf_helpers.py `NOISE_MARGIN`) x the machine's speed "
+            "factor for times (above); the verdict says `within budget` only for the unscaled budget. Where the config "
             "has no budget for a stage yet the frame budget stands in, as the source column says.", ""]
     out += _table(["benchmark", "median", "budget", "limit", "verdict", "budget from"], _budget_rows(benchmarks))
     graphs = [e for e in (b.get("extra_info", {}) for b in benchmarks) if "precision" in e and "budget" in e]

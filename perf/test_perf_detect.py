@@ -59,7 +59,7 @@ def test_lidar_cluster_128_beam_sweep(benchmark, view):
     median_s = benchmark.stats.stats.median
     print(f"\nLiDAR clustering, {points.shape[0]} points: median {median_s * 1e3:.2f} ms, {len(det)} people")
     assert median_s * 1e3 < LIDAR_BUDGET.limit, (f"expected median < {LIDAR_BUDGET.limit:.0f} ms "
-                                                 f"({LIDAR_BUDGET.source} x margin), got {median_s * 1e3:.2f} ms")
+        f"({LIDAR_BUDGET.source} {LIDAR_BUDGET.how}), got {median_s * 1e3:.2f} ms")
 
 
 def test_ir_warm_640x512(benchmark):
@@ -75,4 +75,5 @@ def test_ir_warm_640x512(benchmark):
     median_s = benchmark.stats.stats.median
     print(f"\nIR warm regions, 640x512 uint16: median {median_s * 1e3:.2f} ms")
     assert median_s * 1e3 < IR_BUDGET.limit, (f"expected median < {IR_BUDGET.limit:.0f} ms "
-                                              f"({IR_BUDGET.source} x margin), got {median_s * 1e3:.2f} ms")
+                                              f"({IR_BUDGET.source} {IR_BUDGET.how}), "
+                                              f"got {median_s * 1e3:.2f} ms")

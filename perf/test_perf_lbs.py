@@ -55,4 +55,4 @@ def test_lbs_one_body(benchmark, case: str) -> None:
     print(f"\nLBS {case} on {model.name} (V={model.num_vertices}): median {median_s * 1e3:.3f} ms")
     if budget is not None:
         assert median_s * 1e3 < budget.limit, (f"LBS {case}: expected median < {budget.limit:.2f} ms "
-                                               f"({budget.source} x margin), got {median_s * 1e3:.3f} ms")
+                                               f"({budget.source} {budget.how}), got {median_s * 1e3:.3f} ms")

@@ -63,4 +63,4 @@ def test_int8_graph_latency(benchmark, frame, subset):
           f"{median_s * 1e3:.2f} ms (min {benchmark.stats.stats.min * 1e3:.2f}), whole call median "
           f"{np.median(whole) * 1e3:.2f} ms, {threads} threads")
     assert median_s * 1e3 <= INT8_BUDGET.limit, (f"expected median <= {INT8_BUDGET.limit:.0f} ms "
-                                                 f"({INT8_BUDGET.source} x margin), got {median_s * 1e3:.2f} ms")
+        f"({INT8_BUDGET.source} {INT8_BUDGET.how}), got {median_s * 1e3:.2f} ms")

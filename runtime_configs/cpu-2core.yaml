@@ -27,6 +27,13 @@ budget:
     # threads idle (perf/README.md), within issue 9's 8 ms. The budget keeps 10 ms: CI measured the
     # old stage (INT8, arithmetic normalisation; 9 ms here) at 16 ms, so CI's machine can be ~1.8x slower.
     detect_onnx_ms: 10.0
+    # The budgets were set on a 2-core Sapphire Rapids Xeon (perf/README.md). Machines of this kind
+    # differ: a 2-core 2.0 GHz Skylake-class Xeon (no VNNI) ran the stage benchmarks 2.1-6.9x slower
+    # (median 3.2x) and perf/machine_speed.py's workload in 28-34 ms. This reference is an estimate,
+    # not a measurement on the reference machine (none was at hand): 29 ms over the lower-quartile
+    # slowdown, 2.6x. perf/ scales its time limits by (calibration here / this), never below 1x.
+    # Re-measure with `python perf/machine_speed.py` on the machine that sets the budgets.
+    machine_calibration_ms: 11.0
 
 inputs:
   timestamp_tolerance_ms: 50.0     # half a 10 Hz LiDAR sweep

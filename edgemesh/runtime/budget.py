@@ -44,6 +44,10 @@ class StageBudgets:
     alertness_ms_per_person: float = param(1.0, "one Algorithm 2 update per track", lo=0.0, lo_open=True)
     max_rss_mb: float = param(400.0, "peak resident memory of `edgemesh run` on the demo", lo=0.0, lo_open=True)
     cold_start_s: float = param(2.0, "import plus loading every graph, in a fresh process", lo=0.0, lo_open=True)
+    machine_calibration_ms: float | None = param(
+        None, "perf/machine_speed.py's calibration workload on the machine these budgets were set for: perf/ "
+              "scales its time limits by how much slower a machine runs it (never below 1x); none: unscaled",
+        lo=0.0, lo_open=True)
 
 
 @dataclass(frozen=True)
