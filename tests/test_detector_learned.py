@@ -15,12 +15,15 @@ import torch
 
 from detector_fixtures import TINY_NET, placed_frame, rig_of, tiny_data, tiny_export, tiny_train_config
 from edgemesh.body import load_body_model
+from edgemesh.detect.hog import hog_available
 from edgemesh.detect.learned import LearnedDetector, LearnedDetectorParams
 from edgemesh.errors import InputError, ManifestError
 from edgemesh.modality import Modality
 from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import load_manifest
-from edgemesh_export.detector.dataset import DetectorFrames
+from edgemesh_export.detector.dataset import DetectorFrames, load_split
+from edgemesh_export.detector.evaluate import evaluate_export
+from edgemesh_export.detector.report import write_report
 from edgemesh_export.detector.network import SubsetGraph
 from edgemesh_export.detector.parity import feeds, torch_parity
 from edgemesh_export.detector.train import load_detector, train_detector
@@ -129,3 +132,20 @@ def test_fine_tuning_starts_from_the_checkpoint_and_refuses_another_network(arti
 def test_cli_module_imports_without_torch():
     code = "import sys, edgemesh_export.cli.detector as d; assert 'torch' not in sys.modules, 'torch imported'"
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_evaluation_scores_every_subset_and_the_baselines_hog_included_where_opencv_has_it(artifacts, tmp_path):
+    results = evaluate_export(artifacts["onnx"], artifacts["data"], precision="fp32")
+    assert set(results["learned"]) == {"rgb", "rgb+lidar+ir"}
+    cell = results["learned"]["rgb+lidar+ir"]["lying"]["night"]
+    assert {"ap50", "recall"} <= set(cell)
+    expected = {"lidar_cluster", "ir_warm", "ir_warm_in_ir_pixels"} | ({"hog"} if hog_available() else set())
+    assert set(results["baselines"]) == expected
+    stored = load_split(artifacts["data"], "test", ("hog_score",)) if hog_available() else {}
+    if hog_available():  # HOG ran on the 640x480 renders: a score per kept box, -1 padding
+        assert stored["hog_score"].shape == (2, 16) and ((stored["hog_score"] == -1) | (stored["hog_score"] >= 0)).all()
+        assert results["hog"].startswith("run on the sensor-resolution RGB")
+    else:
+        assert "not available" in results["hog"]
+    _, md = write_report(results, tmp_path)
+    assert "| hog |" in md.read_text() or not hog_available()

@@ -30,6 +30,11 @@ class HogParams:
         0.3, "SVM margin squashed to (0,1) below which boxes are dropped: lower finds more, more false "
              "alarms", lo=0.0, hi=1.0)
     nms_iou_threshold: float = param(0.5, "overlap above which the weaker box is suppressed", lo=0.0, hi=1.0)
+    # HOG's 64x128 window pads the person; OpenCV's peopledetect sample trims 15 % / 5 % before drawing.
+    # On the detector benchmark's test frames the trim lifts HOG's standing AP50 from 0.04 to 0.13.
+    box_trim_x: float = param(0.15, "fraction of the window's width trimmed from each side: tighter boxes "
+                                    "match the person, too much cuts off arms", lo=0.0, hi=0.45)
+    box_trim_y: float = param(0.05, "fraction of the window's height trimmed from top and bottom", lo=0.0, hi=0.45)
 
 
 class HogDetector:
@@ -53,7 +58,8 @@ class HogDetector:
         gray = cv2.cvtColor(image, cv2.COLOR_RGB2GRAY)
         rects, weights = self._hog.detectMultiScale(gray, winStride=(p.win_stride_px,) * 2, scale=p.scale_step)
         rects = np.asarray(rects, np.float32).reshape(-1, 4)
-        boxes = np.concatenate([rects[:, :2], rects[:, :2] + rects[:, 2:]], axis=1)
+        trim = rects[:, 2:] * np.array([p.box_trim_x, p.box_trim_y], np.float32)
+        boxes = np.concatenate([rects[:, :2] + trim, rects[:, :2] + rects[:, 2:] - trim], axis=1)
         score = 1.0 / (1.0 + np.exp(-np.asarray(weights, np.float32).reshape(-1)))  # SVM margin -> (0, 1)
         keep = nms(boxes, score, p.score_threshold, p.nms_iou_threshold)
         return Detections(boxes[keep], score[keep], Modality.RGB, Modality.RGB)

@@ -8,7 +8,8 @@ per person (N,P,...): ``gt_valid``, ``gt_box`` (grid px), ``gt_ir_box`` (IR px),
 ``gt_visible``, ``gt_ir_visible``, ``gt_occlusion``, ``gt_posture`` (index into meta's
 ``posture_names``), ``gt_distance_m``, ``gt_lidar_points``, ``gt_in_image``; on the splits in
 ``baseline_splits`` also the runtime's cheap detectors (``lidar_cluster_box``/``_score``,
-``ir_warm_box``/``_score`` in grid px, ``ir_warm_irpx_box``/``_score`` in IR px, score -1 = none).
+``ir_warm_box``/``_score`` in grid px, ``ir_warm_irpx_box``/``_score`` in IR px, and where the OpenCV
+has HOG ``hog_box``/``_score`` in grid px; score -1 = none).
 
 Frame ``i`` of a split draws everything from ``SeedSequence(entropy, spawn_key=(split_code, i))``
 with the test split on its own fixed entropy, so the held-out frames are the same whatever the
@@ -22,6 +23,7 @@ import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+import cv2
 import numpy as np
 import yaml
 from tqdm import tqdm
@@ -135,6 +137,7 @@ def write_detector_data(out_dir: str | Path, config: DetectorDataConfig = Detect
         "posture_groups": {k: list(v) for k, v in POSTURE_GROUPS.items()},
         "full_res_splits": list(config.full_res_splits),
         "baseline_splits": list(config.baseline_splits),
+        "opencv": cv2.__version__,  # HOG, a baseline, exists only in OpenCV 4.x
         "scene": _plain(asdict(config.scene)),
         "rig": calibration_dict(default_rig(config.beams, config.azimuth_steps)),
         "rig_note": "arm height and pitch vary per frame (SceneConfig.arm_*)",

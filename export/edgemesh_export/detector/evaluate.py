@@ -6,7 +6,7 @@ images with the runtime's own preprocessing; the runtime's NMS follows. Scored p
 group, day/night and distance band: AP50 over all peaks, recall and precision at the runtime's
 operating threshold. On the same frames: the LiDAR-cluster detector, the IR warm-region detector
 (boxes moved into RGB pixels at the LiDAR depth, and in IR pixels against IR truth), and HOG
-where the installed OpenCV has it.
+where the OpenCV that made the frames had it (run then on the sensor-resolution RGB).
 """
 
 from __future__ import annotations
@@ -75,6 +75,17 @@ def _stored(data: dict[str, np.ndarray], prefix: str) -> list[tuple[np.ndarray, 
     return [(b[s >= 0], s[s >= 0]) for b, s in zip(boxes, scores)]
 
 
+def _hog_note(data: dict[str, np.ndarray], meta: dict) -> str:
+    if "hog_box" in data:
+        return (f"run on the sensor-resolution RGB when the frames were made (OpenCV {meta.get('opencv', '?')}, "
+                "every box kept)")
+    import cv2
+
+    if not hog_available():
+        return f"not available: OpenCV {cv2.__version__} has no cv2.HOGDescriptor (removed in 5.x)"
+    return f"not in these frames: they were made with OpenCV {meta.get('opencv', '?')}, which has no HOG"
+
+
 def ir_truth(data: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """The frame truth with IR-camera boxes and visibility in place of the RGB ones."""
     return {**data, "gt_box": data["gt_ir_box"], "gt_valid": data["gt_ir_in_view"], "gt_visible": data["gt_ir_visible"],
@@ -102,9 +113,9 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
         baselines["ir_warm"] = table(_stored(data, "ir_warm"), data, meta, cfg, BASELINE_THRESHOLD)
         baselines["ir_warm_in_ir_pixels"] = table(_stored(data, "ir_warm_irpx"), ir_truth(data), meta, cfg,
                                                   BASELINE_THRESHOLD)
-    import cv2
-
-    hog = "run" if hog_available() else f"not available: OpenCV {cv2.__version__} has no cv2.HOGDescriptor (removed in 5.x)"
+    hog = _hog_note(data, meta)
+    if "hog_box" in data:
+        baselines["hog"] = table(_stored(data, "hog"), data, meta, cfg, BASELINE_THRESHOLD)
     goals = [{"group": g, "subset": s, "light": light, "goal_ap50": v,
               "ap50": learned.get(s, {}).get(g, {}).get(light, {}).get("ap50", float("nan")),
               } for g, s, light, v in GOALS]

@@ -8,7 +8,8 @@ scanned over the cameras' sector and projected by the runtime's code.
 
 Per person (up to ``max_people``, padded): grid box, IR box, visible fractions, occlusion,
 posture index, distance, LiDAR returns. On request the cheap runtime detectors run on the same
-sensor data (``baselines``): LiDAR clusters and IR warm regions, boxes stored in grid pixels.
+sensor data (``baselines``): LiDAR clusters and IR warm regions, and on full-resolution frames
+OpenCV's HOG people detector where the installed OpenCV has it; boxes stored in grid pixels.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import numpy as np
 
 from edgemesh.body.model import BodyModel
 from edgemesh.detect.camera import CameraView
+from edgemesh.detect.hog import HogDetector, HogParams, hog_available
 from edgemesh.detect.ir_warm import IrWarmDetector, ir_box_depths, ir_boxes_to_rgb
 from edgemesh.detect.learned_input import DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_on_grid, rgb_on_grid
 from edgemesh.detect.lidar_cluster import LidarClusterDetector
@@ -72,10 +74,13 @@ def _padded(boxes: np.ndarray, scores: np.ndarray, prefix: str) -> dict[str, np.
     return {f"{prefix}_box": b, f"{prefix}_score": s}
 
 
-def baseline_arrays(rig: Rig, points: np.ndarray, ir_image: np.ndarray, grid: InputGrid) -> dict[str, np.ndarray]:
+def baseline_arrays(rig: Rig, points: np.ndarray, ir_image: np.ndarray, grid: InputGrid,
+                    rgb_image: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """LiDAR-cluster boxes and IR warm-region boxes (moved into RGB pixels at LiDAR depth), in grid pixels.
 
     IR warm boxes are also kept in IR pixels (``ir_warm_irpx_*``), scored there against IR truth.
+    Given the sensor-resolution RGB image and an OpenCV with HOG, HOG's boxes too (``hog_*``, every
+    box: no score threshold), as the runtime's ``hog`` option would see the frame.
     """
     rgb_view = CameraView(Modality.RGB, rig.rgb.K, rig.rgb.width, rig.rgb.height, rig.T_lidar_to_cam)
     ir_view = CameraView(Modality.IR, rig.ir.K, rig.ir.width, rig.ir.height, rig.T_rgb_to_ir @ rig.T_lidar_to_cam)
@@ -86,6 +91,9 @@ def baseline_arrays(rig: Rig, points: np.ndarray, ir_image: np.ndarray, grid: In
     out = _padded(grid.boxes_to_grid(lidar.box_xyxy), lidar.score, "lidar_cluster")
     out |= _padded(grid.boxes_to_grid(ir_rgb.box_xyxy), ir_rgb.score, "ir_warm")
     out |= _padded(ir.box_xyxy, ir.score, "ir_warm_irpx")
+    if rgb_image is not None and hog_available():
+        hog = HogDetector(HogParams(score_threshold=0.0))(rgb_image)
+        out |= _padded(grid.boxes_to_grid(hog.box_xyxy), hog.score, "hog")
     return out
 
 
@@ -114,5 +122,5 @@ def render_detector_frame(model: BodyModel, scene: Scene, rig: Rig, rng: np.rand
     frame |= _person_arrays(scene, rig, {"rgb": rgb_view, "ir": ir_view}, {"rgb": rgb.object_id, "ir": ir.object_id},
                             scan, grid, full_res, max_people)
     if baselines:
-        frame |= baseline_arrays(rig, scan.points, ir.image, grid)
+        frame |= baseline_arrays(rig, scan.points, ir.image, grid, rgb.image if full_res else None)
     return frame
