@@ -29,6 +29,7 @@ PLOT = HERE / "stage_times.png"
 KEY_SUBSET = "rgb+lidar+ir"  # the mesh graph drawn beside the stages (the demo's usual one)
 sys.path.insert(0, str(HERE))
 
+from machines import read_records, write_record  # noqa: E402
 from report_tables import judge_targets, markdown_report  # noqa: E402
 
 
@@ -144,7 +145,9 @@ def main(argv: list[str] | None = None) -> int:
     plot(benchmarks, plot_path)
     info = before | {"loadavg_after": machine()["loadavg"], "date": data.get("datetime", "")}
     targets = judge_targets(benchmarks)
-    readme.write_text(markdown_report(info, outcome, benchmarks, targets, profile, plot_path.name))
+    record = write_record(info, targets)
+    readme.write_text(markdown_report(info, outcome, benchmarks, targets, profile, plot_path.name, read_records()))
+    print(f"wrote {record}")
     print(f"wrote {readme} and {plot_path}")
     for t in targets:
         print(f"  {t['name']}: {t['figure']} -> {t['verdict']}")

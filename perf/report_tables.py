@@ -5,6 +5,7 @@ from __future__ import annotations
 import statistics
 from typing import Any
 
+from machines import machines_table
 from perf_targets import TARGETS
 
 REGENERATE = "python perf/report.py"
@@ -98,7 +99,7 @@ def _ratio_rows(benchmarks: list[dict]) -> list[list[Any]]:
 
 
 def markdown_report(info: dict, outcome: dict, benchmarks: list[dict], targets: list[dict], profile: dict,
-                    plot_name: str) -> str:
+                    plot_name: str, machines: list[dict] | None = None) -> str:
     out = ["# edgemesh performance", "",
            f"Regenerate everything on this page (figures, plot, profile) with `{REGENERATE}`; CI runs the same "
            f"benchmarks in a short mode (`{SHORT_MODE}`, hmr2 left out as `slow`).", "",
@@ -117,6 +118,10 @@ def markdown_report(info: dict, outcome: dict, benchmarks: list[dict], targets: 
     out += ["", "## Issue 7 targets", ""]
     out += _table(["target", "goal", "measured", "verdict", "how"],
                   [[t["what"], t["target"], t["figure"], t["verdict"], t["how"]] for t in targets])
+    if machines:
+        out += ["", "## The same targets on every machine measured (perf/machines/*.json)", "",
+                "Machines of this kind differ by 2-7x per stage; each row is the latest full run on that CPU.", ""]
+        out += machines_table(machines, [t["name"] for t in targets])
     out += ["", "## Stages against the runtime config's budgets", "",
             "Asserted limit = budget x the noise margin (perf/perf_helpers.py `NOISE_MARGIN`) x the machine's speed "
             "factor for times (above); the verdict says `within budget` only for the unscaled budget. Where the config "
