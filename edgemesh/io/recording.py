@@ -17,11 +17,11 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-import yaml
 
 from edgemesh.errors import InputError
 from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
+from edgemesh.safe_yaml import safe_load
 
 LIDAR_FIELDS = 4  # x, y, z, intensity (STCrowd's layout)
 _FILES = {Modality.RGB: ("rgb", ".png"), Modality.LIDAR: ("lidar", ".bin"), Modality.IR: ("ir", ".png")}
@@ -71,7 +71,7 @@ class Recording:
             raise InputError(f"recording: expected a folder at {self.path}, found none")
         self.calibration = Calibration.load(self.path / "calibration.yaml")
         meta_path = self.path / "recording.yaml"
-        self.meta: dict = yaml.safe_load(meta_path.read_text(encoding="utf-8")) if meta_path.is_file() else {}
+        self.meta: dict = safe_load(meta_path.read_text(encoding="utf-8")) if meta_path.is_file() else {}
         self._stamps = self._read_stamps()
         self._gt: list[dict] | None = None
 

@@ -25,6 +25,7 @@ import yaml
 from edgemesh.detect.camera import CameraView, check_matrix
 from edgemesh.errors import InputError
 from edgemesh.modality import Modality
+from edgemesh.safe_yaml import safe_load
 
 CALIBRATION_FORMAT = "edgemesh-calibration"
 CALIBRATION_VERSION = 1
@@ -113,7 +114,7 @@ class Calibration:
         if not path.is_file():
             raise InputError(f"calibration {path}: expected a YAML file, none exists there")
         try:
-            data = yaml.safe_load(path.read_text(encoding="utf-8"))
+            data = safe_load(path.read_text(encoding="utf-8"))
         except yaml.YAMLError as exc:
             raise InputError(f"calibration {path}: not valid YAML: {exc}") from None
         return cls.from_dict(data, str(path))

@@ -30,6 +30,7 @@ from edgemesh.runtime.budget import BudgetParams
 from edgemesh.runtime.schema import from_mapping, param, to_mapping
 from edgemesh.runtime.stages.params import MeshParams
 from edgemesh.track.tracker import TrackerParams
+from edgemesh.safe_yaml import safe_load
 
 KNOWN_PROVIDERS = ("TensorrtExecutionProvider", "CUDAExecutionProvider", "CPUExecutionProvider")
 DETECTOR_KINDS = ("onnx", "lidar_cluster", "ir_warm", "hog", "caller")
@@ -186,7 +187,7 @@ def load_runtime_config(path_or_name: str | Path) -> RuntimeConfig:
                               f"({', '.join(sorted(profiles)) or 'none found'})")
         text = profiles[text_source].read_text(encoding="utf-8")
     try:
-        data = yaml.safe_load(text)
+        data = safe_load(text)
     except yaml.YAMLError as exc:
         raise ConfigError(f"{text_source}: not valid YAML: {exc}") from None
     return runtime_config_from_dict(data, text_source)

@@ -31,6 +31,7 @@ import yaml
 
 from edgemesh.errors import ManifestError
 from edgemesh.modality import Modality, parse_subset
+from edgemesh.safe_yaml import safe_load
 
 MANIFEST_FORMAT = "edgemesh-manifest/1"
 MANIFEST_FILE = "manifest.yaml"
@@ -178,7 +179,7 @@ def load_manifest(root: str | Path) -> Manifest:
     if not path.is_file():
         raise ManifestError(f"no {MANIFEST_FILE} in {root}: expected the output folder of `edgemesh export`")
     with open(path, encoding="utf-8") as fh:
-        raw = yaml.safe_load(fh)
+        raw = safe_load(fh)
     _require(raw, ("format", "graphs", "crop", "normalisation", "body_model", "opset"), str(path))
     if raw["format"] != MANIFEST_FORMAT:
         raise ManifestError(f"{path}: format expected {MANIFEST_FORMAT!r}, got {raw['format']!r}")
