@@ -83,9 +83,13 @@ def test_choices_and_cross_field_checks():
     _raises({"alertness": {"strong_deg": 5.0}}, "alertness", "strong_deg")
 
 
-@pytest.mark.skipif(hog_available(), reason="this OpenCV has HOGDescriptor, so 'hog' is a valid choice")
-def test_hog_refused_where_opencv_lacks_it():
+def test_hog_refused_where_opencv_lacks_it(monkeypatch):
+    import cv2
+
+    monkeypatch.delattr(cv2, "HOGDescriptor", raising=False)  # as in OpenCV 5.x
+    assert not hog_available()
     _raises({"detector": {"kind": "hog"}}, "detector", "HOGDescriptor")
+    _raises({"detector": {"fallbacks": ["hog"]}}, "detector", "fallbacks[0]", "HOGDescriptor")
 
 
 def test_bad_yaml_and_missing_file(tmp_path: Path):
