@@ -22,4 +22,11 @@ for _name in BLAS_THREAD_VARIABLES:
 
 
 def pytest_report_header() -> list[str]:
-    return [f"perf BLAS threads: {', '.join(f'{n}={os.environ[n]}' for n in BLAS_THREAD_VARIABLES)}"]
+    """Also measures the machine speed factor here, before any benchmark's sessions exist."""
+    from machine_speed import calibration_ms
+    from perf_helpers import machine_factor, perf_config
+
+    reference = perf_config().budget.stages.machine_calibration_ms
+    return [f"perf BLAS threads: {', '.join(f'{n}={os.environ[n]}' for n in BLAS_THREAD_VARIABLES)}",
+            f"perf machine speed: calibration {calibration_ms():.1f} ms against the profile's {reference} ms: "
+            f"time limits x{machine_factor():.2f}"]

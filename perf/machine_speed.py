@@ -1,7 +1,7 @@
 """How fast this machine is against the one a runtime profile's budgets were set on.
 
 Machines of the same "2-core" kind differ by 3-4x (measured: the frame loop on the demo took 15 ms
-on a 2-core Sapphire Rapids and 55 ms on a 2-core 2.0 GHz Skylake-class Xeon). A budget asserted
+on a 2-core Sapphire Rapids and 46-55 ms on a 2-core 2.0 GHz Skylake-class Xeon). A budget asserted
 as-is fails on the slow one without any regression, so every limit is scaled by the machine's
 speed factor: a fixed calibration workload (no project code, so a change to edgemesh cannot move
 it) timed in the same process as the benchmarks, over the profile's
