@@ -23,6 +23,7 @@ from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import load_manifest
 from edgemesh_export.detector.dataset import DetectorFrames, load_split
 from edgemesh_export.detector.evaluate import evaluate_export
+from edgemesh_export.detector.metrics import EvalConfig
 from edgemesh_export.detector.report import write_report
 from edgemesh_export.detector.network import SubsetGraph
 from edgemesh_export.detector.parity import feeds, torch_parity
@@ -149,3 +150,14 @@ def test_evaluation_scores_every_subset_and_the_baselines_hog_included_where_ope
         assert "not available" in results["hog"]
     _, md = write_report(results, tmp_path)
     assert "| hog |" in md.read_text() or not hog_available()
+
+
+def test_a_looser_match_iou_is_labelled_and_leaves_the_ap50_goals_unjudged(artifacts, tmp_path):
+    strict = evaluate_export(artifacts["onnx"], artifacts["data"], precision="fp32")
+    loose = evaluate_export(artifacts["onnx"], artifacts["data"], precision="fp32", cfg=EvalConfig(iou_threshold=0.3))
+    assert all(g["met"] is None for g in loose["goals"]) and all(isinstance(g["met"], bool) for g in strict["goals"])
+    everyone = [(r["learned"]["rgb"]["all"]["all"]["recall"]) for r in (strict, loose)]
+    assert everyone[1] >= everyone[0]  # more boxes count as hits, never fewer
+    _, md = write_report(loose, tmp_path)
+    text = md.read_text()
+    assert "Cells: AP30 (a hit overlaps its person by IoU >= 0.3)" in text and "not judged here" in text

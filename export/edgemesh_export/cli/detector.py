@@ -71,6 +71,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     ev.add_argument("--split", default="test")
     ev.add_argument("--precision", default="int8", choices=("fp32", "int8"))
     ev.add_argument("--out", type=Path, required=True, help="folder for metrics.json and metrics.md")
+    ev.add_argument("--match-iou", type=float, default=0.5,
+                    help="overlap a box needs to count as a hit (default 0.5: AP50, issue 9's goals); lower values "
+                         "show how much is lost on box precision alone")
     ev.set_defaults(func=run_eval)
 
     th = modes.add_parser("threshold", help="precision / recall / F1 per score threshold on the val split: "
@@ -125,9 +128,13 @@ def run_export(args: argparse.Namespace) -> int:
 
 def run_eval(args: argparse.Namespace) -> int:
     from edgemesh_export.detector.evaluate import evaluate_export
+    from edgemesh_export.detector.metrics import EvalConfig
     from edgemesh_export.detector.report import write_report
 
-    results = evaluate_export(args.model, args.data, args.split, args.precision)
+    if not 0.0 < args.match_iou <= 1.0:
+        raise SystemExit(f"--match-iou: expected a value in (0, 1], got {args.match_iou}")
+    results = evaluate_export(args.model, args.data, args.split, args.precision,
+                              cfg=EvalConfig(iou_threshold=args.match_iou))
     results["command"] = _command()
     json_path, md_path = write_report(results, args.out)
     print(f"detector metrics: {json_path} {md_path}")

@@ -30,9 +30,12 @@ def _rows(results: dict, group: str) -> list[str]:
 
 def markdown(results: dict) -> str:
     r = results
+    iou = r["eval_config"]["iou_threshold"]
+    ap = f"AP{round(iou * 100)}"  # the cells' "ap50" key holds the AP at the run's match IoU
     out = [f"# Learned person detector: held-out metrics ({r['precision'].upper()})", "",
            f"{r['frames']} {r['split']} frames ({r['night_frames']} at night), rendered at sensor resolution and "
-           "preprocessed by the runtime's code. Cells: AP50 / recall at the operating threshold (people counted).",
+           f"preprocessed by the runtime's code. Cells: {ap} (a hit overlaps its person by IoU >= {iou:g}) / recall "
+           "at the operating threshold (people counted).",
            f"Operating threshold {r['operating_threshold']} (LearnedDetectorParams.score_threshold), NMS IoU "
            f"{r['nms_iou_threshold']}; the cheap detectors keep every box (threshold {r['baseline_threshold']}).",
            f"People counted: {r['eval_config']}; everyone else in the frame is an ignore region.",
@@ -42,8 +45,11 @@ def markdown(results: dict) -> str:
     bands = [k for k in next(iter(r["learned"].values())) if k.startswith("distance:")] if r["learned"] else []
     for b in bands:
         out += ["", f"## {b}", "", *_rows(r, b)]
-    out += ["", "## Goals (issue 9)", "", "| group | subset | light | AP50 | goal | met |", "|---|---|---|---|---|---|"]
-    out += [f"| {g['group']} | {g['subset']} | {g['light']} | {_f(g['ap50'])} | {g['goal_ap50']} | {g['met']} |"
+    out += ["", "## Goals (issue 9)", ""]
+    if iou != 0.5:
+        out += [f"The goals are AP50s; this run matches at IoU {iou:g}, so they are not judged here.", ""]
+    out += [f"| group | subset | light | {ap} | goal (AP50) | met |", "|---|---|---|---|---|---|"]
+    out += [f"| {g['group']} | {g['subset']} | {g['light']} | {_f(g['ap50'])} | {g['goal_ap50']} | {'-' if g['met'] is None else g['met']} |"
             for g in r["goals"]]
     out += ["", "## Latency at export (ms, batch 1, 2 threads, shared CPU: median / min)", "",
             "| graph | median | min |", "|---|---|---|"]
