@@ -13,7 +13,7 @@ import pytest
 from detector_fixtures import DEFAULT_MODEL_DIR, placed_frame, rig_of
 from edgemesh.body import load_body_model
 from edgemesh.detect.hog import HogDetector, hog_available
-from edgemesh.detect.learned import LearnedDetector
+from edgemesh.detect.learned import LearnedDetector, LearnedDetectorParams
 from edgemesh.detect.types import iou_matrix
 
 pytestmark = pytest.mark.skipif(not (DEFAULT_MODEL_DIR / "manifest.yaml").is_file(),
@@ -56,3 +56,17 @@ def test_nobody_gives_no_box_above_the_threshold(model, night, precision):
     out = det(rgb=frame.rgb.image, points=frame.lidar.points, ir=frame.ir.image)
     assert len(out) == 0, (out.box_xyxy, out.score)
     assert len(det(rgb=frame.rgb.image)) == 0
+
+
+@pytest.mark.parametrize("precision", ["fp32", "int8"])
+def test_box_voting_refines_the_lying_persons_box_and_keeps_it(model, precision):
+    frame, rig = placed_frame(model, [("lying_supine", 7.0, 0.4, 0.3)], night=True, seed=5)
+    truth = np.array([frame.people[0]["rgb"]["box_xyxy"]])
+    inputs = {"rgb": frame.rgb.image, "points": frame.lidar.points}
+    plain = _detector(rig, precision)(**inputs)
+    voting = LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig), LearnedDetectorParams(box_vote_radius=1),
+                                           precision=precision)(**inputs)
+    assert len(voting) == len(plain) >= 1
+    np.testing.assert_allclose(voting.score, plain.score, atol=1e-5)  # voting moves boxes, not scores
+    assert not np.allclose(voting.box_xyxy, plain.box_xyxy)
+    assert iou_matrix(voting.box_xyxy, truth).max() >= MATCH_IOU

@@ -15,6 +15,7 @@ import torch
 
 from detector_fixtures import TINY_NET, placed_frame, rig_of, tiny_data, tiny_export, tiny_train_config
 from edgemesh.body import load_body_model
+from edgemesh.detect.box_vote import vote_boxes
 from edgemesh.detect.hog import hog_available
 from edgemesh.detect.learned import LearnedDetector, LearnedDetectorParams
 from edgemesh.errors import InputError, ManifestError
@@ -51,7 +52,7 @@ def test_checkpoint_loads_weights_only_and_manifest_lists_every_graph(artifacts)
     assert names == ["detector-rgb+lidar+ir-fp32", "detector-rgb+lidar+ir-int8", "detector-rgb-fp32", "detector-rgb-int8"]
     assert manifest.raw["weights"]["file"] == "weights.bin"
     for g in manifest.graphs:
-        assert g.task == "detector" and g.outputs == ("boxes", "scores")
+        assert g.task == "detector" and g.outputs == ("boxes", "scores", "head_maps")
         if g.precision == "fp32":
             assert g.extra["parity"]["peaks_compared"] > 0
         else:
@@ -66,9 +67,10 @@ def test_onnx_boxes_equal_pytorch(artifacts, subset):
     graph = SubsetGraph(model, subset).eval()
     for feed in feeds(check, subset, 2, random=2, seed=3):
         with torch.no_grad():
-            tb, ts = (t.numpy()[0] for t in graph(*(torch.from_numpy(feed[m]) for m in subset)))
+            tb, ts, traw = (t.numpy()[0] for t in graph(*(torch.from_numpy(feed[m]) for m in subset)))
         out = pool.run("+".join(subset), "fp32", feed)
         ob, os_ = out["boxes"][0], out["scores"][0]
+        np.testing.assert_allclose(out["head_maps"][0], traw, atol=1e-4)  # the raw maps box voting reads
         # The top half of the 16 peaks: at the 16th place a barely trained heatmap has near-ties (2e-6
         # apart) that float rounding may resolve either way, swapping which peak makes the cut.
         assert ob.shape == tb.shape == (16, 4) and np.allclose(np.sort(os_)[-8:], np.sort(ts)[-8:], atol=1e-6)
@@ -158,6 +160,22 @@ def test_a_looser_match_iou_is_labelled_and_leaves_the_ap50_goals_unjudged(artif
     assert all(g["met"] is None for g in loose["goals"]) and all(isinstance(g["met"], bool) for g in strict["goals"])
     everyone = [(r["learned"]["rgb"]["all"]["all"]["recall"]) for r in (strict, loose)]
     assert everyone[1] >= everyone[0]  # more boxes count as hits, never fewer
+    voted = evaluate_export(artifacts["onnx"], artifacts["data"], precision="fp32",
+                            params=LearnedDetectorParams(box_vote_radius=1))
+    assert voted["box_vote_radius"] == 1 and strict["box_vote_radius"] == 0
     _, md = write_report(loose, tmp_path)
     text = md.read_text()
     assert "Cells: AP30 (a hit overlaps its person by IoU >= 0.3)" in text and "not judged here" in text
+
+
+def test_box_voting_of_the_graph_maps_is_the_graphs_decode_at_radius_0(artifacts):
+    pool = GraphPool(artifacts["onnx"], task="detector")
+    model, _ = load_detector(artifacts["ckpt"])
+    check = DetectorFrames(artifacts["data"], "test", model.cfg.output_stride, augment=False)
+    for feed in feeds(check, ("rgb",), 2, random=0, seed=1):
+        out = pool.run("rgb", "fp32", feed)
+        boxes, scores = vote_boxes(out["head_maps"], model.cfg.output_stride, model.cfg.max_log_size,
+                                   out["boxes"].shape[1], radius=0)
+        assert np.allclose(np.sort(scores)[-8:], np.sort(out["scores"][0])[-8:], atol=1e-6)
+        top = np.argsort(-out["scores"][0])[:4]  # clear peaks: the same cells, the same boxes
+        np.testing.assert_allclose(boxes[:4], out["boxes"][0][top], atol=1e-3)

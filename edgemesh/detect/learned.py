@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from edgemesh.detect.box_vote import vote_boxes
 from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_on_grid,
                                            network_inputs, rgb_on_grid)
 from edgemesh.detect.types import Detections, nms
@@ -35,6 +36,8 @@ from edgemesh.vision.normalise import Normalisation
 TASK = "detector"
 DETECTOR_METADATA_KEY = "edgemesh.detector"
 BOXES, SCORES = "boxes", "scores"
+HEAD_MAPS = "head_maps"  # the raw head maps (1, 5, h, w): graphs exported since session 6 give them (box voting)
+DEFAULT_MAX_LOG_SIZE = 5.0  # the network's clamp of the log box size, for blocks that predate the field
 
 
 @dataclass(frozen=True)
@@ -47,6 +50,15 @@ class LearnedDetectorParams:
         0.5, "a box overlapping a better one by more is suppressed: higher keeps people lying side by side, "
              "and duplicates", lo=0.0, hi=1.0)
     max_detections: int = param(20, "most boxes kept per frame, best first: bounds work downstream", lo=1)
+    box_vote_radius: int = param(
+        0, "each peak's box is the heat-weighted mean of the boxes of the cells within this many cells "
+           "(0: the peak cell's box alone; needs a graph with head_maps): 1 raised AP50 by 2-6 points on the "
+           "held-out frames, but flips the demo walker's label (the mesh model's leg motion follows the crop)",
+        lo=0, hi=4)
+    box_vote_min_rel: float = param(
+        0.3, "cells with less heat than this fraction of the peak's do not vote: lower averages in more "
+             "of a neighbour's box", lo=0.0, hi=1.0)
+    box_vote_power: float = param(2.0, "votes weigh heat to this power: higher trusts the peak more", lo=0.0)
 
 
 @dataclass(frozen=True)
@@ -125,6 +137,15 @@ class LearnedDetector:
         if boxes.ndim != 3 or boxes.shape[0] != 1 or boxes.shape[2] != 4 or scores.shape != boxes.shape[:2]:
             raise ManifestError(f"detector graph {loaded.entry.name}: expected boxes (1, K, 4) and scores (1, K), "
                                 f"got {boxes.shape} and {scores.shape}")
+        p = self.params
+        if p.box_vote_radius > 0 and HEAD_MAPS in out:
+            maps = np.asarray(out[HEAD_MAPS], np.float32)
+            if maps.ndim != 4 or maps.shape[:2] != (1, 5):
+                raise ManifestError(f"detector graph {loaded.entry.name}: expected {HEAD_MAPS} (1, 5, h, w), "
+                                    f"got {maps.shape}")
+            return vote_boxes(maps, int(self._block["output_stride"]),
+                              float(self._block.get("max_log_size", DEFAULT_MAX_LOG_SIZE)), boxes.shape[1],
+                              p.box_vote_radius, p.box_vote_min_rel, p.box_vote_power)
         return boxes[0], scores[0]
 
     def _check_block(self, loaded) -> None:

@@ -37,6 +37,9 @@ detector:
   outputs:
     boxes: (1, K, 4) x1 y1 x2 y2 grid px
     scores: (1, K) sigmoid peak, best first
+    head_maps: '(1, 5, h, w) raw head: heatmap logit, log w and log h in cells, centre
+      offset x, y in cells (for box voting, edgemesh.detect.box_vote)'
+  max_log_size: 5.0
 model:
   config:
     input_hw:
@@ -97,7 +100,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: e9a091b48a41ba63d7df7a588fa25ea1d322572003bfd0e7f9ba1f86de0af151
+  - head_maps
+  sha256: af5aa7e958a1e56d8502dd49a8deebee949d4b67cd7f70d919d1d56e20b96541
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
@@ -126,7 +130,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 0ed08ca7d041e9c21abc6db8d89d1ec6bea3b5e4095dc450ee0b2cb87edf9ec3
+  - head_maps
+  sha256: d12da83bf327a3db5bdf950a7a3e2c98caf47d2c2e4f0e1456b37b4fe3734a75
   parity:
     vs: fp32
     threshold: 0.3
@@ -168,7 +173,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 4b672ed498c5ed9fead099fcefd0b670b22fc74af8f2183e3836ccf1c059e9b1
+  - head_maps
+  sha256: 7c4536620be2195522f728f0ead4143a006a5e0d903346ab24ae319a67dddc6d
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
@@ -197,7 +203,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: f14a8db4a3b17cf0d90d57b6c9c78ae74ea594b0ac92f26ee1556e6dea0cb8b5
+  - head_maps
+  sha256: bb47932adfaed74b1885fa1766cdb32d3019dfc9e9452b270b358ae6cac50d86
   parity:
     vs: fp32
     threshold: 0.3
@@ -239,7 +246,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 126c6af2c27d12e7d81819f9144068844ba61a293cf5deaa40f16da93d7b99cc
+  - head_maps
+  sha256: e666753178e8eb34824bf727cdd1b9a57cd2deabc0b8834862d215209cea4416
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
@@ -268,7 +276,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 7c87a9da595dce46135c5e490e9d64dea0eb7bb551bbd8b891378ac9da50ad87
+  - head_maps
+  sha256: f14c8a2e8a4a93475d0871f361119da2166062ccfb716740a1bf808b829b2dcf
   parity:
     vs: fp32
     threshold: 0.3
@@ -317,7 +326,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 1d920a497331be9a7939b88379b90d94323350092892ae81002b5b3750aa1ba7
+  - head_maps
+  sha256: 7c2a9cb432f2c9d112edb15068e247e303fc0907d68dbf6df4eeed9c54853f2b
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
@@ -353,7 +363,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 642a8ee7a9e58117764a0a6447c82b5afc6dbb98389d178439ee13c9f6cb729b
+  - head_maps
+  sha256: c506a0fdd3a5622103e97fe9ec4fed0d7a0c0872252921dbca614885085c5882
   parity:
     vs: fp32
     threshold: 0.3
@@ -402,7 +413,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 75e5aaef1b409ff3768f35e712eedb7d069bde73d8dfb05c0e4a8df98e993472
+  - head_maps
+  sha256: 4e86bb7aa82e1afa9d04d9164af7aaab121738ec8de850b453a2e174b86c9516
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
@@ -438,7 +450,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 6275ee44c2bc21d0ff9a41fe8a8fc3dc817c88e6cb8d16116852ba2ceca9427c
+  - head_maps
+  sha256: eefa06b3ed0ade234c1b83a828bbadc2fb4ab06fccc801891f811a23ffc1741d
   parity:
     vs: fp32
     threshold: 0.3
@@ -487,7 +500,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 691ee32a133e0135b0646d435089655409dab4a76de084dad7eebfd4878ea17f
+  - head_maps
+  sha256: b4fa092a32f9de47a98f5cdf14d32f4b6e93017c6769dad16e82d37abfbc25c5
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
@@ -523,7 +537,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: 36e6e26aa3db929f51e7c90eef2c33c361aada4a5151559a0e9a8cd41cdd2c10
+  - head_maps
+  sha256: 0c48a81c02c944ed8d4cbee43d1def9d9b7bf156c3c7096d09ecc923843a319e
   parity:
     vs: fp32
     threshold: 0.3
@@ -579,7 +594,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: a2d8e8012595e99a84d5ece823572a706140677d8cadbabdc03a594ba741cf14
+  - head_maps
+  sha256: d22de4f6e45e90592bcd3cebe2c68e23e5b15d183cbeaf4ce479fafa4b778c4c
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
@@ -622,7 +638,8 @@ graphs:
   outputs:
   - boxes
   - scores
-  sha256: f42ae84f2ce4f1e36855dc6769f13e34ea2df2b71f8469c39801df0e17bc47b4
+  - head_maps
+  sha256: 37b87feceb1922db16b90abc1fb8770e0f0fa454428539bc6f4f3b1a59e052b7
   parity:
     vs: fp32
     threshold: 0.3
@@ -648,3 +665,6 @@ graphs:
     batch_1_min: 9.529
     threads: 2
     cpu: Intel(R) Xeon(R) Processor
+upgrades:
+- head_maps output added by edgemesh_export.detector.add_head_maps (weights and decode
+  unchanged)

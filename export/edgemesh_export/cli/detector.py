@@ -12,6 +12,7 @@ torch and the world's heavy modules are imported inside the run functions.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import shlex
 import sys
 from pathlib import Path
@@ -74,6 +75,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     ev.add_argument("--match-iou", type=float, default=0.5,
                     help="overlap a box needs to count as a hit (default 0.5: AP50, issue 9's goals); lower values "
                          "show how much is lost on box precision alone")
+    ev.add_argument("--box-vote-radius", type=int, default=None,
+                    help="box voting window (detector.learned.box_vote_radius; default: the runtime's, 0)")
     ev.set_defaults(func=run_eval)
 
     th = modes.add_parser("threshold", help="precision / recall / F1 per score threshold on the val split: "
@@ -127,13 +130,19 @@ def run_export(args: argparse.Namespace) -> int:
 
 
 def run_eval(args: argparse.Namespace) -> int:
+    from edgemesh.detect.learned import LearnedDetectorParams
     from edgemesh_export.detector.evaluate import evaluate_export
     from edgemesh_export.detector.metrics import EvalConfig
     from edgemesh_export.detector.report import write_report
 
     if not 0.0 < args.match_iou <= 1.0:
         raise SystemExit(f"--match-iou: expected a value in (0, 1], got {args.match_iou}")
-    results = evaluate_export(args.model, args.data, args.split, args.precision,
+    params = LearnedDetectorParams()
+    if args.box_vote_radius is not None:
+        if args.box_vote_radius < 0:
+            raise SystemExit(f"--box-vote-radius: expected 0 or more cells, got {args.box_vote_radius}")
+        params = dataclasses.replace(params, box_vote_radius=args.box_vote_radius)
+    results = evaluate_export(args.model, args.data, args.split, args.precision, params=params,
                               cfg=EvalConfig(iou_threshold=args.match_iou))
     results["command"] = _command()
     json_path, md_path = write_report(results, args.out)

@@ -17,7 +17,9 @@ from typing import Any
 import numpy as np
 
 from edgemesh.detect.hog import hog_available
-from edgemesh.detect.learned import SCORES, BOXES, TASK, LearnedDetectorParams, detector_spec
+from edgemesh.detect.box_vote import vote_boxes
+from edgemesh.detect.learned import (BOXES, DEFAULT_MAX_LOG_SIZE, HEAD_MAPS, SCORES, TASK,
+                                    LearnedDetectorParams, detector_spec)
 from edgemesh.detect.learned_input import DetectorInputSpec, network_inputs
 from edgemesh.detect.types import nms
 from edgemesh.modality import all_subsets, subset_name
@@ -56,8 +58,11 @@ def table(preds, gt, meta, cfg: EvalConfig, threshold: float) -> dict[str, dict[
 
 
 def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str, np.ndarray], spec: DetectorInputSpec,
-                        norm: Normalisation, nms_iou: float) -> list[tuple[np.ndarray, np.ndarray]]:
+                        norm: Normalisation, params: LearnedDetectorParams) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Every frame's boxes and scores after the runtime's NMS (box voting too where ``params`` asks)."""
     names = tuple(m.value for m in subset)
+    block = pool.manifest.raw[TASK]
+    stride, max_log_size = int(block["output_stride"]), float(block.get("max_log_size", DEFAULT_MAX_LOG_SIZE))
     preds = []
     for i in range(len(data["rgb"])):
         grids = network_inputs(data["rgb"][i] if "rgb" in names else None,
@@ -65,7 +70,10 @@ def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str,
                                data["ir"][i] if "ir" in names else None, spec, norm)
         out = pool.run(subset, precision, grids)
         b, s = out[BOXES][0], out[SCORES][0]
-        keep = nms(b, s, 0.0, nms_iou)
+        if params.box_vote_radius > 0:  # as the runtime's LearnedDetector.inference
+            b, s = vote_boxes(out[HEAD_MAPS], stride, max_log_size, b.shape[0], params.box_vote_radius,
+                              params.box_vote_min_rel, params.box_vote_power)
+        keep = nms(b, s, 0.0, params.nms_iou_threshold)
         preds.append((b[keep], s[keep]))
     return preds
 
@@ -105,7 +113,7 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
     learned = {}
     for subset in all_subsets():
         if subset in manifest.subsets(TASK, precision):
-            preds = learned_predictions(pool, subset, precision, data, spec, norm, params.nms_iou_threshold)
+            preds = learned_predictions(pool, subset, precision, data, spec, norm, params)
             learned[subset_name(subset)] = table(preds, data, meta, cfg, params.score_threshold)
     baselines: dict[str, Any] = {}
     if "lidar_cluster_box" in data:
@@ -127,6 +135,7 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
         "data_command": meta.get("command", ""), "train_command": manifest.raw.get("model", {}).get("train_command", ""),
         "export_command": manifest.raw.get("created_by", {}).get("command", ""),
         "operating_threshold": params.score_threshold, "nms_iou_threshold": params.nms_iou_threshold,
+        "box_vote_radius": params.box_vote_radius,
         "baseline_threshold": BASELINE_THRESHOLD, "eval_config": cfg.__dict__.copy(),
         "learned": learned, "baselines": baselines, "hog": hog, "goals": goals,
         "latency_ms": {g.name: g.extra.get("latency_ms", {}) for g in manifest.graphs},

@@ -27,7 +27,7 @@ import onnxruntime
 import torch
 from tqdm import tqdm
 
-from edgemesh.detect.learned import BOXES, DETECTOR_METADATA_KEY, SCORES, TASK
+from edgemesh.detect.learned import BOXES, DETECTOR_METADATA_KEY, HEAD_MAPS, SCORES, TASK
 from edgemesh.modality import all_subsets, parse_subset, subset_name
 from edgemesh.runtime.manifest import (MANIFEST_FORMAT, METADATA_KEY, GraphEntry, TensorSpec, embedded_metadata,
                                        sha256_file, write_manifest)
@@ -71,12 +71,18 @@ def _subsets(text: str) -> list[tuple[str, ...]]:
     return [tuple(m.value for m in s) for s in subsets]
 
 
+GRAPH_OUTPUTS = (BOXES, SCORES, HEAD_MAPS)
+OUTPUT_DOCS = {BOXES: "(1, K, 4) x1 y1 x2 y2 grid px", SCORES: "(1, K) sigmoid peak, best first",
+               HEAD_MAPS: "(1, 5, h, w) raw head: heatmap logit, log w and log h in cells, centre offset x, y in cells "
+                          "(for box voting, edgemesh.detect.box_vote)"}
+
+
 def _entry(subset: tuple[str, ...], precision: str, hw: tuple[int, int]) -> GraphEntry:
     name = subset_name(parse_subset("+".join(subset)))
     return GraphEntry(name=f"{TASK}-{name}-{precision}", task=TASK, subset=parse_subset(name), precision=precision,
                       file=f"{TASK}_{name}_{precision}.onnx", sha256="",
                       inputs=tuple(TensorSpec(m, (1, DETECTOR_CHANNELS[m], *hw), "float32") for m in subset),
-                      outputs=(BOXES, SCORES))
+                      outputs=GRAPH_OUTPUTS)
 
 
 def export_fp32_graph(model: CenterNetDetector, subset: tuple[str, ...], path: Path) -> Path:
@@ -87,7 +93,7 @@ def export_fp32_graph(model: CenterNetDetector, subset: tuple[str, ...], path: P
         warnings.filterwarnings("ignore", category=torch.jit.TracerWarning)
         with torch.no_grad():
             torch.onnx.export(SubsetGraph(model, subset).eval(), example, str(path), input_names=list(subset),
-                              output_names=[BOXES, SCORES], opset_version=OPSET, dynamo=False, do_constant_folding=True)
+                              output_names=list(GRAPH_OUTPUTS), opset_version=OPSET, dynamo=False, do_constant_folding=True)
     return path
 
 
@@ -125,7 +131,7 @@ def pack_shared_weights(folder: Path, entries: list[GraphEntry], facts: dict[str
 def detector_block(model: CenterNetDetector, ckpt: dict[str, Any]) -> dict[str, Any]:
     """The manifest's ``detector`` block: what the runtime needs besides the graphs."""
     return {"input_spec": ckpt["input_spec"], "output_stride": model.cfg.output_stride, "top_k": model.cfg.top_k,
-            "outputs": {BOXES: "(1, K, 4) x1 y1 x2 y2 grid px", SCORES: "(1, K) sigmoid peak, best first"}}
+            "max_log_size": model.cfg.max_log_size, "outputs": OUTPUT_DOCS}
 
 
 def build_detector_graphs(model: CenterNetDetector, ckpt: dict[str, Any], out_dir: Path, facts: dict[str, Any],

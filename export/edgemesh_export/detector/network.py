@@ -93,7 +93,10 @@ class CenterNetDetector(nn.Module):
     def forward(self, inputs: dict[str, torch.Tensor], presence: torch.Tensor,
                 names: tuple[str, ...] = MODALITY_NAMES) -> dict[str, torch.Tensor]:
         """``inputs`` by modality name (those in ``names``), ``presence`` (B, len(names)) -> raw head maps."""
-        out = self.head(self.features(inputs, presence, names))
+        return self.split_head(self.head(self.features(inputs, presence, names)))
+
+    def split_head(self, out: torch.Tensor) -> dict[str, torch.Tensor]:
+        """The raw head (B, 5, h, w) as heatmap logits, clamped log size and offset."""
         size = out[:, 1:3].clamp(-self.cfg.max_log_size, self.cfg.max_log_size)
         return {"heatmap": out[:, 0:1], "size": size, "offset": out[:, 3:5]}
 
@@ -129,12 +132,14 @@ class SubsetGraph(nn.Module):
         super().__init__()
         self.model, self.subset = model, tuple(subset)
 
-    def forward(self, *tensors: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    def forward(self, *tensors: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """-> boxes (B, K, 4), scores (B, K), and the raw head maps (B, 5, h, w) for box voting."""
         inputs = dict(zip(self.subset, tensors))
         weights = torch.ones(tensors[0].shape[0], len(self.subset), dtype=tensors[0].dtype, device=tensors[0].device)
-        out = self.model(inputs, weights, self.subset)
+        raw = self.model.head(self.model.features(inputs, weights, self.subset))
+        out = self.model.split_head(raw)
         cfg = self.model.cfg
-        return decode(out["heatmap"], out["size"], out["offset"], cfg.output_stride, cfg.top_k)
+        return (*decode(out["heatmap"], out["size"], out["offset"], cfg.output_stride, cfg.top_k), raw)
 
 
 def count_parameters(model: nn.Module) -> int:

@@ -48,7 +48,7 @@ def threshold_sweep(model_dir: str | Path, data_dir: str | Path, split: str = "v
     data = load_split(data_dir, split)
     pool = GraphPool(manifest, intra_op_threads=2, task=TASK)
     preds = learned_predictions(pool, SUBSET, precision, data, detector_spec(manifest),
-                                Normalisation.from_dict(manifest.normalisation), params.nms_iou_threshold)
+                                Normalisation.from_dict(manifest.normalisation), params)
     rows = sweep(preds, data)
     best = max(rows, key=lambda r: r["f1"])
     return {"split": split, "frames": int(len(preds)), "precision": precision, "rows": rows, "best": best,

@@ -37,7 +37,8 @@ def markdown(results: dict) -> str:
            f"preprocessed by the runtime's code. Cells: {ap} (a hit overlaps its person by IoU >= {iou:g}) / recall "
            "at the operating threshold (people counted).",
            f"Operating threshold {r['operating_threshold']} (LearnedDetectorParams.score_threshold), NMS IoU "
-           f"{r['nms_iou_threshold']}; the cheap detectors keep every box (threshold {r['baseline_threshold']}).",
+           f"{r['nms_iou_threshold']}, box voting radius {r.get('box_vote_radius', 0)} cells; the cheap detectors keep "
+           f"every box (threshold {r['baseline_threshold']}).",
            f"People counted: {r['eval_config']}; everyone else in the frame is an ignore region.",
            f"HOG: {r['hog']}.", "", "## Everyone", "", *_rows(r, "all")]
     for g in POSTURE_GROUPS:
