@@ -4,6 +4,7 @@ seconds, its ONNX export (FP32 + INT8, shared weights), the runtime wrapper and 
 from __future__ import annotations
 
 import dataclasses
+import json
 
 import shutil
 import subprocess
@@ -179,3 +180,49 @@ def test_box_voting_of_the_graph_maps_is_the_graphs_decode_at_radius_0(artifacts
         assert np.allclose(np.sort(scores)[-8:], np.sort(out["scores"][0])[-8:], atol=1e-6)
         top = np.argsort(-out["scores"][0])[:4]  # clear peaks: the same cells, the same boxes
         np.testing.assert_allclose(boxes[:4], out["boxes"][0][top], atol=1e-3)
+
+
+def _as_before_head_maps(folder):
+    """Rewrite an export as graphs exported before session 6 were: no head_maps output."""
+    import onnx
+
+    from edgemesh.detect.learned import DETECTOR_METADATA_KEY
+    from edgemesh.runtime.manifest import METADATA_KEY, sha256_file, write_manifest
+    from edgemesh_export.exporter.onnx_meta import set_metadata_prop
+
+    raw = load_manifest(folder).raw
+    raw["detector"]["outputs"].pop("head_maps")
+    raw["detector"].pop("max_log_size")
+    for g in raw["graphs"]:
+        model = onnx.load(str(folder / g["file"]), load_external_data=False)
+        inner = "/model/head/head.5/Conv_output_0"
+        for node in model.graph.node:
+            node.input[:] = [inner if x == "head_maps" else x for x in node.input]
+            node.output[:] = [inner if x == "head_maps" else x for x in node.output]
+        kept = [o for o in model.graph.output if o.name != "head_maps"]
+        del model.graph.output[:]
+        model.graph.output.extend(kept)
+        meta = json.loads(next(p.value for p in model.metadata_props if p.key == METADATA_KEY))
+        set_metadata_prop(model, METADATA_KEY, meta | {"outputs": ["boxes", "scores"]})
+        set_metadata_prop(model, DETECTOR_METADATA_KEY, raw["detector"])
+        onnx.save(model, str(folder / g["file"]))
+        g["outputs"], g["sha256"] = ["boxes", "scores"], sha256_file(folder / g["file"])
+    write_manifest(folder, raw)
+
+
+def test_an_old_export_is_upgraded_to_output_head_maps_with_its_decode_unchanged(artifacts, tmp_path):
+    from edgemesh_export.detector.add_head_maps import upgrade
+
+    old = tmp_path / "old"
+    shutil.copytree(artifacts["onnx"], old)
+    _as_before_head_maps(old)
+    feed = feeds(DetectorFrames(artifacts["data"], "test", 4, augment=False), ("rgb",), 1)[0]
+    before = GraphPool(old, task="detector").run("rgb", "fp32", feed)
+    assert "head_maps" not in before
+    assert len(upgrade(old)) == len(load_manifest(artifacts["onnx"]).graphs)
+    after = GraphPool(old, task="detector").run("rgb", "fp32", feed)  # hashes and metadata verified
+    reference = GraphPool(artifacts["onnx"], task="detector").run("rgb", "fp32", feed)
+    for key in ("boxes", "scores"):
+        np.testing.assert_array_equal(after[key], before[key])
+    np.testing.assert_allclose(after["head_maps"], reference["head_maps"], atol=1e-6)
+    assert load_manifest(old).raw["upgrades"] and upgrade(old) == []  # recorded; a second run has nothing to do

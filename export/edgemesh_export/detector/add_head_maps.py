@@ -33,14 +33,16 @@ from edgemesh_export.exporter.onnx_meta import set_metadata_prop
 
 from .export import OUTPUT_DOCS
 
-READOUT_CONV = "/model/head/head.5/Conv"
+# The head's read-out convolution: named so in the graphs exported before session 6 (and in newer
+# exports, where SubsetGraph calls the head itself, "/head/head.5/Conv")
+READOUT_CONVS = ("/model/head/head.5/Conv", "/head/head.5/Conv")
 UPGRADE_NOTE = "head_maps output added by edgemesh_export.detector.add_head_maps (weights and decode unchanged)"
 
 
 def _add_output(model: onnx.ModelProto, hw: tuple[int, int]) -> None:
-    conv = [n for n in model.graph.node if n.name == READOUT_CONV]
+    conv = [n for n in model.graph.node if n.name in READOUT_CONVS]
     if len(conv) != 1:
-        raise ValueError(f"expected one node named {READOUT_CONV}, found {len(conv)}")
+        raise ValueError(f"expected one node named one of {READOUT_CONVS}, found {len(conv)}")
     model.graph.node.append(helper.make_node("Identity", [conv[0].output[0]], [HEAD_MAPS], name="/head_maps"))
     model.graph.output.append(helper.make_tensor_value_info(HEAD_MAPS, TensorProto.FLOAT, [1, 5, *hw]))
 
