@@ -61,6 +61,13 @@ class LearnedDetectorParams:
     box_vote_power: float = param(2.0, "votes weigh heat to this power: higher trusts the peak more", lo=0.0)
 
 
+def voted_peaks(head_maps: np.ndarray, block: dict[str, Any], top_k: int,
+                params: LearnedDetectorParams) -> tuple[np.ndarray, np.ndarray]:
+    """The top-k peaks of a graph's ``head_maps`` with voted boxes (grid px), by the manifest's detector block."""
+    return vote_boxes(head_maps, int(block["output_stride"]), float(block.get("max_log_size", DEFAULT_MAX_LOG_SIZE)),
+                      top_k, params.box_vote_radius, params.box_vote_min_rel, params.box_vote_power)
+
+
 @dataclass(frozen=True)
 class DetectorRig:
     """The calibration the detector needs. K (3,3), hw (H, W), T (4,4)."""
@@ -137,15 +144,12 @@ class LearnedDetector:
         if boxes.ndim != 3 or boxes.shape[0] != 1 or boxes.shape[2] != 4 or scores.shape != boxes.shape[:2]:
             raise ManifestError(f"detector graph {loaded.entry.name}: expected boxes (1, K, 4) and scores (1, K), "
                                 f"got {boxes.shape} and {scores.shape}")
-        p = self.params
-        if p.box_vote_radius > 0 and HEAD_MAPS in out:
+        if self.params.box_vote_radius > 0 and HEAD_MAPS in out:
             maps = np.asarray(out[HEAD_MAPS], np.float32)
             if maps.ndim != 4 or maps.shape[:2] != (1, 5):
                 raise ManifestError(f"detector graph {loaded.entry.name}: expected {HEAD_MAPS} (1, 5, h, w), "
                                     f"got {maps.shape}")
-            return vote_boxes(maps, int(self._block["output_stride"]),
-                              float(self._block.get("max_log_size", DEFAULT_MAX_LOG_SIZE)), boxes.shape[1],
-                              p.box_vote_radius, p.box_vote_min_rel, p.box_vote_power)
+            return voted_peaks(maps, self._block, boxes.shape[1], self.params)
         return boxes[0], scores[0]
 
     def _check_block(self, loaded) -> None:

@@ -23,11 +23,10 @@ from pathlib import Path
 
 import numpy as np
 import onnx
-import onnxruntime as ort
 from onnx import TensorProto, helper
 
 from edgemesh.detect.learned import BOXES, DETECTOR_METADATA_KEY, HEAD_MAPS, SCORES, TASK
-from edgemesh.runtime.graphs import EXTERNAL_DATA_FOLDER_KEY, GraphPool
+from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import METADATA_KEY, load_manifest, sha256_file, write_manifest
 from edgemesh_export.exporter.onnx_meta import set_metadata_prop
 
@@ -84,16 +83,13 @@ def upgrade(folder: Path) -> list[str]:
 
 def _check(before: Path, after: Path, entries: list[dict]) -> None:
     """Each upgraded graph opens through the runtime's verified pool and decodes exactly as before."""
-    pool = GraphPool(after, task=TASK)
+    pool, original = GraphPool(after, task=TASK), GraphPool(before, task=TASK)
     rng = np.random.default_rng(0)
     for g in entries:
         feed = {t["name"]: rng.standard_normal(t["shape"]).astype(np.float32) for t in g["inputs"]}
-        new = pool.run(g["subset"], g["precision"], feed)
-        opts = ort.SessionOptions()
-        opts.add_session_config_entry(EXTERNAL_DATA_FOLDER_KEY, str(before))
-        old = ort.InferenceSession((before / g["file"]).read_bytes(), opts, providers=["CPUExecutionProvider"])
-        for name, value in zip((BOXES, SCORES), old.run([BOXES, SCORES], feed)):
-            if not np.array_equal(value, new[name]):
+        new, old = (p.run(g["subset"], g["precision"], feed) for p in (pool, original))
+        for name in (BOXES, SCORES):
+            if not np.array_equal(old[name], new[name]):
                 raise RuntimeError(f"graph {g['name']}: {name} changed by the upgrade")
         if new[HEAD_MAPS].shape[:2] != (1, 5):
             raise RuntimeError(f"graph {g['name']}: {HEAD_MAPS} has shape {new[HEAD_MAPS].shape}")

@@ -17,9 +17,7 @@ from typing import Any
 import numpy as np
 
 from edgemesh.detect.hog import hog_available
-from edgemesh.detect.box_vote import vote_boxes
-from edgemesh.detect.learned import (BOXES, DEFAULT_MAX_LOG_SIZE, HEAD_MAPS, SCORES, TASK,
-                                    LearnedDetectorParams, detector_spec)
+from edgemesh.detect.learned import BOXES, HEAD_MAPS, SCORES, TASK, LearnedDetectorParams, detector_spec, voted_peaks
 from edgemesh.detect.learned_input import DetectorInputSpec, network_inputs
 from edgemesh.detect.types import nms
 from edgemesh.modality import all_subsets, subset_name
@@ -62,7 +60,6 @@ def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str,
     """Every frame's boxes and scores after the runtime's NMS (box voting too where ``params`` asks)."""
     names = tuple(m.value for m in subset)
     block = pool.manifest.raw[TASK]
-    stride, max_log_size = int(block["output_stride"]), float(block.get("max_log_size", DEFAULT_MAX_LOG_SIZE))
     preds = []
     for i in range(len(data["rgb"])):
         grids = network_inputs(data["rgb"][i] if "rgb" in names else None,
@@ -71,8 +68,7 @@ def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str,
         out = pool.run(subset, precision, grids)
         b, s = out[BOXES][0], out[SCORES][0]
         if params.box_vote_radius > 0:  # as the runtime's LearnedDetector.inference
-            b, s = vote_boxes(out[HEAD_MAPS], stride, max_log_size, b.shape[0], params.box_vote_radius,
-                              params.box_vote_min_rel, params.box_vote_power)
+            b, s = voted_peaks(out[HEAD_MAPS], block, b.shape[0], params)
         keep = nms(b, s, 0.0, params.nms_iou_threshold)
         preds.append((b[keep], s[keep]))
     return preds
