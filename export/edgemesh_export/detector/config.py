@@ -60,6 +60,11 @@ class DetectorTrainConfig:
     rgb_gain_range: tuple[float, float] = (0.6, 1.4)  # RGB exposure jitter (day and night)
     size_loss_weight: float = 1.0  # weight of the log-size L1 against the focal heatmap loss
     offset_loss_weight: float = 1.0  # weight of the sub-cell centre offset L1
+    giou_loss_weight: float = 0.0  # weight of the GIoU box loss (0: off, as the recipes before session 7)
+    # Keep batch norm in eval mode while training (running statistics fixed, affine terms still learnt):
+    # needed to fine-tune a checkpoint recovered from exported graphs, whose batch norms are folded
+    # into the convs (``edgemesh_export.detector.recover``).
+    freeze_batchnorm: bool = False
     threads: int = 2  # torch intra-op threads
     max_minutes: float | None = None  # stop (and checkpoint) after this much training wall time
     eval_every: int = 1  # epochs between val AP50 evaluations

@@ -35,12 +35,13 @@ VAL_THRESHOLD = 0.3  # score threshold of the recall printed during training
 
 
 def checkpoint_dict(model: CenterNetDetector, cfg: DetectorTrainConfig, metrics: list[dict], command: str,
-                    elapsed_s: float, data_meta: dict) -> dict[str, Any]:
+                    elapsed_s: float, data_meta: dict, batchnorm_folded: bool = False) -> dict[str, Any]:
     return {"format": CHECKPOINT_FORMAT, "state_dict": {k: v.detach().cpu().clone() for k, v in model.state_dict().items()},
             "model_config": model.cfg.to_dict(), "input_spec": data_meta["spec"],
             "normalisation": DEFAULT_NORMALISATION.to_dict(), "seed": int(cfg.seed), "command": command,
             "train_config": cfg.to_dict(), "metrics": metrics, "elapsed_s": float(elapsed_s),
-            "data": {"dir": cfg.data_dir, "counts": data_meta["counts"], "seed": data_meta["seed"]}}
+            "data": {"dir": cfg.data_dir, "counts": data_meta["counts"], "seed": data_meta["seed"]},
+            "batchnorm_folded": bool(batchnorm_folded), "init_checkpoint": cfg.init_checkpoint}
 
 
 def load_detector(path: str | Path) -> tuple[CenterNetDetector, dict[str, Any]]:
@@ -51,13 +52,28 @@ def load_detector(path: str | Path) -> tuple[CenterNetDetector, dict[str, Any]]:
     return model.eval(), ckpt
 
 
-def init_weights(model: CenterNetDetector, path: str | Path) -> None:
-    """Load a detector checkpoint's weights into ``model``; its network config must equal the model's."""
+def init_weights(model: CenterNetDetector, path: str | Path, freeze_batchnorm: bool = False) -> bool:
+    """Load a detector checkpoint's weights into ``model``; its network config must equal the model's, and
+    one whose batch norms are folded into the convs trains only with ``freeze_batchnorm``. Returns whether
+    they are folded (a checkpoint trained from it inherits that)."""
     ckpt = load_typed(path, CHECKPOINT_FORMAT, "train one with `edgemesh detector train`")
     if DetectorNetConfig.from_dict(ckpt["model_config"]) != model.cfg:
         raise ValueError(f"init_checkpoint {path}: expected network config {model.cfg.to_dict()}, "
                          f"got {ckpt['model_config']}")
+    if ckpt.get("batchnorm_folded", False) and not freeze_batchnorm:
+        raise ValueError(f"init_checkpoint {path}: its batch norms are folded into the convs (recovered from "
+                         "exported graphs); expected freeze_batchnorm: true in the training config, got false")
     model.load_state_dict(ckpt["state_dict"])
+    return bool(ckpt.get("batchnorm_folded", False))
+
+
+def train_mode(model: CenterNetDetector, freeze_batchnorm: bool) -> None:
+    """``model.train()``, with its batch norms left in eval mode when ``freeze_batchnorm``."""
+    model.train()
+    if freeze_batchnorm:
+        for m in model.modules():
+            if isinstance(m, torch.nn.BatchNorm2d):
+                m.eval()
 
 
 @torch.no_grad()
@@ -97,8 +113,9 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
     val = DetectorFrames(cfg.data_dir, "val", stride, False) if (Path(cfg.data_dir) / "val").is_dir() else None
     meta = {"spec": train.spec.to_dict(), **_data_facts(cfg.data_dir)}
     model = CenterNetDetector(cfg.model)
+    folded = False
     if cfg.init_checkpoint is not None:
-        init_weights(model, cfg.init_checkpoint)
+        folded = init_weights(model, cfg.init_checkpoint, cfg.freeze_batchnorm)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start_epoch, metrics, elapsed = 0, [], 0.0
     if resume and (out / STATE_FILE).is_file():
@@ -117,7 +134,7 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
         order = torch.Generator().manual_seed(cfg.seed * 1_000_003 + epoch)
         loader = DataLoader(train, batch_size=cfg.batch_size, shuffle=True, generator=order, drop_last=True)
         drop = torch.Generator().manual_seed(cfg.seed * 7919 + epoch)
-        model.train()
+        train_mode(model, cfg.freeze_batchnorm)
         sums: dict[str, float] = {}
         out_of_time = False
         bar = tqdm(loader, desc=f"detector epoch {epoch + 1}/{cfg.epochs}", leave=False)
@@ -127,7 +144,7 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
                 group["lr"] = lr
             presence = modality_dropout(batch["available"], cfg.modality_dropout_p, drop)
             raw = model({"rgb": batch["rgb"], "lidar": batch["lidar"], "ir": batch["ir"]}, presence)
-            terms = detector_loss(raw, batch, cfg.size_loss_weight, cfg.offset_loss_weight)
+            terms = detector_loss(raw, batch, cfg.size_loss_weight, cfg.offset_loss_weight, cfg.giou_loss_weight)
             if not torch.isfinite(terms["total"]):
                 raise FloatingPointError(f"epoch {epoch + 1} step {i}: loss {terms['total'].item()}")
             opt.zero_grad(set_to_none=True)
@@ -147,7 +164,7 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
         row["elapsed_s"] = round(elapsed, 1)
         metrics.append(row)
         tqdm.write(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in row.items()))
-        save_atomic(out / CKPT_FILE, checkpoint_dict(model, cfg, metrics, command, elapsed, meta))
+        save_atomic(out / CKPT_FILE, checkpoint_dict(model, cfg, metrics, command, elapsed, meta, folded))
         save_atomic(out / STATE_FILE, {"model": model.state_dict(), "opt": opt.state_dict(), "epoch": epoch,
                                  "metrics": metrics, "elapsed_s": elapsed, "config": cfg.to_dict()})
         if out_of_time:
