@@ -7,7 +7,9 @@ casualties, with those labels. This depends on the committed models: retraining 
 it fail, which is the point. Session 5's default (started from a LiDAR baseline) is the first
 mesh model to pass the labels test: the walker's predicted knees change 38-41 deg between 1-s
 samples (truth 49), the still casualty's largest change is 4.4 deg. With RGB and LiDAR alone the
-labels are still wrong (a strict xfail below).
+labels are still wrong (a strict xfail below). Session 7 found the walker's label rests on the
+detector's box jitter: with the true boxes handed in, the knees change at most 9.6 deg and the walker
+reads absent (another strict xfail). A steadier crop is not the fix; a mesh model that sees the legs is.
 """
 
 from __future__ import annotations
@@ -79,6 +81,39 @@ def test_the_demo_labels_hold_with_rgb_and_lidar_alone():
     _assert_truth_labels(_run_demo((Modality.RGB, Modality.LIDAR)))
 
 
+def _run_demo_with_truth_boxes():
+    """The demo with the ground truth's RGB boxes handed in as caller boxes: detection out of the question.
+    -> source, results, the finished pipeline, votes (track id -> ground-truth ids it matched)."""
+    source = RecordingSource(DEMO_DIR)
+    config = load_runtime_config("cpu-2core")
+    config = dataclasses.replace(config, budget=dataclasses.replace(config.budget, frame_budget_ms=1e9),
+                                 detector=dataclasses.replace(config.detector, kind="caller", fallbacks=()))
+    pipeline = Pipeline(config, source.calibration)
+    votes: dict[int, Counter] = defaultdict(Counter)
+    results = []
+    for i, frame in enumerate(source):
+        people = [p for p in source.ground_truth(i)["people"] if p["rgb"]["box_xyxy"] is not None]
+        result = pipeline.process(frame, boxes=[p["rgb"]["box_xyxy"] for p in people])
+        results.append(result)
+        for gt_id, person in match_ground_truth(result.persons, people).items():
+            votes[person.track_id][gt_id] += 1
+    return source, results, pipeline, votes
+
+
+@pytest.fixture(scope="module")
+def truth_boxes_run():
+    return _run_demo_with_truth_boxes()
+
+
+@pytest.mark.xfail(strict=True, reason="session 7: with the true boxes the default mesh model's knees change at "
+                   "most 9.6 deg between 1-s samples and the walker reads absent. Its normal label with the "
+                   "detector comes from the detector's box jitter moving the crop, not from seeing the legs: a "
+                   "more accurate detector (GIoU fine-tune) or box voting turns it absent or abnormal")
+def test_the_demo_labels_hold_with_the_true_boxes(truth_boxes_run):
+    source, results, pipeline, votes = truth_boxes_run
+    _assert_truth_labels((source, results, pipeline.finish(), votes))
+
+
 def test_the_demo_places_both_casualties_in_depth(demo_run):
     source, results, _, _ = demo_run
     for i, result in enumerate(results[5:], start=5):
@@ -93,20 +128,15 @@ def test_the_demo_places_both_casualties_in_depth(demo_run):
                                                                                  found[gt["id"]].depth_source)
 
 
-def test_the_casualty_the_walker_hides_is_kept_out_of_its_evidence():
+def test_the_casualty_the_walker_hides_is_kept_out_of_its_evidence(truth_boxes_run):
     """The demo with the ground truth's boxes as caller boxes (detection taken out of the question):
     while the walker passes in front of the lying casualty (ground truth occlusion >= 1) the casualty
     is flagged ``occluded`` and those frames never become alertness samples; before the walker comes
     near (frames 5-40) nobody is flagged."""
-    source = RecordingSource(DEMO_DIR)
-    config = load_runtime_config("cpu-2core")
-    config = dataclasses.replace(config, budget=dataclasses.replace(config.budget, frame_budget_ms=1e9),
-                                 detector=dataclasses.replace(config.detector, kind="caller", fallbacks=()))
-    pipeline = Pipeline(config, source.calibration)
+    source, results, pipeline, _ = truth_boxes_run
     hidden, flagged, occluded_times = 0, 0, defaultdict(set)
-    for i, frame in enumerate(source):
+    for i, result in enumerate(results):
         people = [p for p in source.ground_truth(i)["people"] if p["rgb"]["box_xyxy"] is not None]
-        result = pipeline.process(frame, boxes=[p["rgb"]["box_xyxy"] for p in people])
         found = match_ground_truth(result.persons, people)
         if 5 <= i <= 40:
             assert not any(p.occluded for p in result.persons), i
