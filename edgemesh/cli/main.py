@@ -17,6 +17,7 @@ SUBCOMMAND_MODULES: tuple[tuple[str, bool], ...] = (
     ("edgemesh.cli.body", False),
     ("edgemesh.cli.alertness", False),
     ("edgemesh.cli.run", False),
+    ("edgemesh.cli.triage_score", False),
     ("edgemesh_export.cli.world", True),
     ("edgemesh_export.cli.label", True),
     ("edgemesh_export.cli.train", True),

@@ -136,7 +136,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("folder", type=Path, help="export folder with manifest.yaml and the detector graphs")
     parser.add_argument("--out", type=Path, required=True, help="where to write ckpt.pt")
     args = parser.parse_args(argv)
-    ckpt = recover(args.folder.resolve(), args.out)
+    ckpt = recover(args.folder, args.out)
     print(f"wrote {args.out}: {len(ckpt['state_dict'])} tensors; head maps within "
           f"{ckpt['recovered_from']['max_abs_head_maps']:.1e} of {ckpt['recovered_from']['graph']}")
     return 0

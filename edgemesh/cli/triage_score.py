@@ -1,0 +1,113 @@
+"""``edgemesh triage-score REC...``: run the runtime over recordings with ground truth and score its
+triage reports as the DARPA Triage Challenge scores motor alertness (``edgemesh.runtime.triage_score``)."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import sys
+from pathlib import Path
+
+from edgemesh.errors import EdgemeshError
+from edgemesh.modality import MODALITIES
+
+SCORE_FILE, TABLE_FILE = "triage_score.json", "triage_score.md"
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    parser = subparsers.add_parser(
+        "triage-score", help="score the runtime's motor-alertness triage on recordings with ground truth",
+        description=("Run the runtime over each recording (as `edgemesh run`, frame budget lifted so the result "
+                     "does not depend on the machine's speed), match its casualties to the ground truth's within "
+                     "2 m and score +1 right, -1 wrong, 0 not_testable or missed (DARPA Triage Challenge). "
+                     "Recordings come from `edgemesh world --out DIR --people N --seed S`."))
+    parser.add_argument("recordings", type=Path, nargs="+", help="recording folders (with gt.jsonl)")
+    for m in MODALITIES:
+        parser.add_argument(f"--{m.value}", action="store_true", help=f"use the {m.value} sensor")
+    parser.add_argument("--config", default="cpu-2core", help="runtime profile name or YAML path (default cpu-2core)")
+    parser.add_argument("--models", type=Path, default=None, help="mesh export folder (default: edgemesh/models/default)")
+    parser.add_argument("--detector-models", type=Path, default=None,
+                        help="learned detector export folder (detector.learned_models_dir; default: the config's)")
+    parser.add_argument("--box-vote-radius", type=int, default=None, help="detector.learned.box_vote_radius")
+    parser.add_argument("--tolerance-m", type=float, default=2.0, help="largest report-to-casualty distance matched")
+    parser.add_argument("--out", type=Path, default=None, help=f"folder for {SCORE_FILE} and {TABLE_FILE}")
+    parser.set_defaults(func=run)
+    return parser
+
+
+def _config(args: argparse.Namespace):
+    from edgemesh.runtime.config import load_runtime_config
+
+    config = load_runtime_config(args.config)
+    detector = config.detector
+    if args.detector_models is not None:
+        detector = dataclasses.replace(detector, learned_models_dir=str(args.detector_models))
+    if args.box_vote_radius is not None:
+        detector = dataclasses.replace(detector, learned=dataclasses.replace(detector.learned,
+                                                                               box_vote_radius=args.box_vote_radius))
+    return dataclasses.replace(config, detector=detector,
+                               budget=dataclasses.replace(config.budget, frame_budget_ms=1e9))
+
+
+def score_recording(path: Path, config, args: argparse.Namespace, sensors) -> dict:
+    from edgemesh.runtime.pipeline import Pipeline
+    from edgemesh.runtime.sources import RecordingSource
+    from edgemesh.runtime.triage_score import score_report, truth_casualties
+
+    source = RecordingSource(path, sensors)
+    truth_frames = [source.ground_truth(i) for i in range(len(source))]
+    if any(t is None for t in truth_frames):
+        raise EdgemeshError(f"{path}: expected ground truth (gt.jsonl) for every frame, got none for some")
+    pipeline = Pipeline(config, source.calibration, args.models, None, sensors)
+    for frame in source:
+        pipeline.process(frame)
+    report = pipeline.finish().to_dict()
+    return {"recording": str(path), **score_report(report["casualties"], truth_casualties(truth_frames), args.tolerance_m)}
+
+
+def table(rows: list[dict], totals: dict) -> str:
+    from edgemesh.runtime.triage_score import confusion
+
+    lines = ["| recording | casualties | right | wrong | not testable | missed | phantoms | points | oracle points |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows + [totals]:
+        lines.append(f"| {Path(r['recording']).name} | {r['casualties_n']} | {r['right']} | {r['wrong']} | {r['abstained']} "
+                     f"| {r['missed']} | {len(r['phantom_tracks']) if isinstance(r['phantom_tracks'], list) else r['phantom_tracks']} "
+                     f"| {r['points']:+d} | {r['oracle_points']:+d} |")
+    conf = confusion([c for r in rows for c in r["casualties"]])
+    reported = ["normal", "abnormal", "absent", "not_testable", "missed"]
+    lines += ["", "Truth (rows) against the runtime's label (columns):", "",
+              "| truth | " + " | ".join(reported) + " |", "|---" * (len(reported) + 1) + "|"]
+    for truth, counts in conf.items():
+        lines.append(f"| {truth} | " + " | ".join(str(counts.get(k, 0)) for k in reported) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def run(args: argparse.Namespace) -> int:
+    sensors = tuple(m for m in MODALITIES if getattr(args, m.value)) or MODALITIES
+    try:
+        config = _config(args)
+        rows = []
+        for i, path in enumerate(args.recordings):
+            rows.append(score_recording(path, config, args, sensors))
+            r = rows[-1]
+            print(f"[{i + 1}/{len(args.recordings)}] {path}: {r['points']:+d} points ({r['right']} right, {r['wrong']} wrong, "
+                  f"{r['abstained']} not testable, {r['missed']} missed, {len(r['phantom_tracks'])} phantoms)",
+                  file=sys.stderr)
+    except (EdgemeshError, OSError) as exc:
+        print(f"edgemesh triage-score: error: {exc}", file=sys.stderr)
+        return 2
+    keys = ("casualties_n", "right", "wrong", "abstained", "missed", "points", "oracle_points")
+    totals = {"recording": "all", **{k: sum(r[k] for r in rows) for k in keys},
+              "phantom_tracks": sum(len(r["phantom_tracks"]) for r in rows)}
+    text = table(rows, totals)
+    print(text, end="")
+    if args.out is not None:
+        args.out.mkdir(parents=True, exist_ok=True)
+        doc = {"sensors": [m.value for m in sensors], "config": str(args.config),
+               "detector_models": None if args.detector_models is None else str(args.detector_models),
+               "tolerance_m": args.tolerance_m, "totals": totals, "recordings": rows}
+        (args.out / SCORE_FILE).write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
+        (args.out / TABLE_FILE).write_text(text, encoding="utf-8")
+    return 0
