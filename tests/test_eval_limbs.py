@@ -1,0 +1,38 @@
+"""The limb-rotation check of the mesh evaluation on hand-made rotations."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from edgemesh.body.model import SMPL_JOINT_NAMES
+from edgemesh_export.evaluate.limbs import geodesic_deg, limb_table, rotation_angle_deg
+
+
+def _poses(n: int, seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    knee = SMPL_JOINT_NAMES.index("left_knee")
+    rot = np.broadcast_to(np.eye(3), (n, 24, 3, 3)).copy()
+    angles = rng.uniform(0.0, 1.5, n)  # knee flexion about x, 0-86 deg
+    rot[:, knee] = Rotation.from_rotvec(np.stack([angles, 0 * angles, 0 * angles], 1)).as_matrix()
+    return rot
+
+
+def test_angles_and_geodesics_equal_hand_values():
+    r = Rotation.from_euler("z", [[90.0], [30.0]], degrees=True).as_matrix()
+    assert rotation_angle_deg(r) == pytest.approx([90.0, 30.0])
+    assert geodesic_deg(r[:1], r[1:]) == pytest.approx([60.0])
+
+
+def test_a_perfect_model_beats_the_mean_pose_and_a_constant_one_equals_it():
+    gt = _poses(200, 0)
+    row = {r["joint"]: r for r in limb_table(gt.copy(), gt)}["left_knee"]
+    assert row["error_deg"] == pytest.approx(0.0, abs=1e-4) and row["angle_corr"] == pytest.approx(1.0)
+    assert row["mean_pose_error_deg"] > 15.0
+    mean = Rotation.from_matrix(gt[:, SMPL_JOINT_NAMES.index("left_knee")]).mean().as_matrix()
+    constant = gt.copy()
+    constant[:, SMPL_JOINT_NAMES.index("left_knee")] = mean
+    row = {r["joint"]: r for r in limb_table(constant, gt)}["left_knee"]
+    assert row["error_deg"] == pytest.approx(row["mean_pose_error_deg"], rel=1e-6)
+    assert row["pred_angle_sd_deg"] == pytest.approx(0.0, abs=1e-6) and row["angle_corr"] == 0.0
