@@ -52,11 +52,22 @@ def test_matching_is_one_to_one_and_bounded_by_the_tolerance():
     assert far["casualties"][0]["reported"] is None and far["phantom_tracks"] == [1]
 
 
+def test_a_casualty_never_visible_enough_and_not_found_is_hidden_not_missed():
+    hidden = TruthCasualty(5, "absent", np.array([1.0, 0.0, 9.0]), "absent", visible_max=0.1)
+    seen = TruthCasualty(6, "normal", np.array([-1.0, 0.0, 9.0]), "normal", visible_max=0.9)
+    s = score_report([], [hidden, seen])
+    assert (s["hidden"], s["missed"], s["points"]) == (1, 1, 0)
+    assert confusion(s["casualties"]) == {"absent": {"hidden": 1}, "normal": {"missed": 1}}
+    found = score_report([_report(1, "absent", [1.0, 0.0, 9.5])], [hidden])  # found anyway: scored as usual
+    assert (found["hidden"], found["right"], found["points"]) == (0, 1, 1)
+
+
 def test_the_demo_truth_gives_each_casualty_its_label_and_an_oracle_that_agrees():
     source = RecordingSource(DEMO_DIR)
     truth = truth_casualties([source.ground_truth(i) for i in range(len(source))])
     assert [(t.gt_id, t.motor_label) for t in truth] == [(0, "normal"), (1, "absent")]
     assert [t.oracle_label for t in truth] == ["normal", "absent"]  # Algorithm 2 on the true poses
+    assert all(t.visible_max > 0.5 for t in truth)
     lying = truth[1].position_cam_m
     assert 2.0 < lying[2] < 15.0  # the lying casualty's pelvis, metres in front of the camera
 

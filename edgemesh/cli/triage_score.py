@@ -20,7 +20,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         "triage-score", help="score the runtime's motor-alertness triage on recordings with ground truth",
         description=("Run the runtime over each recording (as `edgemesh run`, frame budget lifted so the result "
                      "does not depend on the machine's speed), match its casualties to the ground truth's within "
-                     "2 m and score +1 right, -1 wrong, 0 not_testable or missed (DARPA Triage Challenge). "
+                     "2 m and score +1 right, -1 wrong, 0 not_testable or missed (DARPA Triage Challenge); casualties never "
+                     "25 %% visible and not found are counted as hidden. "
                      "Recordings come from `edgemesh world --out DIR --people N --seed S`."))
     parser.add_argument("recordings", type=Path, nargs="+", help="recording folders (with gt.jsonl)")
     for m in MODALITIES:
@@ -69,14 +70,14 @@ def score_recording(path: Path, config, args: argparse.Namespace, sensors) -> di
 def table(rows: list[dict], totals: dict) -> str:
     from edgemesh.runtime.triage_score import confusion
 
-    lines = ["| recording | casualties | right | wrong | not testable | missed | phantoms | points | oracle points |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| recording | casualties | right | wrong | not testable | missed | hidden | phantoms | points | oracle points |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows + [totals]:
         lines.append(f"| {Path(r['recording']).name} | {r['casualties_n']} | {r['right']} | {r['wrong']} | {r['abstained']} "
-                     f"| {r['missed']} | {len(r['phantom_tracks']) if isinstance(r['phantom_tracks'], list) else r['phantom_tracks']} "
+                     f"| {r['missed']} | {r['hidden']} | {len(r['phantom_tracks']) if isinstance(r['phantom_tracks'], list) else r['phantom_tracks']} "
                      f"| {r['points']:+d} | {r['oracle_points']:+d} |")
     conf = confusion([c for r in rows for c in r["casualties"]])
-    reported = ["normal", "abnormal", "absent", "not_testable", "missed"]
+    reported = ["normal", "abnormal", "absent", "not_testable", "missed", "hidden"]
     lines += ["", "Truth (rows) against the runtime's label (columns):", "",
               "| truth | " + " | ".join(reported) + " |", "|---" * (len(reported) + 1) + "|"]
     for truth, counts in conf.items():
@@ -93,12 +94,12 @@ def run(args: argparse.Namespace) -> int:
             rows.append(score_recording(path, config, args, sensors))
             r = rows[-1]
             print(f"[{i + 1}/{len(args.recordings)}] {path}: {r['points']:+d} points ({r['right']} right, {r['wrong']} wrong, "
-                  f"{r['abstained']} not testable, {r['missed']} missed, {len(r['phantom_tracks'])} phantoms)",
+                  f"{r['abstained']} not testable, {r['missed']} missed, {r['hidden']} hidden, {len(r['phantom_tracks'])} phantoms)",
                   file=sys.stderr)
     except (EdgemeshError, OSError) as exc:
         print(f"edgemesh triage-score: error: {exc}", file=sys.stderr)
         return 2
-    keys = ("casualties_n", "right", "wrong", "abstained", "missed", "points", "oracle_points")
+    keys = ("casualties_n", "right", "wrong", "abstained", "missed", "hidden", "points", "oracle_points")
     totals = {"recording": "all", **{k: sum(r[k] for r in rows) for k in keys},
               "phantom_tracks": sum(len(r["phantom_tracks"]) for r in rows)}
     text = table(rows, totals)
