@@ -47,3 +47,26 @@ def test_motions_follow_their_motor_labels(seed):
     assert (normal > 15).sum() >= 3
     assert (abnormal > 15).sum() < 3 and abnormal.max() > 3
     assert absent.max() < 3
+
+
+@pytest.mark.parametrize("label", ["normal", "abnormal", "absent"])
+def test_each_casualty_reads_as_its_label_under_algorithm_2_on_its_true_poses(label):
+    from edgemesh.alertness import classify_motor
+
+    for seed in range(6):
+        motion = sample_casualty(np.random.default_rng(seed), label, np.array([8.0, 0.0]), 10.0)
+        times = np.arange(0.1, 10.0, 0.1)  # the recordings' 10 Hz from 0.1 s: another grid than the draw's check
+        eulers = np.stack([motion.state_at(float(t)).body_euler_deg for t in times])
+        R = Rotation.from_euler("XYZ", eulers.reshape(-1, 3), degrees=True).as_matrix().reshape(len(times), 24, 3, 3)
+        assert str(classify_motor(times, R).label) == label, (seed, motion.activity)
+
+
+def test_a_motion_that_never_reads_as_its_label_is_refused_and_a_short_one_is_not_checked(monkeypatch):
+    import edgemesh_export.world.sequence as sequence
+
+    monkeypatch.setattr(sequence, "SMALL_MOTION_AMPLITUDE_DEG", (0.1, 0.2))  # far below Algorithm 2's bands
+    with pytest.raises(ValueError, match="no draw of 50 reads as abnormal"):
+        sample_casualty(np.random.default_rng(0), "abnormal", np.array([8.0, 0.0]), 10.0, activity="small_motions")
+    # 1.5 s is too short to judge (not testable): the first draw is kept, as before the check existed
+    short = sample_casualty(np.random.default_rng(0), "abnormal", np.array([8.0, 0.0]), 1.5, activity="small_motions")
+    assert short.params["amplitude"] < 0.2

@@ -7,7 +7,9 @@
 - absent: still, sitting or lying: breathing-scale chest motion only (about 1 degree).
 
 Frequencies avoid integer Hz so that 1-frame-per-second subsampling (thesis Algorithm 2)
-does not alias a motion away. ``CasualtyMotion.state_at(t)`` gives the pose at time t.
+does not alias a motion away, and ``sample_casualty`` draws again until Algorithm 2 on the true
+poses gives the label (before session 7, 4 in 10 abnormal casualties read absent on their own
+true poses). ``CasualtyMotion.state_at(t)`` gives the pose at time t.
 """
 
 from __future__ import annotations
@@ -15,7 +17,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
+from edgemesh.alertness import classify_motor
 from edgemesh_export.world import posture as P
 from edgemesh_export.world.posture import clip_to_limits, sample_posture_euler, walking_euler
 
@@ -33,7 +37,12 @@ BREATH_HZ = (0.2, 0.35)
 BREATH_AMPLITUDE_DEG = 0.8  # chest rise seen as spine rotation
 ONE_LIMB_AMPLITUDE_DEG = (18.0, 25.0)  # a single excursion of one joint: above Algorithm 2's 15 degrees
 ONE_LIMB_EXCURSIONS = (1, 2)  # per sequence: fewer than the three strong moves that read as normal
-SMALL_MOTION_AMPLITUDE_DEG = (4.0, 7.0)
+# 1-s changes of 2 A sin(pi f) reach Algorithm 2's mild band (10-15 deg); 4-7 deg read absent 63 % of
+# the time. Draws that still do not read abnormal are drawn again (sample_casualty).
+SMALL_MOTION_AMPLITUDE_DEG = (6.0, 8.0)
+MAX_DRAWS = 50  # draws of a casualty before giving up on one that reads as its label
+LABEL_CHECK_STEP_S = 0.1  # pose sampling of the label check (the recordings' 10 Hz)
+LABEL_CHECK_PHASES_S = (0.0, 0.25, 0.5, 0.75)  # 1-FPS grid origins the label must hold for
 LIMB_CHAINS = {  # joints that move together when one limb moves, with their share of the motion
     "left_arm": ((P.L_SHOULDER, 1, -0.6), (P.L_ELBOW, 1, -1.0)),
     "right_arm": ((P.R_SHOULDER, 1, 0.6), (P.R_ELBOW, 1, 1.0)),
@@ -120,6 +129,17 @@ def _bump(t: float, start: float, rise: float, fall: float) -> float:
     return 0.5 * (1 + np.cos(np.pi * (t - start - rise) / fall))
 
 
+def reads_as_label(motion: CasualtyMotion, duration_s: float) -> bool:
+    """Whether Algorithm 2 on the motion's true rotations (10 Hz) gives its motor label for every phase
+    of the 1-FPS grid (0, 0.25, 0.5, 0.75 s: where the runtime's grid starts depends on its first frame).
+    A sequence too short for Algorithm 2 to judge (not testable) cannot be checked and passes."""
+    times = np.arange(0.0, duration_s, LABEL_CHECK_STEP_S)
+    eulers = np.stack([motion.state_at(float(t)).body_euler_deg for t in times])  # (T, 24, 3)
+    rotations = Rotation.from_euler("XYZ", eulers.reshape(-1, 3), degrees=True).as_matrix().reshape(len(times), 24, 3, 3)
+    labels = {str(classify_motor(times, rotations, grid_origin_s=phase).label) for phase in LABEL_CHECK_PHASES_S}
+    return labels == {motion.motor_label} or labels == {"not_testable"}
+
+
 def sample_casualty(
     rng: np.random.Generator,
     motor_label: str,
@@ -128,7 +148,25 @@ def sample_casualty(
     activity: str | None = None,
     posture: str | None = None,
 ) -> CasualtyMotion:
-    """A casualty with ``motor_label`` around ``center_xy`` for a sequence of ``duration_s``."""
+    """A casualty with ``motor_label`` around ``center_xy`` for a sequence of ``duration_s``, drawn again
+    until Algorithm 2 on its true poses agrees with the label (``reads_as_label``): the ground truth's
+    label is then one a perfect mesh model would earn."""
+    for _ in range(MAX_DRAWS):
+        motion = _draw_casualty(rng, motor_label, center_xy, duration_s, activity, posture)
+        if reads_as_label(motion, duration_s):
+            return motion
+    raise ValueError(f"{motor_label} casualty ({activity or 'any activity'}, {posture or 'any posture'}): no draw of "
+                     f"{MAX_DRAWS} reads as {motor_label} under Algorithm 2 within {duration_s} s; expected a longer sequence")
+
+
+def _draw_casualty(
+    rng: np.random.Generator,
+    motor_label: str,
+    center_xy: np.ndarray,
+    duration_s: float,
+    activity: str | None,
+    posture: str | None,
+) -> CasualtyMotion:
     if motor_label not in MOTOR_LABELS:
         raise ValueError(f"motor_label: expected one of {MOTOR_LABELS}, got {motor_label!r}")
     activity = activity or str(rng.choice(ACTIVITIES[motor_label]))
