@@ -21,7 +21,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         description=("Run the runtime over each recording (as `edgemesh run`, frame budget lifted so the result "
                      "does not depend on the machine's speed), match its casualties to the ground truth's within "
                      "2 m and score +1 right, -1 wrong, 0 not_testable or missed (DARPA Triage Challenge); casualties never "
-                     "25 %% visible and not found are counted as hidden. "
+                     "25 % visible and not found are counted as hidden. "
                      "Recordings come from `edgemesh world --out DIR --people N --seed S`."))
     parser.add_argument("recordings", type=Path, nargs="+", help="recording folders (with gt.jsonl)")
     for m in MODALITIES:
