@@ -16,7 +16,7 @@ from edgemesh.runtime.config import load_runtime_config
 from edgemesh.runtime.inputs import SensorFrame
 from edgemesh.runtime.manifest import load_manifest
 from edgemesh.runtime.stages.decode import cam_crop_to_full, refine_with_depth
-from edgemesh.runtime.stages.depth import box_depths, lidar_in_camera
+from edgemesh.runtime.stages.depth import box_depths, core_depth, lidar_in_camera
 from edgemesh.runtime.stages.detection import DetectionStage
 from edgemesh.runtime.stages.mesh import MeshStage
 from edgemesh.runtime.stages.params import MeshParams
@@ -91,6 +91,19 @@ def test_box_depths_take_the_core_median_and_need_enough_returns():
     depth[19, 19] = 4.0
     d = box_depths(depth, np.array([[10, 10, 29, 29], [0, 0, 3, 3]], np.float32), 0.5, 3)
     assert d[0] == 5.0 and np.isnan(d[1])
+
+
+def test_a_box_core_half_covered_by_an_occluder_takes_the_farther_surface():
+    depth = np.zeros((40, 40), np.float32)
+    depth[10:30, 10:30] = 9.0  # the person
+    depth[10:30, 10:22] = 5.0  # an occluder in front of 60 % of the box
+    box = np.array([[10, 10, 29, 29]], np.float32)
+    assert box_depths(depth, box, 1.0, 3)[0] == 5.0  # the plain median: the occluder
+    assert box_depths(depth, box, 1.0, 3, far_share=0.4)[0] == 9.0  # the person holds 40 % of the returns
+    depth[10:30, 10:26] = 5.0  # the occluder covers 80 %: too little is left to trust as the person
+    assert box_depths(depth, box, 1.0, 3, far_share=0.4)[0] == 5.0
+    assert core_depth(np.array([8.0, 8.2, 8.4, 8.1]), 0.4, 0.75) == pytest.approx(8.15)  # one surface: its median
+    assert core_depth(np.array([5.0, 5.1, 9.0, 9.2, 9.1, 30.0]), 0.4, 0.75) == pytest.approx(9.1)
 
 
 def test_graph_choice_takes_the_exact_subset_else_the_largest_inside(tmp_path_factory):

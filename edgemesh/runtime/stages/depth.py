@@ -56,9 +56,21 @@ def lidar_depths(points: np.ndarray, views: dict[Modality, CameraView]) -> dict[
     return {m: lidar_in_camera(points, v) for m, v in views.items() if v.T_lidar_to_camera is not None}
 
 
-def box_depths(depth_m: np.ndarray, box_xyxy: np.ndarray, core_fraction: float, min_returns: int) -> np.ndarray:
-    """Median depth (N,) of the returns in the central ``core_fraction`` of each box (N,4); NaN with
-    fewer than ``min_returns`` returns there. ``depth_m`` (H,W), 0 = no return."""
+def core_depth(values: np.ndarray, far_share: float, gap_m: float) -> float:
+    """One box core's depth from its returns (n,) > 0: split at depth gaps wider than ``gap_m``, the median
+    of the farthest cluster that holds at least ``far_share`` of the returns, else of them all. An
+    occluder in front of a person puts its returns in a nearer cluster; ``far_share`` 1 gives the plain
+    median whenever the returns split."""
+    v = np.sort(np.asarray(values, np.float64))
+    clusters = np.split(v, np.flatnonzero(np.diff(v) > gap_m) + 1)
+    big = [c for c in clusters if len(c) >= far_share * len(v)]
+    return float(np.median(big[-1] if big else v))
+
+
+def box_depths(depth_m: np.ndarray, box_xyxy: np.ndarray, core_fraction: float, min_returns: int,
+               far_share: float = 1.0, gap_m: float = 0.75) -> np.ndarray:
+    """Depth (N,) of the returns in the central ``core_fraction`` of each box (N,4) (:func:`core_depth`);
+    NaN with fewer than ``min_returns`` returns there. ``depth_m`` (H,W), 0 = no return."""
     boxes = np.asarray(box_xyxy, np.float64).reshape(-1, 4)
     out = np.full(len(boxes), np.nan, np.float32)
     h, w = depth_m.shape
@@ -73,5 +85,5 @@ def box_depths(depth_m: np.ndarray, box_xyxy: np.ndarray, core_fraction: float, 
         values = depth_m[y0:y1, x0:x1]
         values = values[values > 0]
         if values.size >= min_returns:
-            out[i] = np.median(values)
+            out[i] = core_depth(values, far_share, gap_m)
     return out

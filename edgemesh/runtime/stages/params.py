@@ -44,3 +44,9 @@ class MeshParams:
              "lower avoids the background, finds fewer returns", lo=0.05, hi=1.0)
     box_min_returns: int = param(
         3, "fewest returns in a box's core to trust their median depth (else the cluster's or a guess)", lo=1)
+    box_far_cluster_share: float = param(
+        0.4, "a box core's returns split at depth gaps over box_cluster_gap_m; the farthest part holding this "
+             "share gives the depth (an occluder in front holds the rest): lower recovers more hidden people, "
+             "takes the background behind thin ones more often; 1 keeps the plain median", lo=0.05, hi=1.0)
+    box_cluster_gap_m: float = param(
+        0.75, "depth gap that splits a box core's returns into surfaces (person, occluder, background)", lo=0.05)
