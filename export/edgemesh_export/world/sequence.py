@@ -156,7 +156,7 @@ def sample_casualty(
         if reads_as_label(motion, duration_s):
             return motion
     raise ValueError(f"{motor_label} casualty ({activity or 'any activity'}, {posture or 'any posture'}): no draw of "
-                     f"{MAX_DRAWS} reads as {motor_label} under Algorithm 2 within {duration_s} s; expected a longer sequence")
+                     f"{MAX_DRAWS} reads as {motor_label} under Algorithm 2 within {duration_s} s; expected a longer sequence or larger motions")
 
 
 def _draw_casualty(
