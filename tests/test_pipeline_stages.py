@@ -16,7 +16,7 @@ from edgemesh.runtime.config import load_runtime_config
 from edgemesh.runtime.inputs import SensorFrame
 from edgemesh.runtime.manifest import load_manifest
 from edgemesh.runtime.stages.decode import cam_crop_to_full, refine_with_depth
-from edgemesh.runtime.stages.depth import box_depths, core_depth, lidar_in_camera
+from edgemesh.runtime.stages.depth import box_depths, core_depth, lidar_in_camera, person_box_depths
 from edgemesh.runtime.stages.detection import DetectionStage
 from edgemesh.runtime.stages.mesh import MeshStage
 from edgemesh.runtime.stages.params import MeshParams
@@ -100,6 +100,7 @@ def test_a_box_core_half_covered_by_an_occluder_takes_the_farther_surface():
     box = np.array([[10, 10, 29, 29]], np.float32)
     assert box_depths(depth, box, 1.0, 3)[0] == 5.0  # the plain median: the occluder
     assert box_depths(depth, box, 1.0, 3, far_share=0.4)[0] == 9.0  # the person holds 40 % of the returns
+    assert person_box_depths(depth, box, dataclasses.replace(MeshParams(), box_core_fraction=1.0))[0] == 9.0  # the default
     depth[10:30, 10:26] = 5.0  # the occluder covers 80 %: too little is left to trust as the person
     assert box_depths(depth, box, 1.0, 3, far_share=0.4)[0] == 5.0
     assert core_depth(np.array([8.0, 8.2, 8.4, 8.1]), 0.4, 0.75) == pytest.approx(8.15)  # one surface: its median

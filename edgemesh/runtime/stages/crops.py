@@ -25,7 +25,7 @@ from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.inputs import SensorFrame
 from edgemesh.runtime.manifest import Manifest
-from edgemesh.runtime.stages.depth import IDENTITY, CameraDepth, box_depths
+from edgemesh.runtime.stages.depth import IDENTITY, CameraDepth, person_box_depths
 from edgemesh.runtime.stages.detection import boxes_to_ir
 from edgemesh.runtime.stages.onnx_detectors import image_uint8
 from edgemesh.runtime.stages.params import MeshParams
@@ -122,8 +122,7 @@ class CropStage:
             inputs["lidar"], _ref_m = normalise_lidar(crops, norm)
             returns = (crops > 0).reshape(p, -1).sum(axis=1)
             valid[:, 1] = big_enough & (returns >= params.min_lidar_valid_pixels)
-            core = box_depths(lidar.depth.depth_m, people.box_xyxy, params.box_core_fraction, params.box_min_returns,
-                              params.box_far_cluster_share, params.box_cluster_gap_m)
+            core = person_box_depths(lidar.depth.depth_m, people.box_xyxy, params)
             person_depth = np.where(np.isnan(person_depth), core, person_depth)
         ir_box = self._ir_boxes(people, person_depth, views)
         if frame.ir is not None and Modality.IR in views:

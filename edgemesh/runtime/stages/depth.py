@@ -18,6 +18,7 @@ import numpy as np
 
 from edgemesh.detect.camera import CameraView
 from edgemesh.modality import Modality
+from edgemesh.runtime.stages.params import MeshParams
 from edgemesh.vision.lidar_projection import (DEFAULT_MAX_DEPTH_M, DEFAULT_MIN_DEPTH_M, DepthProjection,
                                               project_lidar_to_depth, project_points)
 
@@ -87,3 +88,9 @@ def box_depths(depth_m: np.ndarray, box_xyxy: np.ndarray, core_fraction: float, 
         if values.size >= min_returns:
             out[i] = core_depth(values, far_share, gap_m)
     return out
+
+
+def person_box_depths(depth_m: np.ndarray, box_xyxy: np.ndarray, params: MeshParams) -> np.ndarray:
+    """:func:`box_depths` with the runtime's ``mesh.box_*`` settings (every stage takes people's depths so)."""
+    return box_depths(depth_m, box_xyxy, params.box_core_fraction, params.box_min_returns,
+                      params.box_far_cluster_share, params.box_cluster_gap_m)

@@ -34,7 +34,7 @@ from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.config import DetectorConfig, InferenceConfig
 from edgemesh.runtime.inputs import SensorFrame, SkipRecord
 from edgemesh.runtime.manifest import Manifest
-from edgemesh.runtime.stages.depth import CameraDepth, box_depths
+from edgemesh.runtime.stages.depth import CameraDepth, person_box_depths
 from edgemesh.runtime.stages.onnx_detectors import build_onnx_detector
 from edgemesh.runtime.stages.params import MeshParams
 
@@ -145,16 +145,11 @@ class DetectionStage:
         return FrameDetections(proposals, self._ir_boxes(proposals, found), tuple(found),
                                self.primary is not None and self.primary in found)
 
-    def _core_depths(self, depth_m: np.ndarray, box_xyxy: np.ndarray) -> np.ndarray:
-        m = self.mesh
-        return box_depths(depth_m, box_xyxy, m.box_core_fraction, m.box_min_returns, m.box_far_cluster_share,
-                          m.box_cluster_gap_m)
-
     def _depths(self, proposals: PersonProposals, depths: dict[Modality, CameraDepth]) -> np.ndarray:
-        """(P,) each proposal's LiDAR depth: its cluster's, else the median return in its box core, else NaN."""
+        """(P,) each proposal's LiDAR depth: its cluster's, else its box core's (``person_box_depths``), else NaN."""
         depth = proposals.depth_m.astype(np.float64)
         if self.box_space in depths and np.isnan(depth).any():
-            core = self._core_depths(depths[self.box_space].depth.depth_m, proposals.box_xyxy)
+            core = person_box_depths(depths[self.box_space].depth.depth_m, proposals.box_xyxy, self.mesh)
             depth = np.where(np.isnan(depth), core, depth)
         return depth
 
@@ -186,7 +181,7 @@ class DetectionStage:
         if det.space is Modality.IR:  # box space is RGB
             depth = ir_box_depths(det, lidar, np.nan, self.config.association.iou_threshold)
             if Modality.IR in depths:
-                core = self._core_depths(depths[Modality.IR].depth.depth_m, det.box_xyxy)
+                core = person_box_depths(depths[Modality.IR].depth.depth_m, det.box_xyxy, self.mesh)
                 depth = np.where(np.isnan(depth), core, depth)
             depth = np.where(np.isnan(depth), p.depth_guess_m, depth)
             return ir_boxes_to_rgb(det, views[Modality.IR], views[Modality.RGB], self.calib.T_rgb_to_ir, depth)

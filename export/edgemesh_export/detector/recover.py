@@ -29,7 +29,7 @@ from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import load_manifest, sha256_file
 from edgemesh_export.checkpoint_io import save_atomic
 
-from .config import DetectorNetConfig
+from .config import DETECTOR_CHANNELS, DetectorNetConfig
 from .network import MODALITY_NAMES, CenterNetDetector
 from .train import CHECKPOINT_FORMAT
 
@@ -95,8 +95,7 @@ def check_equal(model: CenterNetDetector, pool: GraphPool, subset: tuple[str, ..
     worst = 0.0
     model.eval()
     for _ in range(frames):
-        feed = {m: rng.standard_normal((1, c, *hw)).astype(np.float32)
-                for m, c in zip(MODALITY_NAMES, (3, 2, 1)) if m in subset}
+        feed = {m: rng.standard_normal((1, DETECTOR_CHANNELS[m], *hw)).astype(np.float32) for m in subset}
         graph = pool.run(subset, precision, feed)[HEAD_MAPS]
         with torch.no_grad():
             ones = torch.ones(1, len(subset))

@@ -17,7 +17,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from edgemesh.alertness import classify_motor
 from edgemesh_export.world import posture as P
@@ -135,8 +134,8 @@ def reads_as_label(motion: CasualtyMotion, duration_s: float) -> bool:
     A sequence too short for Algorithm 2 to judge (not testable) cannot be checked and passes."""
     times = np.arange(0.0, duration_s, LABEL_CHECK_STEP_S)
     eulers = np.stack([motion.state_at(float(t)).body_euler_deg for t in times])  # (T, 24, 3)
-    rotations = Rotation.from_euler("XYZ", eulers.reshape(-1, 3), degrees=True).as_matrix().reshape(len(times), 24, 3, 3)
-    labels = {str(classify_motor(times, rotations, grid_origin_s=phase).label) for phase in LABEL_CHECK_PHASES_S}
+    pose_aa = P.euler_to_axis_angle(eulers).reshape(len(times), 72)
+    labels = {str(classify_motor(times, pose_aa, grid_origin_s=phase).label) for phase in LABEL_CHECK_PHASES_S}
     return labels == {motion.motor_label} or labels == {"not_testable"}
 
 
