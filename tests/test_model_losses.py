@@ -12,7 +12,8 @@ from edgemesh_export.body.lbs_torch import TorchBodyModel
 from edgemesh_export.body.rotations_torch import axis_angle_to_matrix as aa_torch
 from edgemesh_export.model.camera import cam_to_translation, project_to_crop, translation_in_camera
 from edgemesh_export.model.discriminator import Discriminator
-from edgemesh_export.model.losses import discriminator_loss, generator_adversarial, loss_terms, weighted_total
+from edgemesh_export.model.losses import (discriminator_loss, generator_adversarial, loss_terms, token_grid,
+                                         token_joint_kl, token_joint_targets, weighted_total)
 from edgemesh_export.model.network import build_model
 from edgemesh_export.model.sizes import model_config
 from edgemesh_export.train.config import LossWeights
@@ -86,7 +87,7 @@ def _overfit(body, steps: int, objective, **model_overrides) -> tuple[dict[str, 
 @pytest.mark.parametrize("term", ["keypoints_3d", "keypoints_2d", "global_orient", "body_pose", "betas"])
 def test_each_loss_term_falls_on_a_tiny_overfit(body, term):
     first, last = _overfit(body, 30, lambda t: t[term])
-    assert set(first) == {"keypoints_3d", "keypoints_2d", "global_orient", "body_pose", "betas"}
+    assert set(first) == {"keypoints_3d", "keypoints_2d", "global_orient", "body_pose", "betas", "local_keypoints_3d"}
     assert last[term] < 0.7 * first[term], f"{term}: {first[term]:.4f} -> {last[term]:.4f}"
 
 
@@ -95,6 +96,56 @@ def test_auxiliary_joint_terms_fall(body, term):
     first, last = _overfit(body, 30, lambda t: t[term], aux_joints=True)
     assert {"aux_keypoints_3d", "aux_keypoints_2d"} <= set(first)
     assert last[term] < 0.7 * first[term], f"{term}: {first[term]:.4f} -> {last[term]:.4f}"
+
+
+def test_local_keypoints_see_the_articulation_and_not_the_heading(body):
+    """With the true body pose and betas but a root turned 180 deg, keypoints_3d is large and
+    local_keypoints_3d is zero; bending one elbow moves local_keypoints_3d."""
+    b = _batch(body, 4)
+    tbm = TorchBodyModel(body)
+    turn = aa_torch(torch.tensor([[0.0, np.pi, 0.0]]))
+    rot = b["rotmat"].clone()
+    rot[:, 0] = turn @ rot[:, 0]
+    out = {"pred_rotmat": rot, "pred_betas": b["betas"], "pred_cam": torch.tensor([[0.9, 0.0, 0.0]]).expand(4, 3)}
+    joints_fn = lambda be, r: tbm(be, r).joints  # noqa: E731
+    terms = loss_terms(out, b, joints_fn, 2500.0, CROP_HW)
+    assert terms["keypoints_3d"] > 1.0 and terms["local_keypoints_3d"] < 1e-4
+    bent = rot.clone()
+    bent[:, 18] = aa_torch(torch.tensor([[0.0, 0.0, 1.0]])) @ bent[:, 18]  # left elbow, 57 deg
+    assert loss_terms({**out, "pred_rotmat": bent}, b, joints_fn, 2500.0, CROP_HW)["local_keypoints_3d"] > 0.05
+
+
+def test_local_keypoints_term_falls(body):
+    first, last = _overfit(body, 30, lambda t: t["local_keypoints_3d"])
+    assert last["local_keypoints_3d"] < 0.7 * first["local_keypoints_3d"]
+
+
+def test_token_targets_follow_the_patch_order():
+    """A joint at a cell's centre peaks on that cell in row-major order; one outside is masked."""
+    rows, cols = token_grid((128, 96), 48)
+    assert (rows, cols) == (8, 6)
+    # Cell (row 2, col 4) has its centre at x = 4.5 / 6 - 0.5, y = 2.5 / 8 - 0.5.
+    joints = torch.tensor([[[4.5 / 6 - 0.5, 2.5 / 8 - 0.5], [0.1, 0.6], [-0.49, 0.49]]])
+    target, visible = token_joint_targets(joints, (rows, cols))
+    assert target.shape == (1, 48, 3)
+    assert torch.allclose(target.sum(dim=1), torch.ones(1, 3))
+    assert int(target[0, :, 0].argmax()) == 2 * 6 + 4
+    assert int(target[0, :, 2].argmax()) == 7 * 6 + 0
+    assert visible.tolist() == [[True, False, True]]
+    # The divergence is 0 for logits that match the target, and ignores the masked joint.
+    matched = torch.log(target)
+    assert float(token_joint_kl(matched, joints, (128, 96))) == pytest.approx(0.0, abs=1e-5)
+    assert token_joint_kl(torch.zeros(1, 48, 3), joints, (128, 96)) > 1.0
+    assert torch.equal(token_joint_kl(matched, joints, (128, 96)),
+                       token_joint_kl(torch.cat([matched[..., :1], torch.randn(1, 48, 1), matched[..., 2:]], -1),
+                                      joints, (128, 96)))
+    with pytest.raises(ValueError, match="token grid"):
+        token_grid((128, 96), 50)
+
+
+def test_token_joint_term_falls(body):
+    first, last = _overfit(body, 30, lambda t: t["aux_token_joints"], aux_token_joints=True)
+    assert last["aux_token_joints"] < 0.7 * first["aux_token_joints"]
 
 
 def test_weighted_total_falls_with_hmr2_weights(body):

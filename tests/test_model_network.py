@@ -48,17 +48,20 @@ def test_output_shapes_and_keys(patch_embed, stem):
     assert torch.all((out["confidences"][presence] > 0) & (out["confidences"][presence] < 1))
 
 
-def test_auxiliary_joints_are_extra_outputs_that_change_nothing_else():
-    aux = _micro(aux_joints=True)
+@pytest.mark.parametrize("flag, prefix, shapes", [
+    ("aux_joints", "head.decaux.", {"aux_joints_3d": (2, 24, 3), "aux_joints_2d": (2, 24, 2)}),
+    ("aux_token_joints", "token_joints.", {"aux_token_logits": (2, 4, 24)}),
+])
+def test_auxiliary_readouts_are_extra_outputs_that_change_nothing_else(flag, prefix, shapes):
+    aux = _micro(**{flag: True})
     plain = _micro()
-    state = {k: v for k, v in aux.state_dict().items() if not k.startswith("head.decaux.")}
-    plain.load_state_dict(state)  # strict: the aux model is the plain model plus decaux
+    state = {k: v for k, v in aux.state_dict().items() if not k.startswith(prefix)}
+    plain.load_state_dict(state)  # strict: the aux model is the plain model plus its read-out
     x = _inputs(aux.cfg, 2)
     presence = torch.tensor([[True, False, True], [False, True, False]])
     with torch.no_grad():
         got, want = aux(**x, presence=presence), plain(**x, presence=presence)
-    assert got["aux_joints_3d"].shape == (2, 24, 3) and got["aux_joints_2d"].shape == (2, 24, 2)
-    assert set(got) - set(want) == {"aux_joints_3d", "aux_joints_2d"}
+    assert {k: tuple(got[k].shape) for k in set(got) - set(want)} == shapes
     for k, v in want.items():
         assert torch.equal(got[k], v), k
 

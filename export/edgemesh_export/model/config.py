@@ -49,6 +49,9 @@ class ModelConfig:
     # Train-time read-out of pelvis-centred 3D joints and crop 2D joints straight from the head
     # token (deep supervision; never exported): see TRAINING.md, "the SMPL plateau".
     aux_joints: bool = False
+    # Train-time read-out of one logit per fused token and joint: which patch holds each 2D joint
+    # (deep supervision of the tokens' spatial content; never exported), see TRAINING.md.
+    aux_token_joints: bool = False
     readout_init_gain: float = 0.01  # xavier gain of the read-outs: start near the mean parameters
     mean_cam: tuple[float, float, float] = (0.9, 0.0, 0.0)  # mean weak-perspective (s, tx, ty)
     # Focal length of the normalised crop camera, in pixels per crop height (HMR 2.0: 5000 at 256).

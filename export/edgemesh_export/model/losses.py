@@ -17,7 +17,9 @@ PELVIS = 0
 # joints_fn(betas (B, 10), rotmat (B, 24, 3, 3)) -> joints (B, 24, 3) in the body frame (no translation)
 JointsFn = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 TERMS = ("keypoints_3d", "keypoints_2d", "global_orient", "body_pose", "betas", "adversarial",
-         "aux_keypoints_3d", "aux_keypoints_2d")
+         "aux_keypoints_3d", "aux_keypoints_2d", "local_keypoints_3d", "aux_token_joints")
+# Width (in patch cells) of the Gaussian that spreads a 2D joint over the token grid.
+TOKEN_TARGET_SIGMA_CELLS = 0.75
 
 
 def rotmat_mse(pred: torch.Tensor, gt: torch.Tensor) -> torch.Tensor:
@@ -35,6 +37,41 @@ def keypoints_3d_l1(pred: torch.Tensor, gt: torch.Tensor) -> torch.Tensor:
 def keypoints_2d_l1(pred: torch.Tensor, gt: torch.Tensor) -> torch.Tensor:
     """L1 in crop-normalised coordinates ([-0.5, 0.5]): (B, J, 2) pair -> ()."""
     return (pred - gt).abs().flatten(1).sum(dim=1).mean()
+
+
+def token_grid(crop_hw: tuple[int, int], tokens: int) -> tuple[int, int]:
+    """Rows, cols of a square-patch grid with ``tokens`` cells over a crop of ``crop_hw``."""
+    h, w = crop_hw
+    patch = (h * w / tokens) ** 0.5
+    rows, cols = round(h / patch), round(w / patch)
+    if rows * cols != tokens:
+        raise ValueError(f"token grid: expected {tokens} square patches over {crop_hw}, got {rows} x {cols}")
+    return rows, cols
+
+
+def token_joint_targets(joints_2d: torch.Tensor, grid_hw: tuple[int, int]) -> tuple[torch.Tensor, torch.Tensor]:
+    """Crop 2D joints (B, J, 2) -> soft targets over the tokens (B, N, J) and a visibility mask
+    (B, J): a Gaussian of ``TOKEN_TARGET_SIGMA_CELLS`` around each joint, over the cell centres
+    in the patch embedding's row-major order; joints outside the crop are masked out."""
+    rows, cols = grid_hw
+    dev, dt = joints_2d.device, joints_2d.dtype
+    cy = torch.arange(rows, device=dev, dtype=dt) + 0.5
+    cx = torch.arange(cols, device=dev, dtype=dt) + 0.5
+    centres = torch.stack(torch.meshgrid(cx, cy, indexing="xy"), dim=-1).reshape(-1, 2)  # (N, 2) x, y
+    cells = (joints_2d + 0.5) * torch.tensor([cols, rows], device=dev, dtype=dt)  # (B, J, 2) in cells
+    d2 = ((centres[None, :, None, :] - cells[:, None, :, :]) ** 2).sum(dim=-1)  # (B, N, J)
+    target = torch.softmax(-d2 / (2.0 * TOKEN_TARGET_SIGMA_CELLS ** 2), dim=1)
+    visible = (joints_2d.abs() < 0.5).all(dim=-1)
+    return target, visible
+
+
+def token_joint_kl(logits: torch.Tensor, joints_2d: torch.Tensor, crop_hw: tuple[int, int]) -> torch.Tensor:
+    """KL divergence from the soft targets to the softmax over tokens of per-token joint logits
+    (B, N, J) (cross-entropy less the targets' entropy, so 0 at the optimum), summed over the
+    visible joints per sample, batch mean ()."""
+    target, visible = token_joint_targets(joints_2d, token_grid(crop_hw, logits.shape[1]))
+    kl = (target * (torch.log(target.clamp(min=1e-12)) - torch.log_softmax(logits, dim=1))).sum(dim=1)  # (B, J)
+    return torch.where(visible, kl, torch.zeros_like(kl)).sum(dim=1).mean()
 
 
 def generator_adversarial(disc: Discriminator, rotmat: torch.Tensor, betas: torch.Tensor) -> torch.Tensor:
@@ -68,7 +105,7 @@ def loss_terms(output: dict[str, torch.Tensor], batch: dict[str, torch.Tensor], 
                focal_px: float, crop_hw: tuple[int, int],
                disc: Discriminator | None = None) -> dict[str, torch.Tensor]:
     """Unweighted terms named as in ``TERMS``; ``adversarial`` only when ``disc`` is given, the
-    ``aux_*`` terms only when the model has the auxiliary joint read-out.
+    ``aux_*`` terms only when the model has the auxiliary read-outs.
 
     batch: ``rotmat (B, 24, 3, 3)``, ``betas (B, 10)``, ``joints_cam (B, 24, 3)``,
     ``joints_2d (B, 24, 2)`` (crop-normalised).
@@ -82,6 +119,12 @@ def loss_terms(output: dict[str, torch.Tensor], batch: dict[str, torch.Tensor], 
         "body_pose": rotmat_mse(rot[:, 1:], gt_rot[:, 1:]),
         "betas": ((output["pred_betas"] - batch["betas"]) ** 2).sum(dim=1).mean(),
     }
+    # The articulation alone: the predicted body pose under the true root rotation, so a wrong
+    # heading (the largest error here) cannot hide what the limbs do.
+    local_rot = torch.cat([gt_rot[:, :1], rot[:, 1:]], dim=1)
+    terms["local_keypoints_3d"] = keypoints_3d_l1(joints_fn(output["pred_betas"], local_rot), batch["joints_cam"])
+    if "aux_token_logits" in output:
+        terms["aux_token_joints"] = token_joint_kl(output["aux_token_logits"], batch["joints_2d"], crop_hw)
     if "aux_joints_3d" in output:
         terms["aux_keypoints_3d"] = keypoints_3d_l1(output["aux_joints_3d"], batch["joints_cam"])
         terms["aux_keypoints_2d"] = keypoints_2d_l1(output["aux_joints_2d"], batch["joints_2d"])

@@ -46,6 +46,7 @@ class MultimodalHMR(nn.Module):
         self.norm = nn.LayerNorm(cfg.dim, eps=1e-6)
         self.scorenet = ScoreNet(cfg.dim, len(cfg.modalities))
         self.head = MeshHead(cfg)
+        self.token_joints = nn.Linear(cfg.dim, cfg.num_joints) if cfg.aux_token_joints else None
         self.blocks.apply(_init_linear)
         self.head.layers.apply(_init_linear)
         nn.init.trunc_normal_(self.maf_token, std=0.02)
@@ -100,6 +101,8 @@ class MultimodalHMR(nn.Module):
                "confidences": confidences}
         if aux:  # train-time only (ModelConfig.aux_joints); the exporter keeps OUTPUT_KEYS
             out["aux_joints_3d"], out["aux_joints_2d"] = aux
+        if self.token_joints is not None:  # train-time only, like aux: (B, N, J) patch logits
+            out["aux_token_logits"] = self.token_joints(fused)
         return out
 
     def _check_images(self, inputs: dict[str, torch.Tensor | None], batch: int) -> None:

@@ -33,6 +33,11 @@ class LossWeights:
     # The auxiliary joint read-out (ModelConfig.aux_joints): L1 like keypoints_3d / keypoints_2d.
     aux_keypoints_3d: float = 0.0
     aux_keypoints_2d: float = 0.0
+    # L1 on pelvis-centred 3D joints of the predicted body pose under the true root rotation: the
+    # articulation's own signal, which heading errors otherwise swamp (0: off, as before).
+    local_keypoints_3d: float = 0.0
+    # KL divergence of the token read-out (ModelConfig.aux_token_joints): which patch holds each joint.
+    aux_token_joints: float = 0.0
     scale: float = 1.0  # common factor on every term (and on the discriminator loss)
 
 
