@@ -51,6 +51,8 @@ def test_one_changed_byte_is_refused(copy):
     _flip_byte(copy / "mesh_rgb_fp32.onnx")
     with pytest.raises(ManifestError, match=r"graph mesh-rgb-fp32: sha256 of mesh_rgb_fp32.onnx"):
         GraphPool(copy).graph("rgb", "fp32")
+    with pytest.raises(ManifestError, match=r"graph mesh-rgb-fp32: sha256 of mesh_rgb_fp32.onnx"):
+        GraphPool(copy, preload=True)  # the parallel preload makes the same checks
     report = check_export_dir(copy)
     assert not report.ok and any("sha256 of mesh_rgb_fp32.onnx" in f for f in report.failures)
 
@@ -59,6 +61,8 @@ def test_changed_shared_weights_are_refused(copy):
     _flip_byte(copy / "weights.bin")
     with pytest.raises(ManifestError, match=r"shared weights: sha256 of weights.bin"):
         GraphPool(copy).graph("rgb+ir", "int8")
+    with pytest.raises(ManifestError, match=r"shared weights: sha256 of weights.bin"):
+        GraphPool(copy, preload=True)
     report = check_export_dir(copy)
     assert not report.ok and all("weights.bin" in f for f in report.failures)
 

@@ -55,6 +55,10 @@ def test_switching_subsets_reuses_sessions(export_dir):
 def test_preload_creates_every_session_at_start(export_dir):
     pool = GraphPool(export_dir, preload=True)
     assert pool.sessions_created == 14
+    # Loaded two at a time, listed in the manifest's order.
+    assert pool.loaded == [g.name for g in pool.manifest.graphs if g.task == "mesh"]
+    pool.preload([("rgb", "fp32"), (("ir", "lidar"), "int8")])  # already there: nothing is rebuilt
+    assert pool.sessions_created == 14
     pool.run("lidar+ir", "int8", _crops("lidar+ir", 1))
     assert pool.sessions_created == 14
     int8_only = GraphPool(export_dir, preload=True, precisions=("int8",))

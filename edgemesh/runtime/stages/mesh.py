@@ -63,8 +63,7 @@ class MeshStage:
             raise ManifestError(f"no {TASK} graphs at precision {self.precision!r} in {manifest.root}: it lists "
                                 f"{have}; set inference.precision or export with --int8")
         self.pool = SpinControlledPool(manifest, inference)
-        for subset in self.subsets:
-            self.pool.graph(subset, self.precision)
+        self.pool.preload([(subset, self.precision) for subset in self.subsets])
         spec = manifest.find(TASK, self.subsets[0], self.precision)
         missing = [k for k in ("pred_rotmat", "pred_betas", "pred_cam") if k not in spec.outputs]
         if missing:
