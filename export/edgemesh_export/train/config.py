@@ -59,6 +59,10 @@ class TrainConfig:
     min_lr_ratio: float = 0.05  # cosine decay floor as a fraction of the phase's peak
     grad_clip: float = 1.0  # max global grad norm (0: off); guards early from-scratch steps
     modality_dropout_p: float = 0.4  # per-modality drop probability (thesis p = 0.4)
+    # Online crop jitter on top of the world's (train/crop_jitter.py): sd of the log crop size and of
+    # the centre shift in crop sizes; 0 = off, as before.
+    crop_jitter_scale: float = 0.0
+    crop_jitter_shift: float = 0.0
     modalities: tuple[str, ...] = tuple(m.value for m in MODALITIES)  # the modalities this model may see
     body_model: str | None = None  # .npz/.pkl body model; None: the bundled open model
     init_checkpoint: str | None = None  # start from these weights (e.g. the RGB-only baseline)

@@ -26,6 +26,7 @@ from edgemesh_export.model.network import MultimodalHMR, build_model
 from edgemesh_export.model.sizes import model_config
 
 from .config import TrainConfig
+from .crop_jitter import jitter_batch, pad_values
 from .dataset import ShardDataset, read_meta
 from .distributed import ProcessEnv, all_reduce_mean, setup_process, teardown_process
 from .init_weights import init_from_checkpoint
@@ -99,6 +100,8 @@ def train_epoch(run: Run, loader: DataLoader, epoch: int, steps_done_in_phase: i
     peak = cfg.lr if phase == 1 else cfg.lr_phase2
     gen = torch.Generator().manual_seed(cfg.seed * 1_000_003 + epoch * 7919 + env.rank)
     use_adv = cfg.loss.adversarial > 0
+    jitter = cfg.crop_jitter_scale > 0 or cfg.crop_jitter_shift > 0
+    pads = pad_values(run.norm) if jitter else None
     sums: dict[str, float] = {}
     lr = 0.0
     bar = tqdm(loader, desc=f"epoch {epoch + 1}/{cfg.epochs} phase {phase}", disable=not env.is_main,
@@ -107,6 +110,8 @@ def train_epoch(run: Run, loader: DataLoader, epoch: int, steps_done_in_phase: i
         lr = learning_rate(steps_done_in_phase + i, steps_in_phase, peak, cfg.warmup_steps, cfg.min_lr_ratio)
         for group in run.opt.param_groups + run.disc_opt.param_groups:
             group["lr"] = lr
+        if jitter:
+            batch = jitter_batch(batch, cfg.crop_jitter_scale, cfg.crop_jitter_shift, pads, gen)
         batch = to_device(batch, env.device)
         available = (batch["available"] & run.allowed[None]).cpu()
         presence = modality_dropout(available, cfg.modality_dropout_p, gen).to(env.device)
