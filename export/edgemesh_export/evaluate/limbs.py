@@ -27,7 +27,9 @@ from edgemesh_export.evaluate.predict import predict
 from edgemesh_export.evaluate.runner import load_models
 from edgemesh_export.train.dataset import ShardDataset
 
-LIMB_JOINTS = ("left_hip", "right_hip", "left_knee", "right_knee", "left_shoulder", "right_shoulder",
+# The pelvis row is the root rotation in the camera frame (the body's heading and lean), which
+# MPJPE counts and Algorithm 2 does not; the others are local rotations.
+LIMB_JOINTS = ("pelvis", "left_hip", "right_hip", "left_knee", "right_knee", "left_shoulder", "right_shoulder",
                "left_elbow", "right_elbow")
 
 
