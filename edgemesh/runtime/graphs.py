@@ -124,6 +124,10 @@ class GraphPool:
             self.sessions_created += 1
         return LoadedGraph(entry, session)
 
+    def _check_precision(self, precision: str) -> None:
+        if precision not in self.precisions:
+            raise ConfigError(f"precision: expected one of {self.precisions} (served by this pool), got {precision!r}")
+
     def _check_weights_once(self) -> None:
         with self._count_lock:
             if not self._weights_checked:
@@ -137,8 +141,7 @@ class GraphPool:
         2 cores two loads at once take about 0.7x the time of one after the other (7 int8 graphs: 1.0
         against 1.4 s). Every graph gets the same checks as :meth:`graph`; the first error is raised."""
         for _, precision in keys:
-            if precision not in self.precisions:
-                raise ConfigError(f"precision: expected one of {self.precisions} (served by this pool), got {precision!r}")
+            self._check_precision(precision)
         wanted = {(_subset_key(s), p): None for s, p in keys}
         todo = [k for k in wanted if k not in self._sessions]
         entries = [self.manifest.find(self.task, s, p) for s, p in todo]
@@ -153,8 +156,7 @@ class GraphPool:
 
     def graph(self, subset: str | Sequence[str | Modality], precision: str) -> LoadedGraph:
         """The verified session for ``subset`` at ``precision`` (created once, then cached)."""
-        if precision not in self.precisions:
-            raise ConfigError(f"precision: expected one of {self.precisions} (served by this pool), got {precision!r}")
+        self._check_precision(precision)
         key = (_subset_key(subset), precision)
         with self._lock:
             if key not in self._sessions:
