@@ -7,7 +7,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from edgemesh.body.model import SMPL_JOINT_NAMES
-from edgemesh_export.evaluate.limbs import geodesic_deg, limb_table, rotation_angle_deg
+from edgemesh_export.evaluate.limbs import geodesic_deg, heading_summary, limb_table, rotation_angle_deg
 
 
 def _poses(n: int, seed: int) -> np.ndarray:
@@ -36,3 +36,14 @@ def test_a_perfect_model_beats_the_mean_pose_and_a_constant_one_equals_it():
     row = {r["joint"]: r for r in limb_table(constant, gt)}["left_knee"]
     assert row["error_deg"] == pytest.approx(row["mean_pose_error_deg"], rel=1e-6)
     assert row["pred_angle_sd_deg"] == pytest.approx(0.0, abs=1e-6) and row["angle_corr"] == 0.0
+
+
+def test_heading_summary_counts_upright_bodies_and_folds_front_and_back():
+    facing = np.diag([1.0, -1.0, -1.0])  # upright, facing the camera
+    turns = Rotation.from_euler("y", [[0.0], [40.0], [180.0]], degrees=True).as_matrix()
+    gt = np.stack([facing, facing, facing, Rotation.from_euler("x", 90, degrees=True).as_matrix() @ facing])
+    pred = np.stack([turns[0] @ facing, turns[1] @ facing, turns[2] @ facing, facing])  # 0, 40, 180 deg off
+    s = heading_summary(pred, gt)
+    assert s["upright"] == 3  # the last body lies
+    assert s["heading_error_deg"] == pytest.approx((0 + 40 + 180) / 3)
+    assert s["heading_error_half_turn_deg"] == pytest.approx((0 + 40 + 0) / 3)

@@ -25,6 +25,7 @@ from edgemesh.body.model import SMPL_JOINT_NAMES
 from edgemesh.vision.normalise import Normalisation
 from edgemesh_export.evaluate.predict import predict
 from edgemesh_export.evaluate.runner import load_models
+from edgemesh_export.model.root_bins import heading_deg
 from edgemesh_export.train.dataset import ShardDataset
 
 # The pelvis row is the root rotation in the camera frame (the body's heading and lean), which
@@ -60,11 +61,26 @@ def limb_table(pred_rotmat: np.ndarray, gt_rotmat: np.ndarray, joints: tuple[str
     return rows
 
 
-def markdown(rows: list[dict], header: str) -> str:
+def heading_summary(pred_root: np.ndarray, gt_root: np.ndarray, max_tilt_deg: float = 30.0) -> dict:
+    """Heading of upright bodies (true up axis within ``max_tilt_deg`` of the camera's up): mean
+    absolute error over the full turn (chance 90 deg) and folded to a half turn (front and back
+    confused; chance 45 deg), and how many bodies count as upright."""
+    tilt = np.degrees(np.arccos(np.clip(-np.asarray(gt_root)[:, 1, 1], -1.0, 1.0)))  # body Y vs camera -y
+    up = tilt < max_tilt_deg
+    err = np.abs((heading_deg(pred_root[up]) - heading_deg(gt_root[up]) + 180.0) % 360.0 - 180.0)
+    return {"upright": int(up.sum()), "heading_error_deg": float(err.mean()) if up.any() else float("nan"),
+            "heading_error_half_turn_deg": float(np.minimum(err, 180.0 - err).mean()) if up.any() else float("nan")}
+
+
+def markdown(rows: list[dict], header: str, heading: dict | None = None) -> str:
     lines = [header, "", "| joint | error deg | mean pose's error deg | angle correlation | true angle sd | predicted angle sd |",
              "|---|---|---|---|---|---|"]
     lines += [f"| {r['joint']} | {r['error_deg']:.1f} | {r['mean_pose_error_deg']:.1f} | {r['angle_corr']:.2f} | "
               f"{r['true_angle_sd_deg']:.1f} | {r['pred_angle_sd_deg']:.1f} |" for r in rows]
+    if heading is not None:
+        lines += ["", f"Heading of the {heading['upright']} upright bodies: error {heading['heading_error_deg']:.1f} deg "
+                      f"(chance 90), {heading['heading_error_half_turn_deg']:.1f} deg with front and back folded "
+                      "together (chance 45)."]
     return "\n".join(lines) + "\n"
 
 
@@ -83,13 +99,15 @@ def main(argv: list[str] | None = None) -> int:
                   torch.device("cpu"))
     gt = np.stack([dataset[int(i)]["rotmat"] for i in res["index"]])
     rows = limb_table(res["pred_rotmat"], gt)
+    heading = heading_summary(res["pred_rotmat"][:, 0], gt[:, 0])
     text = markdown(rows, f"Limb rotations of {args.checkpoint} on {len(gt)} {args.split} samples of {args.data} "
-                          "(each with the modalities it has)")
+                          "(each with the modalities it has)", heading)
     print(text, end="")
     if args.out is not None:
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / "limbs.md").write_text(text, encoding="utf-8")
-        (args.out / "limbs.json").write_text(json.dumps({"checkpoint": str(args.checkpoint), "rows": rows}, indent=1),
+        (args.out / "limbs.json").write_text(json.dumps({"checkpoint": str(args.checkpoint), "rows": rows,
+                                                         "heading": heading}, indent=1),
                                              encoding="utf-8")
     return 0
 

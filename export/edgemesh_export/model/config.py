@@ -52,6 +52,9 @@ class ModelConfig:
     # Train-time read-out of one logit per fused token and joint: which patch holds each 2D joint
     # (deep supervision of the tokens' spatial content; never exported), see TRAINING.md.
     aux_token_joints: bool = False
+    # The root rotation as a class over this many rotation bins (clustered from the training set's
+    # roots, a buffer of the model) plus a 6D residual; 0: regressed like every other joint.
+    root_bins: int = 0
     readout_init_gain: float = 0.01  # xavier gain of the read-outs: start near the mean parameters
     mean_cam: tuple[float, float, float] = (0.9, 0.0, 0.0)  # mean weak-perspective (s, tx, ty)
     # Focal length of the normalised crop camera, in pixels per crop height (HMR 2.0: 5000 at 256).
@@ -72,6 +75,8 @@ class ModelConfig:
                               f"padding {self.patch_padding}")
         if self.dim % self.heads:
             raise ConfigError(f"dim: expected a multiple of heads {self.heads}, got {self.dim}")
+        if self.root_bins < 0 or self.root_bins == 1:
+            raise ConfigError(f"root_bins: expected 0 (off) or at least 2, got {self.root_bins}")
         if tuple(self.modalities) != tuple(m.value for m in MODALITIES):
             raise ConfigError(f"modalities: expected canonical {[m.value for m in MODALITIES]}, got {self.modalities}")
 

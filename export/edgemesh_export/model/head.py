@@ -32,16 +32,22 @@ class MeshHead(nn.Module):
         self.deccam = nn.Linear(d, 3)
         # Optional train-time read-out: 3D (pelvis-centred, m) and 2D (crop-normalised) joints.
         self.decaux = nn.Linear(d, cfg.num_joints * 5) if cfg.aux_joints else None
-        for readout in (self.decpose, self.decshape, self.deccam):
+        # Optional root as bins (ModelConfig.root_bins): a 6D residual on identity and K bin logits.
+        self.decroot = nn.Linear(d, 6 + cfg.root_bins) if cfg.root_bins else None
+        readouts = (self.decpose, self.decshape, self.deccam) + ((self.decroot,) if cfg.root_bins else ())
+        for readout in readouts:
             nn.init.xavier_uniform_(readout.weight, gain=cfg.readout_init_gain)
             nn.init.zeros_(readout.bias)
         self.register_buffer("init_pose", torch.from_numpy(mean_pose_6d(cfg.num_joints))[None])
         self.register_buffer("init_betas", torch.from_numpy(mean_betas(cfg.num_betas))[None])
         self.register_buffer("init_cam", torch.tensor([cfg.mean_cam], dtype=torch.float32))
+        if cfg.root_bins:
+            self.register_buffer("init_root", torch.tensor([[1.0, 0.0, 0.0, 0.0, 1.0, 0.0]]))  # identity
 
-    def forward(self, context: torch.Tensor) -> tuple[torch.Tensor, ...]:
-        """context (B, N, dim) -> pose 6D (B, J, 6), betas (B, 10), cam (B, 3), and with
-        ``aux_joints`` the auxiliary 3D (B, J, 3) and 2D (B, J, 2) joints."""
+    def forward(self, context: torch.Tensor) -> dict[str, torch.Tensor]:
+        """context (B, N, dim) -> ``pose6d`` (B, J, 6), ``betas`` (B, 10), ``cam`` (B, 3); with
+        ``aux_joints`` also ``aux_joints_3d`` (B, J, 3) and ``aux_joints_2d`` (B, J, 2); with
+        ``root_bins`` also ``root_residual6d`` (B, 6) and ``root_logits`` (B, K)."""
         b = context.shape[0]
         token = context.new_zeros(b, 1, 1)
         x = self.to_token_embedding(token) + self.pos_embedding  # (B, 1, head_dim)
@@ -51,8 +57,11 @@ class MeshHead(nn.Module):
         pose = self.decpose(x) + self.init_pose
         betas = self.decshape(x) + self.init_betas
         cam = self.deccam(x) + self.init_cam
-        out = (pose.reshape(b, self.num_joints, 6), betas, cam)
-        if self.decaux is None:
-            return out
-        aux = self.decaux(x).reshape(b, self.num_joints, 5)
-        return (*out, aux[..., :3], aux[..., 3:])
+        out = {"pose6d": pose.reshape(b, self.num_joints, 6), "betas": betas, "cam": cam}
+        if self.decaux is not None:
+            aux = self.decaux(x).reshape(b, self.num_joints, 5)
+            out["aux_joints_3d"], out["aux_joints_2d"] = aux[..., :3], aux[..., 3:]
+        if self.decroot is not None:
+            root = self.decroot(x)
+            out["root_residual6d"], out["root_logits"] = root[:, :6] + self.init_root, root[:, 6:]
+        return out

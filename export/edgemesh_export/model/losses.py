@@ -12,12 +12,14 @@ import torch
 
 from .camera import cam_to_translation, project_to_crop
 from .discriminator import Discriminator
+from .root_bins import compose_root, nearest_bin, root_bin_cross_entropy
 
 PELVIS = 0
 # joints_fn(betas (B, 10), rotmat (B, 24, 3, 3)) -> joints (B, 24, 3) in the body frame (no translation)
 JointsFn = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 TERMS = ("keypoints_3d", "keypoints_2d", "global_orient", "body_pose", "betas", "adversarial",
-         "aux_keypoints_3d", "aux_keypoints_2d", "local_keypoints_3d", "aux_token_joints")
+         "aux_keypoints_3d", "aux_keypoints_2d", "local_keypoints_3d", "aux_token_joints",
+         "root_bin")
 # Width (in patch cells) of the Gaussian that spreads a 2D joint over the token grid.
 TOKEN_TARGET_SIGMA_CELLS = 0.75
 
@@ -94,9 +96,10 @@ def discriminator_loss(disc: Discriminator, fake_rotmat: torch.Tensor, fake_beta
 
 
 def predicted_joints(output: dict[str, torch.Tensor], joints_fn: JointsFn, focal_px: float,
-                     crop_hw: tuple[int, int]) -> tuple[torch.Tensor, torch.Tensor]:
-    """Body-frame joints (B, 24, 3) of the prediction and their crop projection (B, 24, 2)."""
-    joints = joints_fn(output["pred_betas"], output["pred_rotmat"])
+                     crop_hw: tuple[int, int], rotmat: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+    """Body-frame joints (B, 24, 3) of the prediction (or of ``rotmat`` with its betas) and their
+    crop projection (B, 24, 2)."""
+    joints = joints_fn(output["pred_betas"], output["pred_rotmat"] if rotmat is None else rotmat)
     t = cam_to_translation(output["pred_cam"], focal_px, crop_hw[0])
     return joints, project_to_crop(joints, t, focal_px, crop_hw)
 
@@ -108,11 +111,20 @@ def loss_terms(output: dict[str, torch.Tensor], batch: dict[str, torch.Tensor], 
     ``aux_*`` terms only when the model has the auxiliary read-outs.
 
     batch: ``rotmat (B, 24, 3, 3)``, ``betas (B, 10)``, ``joints_cam (B, 24, 3)``,
-    ``joints_2d (B, 24, 2)`` (crop-normalised).
+    ``joints_2d (B, 24, 2)`` (crop-normalised). With root bins (``root_logits`` in the output) the
+    terms see the root of the true bin and ``root_bin`` is the bin's cross-entropy.
     """
-    joints, joints_2d = predicted_joints(output, joints_fn, focal_px, crop_hw)
     rot, gt_rot = output["pred_rotmat"], batch["rotmat"]
-    terms = {
+    bins = {}
+    if "root_logits" in output:
+        # Root bins: the bin nearest the truth, its residual, for every other term (teacher forcing);
+        # the bin itself is learnt by cross-entropy.
+        centres = output["root_centres"]
+        root = compose_root(centres, nearest_bin(centres, gt_rot[:, 0]), output["root_residual"])
+        rot = torch.cat([root[:, None], rot[:, 1:]], dim=1)
+        bins["root_bin"] = root_bin_cross_entropy(output["root_logits"], centres, gt_rot[:, 0])
+    joints, joints_2d = predicted_joints(output, joints_fn, focal_px, crop_hw, rot)
+    terms = bins | {
         "keypoints_3d": keypoints_3d_l1(joints, batch["joints_cam"]),
         "keypoints_2d": keypoints_2d_l1(joints_2d, batch["joints_2d"]),
         "global_orient": rotmat_mse(rot[:, :1], gt_rot[:, :1]),

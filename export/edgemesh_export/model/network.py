@@ -12,6 +12,7 @@ from .config import MODALITY_CHANNELS, ModelConfig
 from .head import MeshHead
 from .patch_embed import ModalityPatchEmbed
 from .presence import check_presence, in_graph_capture
+from .root_bins import compose_root
 from .scorenet import ScoreNet
 from .unifier import unify
 
@@ -47,6 +48,8 @@ class MultimodalHMR(nn.Module):
         self.scorenet = ScoreNet(cfg.dim, len(cfg.modalities))
         self.head = MeshHead(cfg)
         self.token_joints = nn.Linear(cfg.dim, cfg.num_joints) if cfg.aux_token_joints else None
+        if cfg.root_bins:  # set by fit_root_centres before training (train.loop), then saved with the weights
+            self.register_buffer("root_centres", torch.eye(3).repeat(cfg.root_bins, 1, 1))
         self.blocks.apply(_init_linear)
         self.head.layers.apply(_init_linear)
         nn.init.trunc_normal_(self.maf_token, std=0.02)
@@ -96,11 +99,19 @@ class MultimodalHMR(nn.Module):
             check_presence(presence, inputs)
             self._check_images(inputs, presence.shape[0])
         fused, confidences = self.encode(inputs, presence, all_present)
-        pose6d, betas, cam, *aux = self.head(fused)
-        out = {"pred_rotmat": rot6d_to_matrix(pose6d), "pred_betas": betas, "pred_cam": cam,
+        head = self.head(fused)
+        rotmat = rot6d_to_matrix(head["pose6d"])
+        if "root_logits" in head:  # ModelConfig.root_bins: the most likely bin's centre times the residual
+            residual = rot6d_to_matrix(head["root_residual6d"])
+            root = compose_root(self.root_centres, head["root_logits"].argmax(dim=1), residual)
+            rotmat = torch.cat([root[:, None], rotmat[:, 1:]], dim=1)
+        out = {"pred_rotmat": rotmat, "pred_betas": head["betas"], "pred_cam": head["cam"],
                "confidences": confidences}
-        if aux:  # train-time only (ModelConfig.aux_joints); the exporter keeps OUTPUT_KEYS
-            out["aux_joints_3d"], out["aux_joints_2d"] = aux
+        # Train-time only (the exporter keeps OUTPUT_KEYS): auxiliary joints and the root's bin parts.
+        out.update({k: v for k, v in head.items() if k.startswith("aux_")})
+        if "root_logits" in head:
+            out["root_logits"], out["root_residual"] = head["root_logits"], residual
+            out["root_centres"] = self.root_centres  # (K, 3, 3), not batched: for the loss
         if self.token_joints is not None:  # train-time only, like aux: (B, N, J) patch logits
             out["aux_token_logits"] = self.token_joints(fused)
         return out

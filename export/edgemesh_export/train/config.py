@@ -38,6 +38,8 @@ class LossWeights:
     local_keypoints_3d: float = 0.0
     # KL divergence of the token read-out (ModelConfig.aux_token_joints): which patch holds each joint.
     aux_token_joints: float = 0.0
+    # Cross-entropy of the root's bin (ModelConfig.root_bins).
+    root_bin: float = 0.0
     scale: float = 1.0  # common factor on every term (and on the discriminator loss)
 
 

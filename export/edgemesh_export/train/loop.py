@@ -30,6 +30,7 @@ from .crop_jitter import jitter_batch, pad_values
 from .dataset import ShardDataset, read_meta
 from .distributed import ProcessEnv, all_reduce_mean, setup_process, teardown_process
 from .init_weights import init_from_checkpoint
+from .root_centres import set_root_centres
 from .sampling import ShardOrderSampler, modality_dropout
 from .schedule import learning_rate, phase_of
 from .state import CKPT_FILE, load_state, save_state
@@ -71,8 +72,9 @@ def build_run(cfg: TrainConfig) -> Run:
         raise ConfigError(f"model crop_hw {list(mcfg.crop_hw)} does not match the samples' crop_hw "
                           f"{meta['crop_hw']} ({cfg.data_dir}/meta.yaml)")
     model = build_model(mcfg)
-    if cfg.init_checkpoint:
-        init_from_checkpoint(model, cfg.init_checkpoint)
+    copied = init_from_checkpoint(model, cfg.init_checkpoint)["copied"] if cfg.init_checkpoint else []
+    if mcfg.root_bins and "root_centres" not in copied:
+        set_root_centres(model, cfg.data_dir, cfg.seed)
     model.to(env.device)
     disc = Discriminator(num_betas=mcfg.num_betas).to(env.device)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
@@ -139,7 +141,8 @@ def train_epoch(run: Run, loader: DataLoader, epoch: int, steps_done_in_phase: i
         terms["loss"] = loss
         for k, v in terms.items():
             sums[k] = sums.get(k, 0.0) + float(v.detach())
-        bar.set_postfix(loss=f"{loss.item():.4f}", kp3d=f"{terms['keypoints_3d'].item():.3f}")
+        shown = {"loss": loss, "kp3d": terms["keypoints_3d"]} | ({"bin": terms["root_bin"]} if "root_bin" in terms else {})
+        bar.set_postfix({k: f"{v.item():.3f}" for k, v in shown.items()})
     n = max(1, len(loader))
     means = {f"train_{k}": v / n for k, v in sums.items()}
     return all_reduce_mean(means, env) | {"lr": lr, "phase": float(phase)}
