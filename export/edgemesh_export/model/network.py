@@ -101,7 +101,9 @@ class MultimodalHMR(nn.Module):
         fused, confidences = self.encode(inputs, presence, all_present)
         head = self.head(fused)
         rotmat = rot6d_to_matrix(head["pose6d"])
-        if "root_logits" in head:  # ModelConfig.root_bins: the most likely bin's centre times the residual
+        # ModelConfig.root_bins: the most likely bin's centre times the residual replaces the pose
+        # read-out's root (kept, unused, so that weights copy from a model without bins).
+        if "root_logits" in head:
             residual = rot6d_to_matrix(head["root_residual6d"])
             root = compose_root(self.root_centres, head["root_logits"].argmax(dim=1), residual)
             rotmat = torch.cat([root[:, None], rotmat[:, 1:]], dim=1)

@@ -6,7 +6,8 @@ average towards zero and Gram-Schmidt turns them into an arbitrary rotation (TRA
 sessions 3 and 8: the root stayed ~100 deg off, as far as the mean rotation). 3D detectors
 classify yaw over bins and regress a residual instead; this does the same for the whole root:
 ``root = centre[k] @ residual``, with ``k`` a class over ``K`` rotations clustered from the
-training set's roots, trained by cross-entropy to the bin nearest the truth.
+training set's roots, trained by cross-entropy to the bin nearest the truth. In session 9 this
+taught the tilt (upright against lying) but not the heading (TRAINING.md, session 9).
 """
 
 from __future__ import annotations
