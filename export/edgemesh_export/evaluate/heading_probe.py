@@ -16,19 +16,20 @@ import argparse
 import time
 from pathlib import Path
 
+import numpy as np
 import torch
 from torch import nn
 
-from .learnability_probe import _stage, load_split
+from edgemesh_export.model.root_bins import heading_deg, upright
 
-UPRIGHT_MAX_TILT_DEG = 30.0
+from .learnability_probe import _stage, load_split
 
 
 def upright_headings(split: dict[str, torch.Tensor]) -> tuple[torch.Tensor, torch.Tensor]:
     """Images and headings (rad, 0 facing away from the camera) of the upright bodies of a split."""
-    root = split["rotmat"][:, 0]
-    up = torch.rad2deg(torch.arccos((-root[:, 1, 1]).clamp(-1.0, 1.0))) < UPRIGHT_MAX_TILT_DEG
-    return split["image"][up], torch.atan2(root[up, 0, 2], root[up, 2, 2])
+    root = split["rotmat"][:, 0].numpy()
+    up = upright(root)
+    return split["image"][torch.from_numpy(up)], torch.from_numpy(np.radians(heading_deg(root[up]))).float()
 
 
 def heading_targets(h: torch.Tensor) -> torch.Tensor:

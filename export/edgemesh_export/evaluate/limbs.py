@@ -25,7 +25,7 @@ from edgemesh.body.model import SMPL_JOINT_NAMES
 from edgemesh.vision.normalise import Normalisation
 from edgemesh_export.evaluate.predict import predict
 from edgemesh_export.evaluate.runner import load_models
-from edgemesh_export.model.root_bins import heading_deg
+from edgemesh_export.model.root_bins import heading_deg, upright
 from edgemesh_export.train.dataset import ShardDataset
 
 # The pelvis row is the root rotation in the camera frame (the body's heading and lean), which
@@ -61,12 +61,11 @@ def limb_table(pred_rotmat: np.ndarray, gt_rotmat: np.ndarray, joints: tuple[str
     return rows
 
 
-def heading_summary(pred_root: np.ndarray, gt_root: np.ndarray, max_tilt_deg: float = 30.0) -> dict:
-    """Heading of upright bodies (true up axis within ``max_tilt_deg`` of the camera's up): mean
-    absolute error over the full turn (chance 90 deg) and folded to a half turn (front and back
-    confused; chance 45 deg), and how many bodies count as upright."""
-    tilt = np.degrees(np.arccos(np.clip(-np.asarray(gt_root)[:, 1, 1], -1.0, 1.0)))  # body Y vs camera -y
-    up = tilt < max_tilt_deg
+def heading_summary(pred_root: np.ndarray, gt_root: np.ndarray) -> dict:
+    """Heading of upright bodies (``root_bins.upright`` on the true root): mean absolute error over
+    the full turn (chance 90 deg) and folded to a half turn (front and back confused; chance 45
+    deg), and how many bodies count as upright."""
+    up = upright(gt_root)
     err = np.abs((heading_deg(pred_root[up]) - heading_deg(gt_root[up]) + 180.0) % 360.0 - 180.0)
     return {"upright": int(up.sum()), "heading_error_deg": float(err.mean()) if up.any() else float("nan"),
             "heading_error_half_turn_deg": float(np.minimum(err, 180.0 - err).mean()) if up.any() else float("nan")}

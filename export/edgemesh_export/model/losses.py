@@ -12,7 +12,7 @@ import torch
 
 from .camera import cam_to_translation, project_to_crop
 from .discriminator import Discriminator
-from .root_bins import compose_root, nearest_bin, root_bin_cross_entropy
+from .root_bins import compose_root, nearest_bin
 
 PELVIS = 0
 # joints_fn(betas (B, 10), rotmat (B, 24, 3, 3)) -> joints (B, 24, 3) in the body frame (no translation)
@@ -120,9 +120,10 @@ def loss_terms(output: dict[str, torch.Tensor], batch: dict[str, torch.Tensor], 
         # Root bins: the bin nearest the truth, its residual, for every other term (teacher forcing);
         # the bin itself is learnt by cross-entropy.
         centres = output["root_centres"]
-        root = compose_root(centres, nearest_bin(centres, gt_rot[:, 0]), output["root_residual"])
+        true_bin = nearest_bin(centres, gt_rot[:, 0])
+        root = compose_root(centres, true_bin, output["root_residual"])
         rot = torch.cat([root[:, None], rot[:, 1:]], dim=1)
-        bins["root_bin"] = root_bin_cross_entropy(output["root_logits"], centres, gt_rot[:, 0])
+        bins["root_bin"] = torch.nn.functional.cross_entropy(output["root_logits"], true_bin)
     joints, joints_2d = predicted_joints(output, joints_fn, focal_px, crop_hw, rot)
     terms = bins | {
         "keypoints_3d": keypoints_3d_l1(joints, batch["joints_cam"]),

@@ -14,7 +14,9 @@ from __future__ import annotations
 
 import numpy as np
 import torch
-import torch.nn.functional as F
+
+# Bodies whose up axis is within this of the camera's up count as upright for heading figures.
+UPRIGHT_MAX_TILT_DEG = 30.0
 
 
 def project_to_rotation(m: np.ndarray) -> np.ndarray:
@@ -64,9 +66,10 @@ def compose_root(centres: torch.Tensor, index: torch.Tensor, residual: torch.Ten
     return centres[index] @ residual
 
 
-def root_bin_cross_entropy(logits: torch.Tensor, centres: torch.Tensor, gt_root: torch.Tensor) -> torch.Tensor:
-    """Cross-entropy of the bin logits (B, K) to the bin nearest the true root (B, 3, 3), batch mean."""
-    return F.cross_entropy(logits, nearest_bin(centres, gt_root))
+def upright(rotmat: np.ndarray, max_tilt_deg: float = UPRIGHT_MAX_TILT_DEG) -> np.ndarray:
+    """(N, 3, 3) roots -> (N,) bool: the body's up axis (body +Y) within ``max_tilt_deg`` of the
+    camera's up (OpenCV camera: -y)."""
+    return np.degrees(np.arccos(np.clip(-np.asarray(rotmat)[:, 1, 1], -1.0, 1.0))) < max_tilt_deg
 
 
 def heading_deg(rotmat: np.ndarray) -> np.ndarray:
