@@ -44,3 +44,15 @@ def test_the_probe_learns_a_visible_heading(heading_world):
     records = run_heading_probe(heading_world, minutes=5.0, pool=1, batch=32, every=50, max_steps=150)
     assert [r["step"] for r in records] == [0, 50, 100, 150]
     assert records[-1]["heading_error_deg"] < 30.0 < records[0]["heading_error_deg"], records
+
+
+@pytest.mark.parametrize("network", ["mesh-cnn", "stem-cnn"])
+def test_the_mesh_network_with_the_cnn_stem_learns_a_visible_heading(heading_world, network):
+    records = run_heading_probe(heading_world, minutes=5.0, pool=1, batch=32, lr=3e-4, every=150, max_steps=150,
+                                network=network)
+    assert records[-1]["heading_error_deg"] < 30.0 < records[0]["heading_error_deg"], records
+
+
+def test_unknown_network_is_refused(heading_world):
+    with pytest.raises(ValueError, match="network: expected one of"):
+        run_heading_probe(heading_world, minutes=1.0, pool=1, max_steps=1, network="resnet")

@@ -7,6 +7,12 @@ regresses (cos h, sin h, cos 2h, sin 2h) of the heading h, so the second pair ca
 where front and back are confused. Scored on the val split: mean heading error over the full
 turn (chance 90 deg) and folded to a half turn (chance 45 deg).
 
+``--network`` swaps the CNN for parts of the mesh network on the same crops and target (session
+10): ``mesh-conv`` / ``mesh-cnn`` is the whole encoder and decoder (RGB only, read out from the
+head's query token) with the GroupNorm conv stem / the BatchNorm CNN stem, ``stem-conv`` /
+``stem-cnn`` the stem alone, its tokens averaged. Crops are ``--pool``ed first, so the mesh
+network runs at the pooled size.
+
 ``python -m edgemesh_export.evaluate.heading_probe --data data/samples_tiny --minutes 6``.
 """
 
@@ -20,9 +26,13 @@ import numpy as np
 import torch
 from torch import nn
 
+from edgemesh_export.model.network import build_model
 from edgemesh_export.model.root_bins import heading_deg, upright
+from edgemesh_export.model.sizes import model_config
 
 from .learnability_probe import _stage, load_split
+
+NETWORKS = ("cnn", "mesh-conv", "mesh-cnn", "stem-conv", "stem-cnn")
 
 
 def upright_headings(split: dict[str, torch.Tensor]) -> tuple[torch.Tensor, torch.Tensor]:
@@ -43,16 +53,46 @@ def heading_errors_deg(out: torch.Tensor, h: torch.Tensor) -> tuple[float, float
     return float(torch.rad2deg(full).abs().mean()), float(torch.rad2deg(half).abs().mean() / 2)
 
 
+class MeshHeadingNet(nn.Module):
+    """The tiny mesh network's stem (``whole=False``) or encoder and decoder (``whole=True``) on RGB
+    crops of ``crop_hw``, read out to the four heading targets through a LayerNorm and a Linear."""
+
+    def __init__(self, stem: str, crop_hw: tuple[int, int], whole: bool) -> None:
+        super().__init__()
+        self.whole = whole
+        self.model = build_model(model_config("tiny", stem=stem, crop_hw=crop_hw,
+                                              patch_embed="separate" if stem == "cnn" else "shared"))
+        width = self.model.cfg.head_dim if whole else self.model.cfg.dim
+        self.out = nn.Sequential(nn.LayerNorm(width), nn.Linear(width, 4))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        if not self.whole:
+            return self.out(self.model.embed(x, "rgb").mean(dim=1))
+        presence = torch.tensor([[True, False, False]]).expand(x.shape[0], 3)
+        fused, _ = self.model.encode({"rgb": x, "lidar": None, "ir": None}, presence, all_present=True)
+        return self.out(self.model.head.query(fused))
+
+
+def heading_network(network: str, crop_hw: tuple[int, int]) -> nn.Module:
+    """One of NETWORKS for crops of ``crop_hw``."""
+    if network == "cnn":
+        widths = (3, 24, 48, 96, 128)
+        return nn.Sequential(*(_stage(a, b) for a, b in zip(widths, widths[1:])), nn.AdaptiveAvgPool2d(1),
+                             nn.Flatten(), nn.Linear(widths[-1], 4))
+    if network not in NETWORKS:
+        raise ValueError(f"network: expected one of {NETWORKS}, got {network!r}")
+    part, stem = network.split("-")
+    return MeshHeadingNet(stem, crop_hw, whole=part == "mesh")
+
+
 def run_heading_probe(data_dir: str | Path, minutes: float, pool: int = 2, batch: int = 64, lr: float = 1e-3,
                       every: int = 200, max_shards: int | None = None, max_steps: int | None = None,
-                      seed: int = 0) -> list[dict]:
+                      seed: int = 0, network: str = "cnn") -> list[dict]:
     """Train and score; one record per evaluation (the start, every ``every`` steps, the end)."""
     torch.manual_seed(seed)
     x_train, h_train = upright_headings(load_split(data_dir, "train", max_shards, pool))
     x_val, h_val = upright_headings(load_split(data_dir, "val", None, pool))
-    widths = (3, 24, 48, 96, 128)
-    net = nn.Sequential(*(_stage(a, b) for a, b in zip(widths, widths[1:])), nn.AdaptiveAvgPool2d(1), nn.Flatten(),
-                        nn.Linear(widths[-1], 4))
+    net = heading_network(network, tuple(x_train.shape[-2:]))
     opt = torch.optim.AdamW(net.parameters(), lr, weight_decay=1e-4)
     gen = torch.Generator().manual_seed(seed)
 
@@ -62,7 +102,7 @@ def run_heading_probe(data_dir: str | Path, minutes: float, pool: int = 2, batch
             out = torch.cat([net(x_val[i:i + 256]) for i in range(0, len(x_val), 256)])
         net.train()
         full, half = heading_errors_deg(out, h_val)
-        print(f"step {step} {time.time() - t0:.0f}s: val heading error {full:.1f} deg (chance 90), "
+        print(f"{network} step {step} {time.time() - t0:.0f}s: val heading error {full:.1f} deg (chance 90), "
               f"{half:.1f} folded (chance 45), {len(x_val)} upright bodies", flush=True)
         return {"step": step, "seconds": round(time.time() - t0, 1), "heading_error_deg": full,
                 "heading_error_half_turn_deg": half}
@@ -89,10 +129,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--minutes", type=float, default=6.0)
     parser.add_argument("--pool", type=int, default=2, help="average-pool factor of the crops (2: 128x96 -> 64x48)")
     parser.add_argument("--every", type=int, default=200)
+    parser.add_argument("--network", choices=NETWORKS, default="cnn")
+    parser.add_argument("--batch", type=int, default=64)
+    parser.add_argument("--lr", type=float, default=1e-3)
+    parser.add_argument("--max-steps", type=int, default=None)
     parser.add_argument("--threads", type=int, default=1)
     args = parser.parse_args(argv)
     torch.set_num_threads(args.threads)
-    run_heading_probe(args.data, args.minutes, pool=args.pool, every=args.every)
+    run_heading_probe(args.data, args.minutes, pool=args.pool, batch=args.batch, lr=args.lr, every=args.every,
+                      max_steps=args.max_steps, network=args.network)
     return 0
 
 

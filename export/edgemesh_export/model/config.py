@@ -12,7 +12,7 @@ from edgemesh.modality import MODALITIES
 # Input channels per modality in canonical order: RGB 3, LiDAR depth + validity mask 2, IR 1.
 MODALITY_CHANNELS: dict[str, int] = {"rgb": 3, "lidar": 2, "ir": 1}
 PATCH_EMBED_KINDS = ("shared", "separate")
-STEM_KINDS = ("linear", "conv")
+STEM_KINDS = ("linear", "conv", "cnn")
 
 
 @dataclass(frozen=True)
@@ -33,6 +33,8 @@ class ModelConfig:
     # "linear": one patch conv (ViT, HMR 2.0); "conv": 3x3 stride-2 convs to the patch stride (Xiao et al.
     # 2021, "Early convolutions help transformers see better"): trains faster from scratch, same tokens.
     stem: str = "linear"
+    # "cnn": two 3x3 convs per stride-2 stage with BatchNorm (a small CNN, as the heading probe's); the
+    # only stem with which the network learns the heading (TRAINING.md, session 10). Needs "separate".
     stem_channels: tuple[int, ...] = (24, 48, 96)  # conv stem widths before the last conv to dim
     dim: int = 192  # encoder token width
     depth: int = 4  # fusion transformer blocks
@@ -69,8 +71,11 @@ class ModelConfig:
             raise ConfigError(f"patch_embed: expected one of {PATCH_EMBED_KINDS}, got {self.patch_embed!r}")
         if self.stem not in STEM_KINDS:
             raise ConfigError(f"stem: expected one of {STEM_KINDS}, got {self.stem!r}")
-        if self.stem == "conv" and (self.patch != 2 ** (len(self.stem_channels) + 1) or self.patch_padding):
-            raise ConfigError(f"stem conv: expected patch {2 ** (len(self.stem_channels) + 1)} (one stride-2 conv "
+        if self.stem == "cnn" and self.patch_embed != "separate":
+            raise ConfigError(f"stem cnn: expected patch_embed 'separate' (BatchNorm keeps running statistics, "
+                              f"one set per modality), got {self.patch_embed!r}")
+        if self.stem in ("conv", "cnn") and (self.patch != 2 ** (len(self.stem_channels) + 1) or self.patch_padding):
+            raise ConfigError(f"stem {self.stem}: expected patch {2 ** (len(self.stem_channels) + 1)} (one stride-2 conv "
                               f"per stem channel plus one) and patch_padding 0, got patch {self.patch}, "
                               f"padding {self.patch_padding}")
         if self.dim % self.heads:

@@ -44,16 +44,19 @@ class MeshHead(nn.Module):
         if cfg.root_bins:
             self.register_buffer("init_root", torch.tensor([[1.0, 0.0, 0.0, 0.0, 1.0, 0.0]]))  # identity
 
+    def query(self, context: torch.Tensor) -> torch.Tensor:
+        """The query token after the decoder layers, (B, head_dim): what the read-outs see."""
+        x = self.to_token_embedding(context.new_zeros(context.shape[0], 1, 1)) + self.pos_embedding
+        for layer in self.layers:
+            x = layer(x, context)
+        return x[:, 0]
+
     def forward(self, context: torch.Tensor) -> dict[str, torch.Tensor]:
         """context (B, N, dim) -> ``pose6d`` (B, J, 6), ``betas`` (B, 10), ``cam`` (B, 3); with
         ``aux_joints`` also ``aux_joints_3d`` (B, J, 3) and ``aux_joints_2d`` (B, J, 2); with
         ``root_bins`` also ``root_residual6d`` (B, 6) and ``root_logits`` (B, K)."""
         b = context.shape[0]
-        token = context.new_zeros(b, 1, 1)
-        x = self.to_token_embedding(token) + self.pos_embedding  # (B, 1, head_dim)
-        for layer in self.layers:
-            x = layer(x, context)
-        x = x[:, 0]
+        x = self.query(context)
         pose = self.decpose(x) + self.init_pose
         betas = self.decshape(x) + self.init_betas
         cam = self.deccam(x) + self.init_cam

@@ -68,6 +68,9 @@ class MultimodalHMR(nn.Module):
         tokens = []
         for i in used:
             image = inputs[cfg.modalities[i]]
+            if not all_present and self.training and self.embed.batch_norm:
+                tokens.append(self._embed_present(image, cfg.modalities[i], presence[:, i]))
+                continue
             # Absent inputs are zeroed so non-finite fill values cannot reach the masked maths.
             if not all_present:
                 image = torch.where(presence[:, i, None, None, None], image, torch.zeros_like(image))
@@ -85,6 +88,14 @@ class MultimodalHMR(nn.Module):
         confidences = self.scorenet(x[:, 0])  # (B, 3) from the MAF token
         fused = unify(x[:, 2:].reshape(b, k, n, -1), confidences[:, used], used_presence, x[:, 1])
         return fused, torch.where(presence, confidences, torch.zeros_like(confidences))
+
+    def _embed_present(self, image: torch.Tensor, modality: str, rows: torch.Tensor) -> torch.Tensor:
+        """Tokens of the samples with ``rows`` True, zeros elsewhere (masked anyway): a BatchNorm stem's
+        batch statistics must not see the absent samples' placeholder images."""
+        tokens = image.new_zeros(image.shape[0], self.cfg.tokens_per_modality, self.cfg.dim)
+        if bool(rows.any()):
+            tokens = tokens.index_put((rows,), self.embed(image[rows], modality))
+        return tokens
 
     def forward(self, rgb: torch.Tensor | None, lidar: torch.Tensor | None, ir: torch.Tensor | None,
                 presence: torch.Tensor, all_present: bool = False) -> dict[str, torch.Tensor]:

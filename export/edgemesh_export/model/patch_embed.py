@@ -14,6 +14,13 @@ to the patch stride, the last one to ``dim`` (Xiao et al. 2021): the same token 
 ViT this small learns far faster from scratch on CPU. Shared: adapters then one stem;
 separate: one stem per modality.
 
+``stem="cnn"`` is a small CNN instead (session 10): per stage a 3x3 stride-2 and a 3x3 stride-1
+conv, each with BatchNorm and ReLU, widths ``stem_channels`` then ``dim``, and a 1x1 conv to
+the tokens. With the GroupNorm stem no part of the network learnt which way a body faces; with
+this one it does (TRAINING.md, "Session 10"). BatchNorm keeps running statistics, so each
+modality needs its own: ``cnn`` requires ``patch_embed="separate"``, and in training
+the network embeds only the samples in which a modality is present (``MultimodalHMR.encode``).
+
 The adapter and the shared conv are both linear, so the forward pass runs their composition
 as one conv on the raw channels (no full-resolution intermediate: about a quarter of a CPU
 training step otherwise). With ``patch_padding`` > 0 the padding is applied to the raw
@@ -54,6 +61,19 @@ def conv_stem(in_channels: int, widths: tuple[int, ...], dim: int) -> nn.Sequent
     return nn.Sequential(*layers)
 
 
+def cnn_stem(in_channels: int, widths: tuple[int, ...], dim: int) -> nn.Sequential:
+    """Stages of (3x3 stride-2 conv, BN, ReLU, 3x3 conv, BN, ReLU) per width and then ``dim``,
+    then a 1x1 conv to ``dim``: (B, in, H, W) -> (B, dim, H / 2^(len + 1), W / 2^(len + 1))."""
+    layers: list[nn.Module] = []
+    c = in_channels
+    for w in (*widths, dim):
+        layers += [nn.Conv2d(c, w, 3, stride=2, padding=1), nn.BatchNorm2d(w), nn.ReLU(),
+                   nn.Conv2d(w, w, 3, padding=1), nn.BatchNorm2d(w), nn.ReLU()]
+        c = w
+    layers.append(nn.Conv2d(c, dim, 1))
+    return nn.Sequential(*layers)
+
+
 def compose_adapter(adapter: nn.Conv2d, conv_weight: torch.Tensor, conv_bias: torch.Tensor
                     ) -> tuple[torch.Tensor, torch.Tensor]:
     """A 1x1 adapter (E, C_m) then a conv (D, E, k, k) as one conv: (D, C_m, k, k), (D,)."""
@@ -69,12 +89,13 @@ class ModalityPatchEmbed(nn.Module):
     def __init__(self, cfg: ModelConfig) -> None:
         super().__init__()
         self.shared = cfg.patch_embed == "shared"
-        self.conv_stem = cfg.stem == "conv"
+        self.conv_stem = cfg.stem in ("conv", "cnn")
+        self.batch_norm = cfg.stem == "cnn"  # running statistics: embed present samples only in training
         conv = dict(kernel_size=cfg.patch, stride=cfg.patch, padding=cfg.patch_padding)
 
         def make(in_channels: int) -> nn.Module:
             if self.conv_stem:
-                return conv_stem(in_channels, cfg.stem_channels, cfg.dim)
+                return (cnn_stem if cfg.stem == "cnn" else conv_stem)(in_channels, cfg.stem_channels, cfg.dim)
             return nn.Conv2d(in_channels, cfg.dim, **conv)
 
         if self.shared:
