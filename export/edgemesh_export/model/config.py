@@ -33,8 +33,9 @@ class ModelConfig:
     # "linear": one patch conv (ViT, HMR 2.0); "conv": 3x3 stride-2 convs to the patch stride (Xiao et al.
     # 2021, "Early convolutions help transformers see better"): trains faster from scratch, same tokens.
     stem: str = "linear"
-    # "cnn": two 3x3 convs per stride-2 stage with BatchNorm (a small CNN, as the heading probe's); the
-    # only stem with which the network learns the heading (TRAINING.md, session 10). Needs "separate".
+    # "cnn": two 3x3 convs per stride-2 stage with BatchNorm (a small CNN, as the heading probe's): with
+    # it the network learns the probe's heading target at 64 x 48, with "conv" it does not; the mesh
+    # losses have not taught it the heading yet (TRAINING.md, session 10). Needs "separate".
     stem_channels: tuple[int, ...] = (24, 48, 96)  # conv stem widths before the last conv to dim
     dim: int = 192  # encoder token width
     depth: int = 4  # fusion transformer blocks

@@ -16,8 +16,9 @@ separate: one stem per modality.
 
 ``stem="cnn"`` is a small CNN instead (session 10): per stage a 3x3 stride-2 and a 3x3 stride-1
 conv, each with BatchNorm and ReLU, widths ``stem_channels`` then ``dim``, and a 1x1 conv to
-the tokens. With the GroupNorm stem no part of the network learnt which way a body faces; with
-this one it does (TRAINING.md, "Session 10"). BatchNorm keeps running statistics, so each
+the tokens. Trained on the heading probe's target alone, no part of the network learnt which
+way a body faces behind the GroupNorm stem; behind this one it does at 64 x 48 (the mesh losses
+have not taught it yet: TRAINING.md, "Session 10"). BatchNorm keeps running statistics, so each
 modality needs its own: ``cnn`` requires ``patch_embed="separate"``, and in training
 the network embeds only the samples in which a modality is present (``MultimodalHMR.encode``).
 
