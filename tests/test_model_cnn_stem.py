@@ -2,19 +2,15 @@
 
 from __future__ import annotations
 
-import onnxruntime as ort
 import pytest
 import torch
 
-from edgemesh.body import load_body_model
 from edgemesh.errors import ConfigError
-from edgemesh.modality import parse_subset
 from edgemesh_export.model.network import build_model
 from edgemesh_export.model.sizes import model_config
-from edgemesh_export.train.config import TrainConfig
-from edgemesh_export.train.loop import train
 
-from model_shards import MICRO_MODEL, write_body_model, write_shards
+from micro_runs import onnx_and_torch, train_micro
+from model_shards import MICRO_MODEL
 
 torch.set_num_threads(2)
 CNN = {**MICRO_MODEL, "stem": "cnn", "patch_embed": "separate"}
@@ -69,32 +65,13 @@ def test_eval_mode_absent_values_do_not_change_output():
 
 @pytest.fixture(scope="module")
 def cnn_run(tmp_path_factory):
-    root = tmp_path_factory.mktemp("cnn_stem")
-    write_body_model(root / "body.npz")
-    data = write_shards(root / "data", load_body_model(root / "body.npz"), {"train": 32, "val": 8, "test": 8})
-    cfg = TrainConfig.from_dict(dict(
-        data_dir=str(data), model=CNN, body_model=str(root / "body.npz"), batch_size=8, phase1_epochs=0,
-        phase2_epochs=1, warmup_steps=1, max_val_samples=8, lr=3e-3))
-    return {"ckpt": train(cfg, root / "run"), "body": root / "body.npz"}
+    return train_micro(tmp_path_factory.mktemp("cnn_stem"), CNN, phase2_epochs=1, lr=3e-3)
 
 
 def test_trained_stem_keeps_running_statistics_and_exports_to_torch_parity(cnn_run, tmp_path):
-    from edgemesh_export.exporter.crops import generated_crops, subset_feed
-    from edgemesh_export.exporter.export import export_checkpoint
-    from edgemesh_export.exporter.options import ExportOptions
-    from edgemesh_export.exporter.source import load_source
-    from edgemesh_export.exporter.wrapper import torch_runner
-
     ckpt = torch.load(cnn_run["ckpt"], weights_only=True)
     running = ckpt["state_dict"]["embed.stems.lidar.1.running_var"]
     assert not torch.allclose(running, torch.ones_like(running))  # trained, not the initial statistics
-    subset = parse_subset("rgb+lidar")
-    out_dir = export_checkpoint(ExportOptions(checkpoint=cnn_run["ckpt"], out_dir=tmp_path / "onnx",
-                                              subsets=(subset,), body_model=cnn_run["body"]), command="pytest")
-    source = load_source(cnn_run["ckpt"], cnn_run["body"])
-    feed = subset_feed(generated_crops(5, (32, 32), source.normalisation, seed=3), subset)
-    sess = ort.InferenceSession(str(out_dir / "mesh_rgb+lidar_fp32.onnx"), providers=["CPUExecutionProvider"])
-    got = dict(zip([o.name for o in sess.get_outputs()], sess.run(None, feed)))
-    want = torch_runner(source.model, subset)(feed)
+    got, want = onnx_and_torch(cnn_run, "rgb+lidar", tmp_path / "onnx", count=5, seed=3)
     for name in ("pred_rotmat", "pred_betas", "pred_cam"):
         assert abs(got[name] - want[name]).max() < 1e-4, name

@@ -4,22 +4,18 @@ argmax, the teacher-forced loss, fitting at train time and an exported graph equ
 from __future__ import annotations
 
 import numpy as np
-import onnxruntime as ort
 import pytest
 import torch
 from scipy.spatial.transform import Rotation
 
-from edgemesh.body import load_body_model
 from edgemesh.errors import ConfigError
-from edgemesh.modality import parse_subset
 from edgemesh_export.model.losses import loss_terms
 from edgemesh_export.model.network import build_model
 from edgemesh_export.model.root_bins import fit_root_centres, heading_deg, nearest_bin
 from edgemesh_export.model.sizes import model_config
-from edgemesh_export.train.config import TrainConfig
-from edgemesh_export.train.loop import train
 
-from model_shards import MICRO_MODEL, write_body_model, write_shards
+from micro_runs import onnx_and_torch, train_micro
+from model_shards import MICRO_MODEL
 
 torch.set_num_threads(2)
 BINS = 4
@@ -99,14 +95,8 @@ def test_loss_uses_the_true_bin_and_its_cross_entropy():
 
 @pytest.fixture(scope="module")
 def binned_run(tmp_path_factory):
-    root = tmp_path_factory.mktemp("root_bins")
-    write_body_model(root / "body.npz")
-    data = write_shards(root / "data", load_body_model(root / "body.npz"), {"train": 32, "val": 8, "test": 8})
-    cfg = TrainConfig.from_dict(dict(
-        data_dir=str(data), model={**MICRO_MODEL, "root_bins": BINS}, body_model=str(root / "body.npz"),
-        batch_size=8, phase1_epochs=0, phase2_epochs=2, warmup_steps=1, max_val_samples=8, lr=3e-3,
-        loss={"root_bin": 1.0}))
-    return {"ckpt": train(cfg, root / "run"), "body": root / "body.npz", "root": root}
+    return train_micro(tmp_path_factory.mktemp("root_bins"), {**MICRO_MODEL, "root_bins": BINS}, phase2_epochs=2,
+                       lr=3e-3, loss={"root_bin": 1.0})
 
 
 def test_training_fits_the_centres_and_learns_the_bin(binned_run):
@@ -119,18 +109,5 @@ def test_training_fits_the_centres_and_learns_the_bin(binned_run):
 
 
 def test_exported_graph_picks_the_same_bin_as_torch(binned_run, tmp_path):
-    from edgemesh_export.exporter.crops import generated_crops, subset_feed
-    from edgemesh_export.exporter.export import export_checkpoint
-    from edgemesh_export.exporter.options import ExportOptions
-    from edgemesh_export.exporter.source import load_source
-    from edgemesh_export.exporter.wrapper import torch_runner
-
-    subset = parse_subset("rgb+lidar")
-    out_dir = export_checkpoint(ExportOptions(checkpoint=binned_run["ckpt"], out_dir=tmp_path / "onnx",
-                                              subsets=(subset,), body_model=binned_run["body"]), command="pytest")
-    source = load_source(binned_run["ckpt"], binned_run["body"])
-    feed = subset_feed(generated_crops(6, (32, 32), source.normalisation, seed=11), subset)
-    sess = ort.InferenceSession(str(out_dir / "mesh_rgb+lidar_fp32.onnx"), providers=["CPUExecutionProvider"])
-    got = dict(zip([o.name for o in sess.get_outputs()], sess.run(None, feed)))
-    want = torch_runner(source.model, subset)(feed)
+    got, want = onnx_and_torch(binned_run, "rgb+lidar", tmp_path / "onnx", count=6, seed=11)
     np.testing.assert_allclose(got["pred_rotmat"], want["pred_rotmat"], atol=1e-4, rtol=0)

@@ -74,13 +74,11 @@ class MeshHeadingNet(nn.Module):
 
 
 def heading_network(network: str, crop_hw: tuple[int, int]) -> nn.Module:
-    """One of NETWORKS for crops of ``crop_hw``."""
+    """One of NETWORKS (checked by the caller) for crops of ``crop_hw``."""
     if network == "cnn":
         widths = (3, 24, 48, 96, 128)
         return nn.Sequential(*(_stage(a, b) for a, b in zip(widths, widths[1:])), nn.AdaptiveAvgPool2d(1),
                              nn.Flatten(), nn.Linear(widths[-1], 4))
-    if network not in NETWORKS:
-        raise ValueError(f"network: expected one of {NETWORKS}, got {network!r}")
     part, stem = network.split("-")
     return MeshHeadingNet(stem, crop_hw, whole=part == "mesh")
 
@@ -89,6 +87,8 @@ def run_heading_probe(data_dir: str | Path, minutes: float, pool: int = 2, batch
                       every: int = 200, max_shards: int | None = None, max_steps: int | None = None,
                       seed: int = 0, network: str = "cnn") -> list[dict]:
     """Train and score; one record per evaluation (the start, every ``every`` steps, the end)."""
+    if network not in NETWORKS:  # before the crops are read
+        raise ValueError(f"network: expected one of {NETWORKS}, got {network!r}")
     torch.manual_seed(seed)
     x_train, h_train = upright_headings(load_split(data_dir, "train", max_shards, pool))
     x_val, h_val = upright_headings(load_split(data_dir, "val", None, pool))
