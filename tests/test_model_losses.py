@@ -57,12 +57,17 @@ def test_camera_round_trip():
                           t[:, 2] / 2, rtol=1e-5)
 
 
-def _overfit(body, steps: int, objective, **model_overrides) -> tuple[dict[str, float], dict[str, float]]:
-    """Train a micro model on 6 fixed samples; returns the terms before and after."""
+def _overfit(body, steps: int, objective, upright_roots: bool = False,
+             **model_overrides) -> tuple[dict[str, float], dict[str, float]]:
+    """Train a micro model on 6 fixed samples; returns the terms before and after.
+    ``upright_roots``: the samples' roots are upright bodies turned to six headings."""
     torch.manual_seed(0)
     model = build_model(model_config(**{**MICRO_MODEL, **model_overrides}))
     tbm = TorchBodyModel(body)
     batch = _batch(body, 6)
+    if upright_roots:
+        turns = torch.tensor([[0.0, t, 0.0] for t in np.radians([0, 60, 120, 180, 240, 300])], dtype=torch.float32)
+        batch["rotmat"][:, 0] = aa_torch(turns) @ aa_torch(torch.tensor([[np.pi, 0.0, 0.0]]))
     g = torch.Generator().manual_seed(0)
     x = {k: torch.randn(6, c, *CROP_HW, generator=g) for k, c in (("rgb", 3), ("lidar", 2), ("ir", 1))}
     presence = torch.tensor([[True, True, True], [True, False, False], [False, True, False]] * 2)
@@ -187,3 +192,9 @@ def test_adversarial_terms_fall(body):
 def test_discriminator_output_layout():
     out = Discriminator()(torch.eye(3).expand(2, 23, 3, 3), torch.zeros(2, 10))
     assert out.shape == (2, 25)
+
+
+def test_heading_readout_term_falls(body):
+    first, last = _overfit(body, 30, lambda t: t["aux_heading"], aux_heading=True, upright_roots=True)
+    assert first["aux_heading"] > 0.1
+    assert last["aux_heading"] < 0.7 * first["aux_heading"], f"{first['aux_heading']:.4f} -> {last['aux_heading']:.4f}"

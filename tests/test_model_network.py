@@ -51,6 +51,7 @@ def test_output_shapes_and_keys(patch_embed, stem):
 @pytest.mark.parametrize("flag, prefix, shapes", [
     ("aux_joints", "head.decaux.", {"aux_joints_3d": (2, 24, 3), "aux_joints_2d": (2, 24, 2)}),
     ("aux_token_joints", "token_joints.", {"aux_token_logits": (2, 4, 24)}),
+    ("aux_heading", "head.decheading.", {"aux_heading": (2, 4)}),
 ])
 def test_auxiliary_readouts_are_extra_outputs_that_change_nothing_else(flag, prefix, shapes):
     aux = _micro(**{flag: True})

@@ -27,6 +27,7 @@ import torch
 from torch import nn
 
 from edgemesh_export.model.network import build_model
+from edgemesh_export.model.heading import heading_targets
 from edgemesh_export.model.root_bins import heading_deg, upright
 from edgemesh_export.model.sizes import model_config
 
@@ -40,10 +41,6 @@ def upright_headings(split: dict[str, torch.Tensor]) -> tuple[torch.Tensor, torc
     root = split["rotmat"][:, 0].numpy()
     up = upright(root)
     return split["image"][torch.from_numpy(up)], torch.from_numpy(np.radians(heading_deg(root[up]))).float()
-
-
-def heading_targets(h: torch.Tensor) -> torch.Tensor:
-    return torch.stack([torch.cos(h), torch.sin(h), torch.cos(2 * h), torch.sin(2 * h)], dim=1)
 
 
 def heading_errors_deg(out: torch.Tensor, h: torch.Tensor) -> tuple[float, float]:

@@ -55,6 +55,9 @@ class ModelConfig:
     # Train-time read-out of one logit per fused token and joint: which patch holds each 2D joint
     # (deep supervision of the tokens' spatial content; never exported), see TRAINING.md.
     aux_token_joints: bool = False
+    # Train-time read-out of the heading of upright bodies as (cos h, sin h, cos 2h, sin 2h) from
+    # the head token: the heading probe's target (TRAINING.md, sessions 10-11; never exported).
+    aux_heading: bool = False
     # The root rotation as a class over this many rotation bins (clustered from the training set's
     # roots, a buffer of the model) plus a 6D residual; 0: regressed like every other joint.
     root_bins: int = 0

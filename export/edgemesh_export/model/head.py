@@ -32,6 +32,8 @@ class MeshHead(nn.Module):
         self.deccam = nn.Linear(d, 3)
         # Optional train-time read-out: 3D (pelvis-centred, m) and 2D (crop-normalised) joints.
         self.decaux = nn.Linear(d, cfg.num_joints * 5) if cfg.aux_joints else None
+        # Optional train-time read-out of the heading (ModelConfig.aux_heading).
+        self.decheading = nn.Linear(d, 4) if cfg.aux_heading else None
         # Optional root as bins (ModelConfig.root_bins): a 6D residual on identity and K bin logits.
         self.decroot = nn.Linear(d, 6 + cfg.root_bins) if cfg.root_bins else None
         readouts = (self.decpose, self.decshape, self.deccam) + ((self.decroot,) if cfg.root_bins else ())
@@ -54,6 +56,7 @@ class MeshHead(nn.Module):
     def forward(self, context: torch.Tensor) -> dict[str, torch.Tensor]:
         """context (B, N, dim) -> ``pose6d`` (B, J, 6), ``betas`` (B, 10), ``cam`` (B, 3); with
         ``aux_joints`` also ``aux_joints_3d`` (B, J, 3) and ``aux_joints_2d`` (B, J, 2); with
+        ``aux_heading`` also ``aux_heading`` (B, 4); with
         ``root_bins`` also ``root_residual6d`` (B, 6) and ``root_logits`` (B, K)."""
         b = context.shape[0]
         x = self.query(context)
@@ -64,6 +67,8 @@ class MeshHead(nn.Module):
         if self.decaux is not None:
             aux = self.decaux(x).reshape(b, self.num_joints, 5)
             out["aux_joints_3d"], out["aux_joints_2d"] = aux[..., :3], aux[..., 3:]
+        if self.decheading is not None:
+            out["aux_heading"] = self.decheading(x)
         if self.decroot is not None:
             root = self.decroot(x)
             out["root_residual6d"], out["root_logits"] = root[:, :6] + self.init_root, root[:, 6:]

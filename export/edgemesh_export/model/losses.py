@@ -12,6 +12,7 @@ import torch
 
 from .camera import cam_to_translation, project_to_crop
 from .discriminator import Discriminator
+from .heading import heading_mse
 from .root_bins import compose_root, nearest_bin
 
 PELVIS = 0
@@ -19,7 +20,7 @@ PELVIS = 0
 JointsFn = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 TERMS = ("keypoints_3d", "keypoints_2d", "global_orient", "body_pose", "betas", "adversarial",
          "aux_keypoints_3d", "aux_keypoints_2d", "local_keypoints_3d", "aux_token_joints",
-         "root_bin")
+         "root_bin", "aux_heading")
 # Width (in patch cells) of the Gaussian that spreads a 2D joint over the token grid.
 TOKEN_TARGET_SIGMA_CELLS = 0.75
 
@@ -141,6 +142,8 @@ def loss_terms(output: dict[str, torch.Tensor], batch: dict[str, torch.Tensor], 
     if "aux_joints_3d" in output:
         terms["aux_keypoints_3d"] = keypoints_3d_l1(output["aux_joints_3d"], batch["joints_cam"])
         terms["aux_keypoints_2d"] = keypoints_2d_l1(output["aux_joints_2d"], batch["joints_2d"])
+    if "aux_heading" in output:
+        terms["aux_heading"] = heading_mse(output["aux_heading"], gt_rot[:, 0])
     if disc is not None:
         terms["adversarial"] = generator_adversarial(disc, rot, output["pred_betas"])
     return terms

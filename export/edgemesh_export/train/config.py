@@ -40,6 +40,8 @@ class LossWeights:
     aux_token_joints: float = 0.0
     # Cross-entropy of the root's bin (ModelConfig.root_bins).
     root_bin: float = 0.0
+    # Squared error of the heading read-out of upright bodies (ModelConfig.aux_heading).
+    aux_heading: float = 0.0
     scale: float = 1.0  # common factor on every term (and on the discriminator loss)
 
 

@@ -141,7 +141,8 @@ def train_epoch(run: Run, loader: DataLoader, epoch: int, steps_done_in_phase: i
         terms["loss"] = loss
         for k, v in terms.items():
             sums[k] = sums.get(k, 0.0) + float(v.detach())
-        shown = {"loss": loss, "kp3d": terms["keypoints_3d"]} | ({"bin": terms["root_bin"]} if "root_bin" in terms else {})
+        shown = {"loss": loss, "kp3d": terms["keypoints_3d"]} | {
+            name: terms[k] for name, k in (("bin", "root_bin"), ("heading", "aux_heading")) if k in terms}
         bar.set_postfix({k: f"{v.item():.3f}" for k, v in shown.items()})
     n = max(1, len(loader))
     means = {f"train_{k}": v / n for k, v in sums.items()}
