@@ -7,7 +7,9 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from edgemesh.body.model import SMPL_JOINT_NAMES
-from edgemesh_export.evaluate.limbs import geodesic_deg, heading_summary, limb_table, rotation_angle_deg
+from edgemesh_export.evaluate.limbs import (geodesic_deg, heading_summary, limb_table, readout_heading_summary,
+                                           rotation_angle_deg)
+from edgemesh_export.model.root_bins import heading_deg
 
 
 def _poses(n: int, seed: int) -> np.ndarray:
@@ -47,3 +49,16 @@ def test_heading_summary_counts_upright_bodies_and_folds_front_and_back():
     assert s["upright"] == 3  # the last body lies
     assert s["heading_error_deg"] == pytest.approx((0 + 40 + 180) / 3)
     assert s["heading_error_half_turn_deg"] == pytest.approx((0 + 40 + 0) / 3)
+
+
+def test_readout_heading_summary_scores_both_pairs_on_upright_bodies_only():
+    facing = np.diag([1.0, -1.0, -1.0])  # upright, facing the camera
+    gt = np.stack([facing, Rotation.from_euler("y", 90, degrees=True).as_matrix() @ facing,
+                   Rotation.from_euler("x", 90, degrees=True).as_matrix() @ facing])  # the last one lies
+    h = np.radians(heading_deg(gt))
+    readout = np.stack([np.cos(h), np.sin(h), np.cos(2 * h), np.sin(2 * h)], axis=1)
+    readout[1, :2] *= -1  # the second body's full-turn pair points the other way; its half-turn pair is right
+    readout[2] = [1.0, 0.0, 1.0, 0.0]  # anything on the lying body counts for nothing
+    s = readout_heading_summary(readout, gt)
+    assert s["readout_heading_error_deg"] == pytest.approx(90.0, abs=1e-6)  # (0 + 180) / 2
+    assert s["readout_heading_half_turn_deg"] == pytest.approx(0.0, abs=1e-6)

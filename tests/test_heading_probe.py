@@ -7,8 +7,8 @@ import pytest
 import torch
 from scipy.spatial.transform import Rotation
 
-from edgemesh_export.evaluate.heading_probe import heading_errors_deg, run_heading_probe
-from edgemesh_export.model.heading import heading_targets
+from edgemesh_export.evaluate.heading_probe import run_heading_probe
+from edgemesh_export.model.heading import heading_errors_deg, heading_targets
 from model_shards import make_samples, write_body_model
 
 torch.set_num_threads(2)

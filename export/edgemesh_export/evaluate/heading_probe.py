@@ -27,7 +27,7 @@ import torch
 from torch import nn
 
 from edgemesh_export.model.network import build_model
-from edgemesh_export.model.heading import heading_targets
+from edgemesh_export.model.heading import heading_errors_deg, heading_targets
 from edgemesh_export.model.root_bins import heading_deg, upright
 from edgemesh_export.model.sizes import model_config
 
@@ -41,13 +41,6 @@ def upright_headings(split: dict[str, torch.Tensor]) -> tuple[torch.Tensor, torc
     root = split["rotmat"][:, 0].numpy()
     up = upright(root)
     return split["image"][torch.from_numpy(up)], torch.from_numpy(np.radians(heading_deg(root[up]))).float()
-
-
-def heading_errors_deg(out: torch.Tensor, h: torch.Tensor) -> tuple[float, float]:
-    """Mean error of the full-turn read-out and of the half-turn one (folded), degrees."""
-    full = torch.remainder(torch.atan2(out[:, 1], out[:, 0]) - h + torch.pi, 2 * torch.pi) - torch.pi
-    half = torch.remainder(torch.atan2(out[:, 3], out[:, 2]) - 2 * h + torch.pi, 2 * torch.pi) - torch.pi
-    return float(torch.rad2deg(full).abs().mean()), float(torch.rad2deg(half).abs().mean() / 2)
 
 
 class MeshHeadingNet(nn.Module):

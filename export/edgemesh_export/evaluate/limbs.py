@@ -25,6 +25,7 @@ from edgemesh.body.model import SMPL_JOINT_NAMES
 from edgemesh.vision.normalise import Normalisation
 from edgemesh_export.evaluate.predict import predict
 from edgemesh_export.evaluate.runner import load_models
+from edgemesh_export.model.heading import heading_errors_deg
 from edgemesh_export.model.root_bins import heading_deg, upright
 from edgemesh_export.train.dataset import ShardDataset
 
@@ -71,6 +72,17 @@ def heading_summary(pred_root: np.ndarray, gt_root: np.ndarray) -> dict:
             "heading_error_half_turn_deg": float(np.minimum(err, 180.0 - err).mean()) if up.any() else float("nan")}
 
 
+def readout_heading_summary(readout: np.ndarray, gt_root: np.ndarray) -> dict:
+    """The heading read-out (``ModelConfig.aux_heading``, (N, 4)) on the upright bodies: mean error
+    of its full-turn pair (chance 90 deg) and of its half-turn pair (chance 45 deg)."""
+    up = upright(gt_root)
+    if not up.any():
+        return {"readout_heading_error_deg": float("nan"), "readout_heading_half_turn_deg": float("nan")}
+    h = torch.from_numpy(np.radians(heading_deg(gt_root[up])))
+    full, half = heading_errors_deg(torch.from_numpy(readout[up]).double(), h)
+    return {"readout_heading_error_deg": full, "readout_heading_half_turn_deg": half}
+
+
 def markdown(rows: list[dict], header: str, heading: dict | None = None) -> str:
     lines = [header, "", "| joint | error deg | mean pose's error deg | angle correlation | true angle sd | predicted angle sd |",
              "|---|---|---|---|---|---|"]
@@ -80,6 +92,9 @@ def markdown(rows: list[dict], header: str, heading: dict | None = None) -> str:
         lines += ["", f"Heading of the {heading['upright']} upright bodies: error {heading['heading_error_deg']:.1f} deg "
                       f"(chance 90), {heading['heading_error_half_turn_deg']:.1f} deg with front and back folded "
                       "together (chance 45)."]
+        if "readout_heading_error_deg" in heading:
+            lines += [f"The head's heading read-out (aux_heading) on the same bodies: {heading['readout_heading_error_deg']:.1f} "
+                      f"deg over the full turn, {heading['readout_heading_half_turn_deg']:.1f} deg from its half-turn pair."]
     return "\n".join(lines) + "\n"
 
 
@@ -99,6 +114,8 @@ def main(argv: list[str] | None = None) -> int:
     gt = np.stack([dataset[int(i)]["rotmat"] for i in res["index"]])
     rows = limb_table(res["pred_rotmat"], gt)
     heading = heading_summary(res["pred_rotmat"][:, 0], gt[:, 0])
+    if "aux_heading" in res:
+        heading |= readout_heading_summary(res["aux_heading"], gt[:, 0])
     text = markdown(rows, f"Limb rotations of {args.checkpoint} on {len(gt)} {args.split} samples of {args.data} "
                           "(each with the modalities it has)", heading)
     print(text, end="")

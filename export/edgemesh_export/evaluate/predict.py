@@ -34,7 +34,8 @@ def predict(model: MultimodalHMR, dataset, indices: np.ndarray, joints_fn: Calla
     None: each sample's ``available`` restricted to ``allowed`` (3,) bool.
     Returns ``pred_joints`` (N, 24, 3) body frame, ``pred_joints_cam`` (N, 24, 3) in the camera
     frame through the crop intrinsics, ``gt_joints_cam`` (N, 24, 3), ``pred_rotmat``,
-    ``pred_betas``, ``pred_cam``, ``confidences``, ``night`` (N,), ``index`` (N,).
+    ``pred_betas``, ``pred_cam``, ``confidences``, ``night`` (N,), ``index`` (N,); with
+    ``ModelConfig.aux_heading`` also ``aux_heading`` (N, 4).
     """
     model.eval()
     loader = DataLoader(Subset(dataset, indices.tolist()), batch_size=batch_size, shuffle=False)
@@ -54,7 +55,8 @@ def predict(model: MultimodalHMR, dataset, indices: np.ndarray, joints_fn: Calla
         t = translation_in_camera(res["pred_cam"], batch["crop_K"], cfg.focal_px, cfg.crop_hw)
         items = {"pred_joints": joints, "pred_joints_cam": joints + t[:, None],
                  "gt_joints_cam": batch["joints_cam"], "night": batch["night"], "index": batch["index"],
-                 **{k: res[k] for k in ("pred_rotmat", "pred_betas", "pred_cam", "confidences")}}
+                 **{k: res[k] for k in ("pred_rotmat", "pred_betas", "pred_cam", "confidences", "aux_heading")
+                    if k in res}}
         for k, v in items.items():
             out.setdefault(k, []).append(v.detach().cpu().numpy())
     return {k: np.concatenate(v) for k, v in out.items()}

@@ -20,6 +20,14 @@ def heading_targets(h: torch.Tensor) -> torch.Tensor:
     return torch.stack([torch.cos(h), torch.sin(h), torch.cos(2 * h), torch.sin(2 * h)], dim=1)
 
 
+def heading_errors_deg(out: torch.Tensor, h: torch.Tensor) -> tuple[float, float]:
+    """Mean error of (B, 4) read-outs against headings (B,) rad: of the full-turn pair and of the
+    half-turn pair (folded), degrees."""
+    full = torch.remainder(torch.atan2(out[:, 1], out[:, 0]) - h + torch.pi, 2 * torch.pi) - torch.pi
+    half = torch.remainder(torch.atan2(out[:, 3], out[:, 2]) - 2 * h + torch.pi, 2 * torch.pi) - torch.pi
+    return float(torch.rad2deg(full).abs().mean()), float(torch.rad2deg(half).abs().mean() / 2)
+
+
 def root_heading(root: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """(B, 3, 3) roots in the camera -> heading (B,) rad and upright (B,) bool, as
     ``root_bins.heading_deg`` and ``root_bins.upright``."""
