@@ -105,15 +105,16 @@ def test_onnx_export_smoke(tmp_path):
     np.testing.assert_allclose(rgb_only[2], want_rgb["pred_cam"].numpy(), atol=1e-4)
 
 
-def test_auxiliary_readout_stays_out_of_the_exported_graph(tmp_path):
-    """A model trained with aux_joints exports the same four outputs, and no aux weights."""
+@pytest.mark.parametrize("flag, prefix", [("aux_joints", "head.decaux."), ("aux_heading", "head.decheading.")])
+def test_auxiliary_readout_stays_out_of_the_exported_graph(tmp_path, flag, prefix):
+    """A model trained with an auxiliary read-out exports the same four outputs, and no aux weights."""
     ort = pytest.importorskip("onnxruntime")
     from edgemesh.modality import Modality
     from edgemesh_export.exporter.fp32 import export_fp32
     from edgemesh_export.model.network import OUTPUT_KEYS
 
     torch.manual_seed(0)
-    model = build_model(model_config(**{**MICRO_MODEL, "aux_joints": True})).eval()
+    model = build_model(model_config(**{**MICRO_MODEL, flag: True})).eval()
     path = export_fp32(model, (Modality.RGB,), tmp_path / "rgb.onnx", opset=17)
     session = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
     assert [o.name for o in session.get_outputs()] == list(OUTPUT_KEYS)
@@ -124,7 +125,7 @@ def test_auxiliary_readout_stays_out_of_the_exported_graph(tmp_path):
     np.testing.assert_allclose(got[0], want["pred_rotmat"].numpy(), atol=1e-4)
     import onnx
     plain = build_model(model_config(**MICRO_MODEL)).eval()
-    plain.load_state_dict({k: v for k, v in model.state_dict().items() if not k.startswith("head.decaux.")})
+    plain.load_state_dict({k: v for k, v in model.state_dict().items() if not k.startswith(prefix)})
     plain_path = export_fp32(plain, (Modality.RGB,), tmp_path / "plain.onnx", opset=17)
     weights = lambda p: sum(int(np.prod(i.dims)) for i in onnx.load(str(p)).graph.initializer)  # noqa: E731
     assert weights(path) == weights(plain_path)  # the aux read-out's weights are not in the graph
