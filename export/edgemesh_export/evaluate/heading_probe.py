@@ -26,8 +26,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from edgemesh_export.model.network import build_model
 from edgemesh_export.model.heading import heading_errors_deg, heading_targets
+from edgemesh_export.model.network import build_model
 from edgemesh_export.model.root_bins import heading_deg, upright
 from edgemesh_export.model.sizes import model_config
 
