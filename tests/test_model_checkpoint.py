@@ -129,3 +129,35 @@ def test_auxiliary_readout_stays_out_of_the_exported_graph(tmp_path, flag, prefi
     plain_path = export_fp32(plain, (Modality.RGB,), tmp_path / "plain.onnx", opset=17)
     weights = lambda p: sum(int(np.prod(i.dims)) for i in onnx.load(str(p)).graph.initializer)  # noqa: E731
     assert weights(path) == weights(plain_path)  # the aux read-out's weights are not in the graph
+
+
+def test_half_precision_copy_halves_the_file_and_loads_into_the_float32_model(tmp_path):
+    from edgemesh_export.model.half_copy import main as half_copy
+
+    torch.manual_seed(0)
+    model = build_model(model_config(**{**MICRO_MODEL, "stem": "cnn", "patch_embed": "separate"}))
+    for m in model.modules():  # running statistics away from their 0 / 1 start, as after training
+        if isinstance(m, torch.nn.BatchNorm2d):
+            m.running_mean.uniform_(-0.5, 0.5)
+            m.running_var.uniform_(0.5, 2.0)
+            m.num_batches_tracked.fill_(123)
+    model.eval()
+    src = _save(model, tmp_path / "ckpt.pt")
+    assert half_copy([str(src), str(tmp_path / "half.pt")]) == 0
+    assert (tmp_path / "half.pt").stat().st_size < 0.6 * src.stat().st_size
+    raw = torch.load(tmp_path / "half.pt", weights_only=True)
+    assert raw["weights_dtype"] == "float16" and raw["seed"] == 7
+    assert {v.dtype for v in raw["state_dict"].values()} == {torch.float16, torch.int64}
+    loaded, _ = load_checkpoint(tmp_path / "half.pt", expected_body_identity="abc123")
+    assert {p.dtype for p in loaded.parameters()} == {torch.float32}
+    bn = next(m for m in loaded.modules() if isinstance(m, torch.nn.BatchNorm2d))
+    assert int(bn.num_batches_tracked) == 123
+    x = _inputs()
+    presence = torch.tensor([[True, True, True], [True, False, False]])
+    with torch.no_grad():
+        a, b = model(*x, presence), loaded(*x, presence)
+    for k in ("pred_rotmat", "pred_betas", "pred_cam", "confidences"):
+        err = float((a[k] - b[k]).abs().max())
+        assert 0.0 < err < 2e-2, f"{k}: {err}"  # rounded, not lost
+    with pytest.raises(SystemExit):
+        half_copy([str(src), str(src)])  # never overwrites its source
