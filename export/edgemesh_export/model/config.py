@@ -35,7 +35,8 @@ class ModelConfig:
     stem: str = "linear"
     # "cnn": two 3x3 convs per stride-2 stage with BatchNorm (a small CNN, as the heading probe's): with
     # it the network learns the probe's heading target at 64 x 48, with "conv" it does not; the mesh
-    # losses have not taught it the heading yet (TRAINING.md, session 10). Needs "separate".
+    # losses alone do not teach it the heading, with aux_heading and root_bins they do (TRAINING.md,
+    # sessions 10-11). Needs "separate".
     stem_channels: tuple[int, ...] = (24, 48, 96)  # conv stem widths before the last conv to dim
     dim: int = 192  # encoder token width
     depth: int = 4  # fusion transformer blocks

@@ -18,7 +18,8 @@ separate: one stem per modality.
 conv, each with BatchNorm and ReLU, widths ``stem_channels`` then ``dim``, and a 1x1 conv to
 the tokens. Trained on the heading probe's target alone, no part of the network learnt which
 way a body faces behind the GroupNorm stem; behind this one it does at 64 x 48 (the mesh losses
-have not taught it yet: TRAINING.md, "Session 10"). BatchNorm keeps running statistics, so each
+alone do not teach it; with the heading read-out and root bins they do: TRAINING.md, sessions 10
+and 11). BatchNorm keeps running statistics, so each
 modality needs its own: ``cnn`` requires ``patch_embed="separate"``, and in training
 the network embeds only the samples in which a modality is present (``MultimodalHMR.encode``).
 
