@@ -39,8 +39,16 @@ def judge_targets(benchmarks: list[dict]) -> list[dict[str, Any]]:
                      "figure": shown, "how": how, "verdict": verdict})
 
     for people, name in ((1, "fps_1_person"), (4, "fps_4_people")):
-        row(name, _extra(benchmarks, f"test_frame_loop_stages[{people}]", "fps"),
-            "1 / median frame time, perf/test_perf_frame_stages.py")
+        sequential = _extra(benchmarks, f"test_frame_loop_stages[{people}]", "fps")
+        overlapped = _extra(benchmarks, f"test_frame_loop_overlapped[{people}]", "fps")
+        if overlapped is None:
+            row(name, sequential, "1 / median frame time, perf/test_perf_frame_stages.py")
+            continue
+        speedup = _extra(benchmarks, f"test_frame_loop_overlapped[{people}]", "overlap_speedup")
+        row(name, overlapped, "frames / wall time with the mesh half of each frame overlapped (Pipeline.stream, "
+            f"`inference.overlap_frames`, as `edgemesh run` runs), {speedup:.2f}x the one-thread loop in the same run, "
+            f"perf/test_perf_frame_overlap.py; one thread: {sequential or float('nan'):.1f} FPS "
+            "(1 / median frame, perf/test_perf_frame_stages.py)")
     for key, name in (("int8_vs_fp32", "int8_vs_fp32"), ("ort_fp32_vs_torch", "ort_vs_torch")):
         cases = _ratio_cases(benchmarks, key)
         values = [v for _, v in cases]

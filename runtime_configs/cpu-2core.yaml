@@ -8,6 +8,10 @@ inference:
   execution_providers: [CPUExecutionProvider]  # nothing else exists here
   intra_op_threads: 2              # both cores inside each operator
   inter_op_threads: 1              # the graphs are sequential; more threads only contend
+  # edgemesh run: a frame's mesh, decode and alertness on a second thread while the next frame is
+  # detected and cropped (Pipeline.stream). Same results; on this 2-core Xeon 1.3-1.5x the frames a
+  # second for one person, 1.2x for four (perf/test_perf_frame_overlap.py, same run).
+  overlap_frames: true
 
 detector:
   # The learned detector leads: on 800 held-out frames it scores AP50 0.74 with every sensor against

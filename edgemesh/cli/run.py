@@ -14,6 +14,7 @@ import argparse
 import dataclasses
 import sys
 import time
+from collections import deque
 from pathlib import Path
 
 import cv2
@@ -82,11 +83,19 @@ def run(args: argparse.Namespace) -> int:
     faces = pipeline.body.faces
     video = VideoSink(args.out / "overlay.mp4", getattr(source, "rate_hz", args.rate_hz)) if args.video else None
     bar, start = _progress(total), time.perf_counter()
-    with JsonlWriter(args.out / "frames.jsonl") as writer:
+    taken: deque = deque()  # the frames whose results are still to come (stream() runs one frame behind)
+
+    def frames():
         for k, frame in enumerate(source):
             if k >= total:
-                break
-            result = pipeline.process(frame)
+                return
+            taken.append(frame)
+            yield frame
+
+    loop = pipeline.stream(frames()) if pipeline.config.inference.overlap_frames else map(pipeline.process, frames())
+    with JsonlWriter(args.out / "frames.jsonl") as writer:
+        for k, result in enumerate(loop):
+            frame = taken.popleft()
             writer.write(result if args.vertices else _without_vertices(result))
             if args.overlay or video is not None:
                 image = overlay_image(frame, result, pipeline.calib, faces, pipeline.box_space)

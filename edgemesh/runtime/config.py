@@ -57,6 +57,10 @@ class InferenceConfig:
     allow_spinning: bool = param(
         False, "onnxruntime's worker threads busy-wait between runs: a little lower latency on idle cores, but on "
                "a shared 2-core CPU they starve the loop's numpy stages (measured 2-5x slower frames)")
+    overlap_frames: bool = param(
+        False, "`edgemesh run` runs a frame's mesh, decode and alertness on a second thread while the next frame "
+               "is detected and cropped (Pipeline.stream): more frames a second on 2+ cores, each result a frame "
+               "later, budget actions a frame late; the Python API's process() never overlaps")
     tensorrt_fp16: bool = param(True, "let TensorRT run fp32 layers in fp16: faster on Jetson, tiny accuracy cost")
     tensorrt_cache_dir: str | None = param(
         None, "where TensorRT keeps built engines (null: no cache, minutes of build at every start)")

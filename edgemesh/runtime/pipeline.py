@@ -12,22 +12,32 @@ record by ``validate_frame``; a failing detector, graph batch or alertness updat
 record and the rest of the frame goes on; a failure of a whole-frame stage makes the frame
 skipped with the stage and the reason. The frame budget (``BudgetGovernor``) may skip frames,
 drop modalities or detect less often; each action is reported in ``budget_actions``.
+
+``Pipeline.stream(frames)`` gives the same results over an iterable of frames with the work
+split in two halves (``_front``: validate to crop; ``_back``: mesh to alertness) and a frame's
+back half run on a second thread while the next frame's front half runs: the loop's throughput
+is then about its slower half's. The tracker, detectors and crops belong to the front; the mesh
+graphs, decoder, alertness and depth memory to the back; only the budget governor is shared
+(under a lock), and it sees each frame's time one frame later than ``process`` would.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import threading
 import time
+from concurrent.futures import Future, ThreadPoolExecutor
 from contextlib import contextmanager
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterator, Sequence
+from typing import Any, Iterable, Iterator, Sequence
 
 import numpy as np
 
 from edgemesh.body.model import BodyModel, load_body_model
 from edgemesh.errors import ManifestError
 from edgemesh.modality import Modality, parse_modality
-from edgemesh.runtime.budget import BudgetGovernor
+from edgemesh.runtime.budget import BudgetGovernor, FramePlan
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.config import RuntimeConfig, load_runtime_config
 from edgemesh.runtime.inputs import SensorFrame, SkipRecord, validate_frame
@@ -35,7 +45,7 @@ from edgemesh.runtime.manifest import Manifest, load_manifest
 from edgemesh.runtime.results import FrameResult, PersonResult
 from edgemesh.runtime.session import limit_blas_threads
 from edgemesh.runtime.stages.alertness import AlertnessBook, occluded_by_nearer
-from edgemesh.runtime.stages.crops import CropSpec, CropStage, People, longest_side
+from edgemesh.runtime.stages.crops import CropSpec, CropStage, People, PersonCrops, longest_side
 from edgemesh.runtime.stages.decode import Decoded, Decoder
 from edgemesh.runtime.stages.depth import lidar_depths
 from edgemesh.track.depth_memory import DepthMemory
@@ -69,6 +79,36 @@ def check_body_model(body: BodyModel, manifest: Manifest) -> None:
                             "body model (body_model=... / --body-model)")
 
 
+@dataclass
+class _Work:
+    """A frame's people between tracking and the mesh: what ``_reconstruct`` needs."""
+
+    timestamp: float | None
+    views: dict
+    det: FrameDetections | None
+    people: People
+    alive: list[int]  # every live track's id (alertness and depth memory forget the others)
+    crops: PersonCrops | None = None  # None when nobody is to be reconstructed
+
+
+@dataclass
+class _Front:
+    """One frame after ``Pipeline._front``: its plan, stage times and skips so far, and the work left."""
+
+    times: dict[str, float]
+    skips: list[SkipRecord]
+    state: dict[str, str]  # the stage running, for a failure's record
+    start: float
+    plan: FramePlan | None = None
+    index: int = -1
+    timestamp: Any = None
+    present: tuple[Modality, ...] = ()
+    ran: list[str] = field(default_factory=list)  # the detectors that ran
+    skipped: bool = False
+    work: _Work | None = None
+    front_ms: float = 0.0
+
+
 class Pipeline:
     """The runtime over one calibrated rig. ``sensors`` limits the modalities used."""
 
@@ -98,6 +138,7 @@ class Pipeline:
         self.notes = list(self.detection.notes) + ([blas_note] if blas_note else [])
         self._since_primary: int | None = None  # frames since the primary detector last ran (None: never)
         self._last_t: float | None = None
+        self._governor_lock = threading.Lock()  # stream(): plan() and record() run on two threads
 
     def _detector_manifest(self) -> Manifest | None:
         """The learned detector's export: ``detector.learned_models_dir``, else the mesh export when it
@@ -116,40 +157,70 @@ class Pipeline:
 
     def process(self, frame: SensorFrame, boxes: Any = None) -> FrameResult:
         """One frame in, its FrameResult out (also added to the triage report). Never raises on bad input."""
-        times: dict[str, float] = {}
-        skips: list[SkipRecord] = []
-        state = {"stage": "validate"}
-        start = time.perf_counter()
-        plan = self.governor.plan()
-        present: tuple[Modality, ...] = ()
-        index, timestamp = getattr(frame, "frame_index", -1), getattr(frame, "timestamp_s", None)
-        index = int(index) if isinstance(index, (int, np.integer)) else -1
-        persons: list[PersonResult] = []
-        ran: list[str] = []
-        skipped = False
+        return self._back(self._front(frame, boxes))
+
+    def stream(self, frames: Iterable[SensorFrame]) -> Iterator[FrameResult]:
+        """``process`` over ``frames``, in order, with each frame's mesh, decode and alertness stages run on
+        a second thread while the next frame is validated, detected, tracked and cropped: on two or more
+        cores the loop's throughput approaches its slower half instead of the sum of both. The results
+        equal ``process``'s except that the budget governor sees a frame's time one frame later."""
+        with ThreadPoolExecutor(max_workers=1, thread_name_prefix="edgemesh-mesh") as pool:
+            pending: Future | None = None
+            for frame in frames:
+                front = self._front(frame, None)
+                if pending is not None:
+                    yield pending.result()
+                pending = pool.submit(self._back, front)
+            if pending is not None:
+                yield pending.result()
+
+    def _front(self, frame: SensorFrame, boxes: Any) -> _Front:
+        """The stages up to the crops (validate, depth, detect, track, crop) of one frame."""
+        out = _Front(times={}, skips=[], state={"stage": "validate"}, start=time.perf_counter())
+        with self._governor_lock:
+            out.plan = self.governor.plan()
+        out.index = int(frame.frame_index) if isinstance(getattr(frame, "frame_index", None), (int, np.integer)) else -1
+        out.timestamp = getattr(frame, "timestamp_s", None)
         try:
             if not isinstance(frame, SensorFrame):
                 raise TypeError(f"expected a SensorFrame, got {type(frame).__name__}")
-            if plan.skip:
-                skips.append(SkipRecord(None, "frame dropped to catch up with the sensors (over budget)",
-                                        stage="budget"))
-                skipped = True
+            if out.plan.skip:
+                out.skips.append(SkipRecord(None, "frame dropped to catch up with the sensors (over budget)",
+                                            stage="budget"))
+                out.skipped = True
             else:
-                with self._clock("validate", times, state):
-                    clean = self._validate(frame, plan.dropped, skips)
-                timestamp, present = clean.timestamp_s, clean.present()
-                if not present:
-                    skipped = True
+                with self._clock("validate", out.times, out.state):
+                    clean = self._validate(frame, out.plan.dropped, out.skips)
+                out.timestamp, out.present = clean.timestamp_s, clean.present()
+                if not out.present:
+                    out.skipped = True
                 else:
-                    persons = self._people(clean, boxes, plan.detect_every_n, times, skips, state, ran)
+                    out.work = self._people(clean, boxes, out)
         except Exception as exc:  # a whole-frame stage failed: the frame is skipped, the loop goes on
-            skips.append(SkipRecord(None, f"{type(exc).__name__}: {exc}", stage=state["stage"]))
-            skipped, persons = True, []
-        times["total"] = (time.perf_counter() - start) * 1000.0
-        actions = () if plan.skip else tuple(self.governor.record(index, times["total"]))
+            out.skips.append(SkipRecord(None, f"{type(exc).__name__}: {exc}", stage=out.state["stage"]))
+            out.skipped, out.work = True, None
+        out.front_ms = (time.perf_counter() - out.start) * 1000.0
+        return out
+
+    def _back(self, front: _Front) -> FrameResult:
+        """The stages from the mesh on (mesh, decode, alertness) of a frame ``_front`` prepared, and its result."""
+        start = time.perf_counter()
+        persons: list[PersonResult] = []
+        if front.work is not None:
+            try:
+                persons = self._reconstruct(front.work, front)
+            except Exception as exc:  # a whole-frame stage failed: the frame is skipped, the loop goes on
+                front.skips.append(SkipRecord(None, f"{type(exc).__name__}: {exc}", stage=front.state["stage"]))
+                front.skipped, persons = True, []
+        times = front.times
+        times["total"] = front.front_ms + (time.perf_counter() - start) * 1000.0
+        with self._governor_lock:
+            actions = () if front.plan.skip else tuple(self.governor.record(front.index, times["total"]))
+        timestamp = front.timestamp
         number = isinstance(timestamp, (int, float, np.integer, np.floating)) and not isinstance(timestamp, bool)
         ts = float(timestamp) if number and np.isfinite(timestamp) else None
-        result = FrameResult(index, ts, tuple(persons), times, skipped, tuple(skips), actions, present, tuple(ran))
+        result = FrameResult(front.index, ts, tuple(persons), times, front.skipped, tuple(front.skips), actions,
+                             front.present, tuple(front.ran))
         self.book.add(result)
         return result
 
@@ -185,8 +256,8 @@ class Pipeline:
         self._last_t = t
         return clean
 
-    def _people(self, clean: SensorFrame, boxes: Any, detect_every_n: int, times: dict[str, float],
-                skips: list[SkipRecord], state: dict[str, str], ran: list[str]) -> list[PersonResult]:
+    def _people(self, clean: SensorFrame, boxes: Any, front: _Front) -> _Work:
+        times, skips, state = front.times, front.skips, front.state
         views = self.views(clean.T_lidar_to_cam)
         depths = {}
         if clean.lidar_points is not None:
@@ -197,28 +268,38 @@ class Pipeline:
                     skips.append(SkipRecord(Modality.LIDAR, f"{type(exc).__name__}: {exc}", stage="depth"))
                     clean = dataclasses.replace(clean, lidar_points=None)
         with self._clock("detect", times, state):
-            due = self._since_primary is None or self._since_primary >= detect_every_n - 1
+            due = self._since_primary is None or self._since_primary >= front.plan.detect_every_n - 1
             det = self.detection.run(clean, views, depths, boxes, due, skips)
-            ran.extend(det.ran if det is not None else ())
+            front.ran.extend(det.ran if det is not None else ())
             if det is not None and det.primary:
                 self._since_primary = 0
             elif self._since_primary is not None:
                 self._since_primary += 1
         with self._clock("track", times, state):
-            people = self._track(det, clean.timestamp_s)
-        if not len(people):
+            people, alive = self._track(det, clean.timestamp_s)
+        work = _Work(clean.timestamp_s, views, det, people, alive)
+        if len(people):
+            with self._clock("crop", times, state):
+                work.crops = self.crops(clean, people, views, depths)
+        return work
+
+    def _reconstruct(self, work: _Work, front: _Front) -> list[PersonResult]:
+        """Mesh, decode and alertness of the people ``_people`` tracked and cropped."""
+        times, skips, state = front.times, front.skips, front.state
+        self.alertness.forget(work.alive)  # here, not at tracking: the previous frame's updates are done
+        self.depth_memory.forget(work.alive)
+        people, det, crops = work.people, work.det, work.crops
+        if crops is None:
             return []
-        with self._clock("crop", times, state):
-            crops = self.crops(clean, people, views, depths)
         with self._clock("mesh", times, state):
             mesh = self.mesh(crops.inputs, crops.valid, skips)
         ran = mesh.ran()
         decoded, source = None, np.array([None] * len(people), object)
         with self._clock("decode", times, state):
             if ran.any():
-                decoded, source[ran] = self._decode(people, det, mesh, crops, views, ran, clean.timestamp_s)
+                decoded, source[ran] = self._decode(people, det, mesh, crops, work.views, ran, work.timestamp)
         with self._clock("alertness", times, state):
-            return self._results(people, det, mesh, decoded, source, clean.timestamp_s, skips)
+            return self._results(people, det, mesh, decoded, source, work.timestamp, skips)
 
     def _decode(self, people: People, det: FrameDetections | None, mesh, crops, views: dict, ran: np.ndarray,
                 t: float | None) -> tuple[Decoded, np.ndarray]:
@@ -244,13 +325,12 @@ class Pipeline:
         found = det.proposals.source_index >= 0
         return [tuple(np.flatnonzero(found[j]).tolist()) if j >= 0 else () for j in proposal_index.tolist()]
 
-    def _track(self, det: FrameDetections | None, t: float) -> People:
+    def _track(self, det: FrameDetections | None, t: float) -> tuple[People, list[int]]:
+        """The people to reconstruct (confirmed tracks), and the ids of every live track."""
         if det is not None:
             snap = self.tracker.update(det.proposals.box_xyxy, t, det.proposals.centroid_cam)
         else:
             snap = self.tracker.predict(t)
-        self.alertness.forget(snap.track_id.tolist())
-        self.depth_memory.forget(snap.track_id.tolist())
         rows = snap.confirmed()[: self.config.inputs.max_people_per_frame]
         index = snap.detection_index[rows] if det is not None else np.full(len(rows), -1, np.int64)
         box = snap.box_xyxy[rows].copy()
@@ -261,7 +341,7 @@ class Pipeline:
             box[hit] = det.proposals.box_xyxy[index[hit]]
             ir_box[hit] = det.ir_box_xyxy[index[hit]]
             depth[hit] = det.proposals.depth_m[index[hit]]
-        return People(snap.track_id[rows], box, ir_box, depth, index)
+        return People(snap.track_id[rows], box, ir_box, depth, index), snap.track_id.tolist()
 
     def _results(self, people: People, det: FrameDetections | None, mesh, decoded, depth_source: np.ndarray,
                  t: float, skips: list[SkipRecord]) -> list[PersonResult]:
