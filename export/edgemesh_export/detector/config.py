@@ -24,6 +24,10 @@ class DetectorNetConfig:
     stage_blocks: tuple[int, int, int] = (1, 1, 1)  # extra 3x3 blocks per backbone stage
     neck_channels: int = 32  # FPN width, upsampled back to the output stride
     head_channels: int = 32  # the shared 3x3 conv before the 1x1 heads
+    # Residual 3x3 blocks on the output-stride features before the head (0: none, as every model before
+    # session 12). The FPN adds the shallow stem's stride-4 features to the upsampled deep ones; a block
+    # mixes them in space before the head's depthwise conv, for the thin boxes of lying people.
+    refine_blocks: int = 0
     output_stride: int = 4  # heatmap cell in input pixels (4: 80x60 at 320x240)
     top_k: int = 32  # peaks decoded in-graph per image (bounds the boxes handed to the runtime)
     prior_prob: float = 0.01  # initial heatmap probability (focal-loss bias init, RetinaNet)
@@ -35,6 +39,8 @@ class DetectorNetConfig:
             raise ConfigError(f"input_hw: expected multiples of 16 (the deepest stage), got {self.input_hw}")
         if self.output_stride not in (4, 8):
             raise ConfigError(f"output_stride: expected 4 or 8, got {self.output_stride}")
+        if self.refine_blocks < 0:
+            raise ConfigError(f"refine_blocks: expected 0 or more, got {self.refine_blocks}")
 
     def to_dict(self) -> dict[str, Any]:
         return {k: list(v) if isinstance(v, tuple) else v for k, v in dataclasses.asdict(self).items()}

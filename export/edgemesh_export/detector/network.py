@@ -33,6 +33,21 @@ def conv_bn(cin: int, cout: int, stride: int = 1, dilation: int = 1) -> nn.Seque
                          nn.BatchNorm2d(cout), nn.ReLU(inplace=True))
 
 
+class Refine(nn.Module):
+    """x + conv1x1(relu(bn(conv3x3(x)))), the 1x1 zero-initialised: a new block starts as the identity,
+    so it can be added to a trained detector without changing its output."""
+
+    def __init__(self, channels: int) -> None:
+        super().__init__()
+        self.body = conv_bn(channels, channels)
+        self.out = nn.Conv2d(channels, channels, 1)
+        nn.init.zeros_(self.out.weight)
+        nn.init.zeros_(self.out.bias)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return x + self.out(self.body(x))
+
+
 class Stem(nn.Module):
     """One modality's input to stride 4: two stride-2 convs."""
 
@@ -67,6 +82,7 @@ class CenterNetDetector(nn.Module):
         self.lat4, self.lat8 = nn.Conv2d(c4, n, 1), nn.Conv2d(c8, n, 1)
         self.lat16, self.lat_deep = nn.Conv2d(c16, n, 1), nn.Conv2d(cd, n, 1)
         self.smooth8 = conv_bn(n, n)
+        self.refine = nn.Sequential(*[Refine(n) for _ in range(cfg.refine_blocks)])
         out_n = n
         self.head = nn.Sequential(
             nn.Conv2d(out_n, out_n, 3, padding=1, groups=out_n, bias=False), nn.BatchNorm2d(out_n),
@@ -87,8 +103,8 @@ class CenterNetDetector(nn.Module):
         p16 = self.lat16(f16) + self.lat_deep(fd)
         p8 = self.smooth8(self.lat8(f8) + F.interpolate(p16, scale_factor=2.0, mode="nearest"))
         if self.cfg.output_stride == 8:
-            return p8
-        return self.lat4(f4) + F.interpolate(p8, scale_factor=2.0, mode="nearest")
+            return self.refine(p8)
+        return self.refine(self.lat4(f4) + F.interpolate(p8, scale_factor=2.0, mode="nearest"))
 
     def forward(self, inputs: dict[str, torch.Tensor], presence: torch.Tensor,
                 names: tuple[str, ...] = MODALITY_NAMES) -> dict[str, torch.Tensor]:

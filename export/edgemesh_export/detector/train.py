@@ -8,6 +8,7 @@ Modality dropout is the mesh model's (``edgemesh_export.train.sampling.modality_
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from pathlib import Path
 from typing import Any
@@ -53,17 +54,25 @@ def load_detector(path: str | Path) -> tuple[CenterNetDetector, dict[str, Any]]:
 
 
 def init_weights(model: CenterNetDetector, path: str | Path, freeze_batchnorm: bool = False) -> bool:
-    """Load a detector checkpoint's weights into ``model``; its network config must equal the model's, and
-    one whose batch norms are folded into the convs trains only with ``freeze_batchnorm``. Returns whether
-    they are folded (a checkpoint trained from it inherits that)."""
+    """Load a detector checkpoint's weights into ``model``; its network config must equal the model's, or
+    differ only by fewer ``refine_blocks`` (the added blocks start as the identity, so the grown network
+    starts with the checkpoint's outputs). One whose batch norms are folded into the convs trains only with
+    ``freeze_batchnorm``. Returns whether they are folded (a checkpoint trained from it inherits that)."""
     ckpt = load_typed(path, CHECKPOINT_FORMAT, "train one with `edgemesh detector train`")
-    if DetectorNetConfig.from_dict(ckpt["model_config"]) != model.cfg:
-        raise ValueError(f"init_checkpoint {path}: expected network config {model.cfg.to_dict()}, "
-                         f"got {ckpt['model_config']}")
+    source = DetectorNetConfig.from_dict(ckpt["model_config"])
+    grown = dataclasses.replace(source, refine_blocks=model.cfg.refine_blocks) == model.cfg and \
+        source.refine_blocks < model.cfg.refine_blocks
+    if source != model.cfg and not grown:
+        raise ValueError(f"init_checkpoint {path}: expected network config {model.cfg.to_dict()} (or the same with "
+                         f"fewer refine_blocks), got {ckpt['model_config']}")
     if ckpt.get("batchnorm_folded", False) and not freeze_batchnorm:
         raise ValueError(f"init_checkpoint {path}: its batch norms are folded into the convs (recovered from "
                          "exported graphs); expected freeze_batchnorm: true in the training config, got false")
-    model.load_state_dict(ckpt["state_dict"])
+    missing, unexpected = model.load_state_dict(ckpt["state_dict"], strict=not grown)
+    new_blocks = tuple(f"refine.{i}." for i in range(source.refine_blocks, model.cfg.refine_blocks))
+    if unexpected or any(not k.startswith(new_blocks) for k in missing):  # only the added blocks start afresh
+        raise ValueError(f"init_checkpoint {path}: weights do not fit the network: missing "
+                         f"{[k for k in missing if not k.startswith(new_blocks)]}, unexpected {unexpected}")
     return bool(ckpt.get("batchnorm_folded", False))
 
 
