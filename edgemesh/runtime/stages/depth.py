@@ -63,9 +63,21 @@ def core_depth(values: np.ndarray, far_share: float, gap_m: float) -> float:
     occluder in front of a person puts its returns in a nearer cluster; ``far_share`` 1 gives the plain
     median whenever the returns split."""
     v = np.sort(np.asarray(values, np.float64))
-    clusters = np.split(v, np.flatnonzero(np.diff(v) > gap_m) + 1)
-    big = [c for c in clusters if len(c) >= far_share * len(v)]
-    return float(np.median(big[-1] if big else v))
+    n = v.size
+    cuts = (np.flatnonzero(np.diff(v) > gap_m) + 1).tolist()  # clusters: [start, end) runs of the sorted returns
+    if not cuts:
+        return sorted_median(v)
+    bounds = [0, *cuts, n]
+    big = [(a, b) for a, b in zip(bounds[:-1], bounds[1:]) if b - a >= far_share * n]
+    lo, hi = big[-1] if big else (0, n)
+    return sorted_median(v[lo:hi])
+
+
+def sorted_median(v: np.ndarray) -> float:
+    """np.median of an ascending array (n,) n >= 1, read off its middle (the same float: mean of the two
+    middle values when n is even); a frame takes a few hundred, where np.median's overhead dominated."""
+    m = v.size // 2
+    return float(v[m]) if v.size % 2 else float((v[m - 1] + v[m]) / 2)
 
 
 def box_depths(depth_m: np.ndarray, box_xyxy: np.ndarray, core_fraction: float, min_returns: int,
@@ -76,13 +88,12 @@ def box_depths(depth_m: np.ndarray, box_xyxy: np.ndarray, core_fraction: float, 
     out = np.full(len(boxes), np.nan, np.float32)
     h, w = depth_m.shape
     centre, half = (boxes[:, :2] + boxes[:, 2:]) / 2, (boxes[:, 2:] - boxes[:, :2]) * core_fraction / 2
-    lo = np.floor(centre - half + 0.5).astype(np.int64)
-    hi = np.floor(centre + half + 0.5).astype(np.int64) + 1
-    for i in range(len(boxes)):
-        if not np.isfinite(boxes[i]).all():
-            continue
-        x0, y0 = np.clip(lo[i], 0, [w, h])
-        x1, y1 = np.clip(hi[i], 0, [w, h])
+    finite = np.isfinite(boxes).all(axis=1)
+    with np.errstate(invalid="ignore"):  # a NaN box's corners are garbage: it is skipped below
+        lo = np.clip(np.floor(centre - half + 0.5).astype(np.int64), 0, [w, h]).tolist()
+        hi = np.clip(np.floor(centre + half + 0.5).astype(np.int64) + 1, 0, [w, h]).tolist()
+    for i in np.flatnonzero(finite).tolist():
+        (x0, y0), (x1, y1) = lo[i], hi[i]
         values = depth_m[y0:y1, x0:x1]
         values = values[values > 0]
         if values.size >= min_returns:
