@@ -107,6 +107,28 @@ def test_a_box_core_half_covered_by_an_occluder_takes_the_farther_surface():
     assert core_depth(np.array([5.0, 5.1, 9.0, 9.2, 9.1, 30.0]), 0.4, 0.75) == pytest.approx(9.1)
 
 
+def test_core_depth_is_the_median_of_the_farthest_big_surface_exactly():
+    """Against the definition written out with np.split and np.median, bit for bit, on random returns."""
+    def reference(values, far_share, gap_m):
+        v = np.sort(np.asarray(values, np.float64))
+        clusters = np.split(v, np.flatnonzero(np.diff(v) > gap_m) + 1)
+        big = [c for c in clusters if len(c) >= far_share * len(v)]
+        return float(np.median(big[-1] if big else v))
+
+    rng = np.random.default_rng(1)
+    for _ in range(2000):
+        n = int(rng.integers(1, 50))
+        surfaces = rng.choice([3.0, 5.0, 9.0, 20.0], size=int(rng.integers(1, 4)), replace=False)
+        values = np.abs(rng.choice(surfaces, n) + rng.normal(0, rng.choice([0.05, 0.5, 2.0]), n)).astype(np.float32)
+        far_share, gap = float(rng.choice([0.0, 0.4, 1.0])), float(rng.choice([0.3, 0.75]))
+        assert core_depth(values, far_share, gap) == reference(values, far_share, gap)
+    depth = np.zeros((40, 40), np.float32)
+    depth[5:20, 5:20] = 4.0
+    boxes = np.array([[5, 5, 19, 19], [np.nan, 0, 3, 3], [-50, -50, 200, 200]], np.float32)  # NaN, far outside
+    d = box_depths(depth, boxes, 1.0, 3)
+    assert d[0] == 4.0 and np.isnan(d[1]) and d[2] == 4.0
+
+
 def test_graph_choice_takes_the_exact_subset_else_the_largest_inside(tmp_path_factory):
     export, _ = models(tmp_path_factory)
     manifest = load_manifest(export)
