@@ -9,6 +9,8 @@ import json
 import sys
 from pathlib import Path
 
+import numpy as np
+
 from edgemesh.errors import EdgemeshError
 from edgemesh.modality import MODALITIES
 
@@ -33,6 +35,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     parser.add_argument("--box-vote-radius", type=int, default=None, help="detector.learned.box_vote_radius")
     parser.add_argument("--tolerance-m", type=float, default=2.0, help="largest report-to-casualty distance matched")
     parser.add_argument("--out", type=Path, default=None, help=f"folder for {SCORE_FILE} and {TABLE_FILE}")
+    parser.add_argument("--calibrate", action="store_true",
+                        help="also score Algorithm 2's strong/mild thresholds over a grid (the tracks' logged rotations "
+                             "replayed) and write the best as an alertness section for a runtime config "
+                             "(edgemesh/alertness/calibrate.py); calibrate on recordings other than those you judge on")
     parser.set_defaults(func=run)
     return parser
 
@@ -61,10 +67,21 @@ def score_recording(path: Path, config, args: argparse.Namespace, sensors) -> di
     if any(t is None for t in truth_frames):
         raise EdgemeshError(f"{path}: expected ground truth (gt.jsonl) for every frame, got none for some")
     pipeline = Pipeline(config, source.calibration, args.models, None, sensors)
+    updates: dict[int, list] = {}  # every track's mesh rotations as alertness took them (--calibrate replays them)
+    update = pipeline.alertness.update
+
+    def logged(track_id, timestamp_s, rotmat):
+        result = update(track_id, timestamp_s, rotmat)  # raises on a bad frame: then nothing is logged
+        updates.setdefault(int(track_id), []).append((float(timestamp_s), np.array(rotmat)))
+        return result
+
+    pipeline.alertness.update = logged
     for frame in source:
         pipeline.process(frame)
     report = pipeline.finish().to_dict()
-    return {"recording": str(path), **score_report(report["casualties"], truth_casualties(truth_frames), args.tolerance_m)}
+    truth = truth_casualties(truth_frames)
+    scored = score_report(report["casualties"], truth, args.tolerance_m)
+    return {"recording": str(path), **scored, "_replay": (updates, report["casualties"], truth)}
 
 
 def table(rows: list[dict], totals: dict) -> str:
@@ -89,10 +106,11 @@ def run(args: argparse.Namespace) -> int:
     sensors = tuple(m for m in MODALITIES if getattr(args, m.value)) or MODALITIES
     try:
         config = _config(args)
-        rows = []
+        rows, replays = [], []
         for i, path in enumerate(args.recordings):
-            rows.append(score_recording(path, config, args, sensors))
-            r = rows[-1]
+            replays.append(score_recording(path, config, args, sensors))
+            r = {k: v for k, v in replays[-1].items() if k != "_replay"}
+            rows.append(r)
             print(f"[{i + 1}/{len(args.recordings)}] {path}: {r['points']:+d} points ({r['right']} right, {r['wrong']} wrong, "
                   f"{r['abstained']} not testable, {r['missed']} missed, {r['hidden']} hidden, {len(r['phantom_tracks'])} phantoms)",
                   file=sys.stderr)
@@ -111,4 +129,8 @@ def run(args: argparse.Namespace) -> int:
                "tolerance_m": args.tolerance_m, "totals": totals, "recordings": rows}
         (args.out / SCORE_FILE).write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
         (args.out / TABLE_FILE).write_text(text, encoding="utf-8")
+    if args.calibrate:
+        from edgemesh.cli.triage_calibration import calibrate
+
+        return calibrate([r["_replay"] for r in replays], config.alertness, args)
     return 0
