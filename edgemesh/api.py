@@ -8,7 +8,9 @@
         person.track_id, person.joints_cam, (person.alertness or {}).get("label")
     report = mesh.report()                                           # per casualty, JSON-ready
 
-Bad input never raises from ``process``: it comes back as ``result.skip_records``.
+Bad input never raises from ``process``: it comes back as ``result.skip_records``. ``submit`` takes
+the same arguments and returns the previous frame's result while this frame's mesh runs on a
+second thread (``flush()`` gives the last): the same results, more of them a second.
 """
 
 from __future__ import annotations
@@ -62,12 +64,29 @@ class EdgeMesh:
         """One frame: ``rgb`` (H,W,3) uint8 RGB order, ``lidar`` (N,3|4) float LiDAR frame, ``ir`` (H,W)
         uint8/uint16; ``T_lidar_to_cam`` (4,4) this frame's transform (else the calibration's);
         ``boxes`` (N,4|5) person boxes in RGB pixels from the caller's own detector."""
+        frame = self._frame(rgb, lidar, ir, timestamp_s, T_lidar_to_cam, sensor_timestamps_s)
+        return self.pipeline.process(frame, boxes=boxes)
+
+    def submit(self, rgb: np.ndarray | None = None, lidar: np.ndarray | None = None, ir: np.ndarray | None = None,
+               timestamp_s: float | None = None, T_lidar_to_cam: np.ndarray | None = None, boxes: Any = None,
+               sensor_timestamps_s: Mapping[str | Modality, float] | None = None) -> FrameResult | None:
+        """``process``'s arguments; returns the previous frame's result (None for the first) while this
+        frame's mesh, decode and alertness run on a second thread (``Pipeline.submit``): more frames a
+        second on two or more cores, each result one call later. ``flush()`` returns the last one."""
+        frame = self._frame(rgb, lidar, ir, timestamp_s, T_lidar_to_cam, sensor_timestamps_s)
+        return self.pipeline.submit(frame, boxes=boxes)
+
+    def flush(self) -> FrameResult | None:
+        """The last submitted frame's result (None when none is pending)."""
+        return self.pipeline.flush()
+
+    def _frame(self, rgb, lidar, ir, timestamp_s, T_lidar_to_cam, sensor_timestamps_s) -> SensorFrame:
         stamps = {parse_modality(k) if isinstance(k, str) else k: float(v)
                   for k, v in (sensor_timestamps_s or {}).items()}
         frame = SensorFrame(self._next_index, timestamp_s, rgb=rgb, lidar_points=lidar, ir=ir,
                             T_lidar_to_cam=T_lidar_to_cam, sensor_timestamps_s=stamps)
         self._next_index += 1
-        return self.pipeline.process(frame, boxes=boxes)
+        return frame
 
     def report(self) -> TriageReport:
         """Per-casualty triage report so far (``.to_dict()``, ``.write(folder)``)."""

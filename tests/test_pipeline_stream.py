@@ -9,8 +9,10 @@ import dataclasses
 import threading
 
 import numpy as np
+import pytest
 import yaml
 
+from edgemesh import EdgeMesh
 from edgemesh.cli import run as run_cli
 from edgemesh.modality import Modality
 from edgemesh.runtime.pipeline import Pipeline
@@ -91,3 +93,28 @@ def test_edgemesh_run_with_overlap_writes_what_it_writes_without(recording, grap
         outputs[overlap].append({p.name: p.read_bytes() for p in (out / "overlays").glob("*.png")})
     assert len(outputs[True][-1]) == len(outputs[True]) - 1 == len(recording)  # each frame drawn over its own image
     assert outputs[True] == outputs[False]
+
+
+def test_submit_returns_the_previous_frames_result_and_the_api_does_the_same(recording, graphs):
+    frames = _frames(recording)[:10]
+    straight = Pipeline(_config(), recording.calibration, graphs[0], body_model=graphs[1])
+    expected = [_comparable(straight.process(f)) for f in frames]
+    pushed = Pipeline(_config(), recording.calibration, graphs[0], body_model=graphs[1])
+    assert pushed.flush() is None and pushed.submit(frames[0]) is None
+    got = [pushed.submit(f) for f in frames[1:]]
+    with pytest.raises(RuntimeError, match="flush"):
+        pushed.process(frames[0])  # a frame is pending: process would race it
+    assert len(pushed.finish().to_dict()["casualties"]) == len(straight.finish().to_dict()["casualties"])
+    got.append(pushed.flush())
+    assert pushed.flush() is None
+    assert [_comparable(r) for r in got] == expected
+    calib = recording.calibration
+    arrays = dict(K_rgb=np.asarray(calib.K_rgb), rgb_size=calib.rgb_size, T_lidar_to_cam=np.asarray(calib.T_lidar_to_cam),
+                  K_ir=np.asarray(calib.K_ir), ir_size=calib.ir_size, T_rgb_to_ir=np.asarray(calib.T_rgb_to_ir))
+    api = EdgeMesh(arrays, config=_config(), models_dir=graphs[0], body_model=graphs[1])
+    results = [api.submit(rgb=np.array(f.rgb), lidar=np.array(f.lidar_points), ir=np.array(f.ir),
+                          timestamp_s=0.1 * i) for i, f in enumerate(recording)]
+    results = results[1:] + [api.flush()]
+    assert results[0] is not None and all(r is not None for r in results)
+    assert [r.frame_index for r in results] == list(range(len(recording)))
+    assert len(results[-1].persons) >= 2 and api.report().to_dict()["run"]["frames"] == len(recording)

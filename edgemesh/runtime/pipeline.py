@@ -13,12 +13,13 @@ record and the rest of the frame goes on; a failure of a whole-frame stage makes
 skipped with the stage and the reason. The frame budget (``BudgetGovernor``) may skip frames,
 drop modalities or detect less often; each action is reported in ``budget_actions``.
 
-``Pipeline.stream(frames)`` gives the same results over an iterable of frames with the work
-split in two halves (``_front``: validate to crop; ``_back``: mesh to alertness) and a frame's
-back half run on a second thread while the next frame's front half runs: the loop's throughput
-is then about its slower half's. The tracker, detectors and crops belong to the front; the mesh
-graphs, decoder, alertness and depth memory to the back; only the budget governor is shared
-(under a lock), and it sees each frame's time one frame later than ``process`` would.
+``Pipeline.stream(frames)``, and its push-style form ``submit(frame)`` (which returns the
+previous frame's result) with ``flush()``, give the same results with the work split in two
+halves (``_front``: validate to crop; ``_back``: mesh to alertness) and a frame's back half run
+on a second thread while the next frame's front half runs: the loop's throughput is then about
+its slower half's. The tracker, detectors and crops belong to the front; the mesh graphs,
+decoder, alertness and depth memory to the back; only the budget governor is shared (under a
+lock), and it sees each frame's time one frame later than ``process`` would.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from __future__ import annotations
 import dataclasses
 import threading
 import time
-from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor, wait
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -138,7 +139,9 @@ class Pipeline:
         self.notes = list(self.detection.notes) + ([blas_note] if blas_note else [])
         self._since_primary: int | None = None  # frames since the primary detector last ran (None: never)
         self._last_t: float | None = None
-        self._governor_lock = threading.Lock()  # stream(): plan() and record() run on two threads
+        self._governor_lock = threading.Lock()  # submit(): plan() and record() run on two threads
+        self._worker: ThreadPoolExecutor | None = None  # submit()'s thread for the back half, made on first use
+        self._pending: Future | None = None  # the submitted frame whose back half runs there
 
     def _detector_manifest(self) -> Manifest | None:
         """The learned detector's export: ``detector.learned_models_dir``, else the mesh export when it
@@ -157,22 +160,38 @@ class Pipeline:
 
     def process(self, frame: SensorFrame, boxes: Any = None) -> FrameResult:
         """One frame in, its FrameResult out (also added to the triage report). Never raises on bad input."""
+        if self._pending is not None:
+            raise RuntimeError("process(): a frame submitted with submit() is still pending; call flush() first")
         return self._back(self._front(frame, boxes))
 
+    def submit(self, frame: SensorFrame, boxes: Any = None) -> FrameResult | None:
+        """Push-style overlap: runs ``frame``'s stages up to the crops now, starts its mesh, decode and
+        alertness on a second thread, and returns the previous submitted frame's result (None for the
+        first). ``flush()`` returns the last one. The results equal ``process``'s, one frame later,
+        except that the budget governor sees each frame's time one frame later too."""
+        front = self._front(frame, boxes)  # runs while the previous frame's back half does
+        previous = self.flush()
+        if self._worker is None:
+            self._worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="edgemesh-mesh")
+        self._pending = self._worker.submit(self._back, front)
+        return previous
+
+    def flush(self) -> FrameResult | None:
+        """The result of the frame ``submit`` left running (None when there is none)."""
+        pending, self._pending = self._pending, None
+        return None if pending is None else pending.result()
+
     def stream(self, frames: Iterable[SensorFrame]) -> Iterator[FrameResult]:
-        """``process`` over ``frames``, in order, with each frame's mesh, decode and alertness stages run on
-        a second thread while the next frame is validated, detected, tracked and cropped: on two or more
-        cores the loop's throughput approaches its slower half instead of the sum of both. The results
-        equal ``process``'s except that the budget governor sees a frame's time one frame later."""
-        with ThreadPoolExecutor(max_workers=1, thread_name_prefix="edgemesh-mesh") as pool:
-            pending: Future | None = None
-            for frame in frames:
-                front = self._front(frame, None)
-                if pending is not None:
-                    yield pending.result()
-                pending = pool.submit(self._back, front)
-            if pending is not None:
-                yield pending.result()
+        """``submit`` over ``frames``: their results in order, each frame's mesh, decode and alertness
+        overlapping the next frame's validate, depth, detect, track and crop. On two or more cores the
+        loop's throughput approaches its slower half instead of the sum of both."""
+        for frame in frames:
+            result = self.submit(frame)
+            if result is not None:
+                yield result
+        result = self.flush()
+        if result is not None:
+            yield result
 
     def _front(self, frame: SensorFrame, boxes: Any) -> _Front:
         """The stages up to the crops (validate, depth, detect, track, crop) of one frame."""
@@ -225,7 +244,10 @@ class Pipeline:
         return result
 
     def finish(self) -> TriageReport:
-        """The per-casualty triage report of every frame processed so far, with the run's statistics."""
+        """The per-casualty triage report of every frame processed or submitted so far, with the run's
+        statistics (a submitted frame still running is waited for; ``flush()`` still returns it)."""
+        if self._pending is not None:
+            wait([self._pending])
         return self.book.report(self.notes)
 
     @contextmanager
