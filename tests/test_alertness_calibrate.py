@@ -64,6 +64,7 @@ def test_cli_calibrates_on_the_demo_and_its_running_row_is_the_plain_score(tmp_p
     running = next(r for r in doc["rows"] if r["strong_deg"] == MotorAlertnessConfig().strong_deg)
     assert (running["points"], running["right"], running["wrong"]) == (plain["points"], plain["right"], plain["wrong"])
     assert doc["best"]["points"] == max(r["points"] for r in doc["rows"])
+    assert all(sum(r["points_per_recording"]) == r["points"] and len(r["points_per_recording"]) == 1 for r in doc["rows"])
     section = yaml.safe_load((out / "alertness.yaml").read_text())["alertness"]
     assert section == {k: doc["best"][k] for k in ("strong_deg", "mild_low_deg", "mild_high_deg")}
     assert (out / "alertness_calibration.png").stat().st_size > 0 and "(best)" in (out / "alertness_calibration.md").read_text()

@@ -31,17 +31,20 @@ def _check_replay(updates, casualties, config: MotorAlertnessConfig) -> None:
 
 
 def grid_rows(replays: Sequence[tuple], base: MotorAlertnessConfig, tolerance_m: float) -> list[dict[str, Any]]:
-    """One row per threshold setting: its points, right and wrong labels over every recording."""
+    """One row per threshold setting: its points, right and wrong labels over every recording, and its
+    points on each recording."""
     for updates, casualties, _ in replays:
         _check_replay(updates, casualties, base)
     rows = []
     for cfg in threshold_grid(base):
         totals = {"points": 0, "right": 0, "wrong": 0, "abstained": 0}
+        per_recording = []  # points per recording, in the order given: for splits into calibration and test
         for updates, casualties, truth in replays:
             scored = score_report(relabel(casualties, replay_labels(updates, cfg)), truth, tolerance_m)
             for k in totals:
                 totals[k] += scored[k]
-        rows.append({**{k: getattr(cfg, k) for k in SETTING_KEYS}, **totals})
+            per_recording.append(scored["points"])
+        rows.append({**{k: getattr(cfg, k) for k in SETTING_KEYS}, **totals, "points_per_recording": per_recording})
     return rows
 
 
