@@ -44,11 +44,12 @@ def judge_targets(benchmarks: list[dict]) -> list[dict[str, Any]]:
         if overlapped is None:
             row(name, sequential, "1 / median frame time, perf/test_perf_frame_stages.py")
             continue
-        speedup = _extra(benchmarks, f"test_frame_loop_overlapped[{people}]", "overlap_speedup")
+        name_o = f"test_frame_loop_overlapped[{people}]"
+        speedup, one = _extra(benchmarks, name_o, "overlap_speedup"), _extra(benchmarks, name_o, "sequential_fps")
         row(name, overlapped, "frames / wall time with the mesh half of each frame overlapped (Pipeline.stream, "
-            f"`inference.overlap_frames`, as `edgemesh run` runs), {speedup:.2f}x the one-thread loop in the same run, "
-            f"perf/test_perf_frame_overlap.py; one thread: {sequential or float('nan'):.1f} FPS "
-            "(1 / median frame, perf/test_perf_frame_stages.py)")
+            f"`inference.overlap_frames`, as `edgemesh run` runs), perf/test_perf_frame_overlap.py; one thread in "
+            f"the same run {one:.1f} FPS (frames / wall, {speedup:.2f}x less); one thread as 1 / median frame "
+            f"{sequential or float('nan'):.1f} FPS (perf/test_perf_frame_stages.py; a median passes over the slow frames)")
     for key, name in (("int8_vs_fp32", "int8_vs_fp32"), ("ort_fp32_vs_torch", "ort_vs_torch")):
         cases = _ratio_cases(benchmarks, key)
         values = [v for _, v in cases]
