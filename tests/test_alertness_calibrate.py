@@ -8,11 +8,14 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 import yaml
 
 from edgemesh.alertness.calibrate import best_setting, relabel, replay_labels, threshold_grid
 from edgemesh.alertness.motor import MotorAlertnessConfig
 from edgemesh.cli.run import DEMO_DIR
+from edgemesh.errors import InputError
+from edgemesh.runtime.stages.alertness import AlertnessBook
 from edgemesh.runtime.triage_score import TruthCasualty, score_report
 
 LEFT_KNEE = 4
@@ -65,6 +68,22 @@ def test_cli_calibrates_on_the_demo_and_its_running_row_is_the_plain_score(tmp_p
     assert (running["points"], running["right"], running["wrong"]) == (plain["points"], plain["right"], plain["wrong"])
     assert doc["best"]["points"] == max(r["points"] for r in doc["rows"])
     assert all(sum(r["points_per_recording"]) == r["points"] and len(r["points_per_recording"]) == 1 for r in doc["rows"])
+    assert len({r["points"] for r in doc["rows"]}) > 1  # the logged rotations were replayed: the thresholds matter
     section = yaml.safe_load((out / "alertness.yaml").read_text())["alertness"]
     assert section == {k: doc["best"][k] for k in ("strong_deg", "mild_low_deg", "mild_high_deg")}
     assert (out / "alertness_calibration.png").stat().st_size > 0 and "(best)" in (out / "alertness_calibration.md").read_text()
+
+
+def test_the_alertness_book_logs_accepted_updates_only_when_asked():
+    book = AlertnessBook(MotorAlertnessConfig())
+    frames = _knee_turning(12.0, seconds=2.0)
+    book.update(1, *frames[0])
+    assert book.log is None
+    book.log = {}
+    for t, rot in frames[1:4]:
+        book.update(1, t, rot)
+    with pytest.raises(InputError):
+        book.update(1, frames[2][0], frames[2][1])  # not after the previous frame: refused, not logged
+    assert [t for t, _ in book.log[1]] == [f[0] for f in frames[1:4]]
+    frames[1][1][LEFT_KNEE, 0, 0] = 5.0  # the log holds copies
+    assert book.log[1][0][1][LEFT_KNEE, 0, 0] == 1.0

@@ -9,8 +9,6 @@ import json
 import sys
 from pathlib import Path
 
-import numpy as np
-
 from edgemesh.errors import EdgemeshError
 from edgemesh.modality import MODALITIES
 
@@ -67,15 +65,7 @@ def score_recording(path: Path, config, args: argparse.Namespace, sensors) -> di
     if any(t is None for t in truth_frames):
         raise EdgemeshError(f"{path}: expected ground truth (gt.jsonl) for every frame, got none for some")
     pipeline = Pipeline(config, source.calibration, args.models, None, sensors)
-    updates: dict[int, list] = {}  # every track's mesh rotations as alertness took them (--calibrate replays them)
-    update = pipeline.alertness.update
-
-    def logged(track_id, timestamp_s, rotmat):
-        result = update(track_id, timestamp_s, rotmat)  # raises on a bad frame: then nothing is logged
-        updates.setdefault(int(track_id), []).append((float(timestamp_s), np.array(rotmat)))
-        return result
-
-    pipeline.alertness.update = logged
+    pipeline.alertness.log = updates = {}  # every track's mesh rotations as alertness took them (--calibrate)
     for frame in source:
         pipeline.process(frame)
     report = pipeline.finish().to_dict()

@@ -41,10 +41,15 @@ class AlertnessBook:
     def __init__(self, config: MotorAlertnessConfig) -> None:
         self.config = config
         self.trackers: dict[int, MotorAlertnessTracker] = {}
+        # Set to {} to keep every accepted update, track id -> [(time s, rotmat copy)]: what
+        # `edgemesh triage-score --calibrate` replays at other thresholds (edgemesh/alertness/calibrate.py).
+        self.log: dict[int, list[tuple[float, np.ndarray]]] | None = None
 
     def update(self, track_id: int, timestamp_s: float, rotmat: np.ndarray) -> dict[str, Any]:
         tracker = self.trackers.setdefault(int(track_id), MotorAlertnessTracker(self.config))
-        tracker.update(timestamp_s, rotmat)
+        tracker.update(timestamp_s, rotmat)  # raises on a bad frame: then nothing is logged either
+        if self.log is not None:
+            self.log.setdefault(int(track_id), []).append((float(timestamp_s), np.array(rotmat)))
         return tracker.result().to_dict()
 
     def current(self, track_id: int) -> dict[str, Any] | None:
