@@ -55,7 +55,7 @@ def _config(args: argparse.Namespace):
                                budget=dataclasses.replace(config.budget, frame_budget_ms=1e9))
 
 
-def score_recording(path: Path, config, args: argparse.Namespace, sensors) -> dict:
+def score_recording(path: Path, config, args: argparse.Namespace, sensors) -> tuple[dict, tuple]:
     from edgemesh.runtime.pipeline import Pipeline
     from edgemesh.runtime.sources import RecordingSource
     from edgemesh.runtime.triage_score import score_report, truth_casualties
@@ -71,7 +71,7 @@ def score_recording(path: Path, config, args: argparse.Namespace, sensors) -> di
     report = pipeline.finish().to_dict()
     truth = truth_casualties(truth_frames)
     scored = score_report(report["casualties"], truth, args.tolerance_m)
-    return {"recording": str(path), **scored, "_replay": (updates, report["casualties"], truth)}
+    return {"recording": str(path), **scored}, (updates, report["casualties"], truth)  # (row, what --calibrate replays)
 
 
 def table(rows: list[dict], totals: dict) -> str:
@@ -98,9 +98,9 @@ def run(args: argparse.Namespace) -> int:
         config = _config(args)
         rows, replays = [], []
         for i, path in enumerate(args.recordings):
-            replays.append(score_recording(path, config, args, sensors))
-            r = {k: v for k, v in replays[-1].items() if k != "_replay"}
+            r, replay = score_recording(path, config, args, sensors)
             rows.append(r)
+            replays.append(replay)
             print(f"[{i + 1}/{len(args.recordings)}] {path}: {r['points']:+d} points ({r['right']} right, {r['wrong']} wrong, "
                   f"{r['abstained']} not testable, {r['missed']} missed, {r['hidden']} hidden, {len(r['phantom_tracks'])} phantoms)",
                   file=sys.stderr)
@@ -122,5 +122,5 @@ def run(args: argparse.Namespace) -> int:
     if args.calibrate:
         from edgemesh.cli.triage_calibration import calibrate
 
-        return calibrate([r["_replay"] for r in replays], config.alertness, args)
+        return calibrate(replays, config.alertness, args)
     return 0

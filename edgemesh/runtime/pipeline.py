@@ -99,8 +99,7 @@ class _Front:
     times: dict[str, float]
     skips: list[SkipRecord]
     state: dict[str, str]  # the stage running, for a failure's record
-    start: float
-    plan: FramePlan | None = None
+    plan: FramePlan
     index: int = -1
     timestamp: Any = None
     present: tuple[Modality, ...] = ()
@@ -195,9 +194,10 @@ class Pipeline:
 
     def _front(self, frame: SensorFrame, boxes: Any) -> _Front:
         """The stages up to the crops (validate, depth, detect, track, crop) of one frame."""
-        out = _Front(times={}, skips=[], state={"stage": "validate"}, start=time.perf_counter())
+        start = time.perf_counter()
         with self._governor_lock:
-            out.plan = self.governor.plan()
+            plan = self.governor.plan()
+        out = _Front(times={}, skips=[], state={"stage": "validate"}, plan=plan)
         out.index = int(frame.frame_index) if isinstance(getattr(frame, "frame_index", None), (int, np.integer)) else -1
         out.timestamp = getattr(frame, "timestamp_s", None)
         try:
@@ -218,7 +218,7 @@ class Pipeline:
         except Exception as exc:  # a whole-frame stage failed: the frame is skipped, the loop goes on
             out.skips.append(SkipRecord(None, f"{type(exc).__name__}: {exc}", stage=out.state["stage"]))
             out.skipped, out.work = True, None
-        out.front_ms = (time.perf_counter() - out.start) * 1000.0
+        out.front_ms = (time.perf_counter() - start) * 1000.0
         return out
 
     def _back(self, front: _Front) -> FrameResult:
