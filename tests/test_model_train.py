@@ -180,3 +180,36 @@ def test_config_normalisation_overrides_reach_the_checkpoint(world, tmp_path):
     assert ckpt["normalisation"]["lidar_fill_px"] == 3 and ckpt["normalisation"]["ir_std"] == 0.25
     with pytest.raises(Exception, match="lidar_fill_px"):
         train(_cfg(world, normalisation={"lidar_fill_px": 4}), tmp_path / "bad")
+
+
+def test_bf16_autocast_runs_the_network_in_bfloat16_and_returns_float32():
+    from edgemesh_export.train.loop import forward
+
+    torch.manual_seed(0)
+    model = build_model(model_config(**MICRO_MODEL)).eval()
+    h, w = model.cfg.crop_hw
+    batch = {"rgb": torch.randn(2, 3, h, w), "lidar": torch.randn(2, 2, h, w), "ir": torch.randn(2, 1, h, w)}
+    presence = torch.ones(2, 3, dtype=torch.bool)
+    with torch.no_grad():
+        plain = forward(model, batch, presence, "off", "cpu")
+        mixed = forward(model, batch, presence, "bf16", "cpu")
+    assert set(plain) == set(mixed)
+    for k, v in mixed.items():
+        if torch.is_floating_point(v):
+            assert v.dtype == torch.float32, k
+    rot, rot16 = plain["pred_rotmat"], mixed["pred_rotmat"]
+    assert not torch.equal(rot, rot16)  # autocast took effect
+    assert (rot - rot16).abs().max() < 0.1  # bfloat16 rounding, not another network
+
+
+def test_bf16_autocast_trains_with_float32_weights(world, tmp_path):
+    cfg = _cfg(world, phase1_epochs=0, phase2_epochs=1)
+    plain = torch.load(train(cfg, tmp_path / "fp32"), weights_only=True)
+    mixed = torch.load(train(_cfg(world, phase1_epochs=0, phase2_epochs=1, autocast="bf16"), tmp_path / "bf16"),
+                       weights_only=True)
+    assert mixed["train_config"]["autocast"] == "bf16"
+    assert all(v.dtype == plain["state_dict"][k].dtype for k, v in mixed["state_dict"].items())
+    assert np.isfinite(mixed["metrics"][-1]["train_loss"]) and np.isfinite(mixed["metrics"][-1]["val_mpjpe_24"])
+    assert any(not torch.equal(v, plain["state_dict"][k]) for k, v in mixed["state_dict"].items())
+    with pytest.raises(Exception, match="autocast"):
+        _cfg(world, autocast="fp16")

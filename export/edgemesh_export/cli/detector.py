@@ -45,6 +45,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     data.add_argument("--shard-size", type=_positive, default=250)
     data.add_argument("--val-fraction", type=float, default=0.03)
     data.add_argument("--test-fraction", type=float, default=0.1)
+    data.add_argument("--input-hw", type=_positive, nargs=2, default=None, metavar=("H", "W"),
+                      help="the detector's input grid (default 240 320); a model trained or scored on these frames "
+                           "must have the same model.input_hw")
     data.set_defaults(func=run_data)
 
     train = modes.add_parser("train", help="train from a YAML config (resumable)")
@@ -91,10 +94,21 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
 
 
 def run_data(args: argparse.Namespace) -> int:
+    from edgemesh.errors import ConfigError
+    from edgemesh.detect.learned_input import DetectorInputSpec
+    from edgemesh_export.detector.config import DetectorNetConfig
     from edgemesh_export.detector.data import DetectorDataConfig, write_detector_data
 
+    spec = DetectorInputSpec()
+    if args.input_hw is not None:
+        try:
+            DetectorNetConfig(input_hw=tuple(args.input_hw))  # the network's constraint on the grid
+        except ConfigError as exc:
+            print(f"edgemesh detector data: error: --input-hw: {exc}", file=sys.stderr)
+            return 2
+        spec = dataclasses.replace(spec, input_hw=tuple(args.input_hw))
     config = DetectorDataConfig(frames=args.frames, seed=args.seed, workers=args.workers, shard_size=args.shard_size,
-                                val_fraction=args.val_fraction, test_fraction=args.test_fraction)
+                                val_fraction=args.val_fraction, test_fraction=args.test_fraction, spec=spec)
     meta = write_detector_data(args.out, config, _command())
     print(f"detector frames: {args.out} {meta['counts']} in {meta['generation_seconds']['total']:.0f} s")
     return 0

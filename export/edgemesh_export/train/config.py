@@ -45,6 +45,9 @@ class LossWeights:
     scale: float = 1.0  # common factor on every term (and on the discriminator loss)
 
 
+AUTOCAST_MODES = ("off", "bf16")
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     data_dir: str  # world samples folder (DIR/{train,val,test}/shard_NNNN.npz)
@@ -77,6 +80,10 @@ class TrainConfig:
     max_train_samples: int | None = None  # cut the train split (quick runs, tests)
     max_val_samples: int | None = 512  # validation samples scored per epoch
     deterministic: bool = True  # torch.use_deterministic_algorithms (warn_only on unsupported ops)
+    # "bf16": the network's forward pass under torch.autocast(bfloat16), losses and weights in float32
+    # (TRAINING.md, session 13: 1.4x faster steps on a CPU with AVX-512 BF16, slower on one without);
+    # "off": float32 throughout, as every committed model was trained. Validation is always float32.
+    autocast: str = "off"
 
     def __post_init__(self) -> None:
         names = tuple(parse_modality(m).value for m in self.modalities)
@@ -88,6 +95,8 @@ class TrainConfig:
         if self.phase1_epochs < 0 or self.phase2_epochs < 0 or self.phase1_epochs + self.phase2_epochs < 1:
             raise ConfigError(f"epochs: expected phase1_epochs, phase2_epochs >= 0 with a positive sum, "
                               f"got {self.phase1_epochs}, {self.phase2_epochs}")
+        if self.autocast not in AUTOCAST_MODES:
+            raise ConfigError(f"autocast: expected one of {AUTOCAST_MODES}, got {self.autocast!r}")
         if "size" not in self.model:
             raise ConfigError(f"model: expected a 'size' key, got keys {sorted(self.model)}")
 

@@ -84,6 +84,22 @@ def build_run(cfg: TrainConfig) -> Run:
                body_model.identity, _normalisation(meta, cfg.normalisation), allowed)
 
 
+def forward(model: torch.nn.Module, batch: dict[str, torch.Tensor], presence: torch.Tensor, autocast: str,
+            device_type: str) -> dict[str, torch.Tensor]:
+    """The network's outputs on ``batch``, float32; the pass runs under bfloat16 autocast when
+    ``autocast`` is "bf16" (the losses, the optimiser and the weights stay float32)."""
+    with torch.autocast(device_type=device_type, dtype=torch.bfloat16, enabled=autocast == "bf16"):
+        out = model(batch["rgb"], batch["lidar"], batch["ir"], presence)
+    return {k: v.float() if torch.is_tensor(v) and v.is_floating_point() else v for k, v in out.items()}
+
+
+def warn_slow_autocast(cfg: TrainConfig, env: ProcessEnv) -> None:
+    """bf16 autocast on a CPU without native bf16 (AVX-512 BF16 / AMX) is emulated: say so."""
+    if cfg.autocast == "bf16" and env.device.type == "cpu" and not torch.ops.mkldnn._is_mkldnn_bf16_supported():
+        tqdm.write("autocast bf16: this CPU has no native bfloat16 (AVX-512 BF16 / AMX); "
+                   "steps will likely be slower than with autocast: off")
+
+
 def _wrap(module: torch.nn.Module, env: ProcessEnv) -> torch.nn.Module:
     """DDP over the parameters that train in this phase (rebuilt when the phase changes)."""
     if not env.distributed:
@@ -117,7 +133,7 @@ def train_epoch(run: Run, loader: DataLoader, epoch: int, steps_done_in_phase: i
         batch = to_device(batch, env.device)
         available = (batch["available"] & run.allowed[None]).cpu()
         presence = modality_dropout(available, cfg.modality_dropout_p, gen).to(env.device)
-        out = model(batch["rgb"], batch["lidar"], batch["ir"], presence)
+        out = forward(model, batch, presence, cfg.autocast, env.device.type)
         # The generator term uses the bare discriminator with its weights frozen: no DDP hooks, no grads.
         run.disc.requires_grad_(False)
         terms = loss_terms(out, batch, run.joints, run.model.cfg.focal_px, run.model.cfg.crop_hw,
@@ -168,6 +184,7 @@ def train(cfg: TrainConfig, out_dir: str | Path, resume: bool = False, command: 
     out_dir = Path(out_dir)
     run = build_run(cfg)
     env = run.env
+    warn_slow_autocast(cfg, env)
     out_dir.mkdir(parents=True, exist_ok=True)
     start_epoch, metrics, elapsed = 0, [], 0.0
     state = load_state(out_dir, cfg.to_dict()) if resume else None
