@@ -4,12 +4,12 @@ committed learned detector under ``cpu-2core``, as the README's main command run
 The demo shows two casualties for 10 s: one walking (ground truth ``normal``) and one lying still
 (``absent``), with the LiDAR gone for frames 40-59. The triage report must hold exactly those two
 casualties, with those labels. This depends on the committed models: retraining either can make
-it fail, which is the point. Session 5's default (started from a LiDAR baseline) is the first
-mesh model to pass the labels test: the walker's predicted knees change 38-41 deg between 1-s
-samples (truth 49), the still casualty's largest change is 4.4 deg. With RGB and LiDAR alone the
-labels are still wrong (a strict xfail below). Session 7 found the walker's label rests on the
-detector's box jitter: with the true boxes handed in, the knees change at most 9.6 deg and the walker
-reads absent (another strict xfail). A steadier crop is not the fix; a mesh model that sees the legs is.
+it fail, which is the point. Session 13's default (the 64 x 48 model of export/configs/tiny64.yaml)
+passes it, as session 5's 128 x 96 model did. With RGB and LiDAR alone both casualties now read
+right, but a two-frame phantom track is listed (a strict xfail below). With the true boxes handed
+in the walker reads ``abnormal`` (session 5's model read it ``absent``: session 7 found its label
+rested on the detector's box jitter; another strict xfail). The labels of one recording are fragile:
+``edgemesh triage-score`` over many recordings is the arbiter of a model's motion labels.
 """
 
 from __future__ import annotations
@@ -73,10 +73,8 @@ def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_ru
     _assert_truth_labels(demo_run)
 
 
-@pytest.mark.xfail(strict=True, reason="without IR the default mesh model's legs are wrong both ways: the "
-                   "walker's knees change at most 9.8 deg between 1-s samples (absent) and the still casualty's "
-                   "jitter 51-52 deg (abnormal); and a two-frame track that matches no casualty is listed "
-                   "(not_testable)")
+@pytest.mark.xfail(strict=True, reason="without IR both casualties read right (walker normal, still casualty "
+                   "absent), but a two-frame track that matches no casualty is listed (not_testable): a phantom")
 def test_the_demo_labels_hold_with_rgb_and_lidar_alone():
     _assert_truth_labels(_run_demo((Modality.RGB, Modality.LIDAR)))
 
@@ -105,10 +103,9 @@ def truth_boxes_run():
     return _run_demo_with_truth_boxes()
 
 
-@pytest.mark.xfail(strict=True, reason="session 7: with the true boxes the default mesh model's knees change at "
-                   "most 9.6 deg between 1-s samples and the walker reads absent. Its normal label with the "
-                   "detector comes from the detector's box jitter moving the crop, not from seeing the legs: a "
-                   "more accurate detector (GIoU fine-tune) or box voting turns it absent or abnormal")
+@pytest.mark.xfail(strict=True, reason="with the true boxes the default mesh model reads the walker abnormal "
+                   "(the still casualty absent): its motion labels change with the crop, so a steadier or more "
+                   "accurate box (GIoU fine-tune, box voting, the truth) can flip them (session 7)")
 def test_the_demo_labels_hold_with_the_true_boxes(truth_boxes_run):
     source, results, pipeline, votes = truth_boxes_run
     _assert_truth_labels((source, results, pipeline.finish(), votes))

@@ -17,7 +17,7 @@ warmup_steps: 50
 modality_dropout_p: 0.4
 modalities: [rgb, lidar, ir]
 normalisation: {lidar_fill_px: 7}
-init_checkpoint: export/checkpoints/default/ckpt.pt
+init_checkpoint: export/checkpoints/conv128/ckpt.pt  # the default until session 13
 loss: {keypoints_3d: 0.05, keypoints_2d: 0.01, global_orient: 0.01, body_pose: 0.01, betas: 0.005,
        adversarial: 0.0005, aux_keypoints_3d: 0.05, aux_keypoints_2d: 0.05, local_keypoints_3d: 0.1, aux_token_joints: 0.01,
        scale: 1.0}

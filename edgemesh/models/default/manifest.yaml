@@ -1,9 +1,9 @@
 format: edgemesh-manifest/1
 crop:
-  height: 128
-  width: 96
+  height: 64
+  width: 48
   box_scale: 1.2
-  focal_px: 2500.0
+  focal_px: 1250.0
 normalisation:
   rgb_mean:
   - 0.485
@@ -17,30 +17,30 @@ normalisation:
   ir_std: 0.25
   lidar_depth_scale_m: 2.0
   lidar_clip: 1.0
-  lidar_fill_px: 7
+  lidar_fill_px: 3
 body_model:
   name: edgemesh-anny-smpl-v1
   identity: 1ef6a99074b58334
 opset: 17
 source_checkpoint:
   file: /work/main/export/checkpoints/default/ckpt.pt
-  sha256: 5cba03cb70f60407d931ec7123423b285c0e336fd5afd7666d892c23f426e650
+  sha256: 06906925a5be06fb6d205bf8af83fc80e6a098d4131a3489ef7115252a4a8ab7
 weights:
   file: weights.bin
-  sha256: c5286bbf3e5237a6b56cecd7e63882d43c0a70c0db56bb48291cbcd91cfb6c2f
-  bytes: 17870144
+  sha256: e54fb65ecdef8d69ff9a1f9762eb80e12c8f37a238eafc49dde6c437f8158af6
+  bytes: 25428416
 model:
   size: tiny
   config:
     size: tiny
     crop_hw:
-    - 128
-    - 96
+    - 64
+    - 48
     patch: 16
     patch_padding: 0
-    patch_embed: shared
+    patch_embed: separate
     embed_channels: 3
-    stem: conv
+    stem: cnn
     stem_channels:
     - 24
     - 48
@@ -58,6 +58,9 @@ model:
     num_joints: 24
     num_betas: 10
     aux_joints: true
+    aux_token_joints: false
+    aux_heading: true
+    root_bins: 48
     readout_init_gain: 0.01
     mean_cam:
     - 0.9
@@ -78,31 +81,31 @@ check_inputs:
   samples: 8
 calibration:
   kind: samples
-  folder: data/samples_tiny
+  folder: data/samples_64
   split: test
   accuracy_reference: ground_truth
   per_subset:
     rgb:
       calibration: 256
-      accuracy: 256
+      accuracy: 744
     lidar:
       calibration: 256
-      accuracy: 256
+      accuracy: 744
     ir:
       calibration: 256
-      accuracy: 256
+      accuracy: 582
     rgb+lidar:
       calibration: 256
-      accuracy: 256
+      accuracy: 744
     rgb+ir:
       calibration: 256
-      accuracy: 256
+      accuracy: 582
     lidar+ir:
       calibration: 256
-      accuracy: 256
+      accuracy: 582
     rgb+lidar+ir:
       calibration: 256
-      accuracy: 256
+      accuracy: 582
   int8_mode: dynamic
   method: minmax
   activations: s8
@@ -111,7 +114,7 @@ limits:
   min_calibration_samples: 32
   default_calibration_samples: 128
   min_accuracy_samples: 16
-  max_accuracy_samples: 256
+  max_accuracy_samples: 1024
   int8_max_mpjpe_vs_fp32_mm: 25.0
   int8_goal_mpjpe_delta_mm: 2.0
   int8_goal_speedup: 1.8
@@ -129,10 +132,10 @@ created_by:
   command: edgemesh export export/checkpoints/default/ckpt.pt -o edgemesh/models/default
     --int8 --calibration 256 --int8-mode dynamic --overwrite
   torch: 2.13.0+cpu
-  onnx: 1.23.2
+  onnx: 1.24.0
   onnxruntime: 1.32.0
   body_model_file: null
-  box_scale_from: data/samples_tiny/meta.yaml
+  box_scale_from: data/samples_64/meta.yaml
 graphs:
 - name: mesh-rgb-fp32
   task: mesh
@@ -144,39 +147,39 @@ graphs:
     shape:
     - batch
     - 3
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: be355db03e8fc7ea4939fd4f065ceefe4cad733f2f3651ebc982321fc6e83625
+  sha256: 78d76eb027c0cf92ca7136f6369d81bbf215398a51b626b9d4e9fa99a8433966
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.1920928955078125e-06
-    max_abs_betas: 3.5762786865234375e-07
-    max_abs_cam: 1.6391277313232422e-07
-    max_abs_confidences: 5.029141902923584e-08
+    max_abs_rotmat: 4.76837158203125e-07
+    max_abs_betas: 2.086162567138672e-07
+    max_abs_cam: 1.564621925354004e-07
+    max_abs_confidences: 1.1920928955078125e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 4.576
-    batch_1_min: 3.635
-    batch_4: 21.868
-    batch_4_min: 11.327
-    cpu_1thread_batch_1: 4.253
-    cpu_1thread_batch_1_min: 4.114
-    cpu_1thread_batch_4: 12.435
-    cpu_1thread_batch_4_min: 12.13
+    batch_1: 2.342
+    batch_1_min: 2.126
+    batch_4: 9.47
+    batch_4_min: 5.258
+    cpu_1thread_batch_1: 2.211
+    cpu_1thread_batch_1_min: 2.123
+    cpu_1thread_batch_4: 5.801
+    cpu_1thread_batch_4_min: 5.674
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.32
+    load_average_1min: 1.3
 - name: mesh-rgb-int8
   task: mesh
   subset: rgb
@@ -187,41 +190,41 @@ graphs:
     shape:
     - batch
     - 3
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 68db5b0cd48f4b89d46245f1fbbbe856a4cd317e3046077e776582132539fb9d
+  sha256: 721beaff741a09e94d6256358d13a54eb8a51e6b37f5c53d81278378ae2f3cca
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.9732884168624878
-    pa_mpjpe_vs_fp32_mm: 0.6648086309432983
-    max_abs_rotmat_vs_fp32: 0.011307716369628906
-    max_abs_betas_vs_fp32: 0.007680058479309082
-    max_abs_cam_vs_fp32: 0.002178749069571495
-    max_abs_confidences_vs_fp32: 9.742379188537598e-05
+    mpjpe_vs_fp32_mm: 0.19848738610744476
+    pa_mpjpe_vs_fp32_mm: 0.14972232282161713
+    max_abs_rotmat_vs_fp32: 0.002759605646133423
+    max_abs_betas_vs_fp32: 0.002644568681716919
+    max_abs_cam_vs_fp32: 0.0017948523163795471
+    max_abs_confidences_vs_fp32: 0.00036853551864624023
   accuracy:
-    samples: 256
+    samples: 744
     joints: 24
-    mpjpe_vs_fp32_mm: 1.8088364601135254
-    pa_mpjpe_vs_fp32_mm: 0.5597360134124756
-    max_abs_rotmat_vs_fp32: 0.08083748817443848
-    max_abs_betas_vs_fp32: 0.026371359825134277
-    max_abs_cam_vs_fp32: 0.008907675743103027
-    max_abs_confidences_vs_fp32: 0.0014459192752838135
-    mpjpe_gt_fp32_mm: 380.3785400390625
-    pa_mpjpe_gt_fp32_mm: 182.91354370117188
-    mpjpe_gt_int8_mm: 380.19256591796875
-    pa_mpjpe_gt_int8_mm: 182.95611572265625
-    mpjpe_delta_mm: -0.18597412109375
-    pa_mpjpe_delta_mm: 0.042572021484375
+    mpjpe_vs_fp32_mm: 1.7153027057647705
+    pa_mpjpe_vs_fp32_mm: 0.31636539101600647
+    max_abs_rotmat_vs_fp32: 1.9880478382110596
+    max_abs_betas_vs_fp32: 0.006506890058517456
+    max_abs_cam_vs_fp32: 0.0042226193472743034
+    max_abs_confidences_vs_fp32: 0.0031476616859436035
+    mpjpe_gt_fp32_mm: 348.6867370605469
+    pa_mpjpe_gt_fp32_mm: 126.90385437011719
+    mpjpe_gt_int8_mm: 348.18743896484375
+    pa_mpjpe_gt_int8_mm: 126.92033386230469
+    mpjpe_delta_mm: -0.499298095703125
+    pa_mpjpe_delta_mm: 0.0164794921875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -242,25 +245,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 3.085
-    batch_1_min: 2.676
-    batch_4: 14.118
-    batch_4_min: 8.015
-    cpu_1thread_batch_1: 2.644
-    cpu_1thread_batch_1_min: 2.418
-    cpu_1thread_batch_4: 8.3
-    cpu_1thread_batch_4_min: 8.028
+    batch_1: 1.909
+    batch_1_min: 1.653
+    batch_4: 8.301
+    batch_4_min: 4.035
+    cpu_1thread_batch_1: 1.603
+    cpu_1thread_batch_1_min: 1.564
+    cpu_1thread_batch_4: 4.153
+    cpu_1thread_batch_4_min: 4.049
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.32
+    load_average_1min: 1.3
     speedup_vs_fp32:
-      batch_1: 1.483
-      batch_1_min: 1.358
-      cpu_1thread_batch_1: 1.609
-      batch_4: 1.549
-      batch_4_min: 1.413
-      cpu_1thread_batch_4: 1.498
+      batch_1: 1.227
+      batch_1_min: 1.286
+      cpu_1thread_batch_1: 1.379
+      batch_4: 1.141
+      batch_4_min: 1.303
+      cpu_1thread_batch_4: 1.397
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar-fp32
@@ -273,39 +276,39 @@ graphs:
     shape:
     - batch
     - 2
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 6d2906a66d3d5804c37376cbc7fe261e250b8c370c49cfa508e3f34ce1ab01b7
+  sha256: 0512251dd08457dbd806c42cc466b5a3fe64c22f47aa527bc4f8e0b23aeeabbd
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 6.5267086029052734e-06
-    max_abs_betas: 2.0191073417663574e-06
-    max_abs_cam: 3.039836883544922e-06
-    max_abs_confidences: 4.6566128730773926e-08
+    max_abs_rotmat: 4.470348358154297e-07
+    max_abs_betas: 2.086162567138672e-07
+    max_abs_cam: 1.0617077350616455e-07
+    max_abs_confidences: 8.195638656616211e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 9.041
-    batch_1_min: 5.199
-    batch_4: 17.201
-    batch_4_min: 9.87
-    cpu_1thread_batch_1: 4.477
-    cpu_1thread_batch_1_min: 4.166
-    cpu_1thread_batch_4: 12.476
-    cpu_1thread_batch_4_min: 12.187
+    batch_1: 2.47
+    batch_1_min: 2.229
+    batch_4: 11.292
+    batch_4_min: 6.667
+    cpu_1thread_batch_1: 2.713
+    cpu_1thread_batch_1_min: 2.333
+    cpu_1thread_batch_4: 5.722
+    cpu_1thread_batch_4_min: 5.602
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.29
+    load_average_1min: 1.43
 - name: mesh-lidar-int8
   task: mesh
   subset: lidar
@@ -316,41 +319,41 @@ graphs:
     shape:
     - batch
     - 2
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 2a559851de738b42590e16eb8876c7eb4db4dcedb9a75319a810d662ac3478b1
+  sha256: b0708e1e346ad6ed1676a572b09eaaeadf80b99a413bcad10eca7a783e9e08f1
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 2.1947295665740967
-    pa_mpjpe_vs_fp32_mm: 0.557365894317627
-    max_abs_rotmat_vs_fp32: 0.011835157871246338
-    max_abs_betas_vs_fp32: 0.003957271575927734
-    max_abs_cam_vs_fp32: 0.0035763978958129883
-    max_abs_confidences_vs_fp32: 3.325939178466797e-05
+    mpjpe_vs_fp32_mm: 0.17954513430595398
+    pa_mpjpe_vs_fp32_mm: 0.14683613181114197
+    max_abs_rotmat_vs_fp32: 0.001804053783416748
+    max_abs_betas_vs_fp32: 0.002062886953353882
+    max_abs_cam_vs_fp32: 0.001999984495341778
+    max_abs_confidences_vs_fp32: 0.00012630224227905273
   accuracy:
-    samples: 256
+    samples: 744
     joints: 24
-    mpjpe_vs_fp32_mm: 1.8076156377792358
-    pa_mpjpe_vs_fp32_mm: 0.6130291223526001
-    max_abs_rotmat_vs_fp32: 0.16457709670066833
-    max_abs_betas_vs_fp32: 0.015750527381896973
-    max_abs_cam_vs_fp32: 0.008642196655273438
-    max_abs_confidences_vs_fp32: 0.00018966197967529297
-    mpjpe_gt_fp32_mm: 367.23590087890625
-    pa_mpjpe_gt_fp32_mm: 171.46612548828125
-    mpjpe_gt_int8_mm: 367.47802734375
-    pa_mpjpe_gt_int8_mm: 171.4608612060547
-    mpjpe_delta_mm: 0.24212646484375
-    pa_mpjpe_delta_mm: -0.0052642822265625
+    mpjpe_vs_fp32_mm: 3.718703508377075
+    pa_mpjpe_vs_fp32_mm: 0.27632391452789307
+    max_abs_rotmat_vs_fp32: 1.9731045961380005
+    max_abs_betas_vs_fp32: 0.005391359329223633
+    max_abs_cam_vs_fp32: 0.003647133708000183
+    max_abs_confidences_vs_fp32: 0.0034067630767822266
+    mpjpe_gt_fp32_mm: 386.5618591308594
+    pa_mpjpe_gt_fp32_mm: 131.56399536132812
+    mpjpe_gt_int8_mm: 387.7850646972656
+    pa_mpjpe_gt_int8_mm: 131.56729125976562
+    mpjpe_delta_mm: 1.22320556640625
+    pa_mpjpe_delta_mm: 0.0032958984375
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -371,25 +374,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 8.172
-    batch_1_min: 3.413
-    batch_4: 13.259
-    batch_4_min: 6.968
-    cpu_1thread_batch_1: 2.654
-    cpu_1thread_batch_1_min: 2.499
-    cpu_1thread_batch_4: 8.289
-    cpu_1thread_batch_4_min: 8.052
+    batch_1: 2.086
+    batch_1_min: 1.64
+    batch_4: 8.37
+    batch_4_min: 4.259
+    cpu_1thread_batch_1: 1.964
+    cpu_1thread_batch_1_min: 1.626
+    cpu_1thread_batch_4: 4.088
+    cpu_1thread_batch_4_min: 3.986
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.29
+    load_average_1min: 1.43
     speedup_vs_fp32:
-      batch_1: 1.106
-      batch_1_min: 1.523
-      cpu_1thread_batch_1: 1.687
-      batch_4: 1.297
-      batch_4_min: 1.416
-      cpu_1thread_batch_4: 1.505
+      batch_1: 1.184
+      batch_1_min: 1.359
+      cpu_1thread_batch_1: 1.381
+      batch_4: 1.349
+      batch_4_min: 1.565
+      cpu_1thread_batch_4: 1.4
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-ir-fp32
@@ -402,39 +405,39 @@ graphs:
     shape:
     - batch
     - 1
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 4622feb110b20b87b49a1bb26c435a7941a33e14e3ad7a45c2572bb6b6f73990
+  sha256: 763213d5f73d2b7ac2c8b85ec6cd6d0b6f9fb170491ec29d6ca41e8010ae4c1d
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 2.8014183044433594e-06
-    max_abs_betas: 1.0728836059570312e-06
-    max_abs_cam: 9.94652509689331e-07
-    max_abs_confidences: 7.450580596923828e-08
+    max_abs_rotmat: 6.854534149169922e-07
+    max_abs_betas: 2.384185791015625e-07
+    max_abs_cam: 1.3364478945732117e-07
+    max_abs_confidences: 8.940696716308594e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 4.767
-    batch_1_min: 4.358
-    batch_4: 17.122
-    batch_4_min: 12.741
-    cpu_1thread_batch_1: 4.788
-    cpu_1thread_batch_1_min: 4.287
-    cpu_1thread_batch_4: 13.407
-    cpu_1thread_batch_4_min: 12.153
+    batch_1: 1.997
+    batch_1_min: 1.421
+    batch_4: 7.299
+    batch_4_min: 4.397
+    cpu_1thread_batch_1: 2.06
+    cpu_1thread_batch_1_min: 1.909
+    cpu_1thread_batch_4: 5.753
+    cpu_1thread_batch_4_min: 5.492
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.27
+    load_average_1min: 1.43
 - name: mesh-ir-int8
   task: mesh
   subset: ir
@@ -445,41 +448,41 @@ graphs:
     shape:
     - batch
     - 1
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: de32d9bc7c736b669e0c6c70c6527fac192cf46e1109ad10a934340862bcf9dc
+  sha256: 0266b34306f380a4beb5be16974883f2c4f7f153de813bd3b57ad12ddc0d800f
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 1.0672357082366943
-    pa_mpjpe_vs_fp32_mm: 0.6407442688941956
-    max_abs_rotmat_vs_fp32: 0.006636828184127808
-    max_abs_betas_vs_fp32: 0.005808472633361816
-    max_abs_cam_vs_fp32: 0.0031793713569641113
-    max_abs_confidences_vs_fp32: 4.06801700592041e-05
+    mpjpe_vs_fp32_mm: 0.14388984441757202
+    pa_mpjpe_vs_fp32_mm: 0.11578841507434845
+    max_abs_rotmat_vs_fp32: 0.002363234758377075
+    max_abs_betas_vs_fp32: 0.0022317320108413696
+    max_abs_cam_vs_fp32: 0.0021506398916244507
+    max_abs_confidences_vs_fp32: 0.00015047192573547363
   accuracy:
-    samples: 256
+    samples: 582
     joints: 24
-    mpjpe_vs_fp32_mm: 1.8136636018753052
-    pa_mpjpe_vs_fp32_mm: 0.5789762735366821
-    max_abs_rotmat_vs_fp32: 0.12784025073051453
-    max_abs_betas_vs_fp32: 0.01412874460220337
-    max_abs_cam_vs_fp32: 0.0076220035552978516
-    max_abs_confidences_vs_fp32: 0.0010709166526794434
-    mpjpe_gt_fp32_mm: 338.38922119140625
-    pa_mpjpe_gt_fp32_mm: 167.146484375
-    mpjpe_gt_int8_mm: 338.55767822265625
-    pa_mpjpe_gt_int8_mm: 167.1302032470703
-    mpjpe_delta_mm: 0.16845703125
-    pa_mpjpe_delta_mm: -0.0162811279296875
+    mpjpe_vs_fp32_mm: 4.041889667510986
+    pa_mpjpe_vs_fp32_mm: 0.3407171666622162
+    max_abs_rotmat_vs_fp32: 1.941997766494751
+    max_abs_betas_vs_fp32: 0.0065920352935791016
+    max_abs_cam_vs_fp32: 0.004153462592512369
+    max_abs_confidences_vs_fp32: 0.0031234920024871826
+    mpjpe_gt_fp32_mm: 339.3440856933594
+    pa_mpjpe_gt_fp32_mm: 123.84210968017578
+    mpjpe_gt_int8_mm: 340.675537109375
+    pa_mpjpe_gt_int8_mm: 123.8534927368164
+    mpjpe_delta_mm: 1.331451416015625
+    pa_mpjpe_delta_mm: 0.011383056640625
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -500,25 +503,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 3.668
-    batch_1_min: 2.967
-    batch_4: 16.103
-    batch_4_min: 7.975
-    cpu_1thread_batch_1: 2.999
-    cpu_1thread_batch_1_min: 2.634
-    cpu_1thread_batch_4: 8.699
-    cpu_1thread_batch_4_min: 8.022
+    batch_1: 1.432
+    batch_1_min: 1.109
+    batch_4: 7.348
+    batch_4_min: 2.797
+    cpu_1thread_batch_1: 1.515
+    cpu_1thread_batch_1_min: 1.42
+    cpu_1thread_batch_4: 4.083
+    cpu_1thread_batch_4_min: 3.925
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.27
+    load_average_1min: 1.43
     speedup_vs_fp32:
-      batch_1: 1.3
-      batch_1_min: 1.469
-      cpu_1thread_batch_1: 1.597
-      batch_4: 1.063
-      batch_4_min: 1.598
-      cpu_1thread_batch_4: 1.541
+      batch_1: 1.395
+      batch_1_min: 1.281
+      cpu_1thread_batch_1: 1.36
+      batch_4: 0.993
+      batch_4_min: 1.572
+      cpu_1thread_batch_4: 1.409
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar-fp32
@@ -531,46 +534,46 @@ graphs:
     shape:
     - batch
     - 3
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   - name: lidar
     shape:
     - batch
     - 2
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: eaf8a1d137f1e42020616dc31deb860f33719c38792d78361996a2a7323f1666
+  sha256: d516174b4d6bd782496a22a0a764b777c2ddd97f5fbcbe63bbf6b7eb42365b1e
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.7881393432617188e-06
-    max_abs_betas: 2.1457672119140625e-06
-    max_abs_cam: 8.381903171539307e-07
-    max_abs_confidences: 1.0058283805847168e-07
+    max_abs_rotmat: 3.5762786865234375e-07
+    max_abs_betas: 2.384185791015625e-07
+    max_abs_cam: 1.6391277313232422e-07
+    max_abs_confidences: 9.685754776000977e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 9.748
-    batch_1_min: 5.722
-    batch_4: 29.799
-    batch_4_min: 20.606
-    cpu_1thread_batch_1: 9.215
-    cpu_1thread_batch_1_min: 6.951
-    cpu_1thread_batch_4: 25.306
-    cpu_1thread_batch_4_min: 22.764
+    batch_1: 6.634
+    batch_1_min: 2.029
+    batch_4: 11.484
+    batch_4_min: 6.591
+    cpu_1thread_batch_1: 3.372
+    cpu_1thread_batch_1_min: 3.279
+    cpu_1thread_batch_4: 10.056
+    cpu_1thread_batch_4_min: 9.687
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.41
+    load_average_1min: 1.4
 - name: mesh-rgb+lidar-int8
   task: mesh
   subset: rgb+lidar
@@ -581,48 +584,48 @@ graphs:
     shape:
     - batch
     - 3
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   - name: lidar
     shape:
     - batch
     - 2
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 4b5ae1282ef0fbc112b81fa4de4fe381b9696a8a5e744ad3bf2d6d2709282b50
+  sha256: ca2992bb852fa0c1815b71cb095a31785576ac6f70f131e00a83d61b18548b68
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.8960729837417603
-    pa_mpjpe_vs_fp32_mm: 0.39952677488327026
-    max_abs_rotmat_vs_fp32: 0.007252037525177002
-    max_abs_betas_vs_fp32: 0.006054997444152832
-    max_abs_cam_vs_fp32: 0.002036958932876587
-    max_abs_confidences_vs_fp32: 0.00010722875595092773
+    mpjpe_vs_fp32_mm: 0.33384156227111816
+    pa_mpjpe_vs_fp32_mm: 0.2561047673225403
+    max_abs_rotmat_vs_fp32: 0.004314213991165161
+    max_abs_betas_vs_fp32: 0.0022400319576263428
+    max_abs_cam_vs_fp32: 0.004044809378683567
+    max_abs_confidences_vs_fp32: 0.00031685829162597656
   accuracy:
-    samples: 256
+    samples: 744
     joints: 24
-    mpjpe_vs_fp32_mm: 1.6225461959838867
-    pa_mpjpe_vs_fp32_mm: 0.5284563899040222
-    max_abs_rotmat_vs_fp32: 0.04368308186531067
-    max_abs_betas_vs_fp32: 0.016530394554138184
-    max_abs_cam_vs_fp32: 0.008460849523544312
-    max_abs_confidences_vs_fp32: 0.0011833608150482178
-    mpjpe_gt_fp32_mm: 362.40985107421875
-    pa_mpjpe_gt_fp32_mm: 172.0184783935547
-    mpjpe_gt_int8_mm: 362.50640869140625
-    pa_mpjpe_gt_int8_mm: 172.0494842529297
-    mpjpe_delta_mm: 0.0965576171875
-    pa_mpjpe_delta_mm: 0.031005859375
+    mpjpe_vs_fp32_mm: 1.9911351203918457
+    pa_mpjpe_vs_fp32_mm: 0.3151991665363312
+    max_abs_rotmat_vs_fp32: 1.9885128736495972
+    max_abs_betas_vs_fp32: 0.006327718496322632
+    max_abs_cam_vs_fp32: 0.00487450510263443
+    max_abs_confidences_vs_fp32: 0.004823952913284302
+    mpjpe_gt_fp32_mm: 348.13067626953125
+    pa_mpjpe_gt_fp32_mm: 126.34779357910156
+    mpjpe_gt_int8_mm: 348.027587890625
+    pa_mpjpe_gt_int8_mm: 126.34648895263672
+    mpjpe_delta_mm: -0.10308837890625
+    pa_mpjpe_delta_mm: -0.00130462646484375
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -643,25 +646,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 5.291
-    batch_1_min: 4.207
-    batch_4: 23.83
-    batch_4_min: 14.427
-    cpu_1thread_batch_1: 6.263
-    cpu_1thread_batch_1_min: 4.956
-    cpu_1thread_batch_4: 19.397
-    cpu_1thread_batch_4_min: 16.332
+    batch_1: 2.338
+    batch_1_min: 1.647
+    batch_4: 8.702
+    batch_4_min: 5.319
+    cpu_1thread_batch_1: 2.543
+    cpu_1thread_batch_1_min: 2.468
+    cpu_1thread_batch_4: 7.329
+    cpu_1thread_batch_4_min: 7.105
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.41
+    load_average_1min: 1.4
     speedup_vs_fp32:
-      batch_1: 1.842
-      batch_1_min: 1.36
-      cpu_1thread_batch_1: 1.471
-      batch_4: 1.25
-      batch_4_min: 1.428
-      cpu_1thread_batch_4: 1.305
+      batch_1: 2.837
+      batch_1_min: 1.232
+      cpu_1thread_batch_1: 1.326
+      batch_4: 1.32
+      batch_4_min: 1.239
+      cpu_1thread_batch_4: 1.372
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+ir-fp32
@@ -674,46 +677,46 @@ graphs:
     shape:
     - batch
     - 3
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   - name: ir
     shape:
     - batch
     - 1
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: ded30a256250ed160d7083d4aaef57f82fd2457038fd420a31fa281e3e63ee44
+  sha256: a19cc05ba0f7579b54fcde94e9a75cba6c7ef7273c82bee5cb993dc37e432ff7
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.7881393432617188e-06
-    max_abs_betas: 4.76837158203125e-07
-    max_abs_cam: 6.407499313354492e-07
-    max_abs_confidences: 7.450580596923828e-08
+    max_abs_rotmat: 1.6398262232542038e-06
+    max_abs_betas: 2.980232238769531e-07
+    max_abs_cam: 2.682209014892578e-07
+    max_abs_confidences: 1.1920928955078125e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 14.733
-    batch_1_min: 9.632
-    batch_4: 34.42
-    batch_4_min: 20.937
-    cpu_1thread_batch_1: 9.816
-    cpu_1thread_batch_1_min: 9.343
-    cpu_1thread_batch_4: 22.849
-    cpu_1thread_batch_4_min: 22.331
+    batch_1: 3.384
+    batch_1_min: 2.288
+    batch_4: 10.92
+    batch_4_min: 6.898
+    cpu_1thread_batch_1: 3.27
+    cpu_1thread_batch_1_min: 3.133
+    cpu_1thread_batch_4: 9.873
+    cpu_1thread_batch_4_min: 9.643
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.53
+    load_average_1min: 1.37
 - name: mesh-rgb+ir-int8
   task: mesh
   subset: rgb+ir
@@ -724,48 +727,48 @@ graphs:
     shape:
     - batch
     - 3
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   - name: ir
     shape:
     - batch
     - 1
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 711aa4c3e9635c31193ddce9cca9d322f1d430470ec7d2f801e1569ca4803348
+  sha256: 715357c980a3b78910e25fb9ce4f0ec5579cc348e500c1f1de466e18e7f913be
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.9677616953849792
-    pa_mpjpe_vs_fp32_mm: 0.5173592567443848
-    max_abs_rotmat_vs_fp32: 0.010257422924041748
-    max_abs_betas_vs_fp32: 0.003834247589111328
-    max_abs_cam_vs_fp32: 0.001929938793182373
-    max_abs_confidences_vs_fp32: 0.00011458992958068848
+    mpjpe_vs_fp32_mm: 0.25260090827941895
+    pa_mpjpe_vs_fp32_mm: 0.2035028338432312
+    max_abs_rotmat_vs_fp32: 0.00422242283821106
+    max_abs_betas_vs_fp32: 0.003113389015197754
+    max_abs_cam_vs_fp32: 0.0025627780705690384
+    max_abs_confidences_vs_fp32: 0.00032317638397216797
   accuracy:
-    samples: 256
+    samples: 582
     joints: 24
-    mpjpe_vs_fp32_mm: 1.3588721752166748
-    pa_mpjpe_vs_fp32_mm: 0.5571855902671814
-    max_abs_rotmat_vs_fp32: 0.047439008951187134
-    max_abs_betas_vs_fp32: 0.014423489570617676
-    max_abs_cam_vs_fp32: 0.007387280464172363
-    max_abs_confidences_vs_fp32: 0.002847999334335327
-    mpjpe_gt_fp32_mm: 332.72161865234375
-    pa_mpjpe_gt_fp32_mm: 168.67269897460938
-    mpjpe_gt_int8_mm: 332.824951171875
-    pa_mpjpe_gt_int8_mm: 168.69662475585938
-    mpjpe_delta_mm: 0.10333251953125
-    pa_mpjpe_delta_mm: 0.02392578125
+    mpjpe_vs_fp32_mm: 4.9384026527404785
+    pa_mpjpe_vs_fp32_mm: 0.3628159761428833
+    max_abs_rotmat_vs_fp32: 1.9788649082183838
+    max_abs_betas_vs_fp32: 0.0059840381145477295
+    max_abs_cam_vs_fp32: 0.004398703575134277
+    max_abs_confidences_vs_fp32: 0.0030416548252105713
+    mpjpe_gt_fp32_mm: 326.2337951660156
+    pa_mpjpe_gt_fp32_mm: 121.52982330322266
+    mpjpe_gt_int8_mm: 324.6154479980469
+    pa_mpjpe_gt_int8_mm: 121.52534484863281
+    mpjpe_delta_mm: -1.61834716796875
+    pa_mpjpe_delta_mm: -0.00447845458984375
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -786,25 +789,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 10.771
-    batch_1_min: 9.275
-    batch_4: 31.35
-    batch_4_min: 21.656
-    cpu_1thread_batch_1: 6.315
-    cpu_1thread_batch_1_min: 5.829
-    cpu_1thread_batch_4: 16.576
-    cpu_1thread_batch_4_min: 16.026
+    batch_1: 6.278
+    batch_1_min: 2.064
+    batch_4: 8.63
+    batch_4_min: 5.588
+    cpu_1thread_batch_1: 2.435
+    cpu_1thread_batch_1_min: 2.356
+    cpu_1thread_batch_4: 7.196
+    cpu_1thread_batch_4_min: 6.94
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.53
+    load_average_1min: 1.37
     speedup_vs_fp32:
-      batch_1: 1.368
-      batch_1_min: 1.038
-      cpu_1thread_batch_1: 1.554
-      batch_4: 1.098
-      batch_4_min: 0.967
-      cpu_1thread_batch_4: 1.378
+      batch_1: 0.539
+      batch_1_min: 1.109
+      cpu_1thread_batch_1: 1.343
+      batch_4: 1.265
+      batch_4_min: 1.234
+      cpu_1thread_batch_4: 1.372
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar+ir-fp32
@@ -817,46 +820,46 @@ graphs:
     shape:
     - batch
     - 2
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   - name: ir
     shape:
     - batch
     - 1
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: a6e38e345fced32777fb8ecc4c240822ac4d4ab211226e7888cda6d0c61f1a35
+  sha256: b58a42af92278e317f3c732fdbaf7800fbf696a90655453ec662d52569106354
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 4.9173831939697266e-06
-    max_abs_betas: 3.6954879760742188e-06
-    max_abs_cam: 1.1026859283447266e-06
-    max_abs_confidences: 5.587935447692871e-08
+    max_abs_rotmat: 5.662441253662109e-07
+    max_abs_betas: 3.5762786865234375e-07
+    max_abs_cam: 2.980232238769531e-07
+    max_abs_confidences: 8.940696716308594e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 15.467
-    batch_1_min: 5.59
-    batch_4: 28.771
-    batch_4_min: 20.644
-    cpu_1thread_batch_1: 7.292
-    cpu_1thread_batch_1_min: 6.86
-    cpu_1thread_batch_4: 23.651
-    cpu_1thread_batch_4_min: 22.711
+    batch_1: 6.972
+    batch_1_min: 2.588
+    batch_4: 10.358
+    batch_4_min: 8.179
+    cpu_1thread_batch_1: 3.442
+    cpu_1thread_batch_1_min: 3.377
+    cpu_1thread_batch_4: 9.801
+    cpu_1thread_batch_4_min: 9.531
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.61
+    load_average_1min: 1.42
 - name: mesh-lidar+ir-int8
   task: mesh
   subset: lidar+ir
@@ -867,48 +870,48 @@ graphs:
     shape:
     - batch
     - 2
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   - name: ir
     shape:
     - batch
     - 1
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: f82320d7b753f47bc05a68fda640259e867d9494008cbeda71bf13113dabf297
+  sha256: 9ad9146b6b857c39be912d0e33261c5fa1dcb58e82ec845c8ab7b7cc396d5689
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.9095442891120911
-    pa_mpjpe_vs_fp32_mm: 0.5751693248748779
-    max_abs_rotmat_vs_fp32: 0.008820712566375732
-    max_abs_betas_vs_fp32: 0.007299184799194336
-    max_abs_cam_vs_fp32: 0.0027025938034057617
-    max_abs_confidences_vs_fp32: 3.445148468017578e-05
+    mpjpe_vs_fp32_mm: 0.17375050485134125
+    pa_mpjpe_vs_fp32_mm: 0.13905447721481323
+    max_abs_rotmat_vs_fp32: 0.002588510513305664
+    max_abs_betas_vs_fp32: 0.0025628209114074707
+    max_abs_cam_vs_fp32: 0.001849844353273511
+    max_abs_confidences_vs_fp32: 7.18533992767334e-05
   accuracy:
-    samples: 256
+    samples: 582
     joints: 24
-    mpjpe_vs_fp32_mm: 1.4192686080932617
-    pa_mpjpe_vs_fp32_mm: 0.6018857359886169
-    max_abs_rotmat_vs_fp32: 0.04050755500793457
-    max_abs_betas_vs_fp32: 0.01739102602005005
-    max_abs_cam_vs_fp32: 0.009209871292114258
-    max_abs_confidences_vs_fp32: 0.0007274448871612549
-    mpjpe_gt_fp32_mm: 327.9004211425781
-    pa_mpjpe_gt_fp32_mm: 167.05715942382812
-    mpjpe_gt_int8_mm: 327.9033203125
-    pa_mpjpe_gt_int8_mm: 167.07589721679688
-    mpjpe_delta_mm: 0.002899169921875
-    pa_mpjpe_delta_mm: 0.01873779296875
+    mpjpe_vs_fp32_mm: 2.230550527572632
+    pa_mpjpe_vs_fp32_mm: 0.3480478525161743
+    max_abs_rotmat_vs_fp32: 1.8422129154205322
+    max_abs_betas_vs_fp32: 0.00595739483833313
+    max_abs_cam_vs_fp32: 0.004264995455741882
+    max_abs_confidences_vs_fp32: 0.004258543252944946
+    mpjpe_gt_fp32_mm: 341.2264099121094
+    pa_mpjpe_gt_fp32_mm: 122.90225219726562
+    mpjpe_gt_int8_mm: 340.7734069824219
+    pa_mpjpe_gt_int8_mm: 122.9172134399414
+    mpjpe_delta_mm: -0.4530029296875
+    pa_mpjpe_delta_mm: 0.01496124267578125
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -929,25 +932,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 8.698
-    batch_1_min: 4.197
-    batch_4: 25.6
-    batch_4_min: 14.213
-    cpu_1thread_batch_1: 5.018
-    cpu_1thread_batch_1_min: 4.674
-    cpu_1thread_batch_4: 17.153
-    cpu_1thread_batch_4_min: 16.698
+    batch_1: 2.876
+    batch_1_min: 1.992
+    batch_4: 12.682
+    batch_4_min: 5.509
+    cpu_1thread_batch_1: 2.584
+    cpu_1thread_batch_1_min: 2.469
+    cpu_1thread_batch_4: 7.149
+    cpu_1thread_batch_4_min: 6.866
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.61
+    load_average_1min: 1.42
     speedup_vs_fp32:
-      batch_1: 1.778
-      batch_1_min: 1.332
-      cpu_1thread_batch_1: 1.453
-      batch_4: 1.124
-      batch_4_min: 1.452
-      cpu_1thread_batch_4: 1.379
+      batch_1: 2.424
+      batch_1_min: 1.299
+      cpu_1thread_batch_1: 1.332
+      batch_4: 0.817
+      batch_4_min: 1.485
+      cpu_1thread_batch_4: 1.371
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar+ir-fp32
@@ -960,53 +963,53 @@ graphs:
     shape:
     - batch
     - 3
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   - name: lidar
     shape:
     - batch
     - 2
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   - name: ir
     shape:
     - batch
     - 1
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 78f7590fcfd29d7da66fd2f71e78638d6169f2bef0f444974453ccc4031470ff
+  sha256: a592c8234a057e3ac98821e79db49120e04d1c699204952e3a999205bc94f223
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 3.1888484954833984e-06
-    max_abs_betas: 2.6226043701171875e-06
-    max_abs_cam: 6.556510925292969e-07
-    max_abs_confidences: 8.940696716308594e-08
+    max_abs_rotmat: 9.5367431640625e-07
+    max_abs_betas: 1.4901161193847656e-07
+    max_abs_cam: 1.4901161193847656e-07
+    max_abs_confidences: 1.0803341865539551e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 15.902
-    batch_1_min: 8.085
-    batch_4: 61.396
-    batch_4_min: 54.283
-    cpu_1thread_batch_1: 10.153
-    cpu_1thread_batch_1_min: 9.677
-    cpu_1thread_batch_4: 33.958
-    cpu_1thread_batch_4_min: 33.209
+    batch_1: 7.124
+    batch_1_min: 3.028
+    batch_4: 16.612
+    batch_4_min: 13.376
+    cpu_1thread_batch_1: 4.49
+    cpu_1thread_batch_1_min: 4.363
+    cpu_1thread_batch_4: 13.613
+    cpu_1thread_batch_4_min: 13.489
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.59
+    load_average_1min: 1.46
 - name: mesh-rgb+lidar+ir-int8
   task: mesh
   subset: rgb+lidar+ir
@@ -1017,55 +1020,55 @@ graphs:
     shape:
     - batch
     - 3
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   - name: lidar
     shape:
     - batch
     - 2
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   - name: ir
     shape:
     - batch
     - 1
-    - 128
-    - 96
+    - 64
+    - 48
     dtype: float32
   outputs:
   - pred_rotmat
   - pred_betas
   - pred_cam
   - confidences
-  sha256: ce518a7c85bee1018449c7729a3a894a46f14efdce0dcc24eef03e65fb4ec1aa
+  sha256: 4700b1f4886f875e360c5c81770b2f06ff35868ae4b3536cdb148e823e613364
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.6607497930526733
-    pa_mpjpe_vs_fp32_mm: 0.34248828887939453
-    max_abs_rotmat_vs_fp32: 0.006172388792037964
-    max_abs_betas_vs_fp32: 0.005913496017456055
-    max_abs_cam_vs_fp32: 0.0016878247261047363
-    max_abs_confidences_vs_fp32: 9.98377799987793e-05
+    mpjpe_vs_fp32_mm: 0.199078768491745
+    pa_mpjpe_vs_fp32_mm: 0.16651979088783264
+    max_abs_rotmat_vs_fp32: 0.0030412226915359497
+    max_abs_betas_vs_fp32: 0.002252519130706787
+    max_abs_cam_vs_fp32: 0.002115342766046524
+    max_abs_confidences_vs_fp32: 0.0003031790256500244
   accuracy:
-    samples: 256
+    samples: 582
     joints: 24
-    mpjpe_vs_fp32_mm: 1.7001501321792603
-    pa_mpjpe_vs_fp32_mm: 0.5425831079483032
-    max_abs_rotmat_vs_fp32: 0.11292588710784912
-    max_abs_betas_vs_fp32: 0.01957911252975464
-    max_abs_cam_vs_fp32: 0.00926351547241211
-    max_abs_confidences_vs_fp32: 0.0016714930534362793
-    mpjpe_gt_fp32_mm: 325.8565673828125
-    pa_mpjpe_gt_fp32_mm: 167.22280883789062
-    mpjpe_gt_int8_mm: 325.96734619140625
-    pa_mpjpe_gt_int8_mm: 167.24249267578125
-    mpjpe_delta_mm: 0.11077880859375
-    pa_mpjpe_delta_mm: 0.019683837890625
+    mpjpe_vs_fp32_mm: 2.5248019695281982
+    pa_mpjpe_vs_fp32_mm: 0.36266329884529114
+    max_abs_rotmat_vs_fp32: 1.9909114837646484
+    max_abs_betas_vs_fp32: 0.006803885102272034
+    max_abs_cam_vs_fp32: 0.004248097538948059
+    max_abs_confidences_vs_fp32: 0.004812359809875488
+    mpjpe_gt_fp32_mm: 328.56060791015625
+    pa_mpjpe_gt_fp32_mm: 121.1306381225586
+    mpjpe_gt_int8_mm: 328.3324279785156
+    pa_mpjpe_gt_int8_mm: 121.13949584960938
+    mpjpe_delta_mm: -0.228179931640625
+    pa_mpjpe_delta_mm: 0.00885772705078125
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -1086,24 +1089,24 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 15.378
-    batch_1_min: 6.373
-    batch_4: 49.51
-    batch_4_min: 31.098
-    cpu_1thread_batch_1: 7.09
-    cpu_1thread_batch_1_min: 6.763
-    cpu_1thread_batch_4: 24.682
-    cpu_1thread_batch_4_min: 23.262
+    batch_1: 7.682
+    batch_1_min: 2.556
+    batch_4: 12.009
+    batch_4_min: 7.342
+    cpu_1thread_batch_1: 3.374
+    cpu_1thread_batch_1_min: 3.188
+    cpu_1thread_batch_4: 10.042
+    cpu_1thread_batch_4_min: 9.826
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.59
+    load_average_1min: 1.46
     speedup_vs_fp32:
-      batch_1: 1.034
-      batch_1_min: 1.269
-      cpu_1thread_batch_1: 1.432
-      batch_4: 1.24
-      batch_4_min: 1.746
-      cpu_1thread_batch_4: 1.376
+      batch_1: 0.927
+      batch_1_min: 1.185
+      cpu_1thread_batch_1: 1.331
+      batch_4: 1.383
+      batch_4_min: 1.822
+      cpu_1thread_batch_4: 1.356
     goal_speedup: 1.8
     meets_goal: false

@@ -34,7 +34,10 @@ class ExportLimits:
     default_calibration_samples: int = 128  # used when --calibration names a folder or recording
     # Fewest held-out samples (disjoint from calibration) to score INT8 against FP32 on.
     min_accuracy_samples: int = 16
-    max_accuracy_samples: int = 256  # more only costs export time
+    # Scored at most (the rest of the split after calibration). 256 left the INT8-FP32 MPJPE delta a
+    # noise of about 2 mm for a model with root bins, where a sample whose bin flips moves by hundreds
+    # of mm (session 13); more only costs export time (seconds at 64 x 48).
+    max_accuracy_samples: int = 1024
     # INT8 vs FP32 MPJPE on the hold-out above which the INT8 graph is refused (export fails):
     # beyond this the quantised unifier is broken, not merely less precise.
     int8_max_mpjpe_vs_fp32_mm: float = 25.0
