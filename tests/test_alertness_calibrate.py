@@ -68,7 +68,9 @@ def test_cli_calibrates_on_the_demo_and_its_running_row_is_the_plain_score(tmp_p
     assert (running["points"], running["right"], running["wrong"]) == (plain["points"], plain["right"], plain["wrong"])
     assert doc["best"]["points"] == max(r["points"] for r in doc["rows"])
     assert all(sum(r["points_per_recording"]) == r["points"] and len(r["points_per_recording"]) == 1 for r in doc["rows"])
-    assert len({r["points"] for r in doc["rows"]}) > 1  # the logged rotations were replayed: the thresholds matter
+    # Both demo casualties were replayed from logged rotations (with the default mesh model their labels
+    # hold over the whole grid, so the points alone cannot show it).
+    assert doc["replayed_per_recording"] == [2]
     section = yaml.safe_load((out / "alertness.yaml").read_text())["alertness"]
     assert section == {k: doc["best"][k] for k in ("strong_deg", "mild_low_deg", "mild_high_deg")}
     assert (out / "alertness_calibration.png").stat().st_size > 0 and "(best)" in (out / "alertness_calibration.md").read_text()

@@ -30,6 +30,11 @@ def _check_replay(updates, casualties, config: MotorAlertnessConfig) -> None:
                                f"{c['label']!r}; the calibration would not be exact")
 
 
+def replayed(updates, casualties) -> int:
+    """How many of a recording's reported casualties have logged rotations: the labels the grid can move."""
+    return sum(1 for c in casualties if updates.get(int(c["track_id"])))
+
+
 def grid_rows(replays: Sequence[tuple], base: MotorAlertnessConfig, tolerance_m: float) -> list[dict[str, Any]]:
     """One row per threshold setting: its points, right and wrong labels over every recording, and its
     points on each recording."""
@@ -91,7 +96,9 @@ def calibrate(replays: Sequence[tuple], base: MotorAlertnessConfig, args: argpar
         md, js, png, snippet = (args.out / f for f in CALIBRATION_FILES)
         md.write_text(text, encoding="utf-8")
         js.write_text(json.dumps({"base": {k: getattr(base, k) for k in SETTING_KEYS}, "rows": rows, "best": best,
-                                  "recordings": [str(p) for p in args.recordings]}, indent=1) + "\n", encoding="utf-8")
+                                  "recordings": [str(p) for p in args.recordings],
+                                  "replayed_per_recording": [replayed(u, c) for u, c, _ in replays]},
+                                 indent=1) + "\n", encoding="utf-8")
         if not _plot(rows, base, png):
             print("edgemesh triage-score: note: matplotlib is not installed, no plot", file=sys.stderr)
         snippet.write_text("# Algorithm 2 thresholds calibrated by `edgemesh triage-score --calibrate` on\n# "
