@@ -17,6 +17,11 @@ detector:
   # The learned detector leads: on 800 held-out frames it scores AP50 0.74 with every sensor against
   # LiDAR clustering's 0.39, and beats it in every posture (edgemesh/models/detector/metrics.md).
   kind: onnx                       # the committed learned detector, on the sensors present
+  learned:
+    # Each peak's box is the heat-weighted mean of its 3x3 neighbourhood's boxes: +2-6 AP50 points on the
+    # 800 held-out frames (edgemesh/models/detector/README.md). On since session 13, when the 64 x 48 mesh
+    # model kept the demo's labels with it (they had flipped with session 5's model).
+    box_vote_radius: 1
   fallbacks: [lidar_cluster, ir_warm]  # when the learned detector cannot run or fails
   fallbacks_between_primary: false # IR-warm proposals between detector frames started phantom tracks on the demo
   detect_every_n_frames: 2         # learned detector every 2nd frame (~9 ms), tracking in between

@@ -13,6 +13,11 @@ inference:
 
 detector:
   kind: onnx
+  learned:
+    # Each peak's box is the heat-weighted mean of its 3x3 neighbourhood's boxes: +2-6 AP50 points on the
+    # 800 held-out frames (edgemesh/models/detector/README.md). On since session 13, when the 64 x 48 mesh
+    # model kept the demo's labels with it (they had flipped with session 5's model).
+    box_vote_radius: 1
   fallbacks: [lidar_cluster, ir_warm]
   detect_every_n_frames: 2         # learned detector every other frame, LiDAR clusters and tracking between
 

@@ -53,7 +53,7 @@ class LearnedDetectorParams:
     box_vote_radius: int = param(
         0, "each peak's box is the heat-weighted mean of the boxes of the cells within this many cells "
            "(0: the peak cell's box alone; needs a graph with head_maps): 1 raised AP50 by 2-6 points on the "
-           "held-out frames, but flips the demo walker's label (the mesh model's leg motion follows the crop)",
+           "held-out frames (the shipped profiles set 1)",
         lo=0, hi=4)
     box_vote_min_rel: float = param(
         0.3, "cells with less heat than this fraction of the peak's do not vote: lower averages in more "
