@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 from pathlib import Path
 
@@ -119,3 +120,22 @@ def test_cli_check_exit_code_on_a_tampered_folder(copy, capsys):
     assert args.func(args) == 1
     out = capsys.readouterr().out
     assert "FAIL  graph mesh-lidar+ir-int8: sha256" in out and "1 problem(s)" in out
+
+
+def test_the_source_checkpoint_is_found_beside_a_moved_export(export_dir, tmp_path):
+    """The manifest names the checkpoint relative to the export folder: moved together (a clone of the
+    repository), ``--check`` finds the moved checkpoint and runs the PyTorch parity."""
+    from edgemesh.runtime.manifest import load_manifest
+
+    manifest = load_manifest(export_dir)
+    rel = Path(manifest.source_checkpoint["file"])
+    assert not rel.is_absolute()
+    ckpt = (export_dir / rel).resolve()
+    assert ckpt.is_file()
+    common = Path(os.path.commonpath([ckpt, export_dir.resolve()]))
+    moved = Path(shutil.copytree(common, tmp_path / "moved"))
+    moved_export = moved / export_dir.resolve().relative_to(common)
+    assert (moved_export / rel).resolve() == (moved / ckpt.relative_to(common)).resolve()
+    report = check_export_dir(moved_export)
+    assert report.ok, report.failures
+    assert any("mesh-rgb-fp32 vs PyTorch" in line for line in report.lines)

@@ -56,7 +56,7 @@ def _body(path: Path | None, manifest: Manifest) -> BodyModel:
 
 def _torch_parity(manifest: Manifest, crops: dict, body_file: Path | None, limits: ExportLimits,
                   threads: int, report: CheckReport) -> None:
-    ckpt = Path(manifest.source_checkpoint.get("file", ""))
+    ckpt = manifest.root / manifest.source_checkpoint.get("file", "")  # relative to the export (or absolute: older exports)
     if not ckpt.is_file():
         report.lines.append(f"skipped FP32 vs PyTorch: source checkpoint {ckpt} is not there")
         return

@@ -37,11 +37,14 @@ from .targets import TARGETS, Built, ExportContext
 OUTPUT_DIR_MODE = 0o755  # mkdtemp makes 0o700; the graphs are meant to be read by the runtime's user
 
 
-def manifest_facts(source: ExportSource, opset: int) -> dict[str, Any]:
-    """The facts shared by every graph (manifest top level, embedded in each graph)."""
+def manifest_facts(source: ExportSource, opset: int, out_dir: Path) -> dict[str, Any]:
+    """The facts shared by every graph (manifest top level, embedded in each graph). The source
+    checkpoint's path is relative to ``out_dir``, so ``--check`` finds it in any clone of a repository
+    that holds both (the committed default: ``../../../export/checkpoints/default/ckpt.pt``)."""
     return {"crop": source.crop, "normalisation": source.normalisation.to_dict(),
             "body_model": source.body_model_facts, "opset": int(opset),
-            "source_checkpoint": {"file": str(source.path.resolve()), "sha256": source.sha256},
+            "source_checkpoint": {"file": os.path.relpath(source.path.resolve(), Path(out_dir).resolve()),
+                                  "sha256": source.sha256},
             "weights": None}  # filled by pack_weights when the graphs share one weights file
 
 
@@ -171,7 +174,7 @@ def export_checkpoint(opts: ExportOptions, command: str = "") -> Path:
     tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.partial-", dir=target.parent))
     tmp.chmod(OUTPUT_DIR_MODE)
     try:
-        ctx = ExportContext(tmp, source, manifest_facts(source, opts.opset), check_crops, heldout, opts)
+        ctx = ExportContext(tmp, source, manifest_facts(source, opts.opset, target), check_crops, heldout, opts)
         graphs = _build_all(ctx, subsets)
         facts = ctx.facts
         if opts.share_weights:
