@@ -4,12 +4,12 @@ committed learned detector under ``cpu-2core``, as the README's main command run
 The demo shows two casualties for 10 s: one walking (ground truth ``normal``) and one lying still
 (``absent``), with the LiDAR gone for frames 40-59. The triage report must hold exactly those two
 casualties, with those labels. This depends on the committed models: retraining either can make
-it fail, which is the point. Session 13's default (the 64 x 48 model of export/configs/tiny64.yaml)
-passes it, as session 5's 128 x 96 model did. With RGB and LiDAR alone both casualties now read
-right, but a two-frame phantom track is listed (a strict xfail below). With the true boxes handed
-in the walker reads ``abnormal`` (session 5's model read it ``absent``: session 7 found its label
-rested on the detector's box jitter; another strict xfail). The labels of one recording are fragile:
-``edgemesh triage-score`` over many recordings is the arbiter of a model's motion labels.
+it fail, which is the point. Session 13's default (64 x 48, export/configs/tiny64_merged.yaml) is the
+first mesh model that also reads both right with the true boxes handed in (session 5's model read
+the walker ``absent`` there: its label rested on the detector's box jitter, session 7). With RGB and
+LiDAR alone both casualties read right, but a two-frame phantom track is listed (a strict xfail). The
+labels of one recording are fragile: ``edgemesh triage-score`` over many recordings is the arbiter of
+a model's motion labels.
 """
 
 from __future__ import annotations
@@ -103,10 +103,8 @@ def truth_boxes_run():
     return _run_demo_with_truth_boxes()
 
 
-@pytest.mark.xfail(strict=True, reason="with the true boxes the default mesh model reads the walker abnormal "
-                   "(the still casualty absent): its motion labels change with the crop, so a steadier or more "
-                   "accurate box (GIoU fine-tune, box voting, the truth) can flip them (session 7)")
 def test_the_demo_labels_hold_with_the_true_boxes(truth_boxes_run):
+    """Detection taken out of the question: the labels come from the mesh model seeing the walker move."""
     source, results, pipeline, votes = truth_boxes_run
     _assert_truth_labels((source, results, pipeline.finish(), votes))
 

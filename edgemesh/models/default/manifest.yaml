@@ -23,11 +23,11 @@ body_model:
   identity: 1ef6a99074b58334
 opset: 17
 source_checkpoint:
-  file: /work/main/export/checkpoints/default/ckpt.pt
-  sha256: 06906925a5be06fb6d205bf8af83fc80e6a098d4131a3489ef7115252a4a8ab7
+  file: ../../../export/checkpoints/default/ckpt.pt
+  sha256: a3638b82eace4d0fd96e5d68568084804ee6886c5cb0d450dd455d91d041d3d5
 weights:
   file: weights.bin
-  sha256: e54fb65ecdef8d69ff9a1f9762eb80e12c8f37a238eafc49dde6c437f8158af6
+  sha256: 8d24e5a1a34b6a9dac00219f67fd608e88e31c0f649f3822a864afbc4d393815
   bytes: 25428416
 model:
   size: tiny
@@ -155,31 +155,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 78d76eb027c0cf92ca7136f6369d81bbf215398a51b626b9d4e9fa99a8433966
+  sha256: 93687203853d6d97892d61d59be8ca58d9821701c208a18e0989af891ae8f763
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 4.76837158203125e-07
+    max_abs_rotmat: 5.066394805908203e-07
     max_abs_betas: 2.086162567138672e-07
-    max_abs_cam: 1.564621925354004e-07
-    max_abs_confidences: 1.1920928955078125e-07
+    max_abs_cam: 1.7881393432617188e-07
+    max_abs_confidences: 1.043081283569336e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 2.342
-    batch_1_min: 2.126
-    batch_4: 9.47
-    batch_4_min: 5.258
-    cpu_1thread_batch_1: 2.211
-    cpu_1thread_batch_1_min: 2.123
-    cpu_1thread_batch_4: 5.801
-    cpu_1thread_batch_4_min: 5.674
+    batch_1: 4.256
+    batch_1_min: 3.928
+    batch_4: 16.301
+    batch_4_min: 7.781
+    cpu_1thread_batch_1: 3.866
+    cpu_1thread_batch_1_min: 2.964
+    cpu_1thread_batch_4: 8.864
+    cpu_1thread_batch_4_min: 8.599
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.3
+    load_average_1min: 1.13
 - name: mesh-rgb-int8
   task: mesh
   subset: rgb
@@ -198,33 +198,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 721beaff741a09e94d6256358d13a54eb8a51e6b37f5c53d81278378ae2f3cca
+  sha256: 2351310d05057bf2418af146b66a7dcfc724478fd611a24b0fb2830829792612
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.19848738610744476
-    pa_mpjpe_vs_fp32_mm: 0.14972232282161713
-    max_abs_rotmat_vs_fp32: 0.002759605646133423
-    max_abs_betas_vs_fp32: 0.002644568681716919
-    max_abs_cam_vs_fp32: 0.0017948523163795471
-    max_abs_confidences_vs_fp32: 0.00036853551864624023
+    mpjpe_vs_fp32_mm: 0.3856674134731293
+    pa_mpjpe_vs_fp32_mm: 0.25593215227127075
+    max_abs_rotmat_vs_fp32: 0.004979729652404785
+    max_abs_betas_vs_fp32: 0.004527568817138672
+    max_abs_cam_vs_fp32: 0.0019824057817459106
+    max_abs_confidences_vs_fp32: 0.00035831332206726074
   accuracy:
     samples: 744
     joints: 24
-    mpjpe_vs_fp32_mm: 1.7153027057647705
-    pa_mpjpe_vs_fp32_mm: 0.31636539101600647
-    max_abs_rotmat_vs_fp32: 1.9880478382110596
-    max_abs_betas_vs_fp32: 0.006506890058517456
-    max_abs_cam_vs_fp32: 0.0042226193472743034
-    max_abs_confidences_vs_fp32: 0.0031476616859436035
-    mpjpe_gt_fp32_mm: 348.6867370605469
-    pa_mpjpe_gt_fp32_mm: 126.90385437011719
-    mpjpe_gt_int8_mm: 348.18743896484375
-    pa_mpjpe_gt_int8_mm: 126.92033386230469
-    mpjpe_delta_mm: -0.499298095703125
-    pa_mpjpe_delta_mm: 0.0164794921875
+    mpjpe_vs_fp32_mm: 0.9589394330978394
+    pa_mpjpe_vs_fp32_mm: 0.28535470366477966
+    max_abs_rotmat_vs_fp32: 1.8431332111358643
+    max_abs_betas_vs_fp32: 0.004964768886566162
+    max_abs_cam_vs_fp32: 0.004087675362825394
+    max_abs_confidences_vs_fp32: 0.003930956125259399
+    mpjpe_gt_fp32_mm: 369.02972412109375
+    pa_mpjpe_gt_fp32_mm: 128.2783660888672
+    mpjpe_gt_int8_mm: 369.2919921875
+    pa_mpjpe_gt_int8_mm: 128.28297424316406
+    mpjpe_delta_mm: 0.26226806640625
+    pa_mpjpe_delta_mm: 0.004608154296875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -245,25 +245,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 1.909
-    batch_1_min: 1.653
-    batch_4: 8.301
-    batch_4_min: 4.035
-    cpu_1thread_batch_1: 1.603
-    cpu_1thread_batch_1_min: 1.564
-    cpu_1thread_batch_4: 4.153
-    cpu_1thread_batch_4_min: 4.049
+    batch_1: 3.547
+    batch_1_min: 2.939
+    batch_4: 14.034
+    batch_4_min: 6.461
+    cpu_1thread_batch_1: 3.065
+    cpu_1thread_batch_1_min: 2.258
+    cpu_1thread_batch_4: 6.544
+    cpu_1thread_batch_4_min: 6.294
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.3
+    load_average_1min: 1.13
     speedup_vs_fp32:
-      batch_1: 1.227
-      batch_1_min: 1.286
-      cpu_1thread_batch_1: 1.379
-      batch_4: 1.141
-      batch_4_min: 1.303
-      cpu_1thread_batch_4: 1.397
+      batch_1: 1.2
+      batch_1_min: 1.337
+      cpu_1thread_batch_1: 1.261
+      batch_4: 1.162
+      batch_4_min: 1.204
+      cpu_1thread_batch_4: 1.355
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar-fp32
@@ -284,27 +284,27 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 0512251dd08457dbd806c42cc466b5a3fe64c22f47aa527bc4f8e0b23aeeabbd
+  sha256: 5083dfc230ae38f1f9004ce77a0726b860d12118f42889387f87885f3ebcf481
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 4.470348358154297e-07
-    max_abs_betas: 2.086162567138672e-07
-    max_abs_cam: 1.0617077350616455e-07
-    max_abs_confidences: 8.195638656616211e-08
+    max_abs_rotmat: 3.948807716369629e-07
+    max_abs_betas: 2.384185791015625e-07
+    max_abs_cam: 1.1920928955078125e-07
+    max_abs_confidences: 6.705522537231445e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 2.47
-    batch_1_min: 2.229
-    batch_4: 11.292
-    batch_4_min: 6.667
-    cpu_1thread_batch_1: 2.713
-    cpu_1thread_batch_1_min: 2.333
-    cpu_1thread_batch_4: 5.722
-    cpu_1thread_batch_4_min: 5.602
+    batch_1: 8.752
+    batch_1_min: 8.09
+    batch_4: 21.201
+    batch_4_min: 16.898
+    cpu_1thread_batch_1: 3.937
+    cpu_1thread_batch_1_min: 3.684
+    cpu_1thread_batch_4: 9.147
+    cpu_1thread_batch_4_min: 8.291
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
@@ -327,33 +327,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: b0708e1e346ad6ed1676a572b09eaaeadf80b99a413bcad10eca7a783e9e08f1
+  sha256: bbc7e2d1273dec62a00a1798b1d13cb30a3ff7207f6484cf8a95e70571204c22
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.17954513430595398
-    pa_mpjpe_vs_fp32_mm: 0.14683613181114197
-    max_abs_rotmat_vs_fp32: 0.001804053783416748
-    max_abs_betas_vs_fp32: 0.002062886953353882
-    max_abs_cam_vs_fp32: 0.001999984495341778
-    max_abs_confidences_vs_fp32: 0.00012630224227905273
+    mpjpe_vs_fp32_mm: 0.3357371687889099
+    pa_mpjpe_vs_fp32_mm: 0.2257481813430786
+    max_abs_rotmat_vs_fp32: 0.005798637866973877
+    max_abs_betas_vs_fp32: 0.0027243494987487793
+    max_abs_cam_vs_fp32: 0.001602858304977417
+    max_abs_confidences_vs_fp32: 6.961822509765625e-05
   accuracy:
     samples: 744
     joints: 24
-    mpjpe_vs_fp32_mm: 3.718703508377075
-    pa_mpjpe_vs_fp32_mm: 0.27632391452789307
-    max_abs_rotmat_vs_fp32: 1.9731045961380005
-    max_abs_betas_vs_fp32: 0.005391359329223633
-    max_abs_cam_vs_fp32: 0.003647133708000183
-    max_abs_confidences_vs_fp32: 0.0034067630767822266
-    mpjpe_gt_fp32_mm: 386.5618591308594
-    pa_mpjpe_gt_fp32_mm: 131.56399536132812
-    mpjpe_gt_int8_mm: 387.7850646972656
-    pa_mpjpe_gt_int8_mm: 131.56729125976562
-    mpjpe_delta_mm: 1.22320556640625
-    pa_mpjpe_delta_mm: 0.0032958984375
+    mpjpe_vs_fp32_mm: 1.0581914186477661
+    pa_mpjpe_vs_fp32_mm: 0.2782790958881378
+    max_abs_rotmat_vs_fp32: 0.5796594023704529
+    max_abs_betas_vs_fp32: 0.005099505186080933
+    max_abs_cam_vs_fp32: 0.004233270883560181
+    max_abs_confidences_vs_fp32: 0.004206597805023193
+    mpjpe_gt_fp32_mm: 354.6744384765625
+    pa_mpjpe_gt_fp32_mm: 125.84051513671875
+    mpjpe_gt_int8_mm: 354.5362854003906
+    pa_mpjpe_gt_int8_mm: 125.84353637695312
+    mpjpe_delta_mm: -0.138153076171875
+    pa_mpjpe_delta_mm: 0.003021240234375
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -374,25 +374,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 2.086
-    batch_1_min: 1.64
-    batch_4: 8.37
-    batch_4_min: 4.259
-    cpu_1thread_batch_1: 1.964
-    cpu_1thread_batch_1_min: 1.626
-    cpu_1thread_batch_4: 4.088
-    cpu_1thread_batch_4_min: 3.986
+    batch_1: 7.902
+    batch_1_min: 7.328
+    batch_4: 15.426
+    batch_4_min: 10.551
+    cpu_1thread_batch_1: 3.128
+    cpu_1thread_batch_1_min: 2.717
+    cpu_1thread_batch_4: 6.803
+    cpu_1thread_batch_4_min: 6.282
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
     load_average_1min: 1.43
     speedup_vs_fp32:
-      batch_1: 1.184
-      batch_1_min: 1.359
-      cpu_1thread_batch_1: 1.381
-      batch_4: 1.349
-      batch_4_min: 1.565
-      cpu_1thread_batch_4: 1.4
+      batch_1: 1.108
+      batch_1_min: 1.104
+      cpu_1thread_batch_1: 1.259
+      batch_4: 1.374
+      batch_4_min: 1.602
+      cpu_1thread_batch_4: 1.345
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-ir-fp32
@@ -413,31 +413,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 763213d5f73d2b7ac2c8b85ec6cd6d0b6f9fb170491ec29d6ca41e8010ae4c1d
+  sha256: c2449557fbcbffba853949892ee45160b9c1d1645c77784132a4c436eccbcc27
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 6.854534149169922e-07
-    max_abs_betas: 2.384185791015625e-07
-    max_abs_cam: 1.3364478945732117e-07
-    max_abs_confidences: 8.940696716308594e-08
+    max_abs_rotmat: 2.1867454051971436e-06
+    max_abs_betas: 1.4901161193847656e-07
+    max_abs_cam: 2.384185791015625e-07
+    max_abs_confidences: 2.086162567138672e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 1.997
-    batch_1_min: 1.421
-    batch_4: 7.299
-    batch_4_min: 4.397
-    cpu_1thread_batch_1: 2.06
-    cpu_1thread_batch_1_min: 1.909
-    cpu_1thread_batch_4: 5.753
-    cpu_1thread_batch_4_min: 5.492
+    batch_1: 8.308
+    batch_1_min: 7.916
+    batch_4: 16.907
+    batch_4_min: 16.114
+    cpu_1thread_batch_1: 3.714
+    cpu_1thread_batch_1_min: 3.442
+    cpu_1thread_batch_4: 7.905
+    cpu_1thread_batch_4_min: 7.281
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.43
+    load_average_1min: 1.6
 - name: mesh-ir-int8
   task: mesh
   subset: ir
@@ -456,33 +456,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 0266b34306f380a4beb5be16974883f2c4f7f153de813bd3b57ad12ddc0d800f
+  sha256: 3d79a2389558d8c875069d4dd851d60c3a3dfc269a265183d0729fdd560b0be4
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.14388984441757202
-    pa_mpjpe_vs_fp32_mm: 0.11578841507434845
-    max_abs_rotmat_vs_fp32: 0.002363234758377075
-    max_abs_betas_vs_fp32: 0.0022317320108413696
-    max_abs_cam_vs_fp32: 0.0021506398916244507
-    max_abs_confidences_vs_fp32: 0.00015047192573547363
+    mpjpe_vs_fp32_mm: 0.1784553825855255
+    pa_mpjpe_vs_fp32_mm: 0.16237914562225342
+    max_abs_rotmat_vs_fp32: 0.0032512247562408447
+    max_abs_betas_vs_fp32: 0.0021533817052841187
+    max_abs_cam_vs_fp32: 0.0019871294498443604
+    max_abs_confidences_vs_fp32: 8.26418399810791e-05
   accuracy:
     samples: 582
     joints: 24
-    mpjpe_vs_fp32_mm: 4.041889667510986
-    pa_mpjpe_vs_fp32_mm: 0.3407171666622162
-    max_abs_rotmat_vs_fp32: 1.941997766494751
-    max_abs_betas_vs_fp32: 0.0065920352935791016
-    max_abs_cam_vs_fp32: 0.004153462592512369
-    max_abs_confidences_vs_fp32: 0.0031234920024871826
-    mpjpe_gt_fp32_mm: 339.3440856933594
-    pa_mpjpe_gt_fp32_mm: 123.84210968017578
-    mpjpe_gt_int8_mm: 340.675537109375
-    pa_mpjpe_gt_int8_mm: 123.8534927368164
-    mpjpe_delta_mm: 1.331451416015625
-    pa_mpjpe_delta_mm: 0.011383056640625
+    mpjpe_vs_fp32_mm: 1.3792109489440918
+    pa_mpjpe_vs_fp32_mm: 0.3491516709327698
+    max_abs_rotmat_vs_fp32: 1.1401021480560303
+    max_abs_betas_vs_fp32: 0.00510936975479126
+    max_abs_cam_vs_fp32: 0.0038301683962345123
+    max_abs_confidences_vs_fp32: 0.00310710072517395
+    mpjpe_gt_fp32_mm: 318.0489501953125
+    pa_mpjpe_gt_fp32_mm: 120.07296752929688
+    mpjpe_gt_int8_mm: 317.98114013671875
+    pa_mpjpe_gt_int8_mm: 120.08448791503906
+    mpjpe_delta_mm: -0.06781005859375
+    pa_mpjpe_delta_mm: 0.0115203857421875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -503,25 +503,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 1.432
-    batch_1_min: 1.109
-    batch_4: 7.348
-    batch_4_min: 2.797
-    cpu_1thread_batch_1: 1.515
-    cpu_1thread_batch_1_min: 1.42
-    cpu_1thread_batch_4: 4.083
-    cpu_1thread_batch_4_min: 3.925
+    batch_1: 7.798
+    batch_1_min: 3.921
+    batch_4: 14.129
+    batch_4_min: 9.582
+    cpu_1thread_batch_1: 2.87
+    cpu_1thread_batch_1_min: 2.649
+    cpu_1thread_batch_4: 5.931
+    cpu_1thread_batch_4_min: 5.295
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.43
+    load_average_1min: 1.6
     speedup_vs_fp32:
-      batch_1: 1.395
-      batch_1_min: 1.281
-      cpu_1thread_batch_1: 1.36
-      batch_4: 0.993
-      batch_4_min: 1.572
-      cpu_1thread_batch_4: 1.409
+      batch_1: 1.065
+      batch_1_min: 2.019
+      cpu_1thread_batch_1: 1.294
+      batch_4: 1.197
+      batch_4_min: 1.682
+      cpu_1thread_batch_4: 1.333
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar-fp32
@@ -549,31 +549,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: d516174b4d6bd782496a22a0a764b777c2ddd97f5fbcbe63bbf6b7eb42365b1e
+  sha256: 0148f50b10b7eb0c42c67bb08459b473722ab304684e78fc0164ff2f6d840395
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 3.5762786865234375e-07
-    max_abs_betas: 2.384185791015625e-07
-    max_abs_cam: 1.6391277313232422e-07
-    max_abs_confidences: 9.685754776000977e-08
+    max_abs_rotmat: 3.8743019104003906e-07
+    max_abs_betas: 4.172325134277344e-07
+    max_abs_cam: 1.341104507446289e-07
+    max_abs_confidences: 1.1920928955078125e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 6.634
-    batch_1_min: 2.029
-    batch_4: 11.484
-    batch_4_min: 6.591
-    cpu_1thread_batch_1: 3.372
-    cpu_1thread_batch_1_min: 3.279
-    cpu_1thread_batch_4: 10.056
-    cpu_1thread_batch_4_min: 9.687
+    batch_1: 9.222
+    batch_1_min: 4.281
+    batch_4: 17.832
+    batch_4_min: 10.406
+    cpu_1thread_batch_1: 6.035
+    cpu_1thread_batch_1_min: 5.868
+    cpu_1thread_batch_4: 15.806
+    cpu_1thread_batch_4_min: 15.217
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.4
+    load_average_1min: 1.66
 - name: mesh-rgb+lidar-int8
   task: mesh
   subset: rgb+lidar
@@ -599,33 +599,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: ca2992bb852fa0c1815b71cb095a31785576ac6f70f131e00a83d61b18548b68
+  sha256: a18201ca3280888cb211525c5f93312911fc317ccf1129e85eb58119600e1455
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.33384156227111816
-    pa_mpjpe_vs_fp32_mm: 0.2561047673225403
-    max_abs_rotmat_vs_fp32: 0.004314213991165161
-    max_abs_betas_vs_fp32: 0.0022400319576263428
-    max_abs_cam_vs_fp32: 0.004044809378683567
-    max_abs_confidences_vs_fp32: 0.00031685829162597656
+    mpjpe_vs_fp32_mm: 0.28281140327453613
+    pa_mpjpe_vs_fp32_mm: 0.18020279705524445
+    max_abs_rotmat_vs_fp32: 0.0031871497631073
+    max_abs_betas_vs_fp32: 0.0018017590045928955
+    max_abs_cam_vs_fp32: 0.0012248978018760681
+    max_abs_confidences_vs_fp32: 0.00014221668243408203
   accuracy:
     samples: 744
     joints: 24
-    mpjpe_vs_fp32_mm: 1.9911351203918457
-    pa_mpjpe_vs_fp32_mm: 0.3151991665363312
-    max_abs_rotmat_vs_fp32: 1.9885128736495972
-    max_abs_betas_vs_fp32: 0.006327718496322632
-    max_abs_cam_vs_fp32: 0.00487450510263443
-    max_abs_confidences_vs_fp32: 0.004823952913284302
-    mpjpe_gt_fp32_mm: 348.13067626953125
-    pa_mpjpe_gt_fp32_mm: 126.34779357910156
-    mpjpe_gt_int8_mm: 348.027587890625
-    pa_mpjpe_gt_int8_mm: 126.34648895263672
-    mpjpe_delta_mm: -0.10308837890625
-    pa_mpjpe_delta_mm: -0.00130462646484375
+    mpjpe_vs_fp32_mm: 3.1936821937561035
+    pa_mpjpe_vs_fp32_mm: 0.3058563470840454
+    max_abs_rotmat_vs_fp32: 1.9897382259368896
+    max_abs_betas_vs_fp32: 0.005396485328674316
+    max_abs_cam_vs_fp32: 0.004484280943870544
+    max_abs_confidences_vs_fp32: 0.004165470600128174
+    mpjpe_gt_fp32_mm: 349.6000061035156
+    pa_mpjpe_gt_fp32_mm: 123.93241882324219
+    mpjpe_gt_int8_mm: 349.8086242675781
+    pa_mpjpe_gt_int8_mm: 123.93074035644531
+    mpjpe_delta_mm: 0.2086181640625
+    pa_mpjpe_delta_mm: -0.001678466796875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -646,25 +646,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 2.338
-    batch_1_min: 1.647
-    batch_4: 8.702
-    batch_4_min: 5.319
-    cpu_1thread_batch_1: 2.543
-    cpu_1thread_batch_1_min: 2.468
-    cpu_1thread_batch_4: 7.329
-    cpu_1thread_batch_4_min: 7.105
+    batch_1: 7.774
+    batch_1_min: 3.35
+    batch_4: 13.806
+    batch_4_min: 7.812
+    cpu_1thread_batch_1: 4.762
+    cpu_1thread_batch_1_min: 4.495
+    cpu_1thread_batch_4: 11.796
+    cpu_1thread_batch_4_min: 11.364
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.4
+    load_average_1min: 1.66
     speedup_vs_fp32:
-      batch_1: 2.837
-      batch_1_min: 1.232
-      cpu_1thread_batch_1: 1.326
-      batch_4: 1.32
-      batch_4_min: 1.239
-      cpu_1thread_batch_4: 1.372
+      batch_1: 1.186
+      batch_1_min: 1.278
+      cpu_1thread_batch_1: 1.267
+      batch_4: 1.292
+      batch_4_min: 1.332
+      cpu_1thread_batch_4: 1.34
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+ir-fp32
@@ -692,31 +692,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: a19cc05ba0f7579b54fcde94e9a75cba6c7ef7273c82bee5cb993dc37e432ff7
+  sha256: 8792860ebf668a18888609e18bc4fab8fef52ea1790ebd1151463fbbd07bcfb9
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 1.6398262232542038e-06
-    max_abs_betas: 2.980232238769531e-07
-    max_abs_cam: 2.682209014892578e-07
+    max_abs_rotmat: 2.3245811462402344e-06
+    max_abs_betas: 1.6391277313232422e-07
+    max_abs_cam: 2.086162567138672e-07
     max_abs_confidences: 1.1920928955078125e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 3.384
-    batch_1_min: 2.288
-    batch_4: 10.92
-    batch_4_min: 6.898
-    cpu_1thread_batch_1: 3.27
-    cpu_1thread_batch_1_min: 3.133
-    cpu_1thread_batch_4: 9.873
-    cpu_1thread_batch_4_min: 9.643
+    batch_1: 10.121
+    batch_1_min: 8.265
+    batch_4: 25.375
+    batch_4_min: 13.928
+    cpu_1thread_batch_1: 5.915
+    cpu_1thread_batch_1_min: 5.251
+    cpu_1thread_batch_4: 22.748
+    cpu_1thread_batch_4_min: 15.464
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.37
+    load_average_1min: 1.72
 - name: mesh-rgb+ir-int8
   task: mesh
   subset: rgb+ir
@@ -742,33 +742,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 715357c980a3b78910e25fb9ce4f0ec5579cc348e500c1f1de466e18e7f913be
+  sha256: c9fbd800d2e59d94eb0442806b3dc916f6995a718320995f748969047a77937f
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.25260090827941895
-    pa_mpjpe_vs_fp32_mm: 0.2035028338432312
-    max_abs_rotmat_vs_fp32: 0.00422242283821106
-    max_abs_betas_vs_fp32: 0.003113389015197754
-    max_abs_cam_vs_fp32: 0.0025627780705690384
-    max_abs_confidences_vs_fp32: 0.00032317638397216797
+    mpjpe_vs_fp32_mm: 0.24613474309444427
+    pa_mpjpe_vs_fp32_mm: 0.18406274914741516
+    max_abs_rotmat_vs_fp32: 0.005299657583236694
+    max_abs_betas_vs_fp32: 0.001425415277481079
+    max_abs_cam_vs_fp32: 0.001942809671163559
+    max_abs_confidences_vs_fp32: 0.0001691579818725586
   accuracy:
     samples: 582
     joints: 24
-    mpjpe_vs_fp32_mm: 4.9384026527404785
-    pa_mpjpe_vs_fp32_mm: 0.3628159761428833
-    max_abs_rotmat_vs_fp32: 1.9788649082183838
-    max_abs_betas_vs_fp32: 0.0059840381145477295
-    max_abs_cam_vs_fp32: 0.004398703575134277
-    max_abs_confidences_vs_fp32: 0.0030416548252105713
-    mpjpe_gt_fp32_mm: 326.2337951660156
-    pa_mpjpe_gt_fp32_mm: 121.52982330322266
-    mpjpe_gt_int8_mm: 324.6154479980469
-    pa_mpjpe_gt_int8_mm: 121.52534484863281
-    mpjpe_delta_mm: -1.61834716796875
-    pa_mpjpe_delta_mm: -0.00447845458984375
+    mpjpe_vs_fp32_mm: 3.1256020069122314
+    pa_mpjpe_vs_fp32_mm: 0.36841920018196106
+    max_abs_rotmat_vs_fp32: 1.8374087810516357
+    max_abs_betas_vs_fp32: 0.007218033075332642
+    max_abs_cam_vs_fp32: 0.004543595016002655
+    max_abs_confidences_vs_fp32: 0.006262600421905518
+    mpjpe_gt_fp32_mm: 312.8668518066406
+    pa_mpjpe_gt_fp32_mm: 119.36418151855469
+    mpjpe_gt_int8_mm: 314.3583068847656
+    pa_mpjpe_gt_int8_mm: 119.34675598144531
+    mpjpe_delta_mm: 1.491455078125
+    pa_mpjpe_delta_mm: -0.017425537109375
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -789,25 +789,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 6.278
-    batch_1_min: 2.064
-    batch_4: 8.63
-    batch_4_min: 5.588
-    cpu_1thread_batch_1: 2.435
-    cpu_1thread_batch_1_min: 2.356
-    cpu_1thread_batch_4: 7.196
-    cpu_1thread_batch_4_min: 6.94
+    batch_1: 9.177
+    batch_1_min: 6.769
+    batch_4: 21.44
+    batch_4_min: 9.651
+    cpu_1thread_batch_1: 4.572
+    cpu_1thread_batch_1_min: 4.305
+    cpu_1thread_batch_4: 16.163
+    cpu_1thread_batch_4_min: 11.847
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.37
+    load_average_1min: 1.72
     speedup_vs_fp32:
-      batch_1: 0.539
-      batch_1_min: 1.109
-      cpu_1thread_batch_1: 1.343
-      batch_4: 1.265
-      batch_4_min: 1.234
-      cpu_1thread_batch_4: 1.372
+      batch_1: 1.103
+      batch_1_min: 1.221
+      cpu_1thread_batch_1: 1.294
+      batch_4: 1.184
+      batch_4_min: 1.443
+      cpu_1thread_batch_4: 1.407
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar+ir-fp32
@@ -835,31 +835,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: b58a42af92278e317f3c732fdbaf7800fbf696a90655453ec662d52569106354
+  sha256: 85c35a7572f33a72f49b92f79c49bd5c5a58640559859400e73455c8e91a7781
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 5.662441253662109e-07
-    max_abs_betas: 3.5762786865234375e-07
-    max_abs_cam: 2.980232238769531e-07
-    max_abs_confidences: 8.940696716308594e-08
+    max_abs_rotmat: 6.854534149169922e-07
+    max_abs_betas: 2.384185791015625e-07
+    max_abs_cam: 1.4901161193847656e-07
+    max_abs_confidences: 6.705522537231445e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 6.972
-    batch_1_min: 2.588
-    batch_4: 10.358
-    batch_4_min: 8.179
-    cpu_1thread_batch_1: 3.442
-    cpu_1thread_batch_1_min: 3.377
-    cpu_1thread_batch_4: 9.801
-    cpu_1thread_batch_4_min: 9.531
+    batch_1: 4.989
+    batch_1_min: 4.091
+    batch_4: 18.524
+    batch_4_min: 13.172
+    cpu_1thread_batch_1: 5.153
+    cpu_1thread_batch_1_min: 4.704
+    cpu_1thread_batch_4: 14.534
+    cpu_1thread_batch_4_min: 13.148
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.42
+    load_average_1min: 1.61
 - name: mesh-lidar+ir-int8
   task: mesh
   subset: lidar+ir
@@ -885,33 +885,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 9ad9146b6b857c39be912d0e33261c5fa1dcb58e82ec845c8ab7b7cc396d5689
+  sha256: dfeb097797f149293e0ea0ed0a9aba97f25ed6abb38f3231fc019bddd5d46da3
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.17375050485134125
-    pa_mpjpe_vs_fp32_mm: 0.13905447721481323
-    max_abs_rotmat_vs_fp32: 0.002588510513305664
-    max_abs_betas_vs_fp32: 0.0025628209114074707
-    max_abs_cam_vs_fp32: 0.001849844353273511
-    max_abs_confidences_vs_fp32: 7.18533992767334e-05
+    mpjpe_vs_fp32_mm: 0.14958776533603668
+    pa_mpjpe_vs_fp32_mm: 0.12827914953231812
+    max_abs_rotmat_vs_fp32: 0.002214759588241577
+    max_abs_betas_vs_fp32: 0.0020159482955932617
+    max_abs_cam_vs_fp32: 0.0012955144047737122
+    max_abs_confidences_vs_fp32: 0.0001144111156463623
   accuracy:
     samples: 582
     joints: 24
-    mpjpe_vs_fp32_mm: 2.230550527572632
-    pa_mpjpe_vs_fp32_mm: 0.3480478525161743
-    max_abs_rotmat_vs_fp32: 1.8422129154205322
-    max_abs_betas_vs_fp32: 0.00595739483833313
-    max_abs_cam_vs_fp32: 0.004264995455741882
-    max_abs_confidences_vs_fp32: 0.004258543252944946
-    mpjpe_gt_fp32_mm: 341.2264099121094
-    pa_mpjpe_gt_fp32_mm: 122.90225219726562
-    mpjpe_gt_int8_mm: 340.7734069824219
-    pa_mpjpe_gt_int8_mm: 122.9172134399414
-    mpjpe_delta_mm: -0.4530029296875
-    pa_mpjpe_delta_mm: 0.01496124267578125
+    mpjpe_vs_fp32_mm: 5.191923141479492
+    pa_mpjpe_vs_fp32_mm: 0.3498656153678894
+    max_abs_rotmat_vs_fp32: 1.9596645832061768
+    max_abs_betas_vs_fp32: 0.005898118019104004
+    max_abs_cam_vs_fp32: 0.004071161150932312
+    max_abs_confidences_vs_fp32: 0.0038963258266448975
+    mpjpe_gt_fp32_mm: 307.7891540527344
+    pa_mpjpe_gt_fp32_mm: 117.58940124511719
+    mpjpe_gt_int8_mm: 308.8804626464844
+    pa_mpjpe_gt_int8_mm: 117.59781646728516
+    mpjpe_delta_mm: 1.09130859375
+    pa_mpjpe_delta_mm: 0.00841522216796875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -932,25 +932,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 2.876
-    batch_1_min: 1.992
-    batch_4: 12.682
-    batch_4_min: 5.509
-    cpu_1thread_batch_1: 2.584
-    cpu_1thread_batch_1_min: 2.469
-    cpu_1thread_batch_4: 7.149
-    cpu_1thread_batch_4_min: 6.866
+    batch_1: 4.316
+    batch_1_min: 3.297
+    batch_4: 10.789
+    batch_4_min: 7.327
+    cpu_1thread_batch_1: 4.07
+    cpu_1thread_batch_1_min: 3.587
+    cpu_1thread_batch_4: 10.7
+    cpu_1thread_batch_4_min: 9.369
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.42
+    load_average_1min: 1.61
     speedup_vs_fp32:
-      batch_1: 2.424
-      batch_1_min: 1.299
-      cpu_1thread_batch_1: 1.332
-      batch_4: 0.817
-      batch_4_min: 1.485
-      cpu_1thread_batch_4: 1.371
+      batch_1: 1.156
+      batch_1_min: 1.241
+      cpu_1thread_batch_1: 1.266
+      batch_4: 1.717
+      batch_4_min: 1.798
+      cpu_1thread_batch_4: 1.358
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar+ir-fp32
@@ -985,31 +985,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: a592c8234a057e3ac98821e79db49120e04d1c699204952e3a999205bc94f223
+  sha256: 322d4e5fa50d1bd1203173317725fd1815dfc8fc8f5b67c2903e4a3527378929
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 9.5367431640625e-07
-    max_abs_betas: 1.4901161193847656e-07
-    max_abs_cam: 1.4901161193847656e-07
-    max_abs_confidences: 1.0803341865539551e-07
+    max_abs_rotmat: 1.1473894119262695e-06
+    max_abs_betas: 3.8743019104003906e-07
+    max_abs_cam: 2.682209014892578e-07
+    max_abs_confidences: 1.1920928955078125e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 7.124
-    batch_1_min: 3.028
-    batch_4: 16.612
-    batch_4_min: 13.376
-    cpu_1thread_batch_1: 4.49
-    cpu_1thread_batch_1_min: 4.363
-    cpu_1thread_batch_4: 13.613
-    cpu_1thread_batch_4_min: 13.489
+    batch_1: 4.618
+    batch_1_min: 4.273
+    batch_4: 25.911
+    batch_4_min: 14.901
+    cpu_1thread_batch_1: 7.002
+    cpu_1thread_batch_1_min: 5.958
+    cpu_1thread_batch_4: 19.873
+    cpu_1thread_batch_4_min: 17.958
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.46
+    load_average_1min: 1.64
 - name: mesh-rgb+lidar+ir-int8
   task: mesh
   subset: rgb+lidar+ir
@@ -1042,33 +1042,33 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 4700b1f4886f875e360c5c81770b2f06ff35868ae4b3536cdb148e823e613364
+  sha256: e8c0aa535b6456cd80db64f8e38743aa1d4ee7731650bb2d35efb0534da79bfd
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 0.199078768491745
-    pa_mpjpe_vs_fp32_mm: 0.16651979088783264
-    max_abs_rotmat_vs_fp32: 0.0030412226915359497
-    max_abs_betas_vs_fp32: 0.002252519130706787
-    max_abs_cam_vs_fp32: 0.002115342766046524
-    max_abs_confidences_vs_fp32: 0.0003031790256500244
+    mpjpe_vs_fp32_mm: 0.2882232069969177
+    pa_mpjpe_vs_fp32_mm: 0.2086695432662964
+    max_abs_rotmat_vs_fp32: 0.00435560941696167
+    max_abs_betas_vs_fp32: 0.00135725736618042
+    max_abs_cam_vs_fp32: 0.0013879910111427307
+    max_abs_confidences_vs_fp32: 0.0001990199089050293
   accuracy:
     samples: 582
     joints: 24
-    mpjpe_vs_fp32_mm: 2.5248019695281982
-    pa_mpjpe_vs_fp32_mm: 0.36266329884529114
-    max_abs_rotmat_vs_fp32: 1.9909114837646484
-    max_abs_betas_vs_fp32: 0.006803885102272034
-    max_abs_cam_vs_fp32: 0.004248097538948059
-    max_abs_confidences_vs_fp32: 0.004812359809875488
-    mpjpe_gt_fp32_mm: 328.56060791015625
-    pa_mpjpe_gt_fp32_mm: 121.1306381225586
-    mpjpe_gt_int8_mm: 328.3324279785156
-    pa_mpjpe_gt_int8_mm: 121.13949584960938
-    mpjpe_delta_mm: -0.228179931640625
-    pa_mpjpe_delta_mm: 0.00885772705078125
+    mpjpe_vs_fp32_mm: 0.5070371031761169
+    pa_mpjpe_vs_fp32_mm: 0.3721480369567871
+    max_abs_rotmat_vs_fp32: 0.32820382714271545
+    max_abs_betas_vs_fp32: 0.006961703300476074
+    max_abs_cam_vs_fp32: 0.004419401288032532
+    max_abs_confidences_vs_fp32: 0.006090939044952393
+    mpjpe_gt_fp32_mm: 309.7882080078125
+    pa_mpjpe_gt_fp32_mm: 117.59130859375
+    mpjpe_gt_int8_mm: 309.8686218261719
+    pa_mpjpe_gt_int8_mm: 117.59640502929688
+    mpjpe_delta_mm: 0.080413818359375
+    pa_mpjpe_delta_mm: 0.005096435546875
     max_mpjpe_vs_fp32_mm: 25.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -1089,24 +1089,24 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 7.682
-    batch_1_min: 2.556
-    batch_4: 12.009
-    batch_4_min: 7.342
-    cpu_1thread_batch_1: 3.374
-    cpu_1thread_batch_1_min: 3.188
-    cpu_1thread_batch_4: 10.042
-    cpu_1thread_batch_4_min: 9.826
+    batch_1: 3.525
+    batch_1_min: 3.215
+    batch_4: 19.642
+    batch_4_min: 12.09
+    cpu_1thread_batch_1: 5.277
+    cpu_1thread_batch_1_min: 4.618
+    cpu_1thread_batch_4: 14.734
+    cpu_1thread_batch_4_min: 13.567
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.46
+    load_average_1min: 1.64
     speedup_vs_fp32:
-      batch_1: 0.927
-      batch_1_min: 1.185
-      cpu_1thread_batch_1: 1.331
-      batch_4: 1.383
-      batch_4_min: 1.822
-      cpu_1thread_batch_4: 1.356
+      batch_1: 1.31
+      batch_1_min: 1.329
+      cpu_1thread_batch_1: 1.327
+      batch_4: 1.319
+      batch_4_min: 1.233
+      cpu_1thread_batch_4: 1.349
     goal_speedup: 1.8
     meets_goal: false

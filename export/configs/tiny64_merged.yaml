@@ -1,0 +1,26 @@
+# Session 13's default: tiny64.yaml (every sensor, dropout 0.4, 2 epochs) from a start that holds each
+# modality's stem from the run that learnt it: the LiDAR start (tiny64_lidar_heading_bins) with the RGB
+# start's RGB stem and the IR baseline's IR stem (a model keeps the modality it learnt first as its best
+# single one: TRAINING.md, session 13).
+# Start: python -m edgemesh_export.model.merge_stems runs/tiny64_lidar_heading_bins/ckpt.pt runs/tiny64_merged_start/ckpt.pt \
+#          --stem rgb=runs/tiny64_rgb_heading_bins/ckpt.pt --stem ir=runs/tiny64_ir_heading_bins/ckpt.pt
+# Train:  edgemesh train export/configs/tiny64_merged.yaml --out runs/tiny64_merged
+data_dir: data/samples_64
+model: {size: tiny, crop_hw: [64, 48], stem: cnn, patch_embed: separate, aux_joints: true, aux_heading: true,
+        root_bins: 48}
+seed: 0
+threads: 2
+batch_size: 32
+phase1_epochs: 0
+phase2_epochs: 2
+lr: 3.0e-4
+lr_phase2: 3.0e-4
+weight_decay: 1.0e-4
+warmup_steps: 50
+modality_dropout_p: 0.4
+modalities: [rgb, lidar, ir]
+normalisation: {lidar_fill_px: 3}  # the default fills 7 px at 128x96: 3 covers about the same gap at half the size
+init_checkpoint: runs/tiny64_merged_start/ckpt.pt
+loss: {keypoints_3d: 0.05, keypoints_2d: 0.01, global_orient: 0.01, body_pose: 0.01, betas: 0.005,
+       adversarial: 0.0005, aux_keypoints_3d: 0.05, aux_keypoints_2d: 0.05, aux_heading: 1.0, root_bin: 1.0,
+       scale: 1.0}
