@@ -51,7 +51,7 @@ def test_checkpoint_loads_weights_only_and_manifest_lists_every_graph(artifacts)
     manifest = load_manifest(artifacts["onnx"])
     names = sorted(g.name for g in manifest.graphs)
     assert names == ["detector-rgb+lidar+ir-fp32", "detector-rgb+lidar+ir-int8", "detector-rgb-fp32", "detector-rgb-int8"]
-    assert manifest.raw["weights"]["file"] == "weights.bin"
+    assert [w["file"] for w in manifest.raw["weights"]["files"]] == ["weights.bin"]
     for g in manifest.graphs:
         assert g.task == "detector" and g.outputs == ("boxes", "scores", "head_maps")
         if g.precision == "fp32":

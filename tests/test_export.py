@@ -166,7 +166,7 @@ def test_graphs_share_one_deduplicated_weights_file(export_dir):
 
     manifest = load_manifest(export_dir)
     blob = export_dir / "weights.bin"
-    assert manifest.weights == {"file": "weights.bin", "sha256": sha256_file(blob), "bytes": blob.stat().st_size}
+    assert manifest.weights == {"files": [{"file": "weights.bin", "sha256": sha256_file(blob), "bytes": blob.stat().st_size}]}
     inline = 0
     for entry in manifest.graphs:
         model = onnx.load(str(export_dir / entry.file), load_external_data=False)
@@ -206,3 +206,25 @@ def test_runtime_graph_pool_imports_no_torch():
     code = ("import sys; import edgemesh.runtime.graphs, edgemesh.runtime.manifest; "
             "assert not [m for m in ('torch', 'onnx', 'edgemesh_export') if m in sys.modules]")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_shared_weights_are_split_into_files_under_the_cap(tmp_path, monkeypatch):
+    """Past MAX_SHARD_BYTES the shared weights go on in weights_1.bin, ...: every graph still reproduces its
+    inline outputs (pack_weights checks that), each file is listed with its hash, and the runtime loads them."""
+    from edgemesh.runtime.graphs import GraphPool
+    from edgemesh.runtime.manifest import sha256_file
+    from edgemesh.modality import parse_subset
+    from edgemesh_export.exporter import pack
+    from edgemesh_export.exporter.export import export_checkpoint
+
+    run = trained_run(tmp_path)
+    monkeypatch.setattr(pack, "MAX_SHARD_BYTES", 256 * 1024)  # above the largest tensor
+    opts = export_options(run, tmp_path / "onnx", subsets=(parse_subset("rgb"),), int8=False, calibration=None,
+                          calibration_count=None)
+    out = export_checkpoint(opts, command="pytest")
+    manifest = load_manifest(out)
+    files = manifest.weights["files"]
+    assert len(files) > 1 and [f["file"] for f in files][:2] == ["weights.bin", "weights_1.bin"]
+    for f in files:
+        assert (out / f["file"]).stat().st_size == f["bytes"] <= 256 * 1024 and sha256_file(out / f["file"]) == f["sha256"]
+    GraphPool(out).graph("rgb", "fp32")  # every file hashed and the graph loaded from them

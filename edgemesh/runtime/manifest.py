@@ -9,7 +9,8 @@ Layout of ``manifest.yaml``::
 
     format: edgemesh-manifest/1
     source_checkpoint: {file: ckpt.pt, sha256: ...}
-    weights: {file: weights.bin, sha256: ..., bytes: ...}   # shared tensors (ONNX external data), or null
+    weights: {files: [{file: weights.bin, sha256: ..., bytes: ...}, ...]}   # shared tensors (ONNX external
+             # data), or null; older exports: one {file, sha256, bytes}
     body_model: {name: ..., identity: ...}
     crop: {height: 128, width: 96, box_scale: 1.2, focal_px: 2500.0}
     normalisation: {...}            # edgemesh.vision.normalise constants
@@ -135,21 +136,23 @@ class Manifest:
     opset: int
     source_checkpoint: dict[str, Any]
     raw: dict[str, Any]
-    weights: dict[str, Any] | None = None  # {file, sha256, bytes} of the shared weights file, None: inline
+    weights: dict[str, Any] | None = None  # {files: [{file, sha256, bytes}]} (older: one such dict), None: inline
 
     def check_weights(self) -> None:
-        """Raise ManifestError unless the shared weights file exists with its recorded sha256."""
+        """Raise ManifestError unless every shared weights file exists with its recorded sha256."""
         if self.weights is None:
             return
-        _require(self.weights, ("file", "sha256"), f"{self.root / MANIFEST_FILE}:weights")
-        path = self.root / self.weights["file"]
-        if not path.is_file():
-            raise ManifestError(f"shared weights file {path} listed in the manifest does not exist")
-        actual = sha256_file(path)
-        if actual != self.weights["sha256"]:
-            raise ManifestError(f"shared weights: sha256 of {path.name} is {actual[:16]}..., manifest says "
-                                f"{str(self.weights['sha256'])[:16]}...; the file or the manifest was changed "
-                                "after export")
+        where = f"{self.root / MANIFEST_FILE}:weights"
+        files = self.weights["files"] if "files" in self.weights else [self.weights]
+        for w in files:
+            _require(w, ("file", "sha256"), where)
+            path = self.root / w["file"]
+            if not path.is_file():
+                raise ManifestError(f"shared weights file {path} listed in the manifest does not exist")
+            actual = sha256_file(path)
+            if actual != w["sha256"]:
+                raise ManifestError(f"shared weights: sha256 of {path.name} is {actual[:16]}..., manifest says "
+                                    f"{str(w['sha256'])[:16]}...; the file or the manifest was changed after export")
 
     def find(self, task: str, subset: tuple[Modality, ...], precision: str) -> GraphEntry:
         """The graph for ``task`` on exactly ``subset`` at ``precision``; error listing what exists."""

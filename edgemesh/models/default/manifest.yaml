@@ -26,9 +26,13 @@ source_checkpoint:
   file: ../../../export/checkpoints/default/ckpt.pt
   sha256: a3638b82eace4d0fd96e5d68568084804ee6886c5cb0d450dd455d91d041d3d5
 weights:
-  file: weights.bin
-  sha256: 8d24e5a1a34b6a9dac00219f67fd608e88e31c0f649f3822a864afbc4d393815
-  bytes: 25428416
+  files:
+  - file: weights.bin
+    sha256: b471bfc6dfdd753565acd574070c6a8c0fd38a123e9dc890cc07a166c1e3ed73
+    bytes: 16695808
+  - file: weights_1.bin
+    sha256: 7768566b39b12f92fbee2ae4e4ad89649ac3c24ebf2f706878621643dd1417d1
+    bytes: 8732608
 model:
   size: tiny
   config:
@@ -155,7 +159,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 93687203853d6d97892d61d59be8ca58d9821701c208a18e0989af891ae8f763
+  sha256: b39a54a41bfa57b1c466dc74eae8d5876bb87d1b9e31823cfd40235d5a52267c
   parity:
     vs: torch
     inputs: generated+heldout
@@ -168,18 +172,18 @@ graphs:
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 4.256
-    batch_1_min: 3.928
-    batch_4: 16.301
-    batch_4_min: 7.781
-    cpu_1thread_batch_1: 3.866
-    cpu_1thread_batch_1_min: 2.964
-    cpu_1thread_batch_4: 8.864
-    cpu_1thread_batch_4_min: 8.599
+    batch_1: 2.891
+    batch_1_min: 2.432
+    batch_4: 10.136
+    batch_4_min: 5.911
+    cpu_1thread_batch_1: 2.707
+    cpu_1thread_batch_1_min: 2.482
+    cpu_1thread_batch_4: 6.615
+    cpu_1thread_batch_4_min: 6.308
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.13
+    load_average_1min: 0.85
 - name: mesh-rgb-int8
   task: mesh
   subset: rgb
@@ -198,7 +202,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 2351310d05057bf2418af146b66a7dcfc724478fd611a24b0fb2830829792612
+  sha256: d988240b78e950df5408409460b2c93a06948c87b65913e90ffa48c526fe6e92
   parity:
     vs: fp32
     inputs: generated
@@ -245,25 +249,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 3.547
-    batch_1_min: 2.939
-    batch_4: 14.034
-    batch_4_min: 6.461
-    cpu_1thread_batch_1: 3.065
-    cpu_1thread_batch_1_min: 2.258
-    cpu_1thread_batch_4: 6.544
-    cpu_1thread_batch_4_min: 6.294
+    batch_1: 2.272
+    batch_1_min: 1.864
+    batch_4: 8.742
+    batch_4_min: 4.034
+    cpu_1thread_batch_1: 1.993
+    cpu_1thread_batch_1_min: 1.908
+    cpu_1thread_batch_4: 4.748
+    cpu_1thread_batch_4_min: 4.592
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.13
+    load_average_1min: 0.85
     speedup_vs_fp32:
-      batch_1: 1.2
-      batch_1_min: 1.337
-      cpu_1thread_batch_1: 1.261
-      batch_4: 1.162
-      batch_4_min: 1.204
-      cpu_1thread_batch_4: 1.355
+      batch_1: 1.272
+      batch_1_min: 1.305
+      cpu_1thread_batch_1: 1.358
+      batch_4: 1.159
+      batch_4_min: 1.465
+      cpu_1thread_batch_4: 1.393
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar-fp32
@@ -284,7 +288,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 5083dfc230ae38f1f9004ce77a0726b860d12118f42889387f87885f3ebcf481
+  sha256: c1c7b03d24b381407faa180c35bce418b8466526be3a5a5660e5b0dc373d05cf
   parity:
     vs: torch
     inputs: generated+heldout
@@ -297,18 +301,18 @@ graphs:
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 8.752
-    batch_1_min: 8.09
-    batch_4: 21.201
-    batch_4_min: 16.898
-    cpu_1thread_batch_1: 3.937
-    cpu_1thread_batch_1_min: 3.684
-    cpu_1thread_batch_4: 9.147
-    cpu_1thread_batch_4_min: 8.291
+    batch_1: 6.12
+    batch_1_min: 1.813
+    batch_4: 8.361
+    batch_4_min: 4.612
+    cpu_1thread_batch_1: 2.703
+    cpu_1thread_batch_1_min: 2.366
+    cpu_1thread_batch_4: 6.196
+    cpu_1thread_batch_4_min: 6.07
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.43
+    load_average_1min: 0.95
 - name: mesh-lidar-int8
   task: mesh
   subset: lidar
@@ -327,7 +331,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: bbc7e2d1273dec62a00a1798b1d13cb30a3ff7207f6484cf8a95e70571204c22
+  sha256: 0ddc6e46ee9a09f4297a45e239de4bb78c8bcca658ab9c8ee2117ca371c33a37
   parity:
     vs: fp32
     inputs: generated
@@ -374,25 +378,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 7.902
-    batch_1_min: 7.328
-    batch_4: 15.426
-    batch_4_min: 10.551
-    cpu_1thread_batch_1: 3.128
-    cpu_1thread_batch_1_min: 2.717
-    cpu_1thread_batch_4: 6.803
-    cpu_1thread_batch_4_min: 6.282
+    batch_1: 3.938
+    batch_1_min: 1.7
+    batch_4: 6.52
+    batch_4_min: 3.248
+    cpu_1thread_batch_1: 1.918
+    cpu_1thread_batch_1_min: 1.737
+    cpu_1thread_batch_4: 4.423
+    cpu_1thread_batch_4_min: 4.28
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.43
+    load_average_1min: 0.95
     speedup_vs_fp32:
-      batch_1: 1.108
-      batch_1_min: 1.104
-      cpu_1thread_batch_1: 1.259
-      batch_4: 1.374
-      batch_4_min: 1.602
-      cpu_1thread_batch_4: 1.345
+      batch_1: 1.554
+      batch_1_min: 1.066
+      cpu_1thread_batch_1: 1.409
+      batch_4: 1.282
+      batch_4_min: 1.42
+      cpu_1thread_batch_4: 1.401
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-ir-fp32
@@ -413,7 +417,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: c2449557fbcbffba853949892ee45160b9c1d1645c77784132a4c436eccbcc27
+  sha256: 2d788bdf3c6e8f9f9d329556fa8932366780437387da9578ff37cd977e8790cd
   parity:
     vs: torch
     inputs: generated+heldout
@@ -426,18 +430,18 @@ graphs:
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 8.308
-    batch_1_min: 7.916
-    batch_4: 16.907
-    batch_4_min: 16.114
-    cpu_1thread_batch_1: 3.714
-    cpu_1thread_batch_1_min: 3.442
-    cpu_1thread_batch_4: 7.905
-    cpu_1thread_batch_4_min: 7.281
+    batch_1: 6.322
+    batch_1_min: 1.611
+    batch_4: 5.612
+    batch_4_min: 4.473
+    cpu_1thread_batch_1: 2.39
+    cpu_1thread_batch_1_min: 2.31
+    cpu_1thread_batch_4: 6.015
+    cpu_1thread_batch_4_min: 5.846
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.6
+    load_average_1min: 1.11
 - name: mesh-ir-int8
   task: mesh
   subset: ir
@@ -456,7 +460,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 3d79a2389558d8c875069d4dd851d60c3a3dfc269a265183d0729fdd560b0be4
+  sha256: e0ab0cb4457f210c7521a7a6f546b567b732932227656808b012d5cca1730458
   parity:
     vs: fp32
     inputs: generated
@@ -503,25 +507,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 7.798
-    batch_1_min: 3.921
-    batch_4: 14.129
-    batch_4_min: 9.582
-    cpu_1thread_batch_1: 2.87
-    cpu_1thread_batch_1_min: 2.649
-    cpu_1thread_batch_4: 5.931
-    cpu_1thread_batch_4_min: 5.295
+    batch_1: 1.844
+    batch_1_min: 1.362
+    batch_4: 4.072
+    batch_4_min: 3.205
+    cpu_1thread_batch_1: 1.761
+    cpu_1thread_batch_1_min: 1.673
+    cpu_1thread_batch_4: 4.274
+    cpu_1thread_batch_4_min: 4.114
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.6
+    load_average_1min: 1.11
     speedup_vs_fp32:
-      batch_1: 1.065
-      batch_1_min: 2.019
-      cpu_1thread_batch_1: 1.294
-      batch_4: 1.197
-      batch_4_min: 1.682
-      cpu_1thread_batch_4: 1.333
+      batch_1: 3.428
+      batch_1_min: 1.183
+      cpu_1thread_batch_1: 1.357
+      batch_4: 1.378
+      batch_4_min: 1.396
+      cpu_1thread_batch_4: 1.407
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar-fp32
@@ -549,7 +553,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 0148f50b10b7eb0c42c67bb08459b473722ab304684e78fc0164ff2f6d840395
+  sha256: f597462fe3155a5e9c61cb5a7e885e5f5d746d894afeb7c1fc7de9b71270834d
   parity:
     vs: torch
     inputs: generated+heldout
@@ -562,18 +566,18 @@ graphs:
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 9.222
-    batch_1_min: 4.281
-    batch_4: 17.832
-    batch_4_min: 10.406
-    cpu_1thread_batch_1: 6.035
-    cpu_1thread_batch_1_min: 5.868
-    cpu_1thread_batch_4: 15.806
-    cpu_1thread_batch_4_min: 15.217
+    batch_1: 7.56
+    batch_1_min: 3.229
+    batch_4: 17.784
+    batch_4_min: 9.812
+    cpu_1thread_batch_1: 3.411
+    cpu_1thread_batch_1_min: 3.195
+    cpu_1thread_batch_4: 10.543
+    cpu_1thread_batch_4_min: 10.173
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.66
+    load_average_1min: 1.18
 - name: mesh-rgb+lidar-int8
   task: mesh
   subset: rgb+lidar
@@ -599,7 +603,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: a18201ca3280888cb211525c5f93312911fc317ccf1129e85eb58119600e1455
+  sha256: a6f1d3e84fdbf1481bf8623d7f03f937730a7fab23c27c8f4d964507ab597378
   parity:
     vs: fp32
     inputs: generated
@@ -646,25 +650,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 7.774
-    batch_1_min: 3.35
-    batch_4: 13.806
-    batch_4_min: 7.812
-    cpu_1thread_batch_1: 4.762
-    cpu_1thread_batch_1_min: 4.495
-    cpu_1thread_batch_4: 11.796
-    cpu_1thread_batch_4_min: 11.364
+    batch_1: 6.927
+    batch_1_min: 2.835
+    batch_4: 15.075
+    batch_4_min: 10.998
+    cpu_1thread_batch_1: 2.497
+    cpu_1thread_batch_1_min: 2.354
+    cpu_1thread_batch_4: 7.598
+    cpu_1thread_batch_4_min: 7.207
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.66
+    load_average_1min: 1.18
     speedup_vs_fp32:
-      batch_1: 1.186
-      batch_1_min: 1.278
-      cpu_1thread_batch_1: 1.267
-      batch_4: 1.292
-      batch_4_min: 1.332
-      cpu_1thread_batch_4: 1.34
+      batch_1: 1.091
+      batch_1_min: 1.139
+      cpu_1thread_batch_1: 1.366
+      batch_4: 1.18
+      batch_4_min: 0.892
+      cpu_1thread_batch_4: 1.388
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+ir-fp32
@@ -692,7 +696,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 8792860ebf668a18888609e18bc4fab8fef52ea1790ebd1151463fbbd07bcfb9
+  sha256: c9ec2d4865dbdfe1222760fc0a1fa357fde7cc753875bd1c187dc3d74796bc25
   parity:
     vs: torch
     inputs: generated+heldout
@@ -705,18 +709,18 @@ graphs:
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 10.121
-    batch_1_min: 8.265
-    batch_4: 25.375
-    batch_4_min: 13.928
-    cpu_1thread_batch_1: 5.915
-    cpu_1thread_batch_1_min: 5.251
-    cpu_1thread_batch_4: 22.748
-    cpu_1thread_batch_4_min: 15.464
+    batch_1: 7.903
+    batch_1_min: 3.273
+    batch_4: 18.699
+    batch_4_min: 10.471
+    cpu_1thread_batch_1: 3.595
+    cpu_1thread_batch_1_min: 3.454
+    cpu_1thread_batch_4: 10.47
+    cpu_1thread_batch_4_min: 10.045
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.72
+    load_average_1min: 1.25
 - name: mesh-rgb+ir-int8
   task: mesh
   subset: rgb+ir
@@ -742,7 +746,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: c9fbd800d2e59d94eb0442806b3dc916f6995a718320995f748969047a77937f
+  sha256: 97dfd2122234fd3544c435de4faf497e40d1339beb1fa8551117f5bc7a4ae67f
   parity:
     vs: fp32
     inputs: generated
@@ -789,27 +793,27 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 9.177
-    batch_1_min: 6.769
-    batch_4: 21.44
-    batch_4_min: 9.651
-    cpu_1thread_batch_1: 4.572
-    cpu_1thread_batch_1_min: 4.305
-    cpu_1thread_batch_4: 16.163
-    cpu_1thread_batch_4_min: 11.847
+    batch_1: 2.827
+    batch_1_min: 2.096
+    batch_4: 9.078
+    batch_4_min: 5.616
+    cpu_1thread_batch_1: 2.706
+    cpu_1thread_batch_1_min: 2.567
+    cpu_1thread_batch_4: 7.566
+    cpu_1thread_batch_4_min: 7.185
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.72
+    load_average_1min: 1.25
     speedup_vs_fp32:
-      batch_1: 1.103
-      batch_1_min: 1.221
-      cpu_1thread_batch_1: 1.294
-      batch_4: 1.184
-      batch_4_min: 1.443
-      cpu_1thread_batch_4: 1.407
+      batch_1: 2.796
+      batch_1_min: 1.562
+      cpu_1thread_batch_1: 1.329
+      batch_4: 2.06
+      batch_4_min: 1.864
+      cpu_1thread_batch_4: 1.384
     goal_speedup: 1.8
-    meets_goal: false
+    meets_goal: true
 - name: mesh-lidar+ir-fp32
   task: mesh
   subset: lidar+ir
@@ -835,7 +839,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 85c35a7572f33a72f49b92f79c49bd5c5a58640559859400e73455c8e91a7781
+  sha256: ed3dea151ca0f08154e5551a1e15930d9fbc8514f32d38ab2f9489a7bade90ae
   parity:
     vs: torch
     inputs: generated+heldout
@@ -848,18 +852,18 @@ graphs:
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 4.989
-    batch_1_min: 4.091
-    batch_4: 18.524
-    batch_4_min: 13.172
-    cpu_1thread_batch_1: 5.153
-    cpu_1thread_batch_1_min: 4.704
-    cpu_1thread_batch_4: 14.534
-    cpu_1thread_batch_4_min: 13.148
+    batch_1: 7.884
+    batch_1_min: 7.682
+    batch_4: 10.357
+    batch_4_min: 6.953
+    cpu_1thread_batch_1: 3.234
+    cpu_1thread_batch_1_min: 3.098
+    cpu_1thread_batch_4: 10.2
+    cpu_1thread_batch_4_min: 9.904
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.61
+    load_average_1min: 1.39
 - name: mesh-lidar+ir-int8
   task: mesh
   subset: lidar+ir
@@ -885,7 +889,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: dfeb097797f149293e0ea0ed0a9aba97f25ed6abb38f3231fc019bddd5d46da3
+  sha256: c99b775b3a7c5352869f44421c89f20633ae7f537589fc55cbf1babb39f350e3
   parity:
     vs: fp32
     inputs: generated
@@ -932,25 +936,25 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 4.316
-    batch_1_min: 3.297
-    batch_4: 10.789
-    batch_4_min: 7.327
-    cpu_1thread_batch_1: 4.07
-    cpu_1thread_batch_1_min: 3.587
-    cpu_1thread_batch_4: 10.7
-    cpu_1thread_batch_4_min: 9.369
+    batch_1: 5.999
+    batch_1_min: 1.923
+    batch_4: 8.577
+    batch_4_min: 5.475
+    cpu_1thread_batch_1: 2.429
+    cpu_1thread_batch_1_min: 2.302
+    cpu_1thread_batch_4: 7.35
+    cpu_1thread_batch_4_min: 7.15
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.61
+    load_average_1min: 1.39
     speedup_vs_fp32:
-      batch_1: 1.156
-      batch_1_min: 1.241
-      cpu_1thread_batch_1: 1.266
-      batch_4: 1.717
-      batch_4_min: 1.798
-      cpu_1thread_batch_4: 1.358
+      batch_1: 1.314
+      batch_1_min: 3.995
+      cpu_1thread_batch_1: 1.331
+      batch_4: 1.208
+      batch_4_min: 1.27
+      cpu_1thread_batch_4: 1.388
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar+ir-fp32
@@ -985,7 +989,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 322d4e5fa50d1bd1203173317725fd1815dfc8fc8f5b67c2903e4a3527378929
+  sha256: edfc161a09ccf01438cce5f4efcb5c6799fa66957a99f26a943d6b86457a7100
   parity:
     vs: torch
     inputs: generated+heldout
@@ -998,18 +1002,18 @@ graphs:
     - 8
     max_allowed: 0.0001
   latency_ms:
-    batch_1: 4.618
-    batch_1_min: 4.273
-    batch_4: 25.911
-    batch_4_min: 14.901
-    cpu_1thread_batch_1: 7.002
-    cpu_1thread_batch_1_min: 5.958
-    cpu_1thread_batch_4: 19.873
-    cpu_1thread_batch_4_min: 17.958
+    batch_1: 4.384
+    batch_1_min: 3.08
+    batch_4: 16.877
+    batch_4_min: 11.015
+    cpu_1thread_batch_1: 4.58
+    cpu_1thread_batch_1_min: 4.429
+    cpu_1thread_batch_4: 15.134
+    cpu_1thread_batch_4_min: 14.89
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.64
+    load_average_1min: 1.44
 - name: mesh-rgb+lidar+ir-int8
   task: mesh
   subset: rgb+lidar+ir
@@ -1042,7 +1046,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: e8c0aa535b6456cd80db64f8e38743aa1d4ee7731650bb2d35efb0534da79bfd
+  sha256: 0dfd3fc4cadfea4f455b5369dc37e09bc9fe99756f4a393a809ca3df94cb9d92
   parity:
     vs: fp32
     inputs: generated
@@ -1089,24 +1093,24 @@ graphs:
     - MatMul
     calibration_samples: 0
   latency_ms:
-    batch_1: 3.525
-    batch_1_min: 3.215
-    batch_4: 19.642
-    batch_4_min: 12.09
-    cpu_1thread_batch_1: 5.277
-    cpu_1thread_batch_1_min: 4.618
-    cpu_1thread_batch_4: 14.734
-    cpu_1thread_batch_4_min: 13.567
+    batch_1: 3.616
+    batch_1_min: 3.321
+    batch_4: 13.817
+    batch_4_min: 7.963
+    cpu_1thread_batch_1: 3.375
+    cpu_1thread_batch_1_min: 3.268
+    cpu_1thread_batch_4: 11.01
+    cpu_1thread_batch_4_min: 10.813
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.64
+    load_average_1min: 1.44
     speedup_vs_fp32:
-      batch_1: 1.31
-      batch_1_min: 1.329
-      cpu_1thread_batch_1: 1.327
-      batch_4: 1.319
-      batch_4_min: 1.233
-      cpu_1thread_batch_4: 1.349
+      batch_1: 1.212
+      batch_1_min: 0.927
+      cpu_1thread_batch_1: 1.357
+      batch_4: 1.221
+      batch_4_min: 1.383
+      cpu_1thread_batch_4: 1.375
     goal_speedup: 1.8
     meets_goal: false

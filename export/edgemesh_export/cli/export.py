@@ -52,7 +52,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     parser.add_argument("--opset", type=int, default=DEFAULT_OPSET,
                         help=f"ONNX opset, {lo}..{hi} (default {DEFAULT_OPSET})")
     parser.add_argument("--no-shared-weights", action="store_true",
-                        help="self-contained graph files instead of one shared, deduplicated weights.bin")
+                        help="self-contained graph files instead of shared, deduplicated weights files "
+                             "(weights.bin, weights_1.bin, ...)")
     parser.add_argument("--body-model", type=Path, default=None,
                         help="body model the checkpoint was trained on (default: the bundled open model)")
     parser.add_argument("--overwrite", action="store_true", help="replace an existing output folder")

@@ -35,7 +35,7 @@ from edgemesh_export.exporter.errors import ExportError
 from edgemesh_export.exporter.export import _replace_dir, cpu_name
 from edgemesh_export.exporter.measure import latency_ms, open_session
 from edgemesh_export.exporter.onnx_meta import check_onnx, set_metadata_prop
-from edgemesh_export.exporter.pack import WEIGHTS_FILE, _externalise
+from edgemesh_export.exporter.pack import _externalise, weights_facts
 
 from .config import DETECTOR_CHANNELS
 from .dataset import DetectorFrames
@@ -113,8 +113,7 @@ def pack_shared_weights(folder: Path, entries: list[GraphEntry], facts: dict[str
     feed = {e.name: feeds(check, tuple(m.value for m in e.subset), 1)[0] for e in entries}
     before = {e.name: open_session(folder / e.file, 1).run([BOXES, SCORES], feed[e.name]) for e in entries}
     models = [onnx.load(str(folder / e.file)) for e in entries]
-    size = _externalise(models, folder / WEIGHTS_FILE)
-    facts = {**facts, "weights": {"file": WEIGHTS_FILE, "sha256": sha256_file(folder / WEIGHTS_FILE), "bytes": int(size)}}
+    facts = {**facts, "weights": weights_facts(folder, _externalise(models, folder))}
     packed = []
     for e, model in zip(entries, models):
         set_metadata_prop(model, METADATA_KEY, embedded_metadata(e, facts))  # onnx.load would inline the weights again
@@ -123,7 +122,7 @@ def pack_shared_weights(folder: Path, entries: list[GraphEntry], facts: dict[str
         e = dataclasses.replace(e, sha256=sha256_file(folder / e.file))
         after = open_session(folder / e.file, 1).run([BOXES, SCORES], feed[e.name])
         if any(not np.array_equal(a, b) for a, b in zip(after, before[e.name])):
-            raise ExportError(f"graph {e.name}: differs after moving its weights to {WEIGHTS_FILE}")
+            raise ExportError(f"graph {e.name}: differs after moving its weights to the shared files")
         packed.append(e)
     return packed, facts
 
