@@ -88,7 +88,9 @@ def forward(model: torch.nn.Module, batch: dict[str, torch.Tensor], presence: to
             device_type: str) -> dict[str, torch.Tensor]:
     """The network's outputs on ``batch``, float32; the pass runs under bfloat16 autocast when
     ``autocast`` is "bf16" (the losses, the optimiser and the weights stay float32)."""
-    with torch.autocast(device_type=device_type, dtype=torch.bfloat16, enabled=autocast == "bf16"):
+    if autocast == "off":
+        return model(batch["rgb"], batch["lidar"], batch["ir"], presence)
+    with torch.autocast(device_type=device_type, dtype=torch.bfloat16):
         out = model(batch["rgb"], batch["lidar"], batch["ir"], presence)
     return {k: v.float() if torch.is_tensor(v) and v.is_floating_point() else v for k, v in out.items()}
 
