@@ -22,6 +22,8 @@ from typing import Any
 
 import numpy as np
 
+from edgemesh.detect.box_refine import BoxRefiner
+from edgemesh.detect.box_refine_input import full_res_grids
 from edgemesh.detect.box_vote import vote_boxes
 from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_on_grid,
                                            network_inputs, rgb_on_grid)
@@ -100,8 +102,9 @@ class LearnedDetector:
 
     def __init__(self, pool: GraphPool, spec: DetectorInputSpec, rig: DetectorRig,
                  params: LearnedDetectorParams | None = None, precision: str = "int8",
-                 normalisation: Normalisation | None = None) -> None:
-        self.pool, self.spec, self.rig = pool, spec, rig
+                 normalisation: Normalisation | None = None, refiner: BoxRefiner | None = None) -> None:
+        """``refiner``: looks at each kept box again at full resolution (``edgemesh.detect.box_refine``)."""
+        self.pool, self.spec, self.rig, self.refiner = pool, spec, rig, refiner
         self.params, self.precision = params or LearnedDetectorParams(), precision
         self.norm = normalisation or Normalisation.from_dict(pool.manifest.normalisation)
         self.grid = InputGrid.fit(rig.rgb_hw, spec.input_hw)
@@ -171,4 +174,20 @@ class LearnedDetector:
     def __call__(self, rgb: np.ndarray | None = None, points: np.ndarray | None = None,
                  ir: np.ndarray | None = None) -> Detections:
         subset, feed = self.preprocess(rgb, points, ir)
-        return self.postprocess(*self.inference(subset, feed), subset)
+        det = self.postprocess(*self.inference(subset, feed), subset)
+        if self.refiner is None or len(det.score) == 0:
+            return det
+        return self.refine(det, subset, rgb, points, ir)
+
+    def refine(self, det: Detections, subset: tuple[Modality, ...], rgb: np.ndarray | None, points: np.ndarray | None,
+               ir: np.ndarray | None) -> Detections:
+        """The refiner's boxes for ``det`` (image pixels, clipped), then NMS again: refined duplicates merge."""
+        rig = self.rig
+        grids = full_res_grids(rgb, points, ir, rig.rgb_K, rig.rgb_hw, rig.T_lidar_to_cam, rig.ir_K, rig.T_rgb_to_ir,
+                               self.spec)
+        boxes = self.refiner(grids, subset, det.box_xyxy)
+        h, w = rig.rgb_hw
+        boxes[:, [0, 2]] = np.clip(boxes[:, [0, 2]], -0.5, w - 0.5)
+        boxes[:, [1, 3]] = np.clip(boxes[:, [1, 3]], -0.5, h - 0.5)
+        keep = nms(boxes, det.score, 0.0, self.params.nms_iou_threshold)
+        return Detections(boxes[keep], det.score[keep], det.modality, det.space)

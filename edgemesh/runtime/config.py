@@ -98,6 +98,11 @@ class DetectorConfig:
     learned_intra_op_threads: int | None = param(
         None, "threads inside each of the learned detector's operators; null: inference.intra_op_threads",
         lo=1, hi=256)
+    box_refiner: bool = param(
+        False, "look at each learned-detector box again at the camera's full resolution and correct it "
+               "(edgemesh.detect.box_refine): tighter boxes on far and lying people, about 1 ms per box")
+    box_refiner_dir: str | None = param(
+        None, "export folder of the box refiner (`edgemesh detector refiner-export`); null: edgemesh/models/box_refiner")
     lidar_cluster: LidarClusterParams = param(LidarClusterParams, "LiDAR ground removal, clustering and person gates")
     ir_warm: IrWarmParams = param(IrWarmParams, "IR warm-region segmentation")
     hog: HogParams = param(HogParams, "OpenCV HOG people detector (OpenCV 4.x only)")

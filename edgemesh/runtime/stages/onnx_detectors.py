@@ -11,10 +11,14 @@ Both adapters give ``choose(frame)`` (the sensors they would use, None when they
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import cv2
 import numpy as np
 
+from edgemesh.detect.box_refine import PRECISION as REFINER_PRECISION
+from edgemesh.detect.box_refine import TASK as REFINER_TASK
+from edgemesh.detect.box_refine import BoxRefiner
 from edgemesh.detect.learned import DetectorRig, LearnedDetector, detector_spec
 from edgemesh.detect.onnx_detector import OnnxDetector
 from edgemesh.detect.types import Detections
@@ -22,8 +26,12 @@ from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.config import DetectorConfig, InferenceConfig
 from edgemesh.runtime.inputs import SensorFrame
-from edgemesh.runtime.manifest import Manifest
+from edgemesh.runtime.graphs import GraphPool
+from edgemesh.runtime.manifest import Manifest, load_manifest
 from edgemesh.runtime.session import create_session
+
+
+DEFAULT_REFINER_DIR = Path(__file__).resolve().parents[2] / "models" / "box_refiner"
 
 
 def image_uint8(image: np.ndarray) -> np.ndarray:
@@ -94,7 +102,12 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
     threads = inference.intra_op_threads if config.learned_intra_op_threads is None else config.learned_intra_op_threads
     precision = inference.precision if config.learned_precision is None else config.learned_precision
     pool = SpinControlledPool(manifest, dataclasses.replace(inference, intra_op_threads=threads), task="detector")
-    detector = LearnedDetector(pool, detector_spec(manifest), rig, config.learned, precision)
+    refiner = None
+    if config.box_refiner:
+        root = DEFAULT_REFINER_DIR if config.box_refiner_dir is None else Path(config.box_refiner_dir).expanduser()
+        refiner = BoxRefiner(GraphPool(load_manifest(root), inference.execution_providers, intra_op_threads=threads,
+                                       task=REFINER_TASK, precisions=(REFINER_PRECISION,)))
+    detector = LearnedDetector(pool, detector_spec(manifest), rig, config.learned, precision, refiner=refiner)
     if not detector.subsets():
         return None, f"the detector export {manifest.root} has no {precision} graphs"
     return LearnedOnFrame(detector), None

@@ -5,6 +5,8 @@
     edgemesh detector export CKPT --out DIR --calibration DATA_DIR [--no-int8] [--subsets all]
     edgemesh detector eval --model DIR --data DIR --out REPORT_DIR [--precision int8]
     edgemesh detector threshold --model DIR --data DIR [--split val] [--out DIR]
+    edgemesh detector refiner-train CONFIG [--out DIR]
+    edgemesh detector refiner-export CKPT --out DIR [--data FULL_RES_DATA_DIR]
 
 torch and the world's heavy modules are imported inside the run functions.
 """
@@ -80,7 +82,23 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                          "show how much is lost on box precision alone")
     ev.add_argument("--box-vote-radius", type=int, default=None,
                     help="box voting window (detector.learned.box_vote_radius; default: the runtime's, 0)")
+    ev.add_argument("--refiner", type=Path, default=None,
+                    help="box refiner export folder (`edgemesh detector refiner-export`): refine the boxes first")
+    ev.add_argument("--full-res-data", type=Path, default=None,
+                    help="the same frames at the camera's resolution (`edgemesh detector data ... --input-hw 480 "
+                         "640`), which the refiner looks at; needed with --refiner")
     ev.set_defaults(func=run_eval)
+
+    rt = modes.add_parser("refiner-train", help="train the box refiner on full-resolution frames (YAML config)")
+    rt.add_argument("config", type=Path, help="e.g. export/configs/box_refiner.yaml")
+    rt.add_argument("--out", type=Path, default=None, help="output folder (default runs/<config name>)")
+    rt.set_defaults(func=run_refiner_train)
+
+    rx = modes.add_parser("refiner-export", help="the box refiner as one FP32 ONNX graph per subset, with manifest")
+    rx.add_argument("checkpoint", type=Path)
+    rx.add_argument("--out", type=Path, required=True)
+    rx.add_argument("--data", type=Path, default=None, help="full-resolution frames whose val people check parity")
+    rx.set_defaults(func=run_refiner_export)
 
     th = modes.add_parser("threshold", help="precision / recall / F1 per score threshold on the val split: "
                                             "the operating point by F1")
@@ -156,8 +174,11 @@ def run_eval(args: argparse.Namespace) -> int:
         if args.box_vote_radius < 0:
             raise SystemExit(f"--box-vote-radius: expected 0 or more cells, got {args.box_vote_radius}")
         params = dataclasses.replace(params, box_vote_radius=args.box_vote_radius)
+    if (args.refiner is None) != (args.full_res_data is None):
+        raise SystemExit("--refiner and --full-res-data: expected both or neither")
     results = evaluate_export(args.model, args.data, args.split, args.precision, params=params,
-                              cfg=EvalConfig(iou_threshold=args.match_iou))
+                              cfg=EvalConfig(iou_threshold=args.match_iou), refiner_dir=args.refiner,
+                              full_res_dir=args.full_res_data)
     results["command"] = _command()
     json_path, md_path = write_report(results, args.out)
     print(f"detector metrics: {json_path} {md_path}")
@@ -176,3 +197,23 @@ def run_threshold(args: argparse.Namespace) -> int:
         (args.out / "threshold.md").write_text(text)
     return 0
 
+
+def run_refiner_train(args: argparse.Namespace) -> int:
+    from edgemesh.errors import ConfigError
+    from edgemesh_export.detector.refiner_train import load_refiner_train_config, train_refiner
+
+    try:
+        cfg = load_refiner_train_config(args.config)
+    except (ConfigError, FileNotFoundError, ValueError) as exc:
+        print(f"edgemesh detector refiner-train: error: {exc}", file=sys.stderr)
+        return 2
+    out = args.out or Path("runs") / args.config.stem
+    print(f"checkpoint: {train_refiner(cfg, out, _command())}")
+    return 0
+
+
+def run_refiner_export(args: argparse.Namespace) -> int:
+    from edgemesh_export.detector.refiner_export import export_refiner
+
+    print(f"box refiner export: {export_refiner(args.checkpoint, args.out, args.data, _command())}")
+    return 0

@@ -28,6 +28,7 @@ from edgemesh.vision.normalise import Normalisation
 from .data import POSTURE_GROUPS
 from .dataset import load_split, read_meta
 from .metrics import EvalConfig, score_frames
+from .refiner_eval import REFINE_MIN_SCORE, FrameRefiner
 
 DISTANCE_BANDS_M = ((0.0, 10.0), (10.0, 18.0), (18.0, 40.0))  # near, mid, far (the world draws 2-25 m)
 BASELINE_THRESHOLD = 0.0  # the cheap detectors keep every box they gate in: no score threshold at runtime
@@ -56,8 +57,10 @@ def table(preds, gt, meta, cfg: EvalConfig, threshold: float) -> dict[str, dict[
 
 
 def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str, np.ndarray], spec: DetectorInputSpec,
-                        norm: Normalisation, params: LearnedDetectorParams) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Every frame's boxes and scores after the runtime's NMS (box voting too where ``params`` asks)."""
+                        norm: Normalisation, params: LearnedDetectorParams, refine: FrameRefiner | None = None
+                        ) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Every frame's boxes and scores after the runtime's NMS (box voting too where ``params`` asks, and the
+    box refiner where ``refine`` is given)."""
     names = tuple(m.value for m in subset)
     block = pool.manifest.raw[TASK]
     preds = []
@@ -69,6 +72,9 @@ def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str,
         b, s = out[BOXES][0], out[SCORES][0]
         if params.box_vote_radius > 0:  # as the runtime's LearnedDetector.inference
             b, s = voted_peaks(out[HEAD_MAPS], block, b.shape[0], params)
+        if refine is not None:
+            preds.append(refine(i, subset, b, s, params.nms_iou_threshold))
+            continue
         keep = nms(b, s, 0.0, params.nms_iou_threshold)
         preds.append((b[keep], s[keep]))
     return preds
@@ -97,7 +103,10 @@ def ir_truth(data: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
 
 
 def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "test", precision: str = "int8",
-                    params: LearnedDetectorParams = LearnedDetectorParams(), cfg: EvalConfig = EvalConfig()) -> dict[str, Any]:
+                    params: LearnedDetectorParams = LearnedDetectorParams(), cfg: EvalConfig = EvalConfig(),
+                    refiner_dir: str | Path | None = None, full_res_dir: str | Path | None = None) -> dict[str, Any]:
+    """The report of every subset's graphs on ``split``; with ``refiner_dir`` and ``full_res_dir`` (the same
+    frames at the camera's resolution) the box refiner corrects the boxes first."""
     manifest = load_manifest(model_dir)
     spec = detector_spec(manifest)
     meta = read_meta(data_dir)
@@ -106,10 +115,13 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
     data = load_split(data_dir, split)
     pool = GraphPool(manifest, intra_op_threads=2, task=TASK)
     norm = Normalisation.from_dict(manifest.normalisation)
+    if (refiner_dir is None) != (full_res_dir is None):
+        raise ValueError("box refiner: expected both refiner_dir and full_res_dir, or neither")
+    refine = None if refiner_dir is None else FrameRefiner(refiner_dir, full_res_dir, split, spec, data)
     learned = {}
     for subset in all_subsets():
         if subset in manifest.subsets(TASK, precision):
-            preds = learned_predictions(pool, subset, precision, data, spec, norm, params)
+            preds = learned_predictions(pool, subset, precision, data, spec, norm, params, refine)
             learned[subset_name(subset)] = table(preds, data, meta, cfg, params.score_threshold)
     baselines: dict[str, Any] = {}
     if "lidar_cluster_box" in data:
@@ -132,6 +144,8 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
         "export_command": manifest.raw.get("created_by", {}).get("command", ""),
         "operating_threshold": params.score_threshold, "nms_iou_threshold": params.nms_iou_threshold,
         "box_vote_radius": params.box_vote_radius,
+        "box_refiner": None if refiner_dir is None else {"model_dir": str(refiner_dir), "full_res_data": str(full_res_dir),
+                                                         "min_score": REFINE_MIN_SCORE},
         "baseline_threshold": BASELINE_THRESHOLD, "eval_config": cfg.__dict__.copy(),
         "learned": learned, "baselines": baselines, "hog": hog, "goals": goals,
         "latency_ms": {g.name: g.extra.get("latency_ms", {}) for g in manifest.graphs},

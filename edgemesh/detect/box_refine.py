@@ -1,0 +1,76 @@
+"""The box refiner at runtime: the learned detector's boxes, looked at again at full resolution.
+
+    refiner = BoxRefiner.from_manifest("edgemesh/models/box_refiner")
+    grids = full_res_grids(rgb, points, ir, ...)              # edgemesh.detect.box_refine_input
+    boxes = refiner(grids, subset, box_xyxy)                  # (N, 4) RGB image pixels in and out
+
+The export (``python -m edgemesh_export.detector.refiner_export``) lists one FP32 graph per modality
+subset (task ``box_refiner``); each takes its modalities' crops (N, C, crop, crop) and returns
+``deltas`` (N, 4): the centre shift over the window side and the log width and height change
+(``box_refine_input.apply_deltas``). The manifest's ``box_refiner`` block is the crop spec, also
+embedded in every graph's metadata; a graph whose copy differs is refused.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from edgemesh.detect.box_refine_input import FullResGrids, RefinerSpec, apply_deltas, refine_windows, refiner_crops
+from edgemesh.errors import ManifestError
+from edgemesh.modality import Modality
+from edgemesh.runtime.graphs import GraphPool
+from edgemesh.runtime.manifest import Manifest, load_manifest
+from edgemesh.vision.normalise import Normalisation
+
+TASK = "box_refiner"
+REFINER_METADATA_KEY = "edgemesh.box_refiner"
+DELTAS = "deltas"
+PRECISION = "fp32"  # a few crops a frame: INT8 would save nothing worth its accuracy risk
+
+
+def refiner_spec(manifest: Manifest) -> RefinerSpec:
+    """The crop spec in the manifest's ``box_refiner`` block."""
+    block = manifest.raw.get(TASK)
+    if not isinstance(block, dict) or "spec" not in block:
+        raise ManifestError(f"{manifest.root}: expected a '{TASK}' block with 'spec' in the manifest, "
+                            f"got {sorted(block) if isinstance(block, dict) else block!r}")
+    return RefinerSpec.from_dict(block["spec"])
+
+
+class BoxRefiner:
+    """``(FullResGrids, subset, boxes (N, 4)) -> refined boxes (N, 4)``, all in RGB image pixels."""
+
+    def __init__(self, pool: GraphPool) -> None:
+        self.pool = pool
+        self.spec = refiner_spec(pool.manifest)
+        self.norm = Normalisation.from_dict(pool.manifest.normalisation)
+        self._block = pool.manifest.raw[TASK]
+
+    @classmethod
+    def from_manifest(cls, root: str | Path, providers: tuple = ("CPUExecutionProvider",),
+                      intra_op_threads: int = 2) -> BoxRefiner:
+        return cls(GraphPool(load_manifest(root), providers, intra_op_threads=intra_op_threads, task=TASK,
+                             precisions=(PRECISION,)))
+
+    def subsets(self) -> list[tuple[Modality, ...]]:
+        return self.pool.manifest.subsets(TASK, PRECISION)
+
+    def _check_block(self, subset: tuple[Modality, ...]) -> None:
+        loaded = self.pool.graph(subset, PRECISION)
+        text = loaded.session.get_modelmeta().custom_metadata_map.get(REFINER_METADATA_KEY)
+        if text is None or json.loads(text) != self._block:
+            raise ManifestError(f"graph {loaded.entry.name}: embedded '{REFINER_METADATA_KEY}' "
+                                f"{text!r} differs from the manifest's '{TASK}' block {self._block!r}")
+
+    def __call__(self, grids: FullResGrids, subset: tuple[Modality, ...], box_xyxy: np.ndarray) -> np.ndarray:
+        boxes = np.asarray(box_xyxy, np.float32).reshape(-1, 4)
+        if len(boxes) == 0:
+            return boxes
+        self._check_block(subset)
+        windows = refine_windows(boxes, self.spec)
+        crops = refiner_crops(grids, windows, self.spec, tuple(m.value for m in subset), self.norm)
+        deltas = self.pool.run(subset, PRECISION, crops)[DELTAS]
+        return apply_deltas(boxes, deltas, windows, self.spec)

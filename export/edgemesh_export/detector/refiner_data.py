@@ -1,0 +1,108 @@
+"""Training samples of the box refiner: each counted person of full-resolution detector frames, with a
+proposal box drawn around its true box, cut by the runtime's own crop code.
+
+Frames come from ``edgemesh detector data --input-hw H W`` with the grid at the RGB camera's own
+resolution (480 x 640 for the world's camera), so grid pixels are image pixels. A person counts as
+``EvalConfig`` counts them at that scale (visible >= 0.25, in the image >= 0.5, longer side >= 12 px).
+Proposals imitate the detector's misses (edgemesh/models/detector/README.md: log height ratio of
+lying people +0.13 +- 0.43): centre shifted by N(0, ``centre_sigma``) of the box size per axis, log
+width and height each changed by N(0, ``log_size_sigma``), both clipped at 2.5 sigma. Every draw is
+seeded by (seed, epoch, sample); a sample is flipped left-right with probability 0.5.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from edgemesh.detect.box_refine_input import FullResGrids, RefinerSpec, box_deltas, refine_windows, refiner_crops
+from edgemesh.detect.learned_input import DetectorInputSpec
+
+from .dataset import load_split, read_meta
+
+SAMPLE_KEYS = ("rgb", "ir", "lidar_depth_m", "available", "gt_valid", "gt_box", "gt_visible", "gt_in_image",
+               "gt_posture", "night")
+MIN_SIDE_PX = 12.0  # the detector's 6 grid px at 320 x 240, at full resolution
+CLIP_SIGMAS = 2.5
+
+
+@dataclass(frozen=True)
+class ProposalJitter:
+    centre_sigma: float = 0.15  # of the box's width (x) and height (y)
+    log_size_sigma: float = 0.3
+
+
+def counted_people(data: dict[str, np.ndarray]) -> np.ndarray:
+    """(M, 2) int64 (frame, person) of every person the metrics count at full resolution."""
+    box = data["gt_box"]
+    side = np.maximum(box[..., 2] - box[..., 0], box[..., 3] - box[..., 1])
+    ok = data["gt_valid"] & (data["gt_visible"] >= 0.25) & (data["gt_in_image"] >= 0.5) & (side >= MIN_SIDE_PX)
+    return np.argwhere(ok)
+
+
+def jitter_boxes(box: np.ndarray, rng: np.random.Generator, jitter: ProposalJitter) -> np.ndarray:
+    """Proposals (N, 4) around true boxes (N, 4)."""
+    b = np.asarray(box, np.float64).reshape(-1, 4)
+    w, h = np.maximum(b[:, 2] - b[:, 0], 1.0), np.maximum(b[:, 3] - b[:, 1], 1.0)
+    c = np.clip(rng.normal(0.0, 1.0, (len(b), 4)), -CLIP_SIGMAS, CLIP_SIGMAS)
+    cx = (b[:, 0] + b[:, 2]) / 2 + c[:, 0] * jitter.centre_sigma * w
+    cy = (b[:, 1] + b[:, 3]) / 2 + c[:, 1] * jitter.centre_sigma * h
+    w, h = w * np.exp(c[:, 2] * jitter.log_size_sigma), h * np.exp(c[:, 3] * jitter.log_size_sigma)
+    return np.stack([cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2], axis=1).astype(np.float32)
+
+
+class RefinerSamples(torch.utils.data.Dataset):
+    """One sample per counted person and epoch: crops by modality, deltas (4,), available (3,)."""
+
+    def __init__(self, data_dir: str | Path, split: str, spec: RefinerSpec, augment: bool, seed: int = 0,
+                 jitter: ProposalJitter = ProposalJitter()) -> None:
+        meta = read_meta(data_dir)
+        if DetectorInputSpec.from_dict(meta["spec"]) != spec.lidar:
+            raise ValueError(f"{data_dir}: frames were made with input spec {meta['spec']}, the refiner's is "
+                             f"{spec.lidar.to_dict()}")
+        self.arrays = load_split(data_dir, split, SAMPLE_KEYS)
+        self.people = counted_people(self.arrays)
+        if len(self.people) == 0:
+            raise ValueError(f"{data_dir}/{split}: no person the metrics count; expected full-resolution frames "
+                             "(`edgemesh detector data --input-hw 480 640`)")
+        self.spec, self.augment, self.seed, self.jitter = spec, augment, seed, jitter
+        self.epoch = 0
+
+    def set_epoch(self, epoch: int) -> None:
+        self.epoch = epoch
+
+    def __len__(self) -> int:
+        return len(self.people)
+
+    def proposal(self, i: int) -> tuple[np.ndarray, np.ndarray, np.random.Generator]:
+        """(proposal (1, 4), true box (1, 4), the sample's generator): the same every call for a given epoch."""
+        f, p = self.people[i]
+        rng = np.random.default_rng([self.seed, self.epoch if self.augment else 0, i])
+        truth = self.arrays["gt_box"][f, p][None].astype(np.float32)
+        return jitter_boxes(truth, rng, self.jitter), truth, rng
+
+    def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
+        a, f = self.arrays, int(self.people[i][0])
+        prop, truth, rng = self.proposal(i)
+        grids = FullResGrids(a["rgb"][f], a["lidar_depth_m"][f], a["ir"][f])
+        windows = refine_windows(prop, self.spec)
+        crops = refiner_crops(grids, windows, self.spec, ("rgb", "lidar", "ir"))
+        deltas = box_deltas(prop, truth, windows)[0]
+        if self.augment and rng.random() < 0.5:  # mirror the crops, the centre shift with them
+            crops = {k: np.ascontiguousarray(v[..., ::-1]) for k, v in crops.items()}
+            deltas[0] = -deltas[0] - _flip_shift(windows[0], prop[0])
+        sample = {k: torch.from_numpy(v[0]) for k, v in crops.items()}
+        sample |= {"deltas": torch.from_numpy(deltas), "available": torch.from_numpy(a["available"][f].copy()),
+                   "proposal": torch.from_numpy(prop[0]), "truth": torch.from_numpy(truth[0]), "index": torch.tensor(i)}
+        return sample
+
+
+def _flip_shift(window: np.ndarray, proposal: np.ndarray) -> float:
+    """Mirroring a window about its centre moves the proposal's centre by twice its offset from the
+    window's centre; the delta that reaches the mirrored truth subtracts that (in window sides)."""
+    x0, _, side = (float(v) for v in window)
+    window_cx = x0 + (side - 1) / 2
+    return 2.0 * ((proposal[0] + proposal[2]) / 2 - window_cx) / side

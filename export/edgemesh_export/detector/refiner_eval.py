@@ -1,0 +1,58 @@
+"""The box refiner in ``edgemesh detector eval --refiner DIR --full-res-data DIR``.
+
+The detector runs on its grid frames as always; each frame's boxes scoring at least
+``REFINE_MIN_SCORE`` go to image pixels, are refined on the same scene's full-resolution frame (the
+same test split rendered with ``--input-hw`` at the camera's size: the world's test scenes are fixed)
+and come back to the grid, where the runtime's NMS runs again. Lower-scoring peaks stay as they were.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from edgemesh.detect.box_refine import BoxRefiner
+from edgemesh.detect.box_refine_input import FullResGrids
+from edgemesh.detect.learned_input import DetectorInputSpec, InputGrid
+from edgemesh.detect.types import nms
+from edgemesh.modality import Modality
+
+from .dataset import load_split, read_meta
+
+REFINE_MIN_SCORE = 0.1  # below every useful operating threshold; lower peaks barely move AP
+FULL_RES_KEYS = ("rgb", "ir", "lidar_depth_m", "gt_box", "gt_valid")
+
+
+class FrameRefiner:
+    """Refines grid-pixel predictions of the frames of ``split`` with their full-resolution twins."""
+
+    def __init__(self, refiner_dir: str | Path, full_res_dir: str | Path, split: str, grid_spec: DetectorInputSpec,
+                 grid_truth: dict[str, np.ndarray], intra_op_threads: int = 2) -> None:
+        self.refiner = BoxRefiner.from_manifest(refiner_dir, intra_op_threads=intra_op_threads)
+        meta = read_meta(full_res_dir)
+        image_hw = tuple(meta["spec"]["input_hw"])
+        self.data = load_split(full_res_dir, split, FULL_RES_KEYS)
+        self.grid = InputGrid.fit(image_hw, grid_spec.input_hw)
+        same = len(self.data["gt_box"]) == len(grid_truth["gt_box"]) and np.array_equal(
+            self.data["gt_valid"], grid_truth["gt_valid"]) and np.allclose(
+            self.grid.boxes_to_grid(self.data["gt_box"][self.data["gt_valid"]]),
+            grid_truth["gt_box"][grid_truth["gt_valid"]], atol=0.01)
+        if not same:
+            raise ValueError(f"{full_res_dir}: its {split} frames are not the scored frames at full resolution "
+                             "(their people or boxes differ); render the same split with `--input-hw`")
+
+    def __call__(self, i: int, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray,
+                 nms_iou: float) -> tuple[np.ndarray, np.ndarray]:
+        """Frame ``i``'s grid boxes (K, 4) and scores (K,) -> refined, after NMS."""
+        names = {m.value for m in subset}
+        a = self.data
+        grids = FullResGrids(a["rgb"][i] if "rgb" in names else None,
+                             a["lidar_depth_m"][i] if "lidar" in names else None, a["ir"][i] if "ir" in names else None)
+        pick = scores >= REFINE_MIN_SCORE
+        out = boxes.copy()
+        if pick.any():
+            refined = self.refiner(grids, subset, self.grid.boxes_to_image(boxes[pick]))
+            out[pick] = self.grid.boxes_to_grid(refined)
+        keep = nms(out, scores, 0.0, nms_iou)
+        return out[keep], scores[keep]

@@ -1,0 +1,171 @@
+"""``edgemesh detector refiner-train CONFIG``: the box refiner, trained on full-resolution detector frames.
+
+Writes ``OUT/ckpt.pt`` (weights, network config, crop spec, metrics: ``torch.load(weights_only=True)``)
+after every epoch. Loss: smooth L1 of the deltas in ``delta_scale`` units. Modality dropout is the
+mesh model's. Validation (every epoch, the val split, one fixed proposal per person, every sensor
+and RGB alone): the share of proposals at IoU >= 0.5 with the truth before and after refinement.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import yaml
+from torch.nn import functional as F
+from torch.utils.data import DataLoader
+from tqdm import tqdm
+
+from edgemesh.detect.box_refine_input import RefinerSpec, apply_deltas, refine_windows
+from edgemesh.detect.learned_input import DetectorInputSpec
+from edgemesh.detect.types import iou_matrix
+from edgemesh.vision.normalise import DEFAULT_NORMALISATION
+from edgemesh_export.checkpoint_io import load_typed, save_atomic
+from edgemesh_export.train.sampling import modality_dropout
+from edgemesh_export.train.schedule import learning_rate
+
+from .config import _typed
+from .dataset import read_meta
+from .refiner_data import ProposalJitter, RefinerSamples
+from .refiner_network import BoxRefinerNet, RefinerNetConfig
+
+CHECKPOINT_FORMAT = "edgemesh-box-refiner/1"
+MIN_LR_RATIO = 0.02
+
+
+@dataclass(frozen=True)
+class RefinerTrainConfig:
+    data_dir: str = "data/refiner_480x640"
+    seed: int = 0
+    epochs: int = 12
+    batch_size: int = 128
+    lr: float = 1e-3
+    weight_decay: float = 1e-4
+    warmup_steps: int = 50
+    threads: int = 2
+    modality_dropout_p: float = 0.4
+    context: float = 2.0
+    min_side_px: int = 32
+    centre_sigma: float = 0.15
+    log_size_sigma: float = 0.3
+    smooth_l1_beta: float = 0.5
+    model: RefinerNetConfig = field(default_factory=RefinerNetConfig)
+
+    def to_dict(self) -> dict[str, Any]:
+        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name != "model"}
+        return {**d, "model": self.model.to_dict()}
+
+    def spec(self, data_spec: DetectorInputSpec) -> RefinerSpec:
+        return RefinerSpec(crop_px=self.model.crop_px, context=self.context, min_side_px=self.min_side_px,
+                           delta_scale=self.model.delta_scale, lidar=data_spec)
+
+
+def load_refiner_train_config(path: str | Path) -> RefinerTrainConfig:
+    raw = dict(yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {})
+    model = RefinerNetConfig.from_dict(raw.pop("model", {}) or {})
+    return RefinerTrainConfig(**_typed(RefinerTrainConfig, raw, str(path)), model=model)
+
+
+def load_refiner(path: str | Path) -> tuple[BoxRefinerNet, dict[str, Any]]:
+    ckpt = load_typed(path, CHECKPOINT_FORMAT, "train one with `edgemesh detector refiner-train`")
+    model = BoxRefinerNet(RefinerNetConfig.from_dict(ckpt["model_config"]))
+    model.load_state_dict(ckpt["state_dict"])
+    return model.eval(), ckpt
+
+
+def refiner_loss(pred: torch.Tensor, target: torch.Tensor, scale: torch.Tensor, beta: float) -> torch.Tensor:
+    """Smooth L1 of predicted against true deltas (N, 4), both divided by ``scale`` (4,)."""
+    return F.smooth_l1_loss(pred / scale, target / scale, beta=beta)
+
+
+def _inputs(batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+    return {m: batch[m] for m in ("rgb", "lidar", "ir")}
+
+
+@torch.no_grad()
+def validate(model: BoxRefinerNet, val: RefinerSamples) -> dict[str, float]:
+    """Share of val proposals at IoU >= 0.5 before and after, with every sensor and with RGB alone."""
+    model.eval()
+    rows: dict[str, list[np.ndarray]] = {"before": [], "all": [], "rgb": []}
+    for b in DataLoader(val, batch_size=256, shuffle=False):
+        prop, truth = b["proposal"].numpy(), b["truth"].numpy()
+        windows = np.stack([_window(val, int(i)) for i in b["index"]])
+        rows["before"].append(_ious(prop, truth))
+        for name, presence in (("all", (1.0, 1.0, 1.0)), ("rgb", (1.0, 0.0, 0.0))):
+            p = torch.tensor(presence).expand(len(prop), 3)
+            deltas = model(_inputs(b), p).numpy()
+            rows[name].append(_ious(apply_deltas(prop, deltas, windows, val.spec), truth))
+    return {f"val_iou50_{k}": float((np.concatenate(v) >= 0.5).mean()) for k, v in rows.items()} | \
+        {f"val_mean_iou_{k}": float(np.concatenate(v).mean()) for k, v in rows.items()}
+
+
+def _window(data: RefinerSamples, i: int) -> np.ndarray:
+    return refine_windows(data.proposal(i)[0], data.spec)[0]
+
+
+def _ious(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.array([iou_matrix(x[None], y[None])[0, 0] for x, y in zip(a, b)])
+
+
+def checkpoint_dict(model: BoxRefinerNet, cfg: RefinerTrainConfig, spec: RefinerSpec, metrics: list[dict],
+                    command: str, elapsed_s: float, meta: dict) -> dict[str, Any]:
+    return {"format": CHECKPOINT_FORMAT, "state_dict": {k: v.detach().clone() for k, v in model.state_dict().items()},
+            "model_config": model.cfg.to_dict(), "spec": spec.to_dict(), "normalisation": DEFAULT_NORMALISATION.to_dict(),
+            "seed": int(cfg.seed), "command": command, "train_config": cfg.to_dict(), "metrics": metrics,
+            "elapsed_s": float(elapsed_s), "data": {"dir": cfg.data_dir, "counts": meta["counts"], "seed": meta["seed"]}}
+
+
+def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "") -> Path:
+    """Train; returns the path of ``ckpt.pt``."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(cfg.threads)
+    meta = read_meta(cfg.data_dir)
+    spec = cfg.spec(DetectorInputSpec.from_dict(meta["spec"]))
+    jitter = ProposalJitter(cfg.centre_sigma, cfg.log_size_sigma)
+    train = RefinerSamples(cfg.data_dir, "train", spec, True, cfg.seed, jitter)
+    val = RefinerSamples(cfg.data_dir, "val", spec, False, cfg.seed + 1, jitter)
+    tqdm.write(f"refiner: {len(train)} train people, {len(val)} val people")
+    model = BoxRefinerNet(cfg.model)
+    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    scale = torch.tensor(cfg.model.delta_scale)
+    steps_per_epoch = len(train) // cfg.batch_size
+    metrics: list[dict] = []
+    elapsed = 0.0
+    for epoch in range(cfg.epochs):
+        t0 = time.perf_counter()
+        train.set_epoch(epoch)
+        order = torch.Generator().manual_seed(cfg.seed * 1_000_003 + epoch)
+        drop = torch.Generator().manual_seed(cfg.seed * 7919 + epoch)
+        loader = DataLoader(train, batch_size=cfg.batch_size, shuffle=True, generator=order, drop_last=True)
+        model.train()
+        total = 0.0
+        bar = tqdm(loader, desc=f"refiner epoch {epoch + 1}/{cfg.epochs}", leave=False)
+        for i, batch in enumerate(bar):
+            lr = learning_rate(epoch * steps_per_epoch + i, steps_per_epoch * cfg.epochs, cfg.lr, cfg.warmup_steps,
+                               MIN_LR_RATIO)
+            for group in opt.param_groups:
+                group["lr"] = lr
+            presence = modality_dropout(batch["available"], cfg.modality_dropout_p, drop)
+            pred = model(_inputs(batch), presence)
+            loss = refiner_loss(pred, batch["deltas"], scale, cfg.smooth_l1_beta)
+            if not torch.isfinite(loss):
+                raise FloatingPointError(f"refiner epoch {epoch + 1} step {i}: loss {loss.item()}")
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+            total += float(loss.detach())
+            bar.set_postfix(loss=f"{total / (i + 1):.4f}")
+        elapsed += time.perf_counter() - t0
+        row = {"epoch": epoch + 1, "steps": i + 1, "lr": lr, "train_loss": total / (i + 1), **validate(model, val),
+               "elapsed_s": round(elapsed, 1)}
+        metrics.append(row)
+        tqdm.write(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in row.items()))
+        save_atomic(out / "ckpt.pt", checkpoint_dict(model, cfg, spec, metrics, command, elapsed, meta))
+    return out / "ckpt.pt"
