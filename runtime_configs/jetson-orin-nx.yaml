@@ -34,3 +34,13 @@ inputs:
 tracker:
   max_age_s: 2.0
   max_age_frames: 40
+
+alertness:
+  # Algorithm 2's thresholds for the committed 64 x 48 mesh model (edgemesh/models/default), which damps
+  # limb motion: the thesis's 15 deg scores -6 triage points on 37 rendered recordings (110 casualties),
+  # 10 deg +12 (best 9 deg: +14; thresholds chosen on one half of the recordings and scored on the
+  # other: +8 and +12 in all). `edgemesh triage-score REC... --calibrate` (export/checkpoints/default/
+  # TRAINING.md, session 14). Recalibrate for another mesh model.
+  strong_deg: 10.0
+  mild_low_deg: 6.667
+  mild_high_deg: 10.0
