@@ -162,3 +162,16 @@ def graph_feed(manifest, subset: tuple[Modality, ...], batch: int, seed: int = 0
     rng = np.random.default_rng(seed)
     h, w = int(manifest.crop["height"]), int(manifest.crop["width"])
     return {m.value: rng.standard_normal((batch, CHANNELS[m], h, w)).astype(np.float32) for m in subset}
+
+
+def rendered_scene(people: int, night: bool, seed: int = 4):
+    """(RenderedFrame, Rig): a full frame of a random world scene with ``people`` people on the default rig."""
+    from edgemesh.body import load_body_model
+    from edgemesh_export.world.frame_render import render_frame
+    from edgemesh_export.world.rig import default_rig
+    from edgemesh_export.world.scene_sampler import SceneConfig, sample_scene
+
+    rng = np.random.default_rng(seed)
+    rig, model = default_rig(), load_body_model()
+    scene = sample_scene(model, rng, rig, SceneConfig(people_range=(people, people)), night=night)
+    return render_frame(model, scene, rig, rng), rig

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from edgemesh.runtime.config import load_runtime_config
-from perf_helpers import perf_config, stage_budget
+from perf_helpers import perf_config, rendered_scene, stage_budget
 
 MODEL_DIR = Path(__file__).resolve().parents[1] / "edgemesh" / "models" / "detector"
 INT8_BUDGET = stage_budget(perf_config(), "detect_onnx_ms")  # issue 9: 8 ms per frame with INT8, x NOISE_MARGIN
@@ -26,15 +26,7 @@ pytestmark = pytest.mark.skipif(not (MODEL_DIR / "manifest.yaml").is_file(), rea
 
 @pytest.fixture(scope="module")
 def frame():
-    from edgemesh.body import load_body_model
-    from edgemesh_export.world.frame_render import render_frame
-    from edgemesh_export.world.rig import default_rig
-    from edgemesh_export.world.scene_sampler import SceneConfig, sample_scene
-
-    rng = np.random.default_rng(4)
-    rig, model = default_rig(), load_body_model()
-    scene = sample_scene(model, rng, rig, SceneConfig(people_range=(4, 4)), night=False)
-    return render_frame(model, scene, rig, rng), rig
+    return rendered_scene(4, night=False)
 
 
 @pytest.mark.parametrize("subset", ["rgb", "rgb+lidar", "rgb+lidar+ir"])

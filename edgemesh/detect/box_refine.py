@@ -33,11 +33,7 @@ PRECISION = "fp32"  # a few crops a frame: INT8 would save nothing worth its acc
 
 def refiner_spec(manifest: Manifest) -> RefinerSpec:
     """The crop spec in the manifest's ``box_refiner`` block."""
-    block = manifest.raw.get(TASK)
-    if not isinstance(block, dict) or "spec" not in block:
-        raise ManifestError(f"{manifest.root}: expected a '{TASK}' block with 'spec' in the manifest, "
-                            f"got {sorted(block) if isinstance(block, dict) else block!r}")
-    return RefinerSpec.from_dict(block["spec"])
+    return RefinerSpec.from_dict(manifest.task_block(TASK, "spec"))
 
 
 class BoxRefiner:

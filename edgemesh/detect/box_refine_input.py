@@ -27,8 +27,8 @@ import cv2
 import numpy as np
 
 from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_on_grid,
-                                           normalise_lidar_log)
-from edgemesh.errors import InputError, ManifestError
+                                           normalise_lidar_log, spec_fields)
+from edgemesh.errors import InputError
 from edgemesh.vision.normalise import DEFAULT_NORMALISATION, Normalisation, normalise_ir, normalise_rgb
 
 
@@ -51,11 +51,7 @@ class RefinerSpec:
 
     @classmethod
     def from_dict(cls, d: dict) -> RefinerSpec:
-        expected = set(asdict(cls()))
-        if not isinstance(d, dict) or set(d) != expected:
-            got = sorted(d) if isinstance(d, dict) else type(d).__name__
-            raise ManifestError(f"box refiner spec: expected keys {sorted(expected)}, got {got}")
-        v = dict(d)
+        v = spec_fields(cls, d, "box refiner spec")
         v["delta_scale"] = tuple(float(x) for x in v["delta_scale"])
         v["lidar"] = DetectorInputSpec.from_dict(v["lidar"])
         return cls(**v)

@@ -90,11 +90,7 @@ class DetectorRig:
 
 def detector_spec(manifest: Manifest) -> DetectorInputSpec:
     """The input spec in the manifest's ``detector`` block."""
-    block = manifest.raw.get(TASK)
-    if not isinstance(block, dict) or "input_spec" not in block:
-        raise ManifestError(f"{manifest.root}: expected a '{TASK}' block with 'input_spec' in the manifest, "
-                            f"got {sorted(block) if isinstance(block, dict) else block!r}")
-    return DetectorInputSpec.from_dict(block["input_spec"])
+    return DetectorInputSpec.from_dict(manifest.task_block(TASK, "input_spec"))
 
 
 class LearnedDetector:

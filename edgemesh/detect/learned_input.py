@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import cv2
 import numpy as np
@@ -29,6 +30,15 @@ import numpy as np
 from edgemesh.errors import InputError, ManifestError
 from edgemesh.vision.lidar_projection import project_lidar_to_depth
 from edgemesh.vision.normalise import DEFAULT_NORMALISATION, Normalisation, normalise_ir, normalise_rgb
+
+
+def spec_fields(cls: type, d: Any, what: str) -> dict[str, Any]:
+    """A copy of ``d`` when its keys are exactly the fields of the dataclass ``cls``; else ManifestError."""
+    expected = set(asdict(cls()))
+    if not isinstance(d, dict) or set(d) != expected:
+        got = sorted(d) if isinstance(d, dict) else type(d).__name__
+        raise ManifestError(f"{what}: expected keys {sorted(expected)}, got {got}")
+    return dict(d)
 
 
 @dataclass(frozen=True)
@@ -49,11 +59,7 @@ class DetectorInputSpec:
 
     @classmethod
     def from_dict(cls, d: dict) -> DetectorInputSpec:
-        expected = set(asdict(cls()))
-        if not isinstance(d, dict) or set(d) != expected:
-            got = sorted(d) if isinstance(d, dict) else type(d).__name__
-            raise ManifestError(f"detector input spec: expected keys {sorted(expected)}, got {got}")
-        v = dict(d)
+        v = spec_fields(cls, d, "detector input spec")
         v["input_hw"] = tuple(int(x) for x in v["input_hw"])
         return cls(**v)
 

@@ -166,6 +166,14 @@ class Manifest:
     def subsets(self, task: str, precision: str) -> list[tuple[Modality, ...]]:
         return [g.subset for g in self.graphs if g.task == task and g.precision == precision]
 
+    def task_block(self, task: str, key: str) -> Any:
+        """``raw[task][key]``: a task's own manifest block (e.g. the detector's input spec), or ManifestError."""
+        block = self.raw.get(task)
+        if not isinstance(block, dict) or key not in block:
+            raise ManifestError(f"{self.root}: expected a '{task}' block with '{key}' in the manifest, "
+                                f"got {sorted(block) if isinstance(block, dict) else block!r}")
+        return block[key]
+
 
 def _require(d: Any, keys: tuple[str, ...], where: str) -> None:
     if not isinstance(d, dict):

@@ -132,15 +132,23 @@ def run_data(args: argparse.Namespace) -> int:
     return 0
 
 
-def run_train(args: argparse.Namespace) -> int:
+def _train_config(mode: str, load, *load_args):
+    """``load(*load_args)``, or None after printing why the config cannot be used."""
     from edgemesh.errors import ConfigError
+
+    try:
+        return load(*load_args)
+    except (ConfigError, FileNotFoundError, ValueError) as exc:
+        print(f"edgemesh detector {mode}: error: {exc}", file=sys.stderr)
+        return None
+
+
+def run_train(args: argparse.Namespace) -> int:
     from edgemesh_export.detector.config import load_detector_train_config
     from edgemesh_export.detector.train import train_detector
 
-    try:
-        cfg = load_detector_train_config(args.config, str(args.data) if args.data else None)
-    except (ConfigError, FileNotFoundError) as exc:
-        print(f"edgemesh detector train: error: {exc}", file=sys.stderr)
+    cfg = _train_config("train", load_detector_train_config, args.config, str(args.data) if args.data else None)
+    if cfg is None:
         return 2
     out = args.out or Path("runs") / args.config.stem
     print(f"checkpoint: {train_detector(cfg, out, args.resume, _command(), args.stop_after)}")
@@ -199,13 +207,10 @@ def run_threshold(args: argparse.Namespace) -> int:
 
 
 def run_refiner_train(args: argparse.Namespace) -> int:
-    from edgemesh.errors import ConfigError
     from edgemesh_export.detector.refiner_train import load_refiner_train_config, train_refiner
 
-    try:
-        cfg = load_refiner_train_config(args.config)
-    except (ConfigError, FileNotFoundError, ValueError) as exc:
-        print(f"edgemesh detector refiner-train: error: {exc}", file=sys.stderr)
+    cfg = _train_config("refiner-train", load_refiner_train_config, args.config)
+    if cfg is None:
         return 2
     out = args.out or Path("runs") / args.config.stem
     print(f"checkpoint: {train_refiner(cfg, out, _command())}")

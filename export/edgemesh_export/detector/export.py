@@ -14,8 +14,6 @@ data, as the mesh exporter's ``exporter/pack.py``). Output goes to a temporary f
 from __future__ import annotations
 
 import dataclasses
-import shutil
-import tempfile
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,7 +21,6 @@ from typing import Any
 
 import numpy as np
 import onnx
-import onnxruntime
 import torch
 from tqdm import tqdm
 
@@ -32,10 +29,11 @@ from edgemesh.modality import all_subsets, parse_subset, subset_name
 from edgemesh.runtime.manifest import (MANIFEST_FORMAT, METADATA_KEY, GraphEntry, TensorSpec, embedded_metadata,
                                        sha256_file, write_manifest)
 from edgemesh_export.exporter.errors import ExportError
-from edgemesh_export.exporter.export import _replace_dir, cpu_name
+from edgemesh_export.exporter.export import cpu_name
 from edgemesh_export.exporter.measure import latency_ms, open_session
 from edgemesh_export.exporter.onnx_meta import check_onnx, set_metadata_prop
 from edgemesh_export.exporter.pack import _externalise, weights_facts
+from edgemesh_export.exporter.staging import staged_folder, tool_versions
 
 from .config import DETECTOR_CHANNELS
 from .dataset import DetectorFrames
@@ -85,16 +83,22 @@ def _entry(subset: tuple[str, ...], precision: str, hw: tuple[int, int]) -> Grap
                       outputs=GRAPH_OUTPUTS)
 
 
-def export_fp32_graph(model: CenterNetDetector, subset: tuple[str, ...], path: Path) -> Path:
-    h, w = model.cfg.input_hw
-    example = tuple(torch.zeros(1, DETECTOR_CHANNELS[m], h, w) for m in subset)
+def trace_onnx(module: torch.nn.Module, example: tuple[torch.Tensor, ...], path: Path, inputs: list[str],
+               outputs: list[str], dynamic_axes: dict | None = None) -> Path:
+    """``module`` (eval mode) traced on ``example`` to ``path`` by the TorchScript exporter at ``OPSET``."""
     with warnings.catch_warnings():
         warnings.filterwarnings("ignore", category=DeprecationWarning)
         warnings.filterwarnings("ignore", category=torch.jit.TracerWarning)
         with torch.no_grad():
-            torch.onnx.export(SubsetGraph(model, subset).eval(), example, str(path), input_names=list(subset),
-                              output_names=list(GRAPH_OUTPUTS), opset_version=OPSET, dynamo=False, do_constant_folding=True)
+            torch.onnx.export(module.eval(), example, str(path), input_names=inputs, output_names=outputs,
+                              opset_version=OPSET, dynamo=False, do_constant_folding=True, dynamic_axes=dynamic_axes)
     return path
+
+
+def export_fp32_graph(model: CenterNetDetector, subset: tuple[str, ...], path: Path) -> Path:
+    h, w = model.cfg.input_hw
+    example = tuple(torch.zeros(1, DETECTOR_CHANNELS[m], h, w) for m in subset)
+    return trace_onnx(SubsetGraph(model, subset), example, path, list(subset), list(GRAPH_OUTPUTS))
 
 
 def _embed(path: Path, entry: GraphEntry, facts: dict[str, Any], block: dict[str, Any]) -> GraphEntry:
@@ -185,11 +189,7 @@ def export_detector(opts: DetectorExportOptions, command: str = "") -> Path:
     facts = {"crop": {}, "normalisation": ckpt["normalisation"], "body_model": {}, "opset": OPSET,
              "source_checkpoint": {"file": str(opts.checkpoint), "sha256": sha256_file(opts.checkpoint)},
              "weights": None}  # filled by pack_shared_weights
-    target = Path(opts.out_dir)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.partial-", dir=target.parent))
-    tmp.chmod(0o755)
-    try:
+    with staged_folder(Path(opts.out_dir)) as tmp:
         entries = build_detector_graphs(model, ckpt, tmp, facts, opts, check)
         if opts.share_weights:
             entries, facts = pack_shared_weights(tmp, entries, facts, check)
@@ -198,12 +198,7 @@ def export_detector(opts: DetectorExportOptions, command: str = "") -> Path:
                          "data": ckpt["data"]},
                "check_inputs": {"data": str(data_dir), "split": opts.calibration_split,
                                 "frames": min(opts.calibration_frames, len(check))},
-               "created_by": {"tool": "edgemesh detector export", "command": command, "torch": str(torch.__version__),
-                              "onnx": str(onnx.__version__), "onnxruntime": str(onnxruntime.__version__)},
+               "created_by": {"tool": "edgemesh detector export", "command": command, **tool_versions()},
                "graphs": [e.to_dict() for e in entries]}
         write_manifest(tmp, raw)
-        _replace_dir(tmp, target)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return target
+    return Path(opts.out_dir)

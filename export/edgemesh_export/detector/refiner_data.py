@@ -6,7 +6,8 @@ resolution (480 x 640 for the world's camera), so grid pixels are image pixels. 
 ``EvalConfig`` counts them at that scale (visible >= 0.25, in the image >= 0.5, longer side >= 12 px).
 Proposals imitate the detector's misses (edgemesh/models/detector/README.md: log height ratio of
 lying people +0.13 +- 0.43): centre shifted by N(0, ``centre_sigma``) of the box size per axis, log
-width and height each changed by N(0, ``log_size_sigma``), both clipped at 2.5 sigma. Every draw is
+width and height each changed by N(0, ``log_size_sigma``), both clipped at 2.5 sigma; a share
+``fine_fraction`` of proposals has both sigmas times ``fine_scale`` (near misses). Every draw is
 seeded by (seed, epoch, sample); a sample is flipped left-right with probability 0.5.
 """
 
@@ -33,6 +34,8 @@ CLIP_SIGMAS = 2.5
 class ProposalJitter:
     centre_sigma: float = 0.15  # of the box's width (x) and height (y)
     log_size_sigma: float = 0.3
+    fine_fraction: float = 0.0  # share of proposals drawn with both sigmas times fine_scale: teaches small corrections
+    fine_scale: float = 0.35
 
 
 def counted_people(data: dict[str, np.ndarray]) -> np.ndarray:
@@ -48,6 +51,7 @@ def jitter_boxes(box: np.ndarray, rng: np.random.Generator, jitter: ProposalJitt
     b = np.asarray(box, np.float64).reshape(-1, 4)
     w, h = np.maximum(b[:, 2] - b[:, 0], 1.0), np.maximum(b[:, 3] - b[:, 1], 1.0)
     c = np.clip(rng.normal(0.0, 1.0, (len(b), 4)), -CLIP_SIGMAS, CLIP_SIGMAS)
+    c *= np.where(rng.random((len(b), 1)) < jitter.fine_fraction, jitter.fine_scale, 1.0)
     cx = (b[:, 0] + b[:, 2]) / 2 + c[:, 0] * jitter.centre_sigma * w
     cy = (b[:, 1] + b[:, 3]) / 2 + c[:, 1] * jitter.centre_sigma * h
     w, h = w * np.exp(c[:, 2] * jitter.log_size_sigma), h * np.exp(c[:, 3] * jitter.log_size_sigma)

@@ -13,15 +13,11 @@ from __future__ import annotations
 
 import dataclasses
 import os
-import shutil
-import tempfile
-import warnings
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import onnx
-import onnxruntime
 import torch
 from tqdm import tqdm
 
@@ -31,17 +27,18 @@ from edgemesh.modality import all_subsets, parse_subset, subset_name
 from edgemesh.runtime.manifest import (MANIFEST_FORMAT, METADATA_KEY, GraphEntry, TensorSpec, embedded_metadata,
                                        sha256_file, write_manifest)
 from edgemesh_export.exporter.errors import ExportError
-from edgemesh_export.exporter.export import _replace_dir, cpu_name
+from edgemesh_export.exporter.export import cpu_name
 from edgemesh_export.exporter.measure import latency_ms, open_session
 from edgemesh_export.exporter.onnx_meta import check_onnx, set_metadata_prop
 from edgemesh_export.exporter.pack import _externalise, weights_facts
+from edgemesh_export.exporter.staging import staged_folder, tool_versions
 
 from .config import DETECTOR_CHANNELS
+from .export import OPSET, trace_onnx
 from .refiner_data import RefinerSamples
 from .refiner_network import BoxRefinerNet, RefinerSubsetGraph
 from .refiner_train import load_refiner
 
-OPSET = 17
 PARITY_MAX_DELTA = 1e-4  # FP32 ONNX vs PyTorch: largest delta difference allowed
 CHECK_CROPS = 32
 LATENCY_BATCH, LATENCY_WARMUP, LATENCY_REPEATS, LATENCY_THREADS = 4, 5, 30, 2
@@ -70,13 +67,8 @@ def check_crops(model: BoxRefinerNet, spec: RefinerSpec, data_dir: Path | None) 
 def _export_graph(model: BoxRefinerNet, subset: tuple[str, ...], path: Path) -> None:
     c = model.cfg.crop_px
     example = tuple(torch.zeros(2, DETECTOR_CHANNELS[m], c, c) for m in subset)
-    with warnings.catch_warnings():
-        warnings.filterwarnings("ignore", category=DeprecationWarning)
-        warnings.filterwarnings("ignore", category=torch.jit.TracerWarning)
-        with torch.no_grad():
-            torch.onnx.export(RefinerSubsetGraph(model, subset).eval(), example, str(path), input_names=list(subset),
-                              output_names=[DELTAS], opset_version=OPSET, dynamo=False, do_constant_folding=True,
-                              dynamic_axes={**{m: {0: "n"} for m in subset}, DELTAS: {0: "n"}})
+    trace_onnx(RefinerSubsetGraph(model, subset), example, path, list(subset), [DELTAS],
+               {**{m: {0: "n"} for m in subset}, DELTAS: {0: "n"}})
 
 
 def _embed(model: onnx.ModelProto, path: Path, entry: GraphEntry, facts: dict[str, Any], block: dict[str, Any]) -> None:
@@ -102,14 +94,11 @@ def export_refiner(checkpoint: Path, out_dir: Path, data_dir: Path | None = None
     crops = check_crops(model, spec, data_dir)
     block = {"spec": spec.to_dict(), "outputs": OUTPUT_DOCS}
     target = Path(out_dir)
-    target.parent.mkdir(parents=True, exist_ok=True)
     facts = {"crop": {}, "normalisation": ckpt["normalisation"], "body_model": {}, "opset": OPSET,
              "source_checkpoint": {"file": os.path.relpath(Path(checkpoint).resolve(), target.resolve()),
                                    "sha256": sha256_file(checkpoint)},
              "weights": None}
-    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.partial-", dir=target.parent))
-    tmp.chmod(0o755)
-    try:
+    with staged_folder(target) as tmp:
         subsets = [tuple(m.value for m in s) for s in all_subsets()]
         entries = [_entry(s, model.cfg.crop_px) for s in subsets]
         for s, e in zip(tqdm(subsets, desc="refiner export", unit="subset"), entries):
@@ -134,13 +123,7 @@ def export_refiner(checkpoint: Path, out_dir: Path, data_dir: Path | None = None
         raw = {"format": MANIFEST_FORMAT, **facts, TASK: block,
                "model": {"config": ckpt["model_config"], "seed": ckpt["seed"], "train_command": ckpt["command"],
                          "data": ckpt["data"], "metrics": ckpt["metrics"][-1] if ckpt["metrics"] else {}},
-               "created_by": {"tool": "edgemesh detector refiner-export", "command": command,
-                              "torch": str(torch.__version__), "onnx": str(onnx.__version__),
-                              "onnxruntime": str(onnxruntime.__version__)},
+               "created_by": {"tool": "edgemesh detector refiner-export", "command": command, **tool_versions()},
                "graphs": [e.to_dict() for e in built]}
         write_manifest(tmp, raw)
-        _replace_dir(tmp, target)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     return target

@@ -53,7 +53,10 @@ class RefinerTrainConfig:
     min_side_px: int = 32
     centre_sigma: float = 0.15
     log_size_sigma: float = 0.3
+    fine_fraction: float = 0.0
+    fine_scale: float = 0.35
     smooth_l1_beta: float = 0.5
+    init_checkpoint: str | None = None  # start from this refiner checkpoint's weights (same network config)
     model: RefinerNetConfig = field(default_factory=RefinerNetConfig)
 
     def to_dict(self) -> dict[str, Any]:
@@ -128,11 +131,17 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
     torch.set_num_threads(cfg.threads)
     meta = read_meta(cfg.data_dir)
     spec = cfg.spec(DetectorInputSpec.from_dict(meta["spec"]))
-    jitter = ProposalJitter(cfg.centre_sigma, cfg.log_size_sigma)
+    jitter = ProposalJitter(cfg.centre_sigma, cfg.log_size_sigma, cfg.fine_fraction, cfg.fine_scale)
     train = RefinerSamples(cfg.data_dir, "train", spec, True, cfg.seed, jitter)
     val = RefinerSamples(cfg.data_dir, "val", spec, False, cfg.seed + 1, jitter)
     tqdm.write(f"refiner: {len(train)} train people, {len(val)} val people")
     model = BoxRefinerNet(cfg.model)
+    if cfg.init_checkpoint is not None:
+        start, ckpt = load_refiner(cfg.init_checkpoint)
+        if start.cfg != cfg.model:
+            raise ValueError(f"init_checkpoint {cfg.init_checkpoint}: expected network config {cfg.model.to_dict()}, "
+                             f"got {ckpt['model_config']}")
+        model.load_state_dict(start.state_dict())
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     scale = torch.tensor(cfg.model.delta_scale)
     steps_per_epoch = len(train) // cfg.batch_size

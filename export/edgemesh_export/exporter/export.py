@@ -10,15 +10,10 @@ from __future__ import annotations
 import dataclasses
 import os
 import platform
-import shutil
-import tempfile
 import time
 from pathlib import Path
 from typing import Any
 
-import onnx
-import onnxruntime
-import torch
 from tqdm import tqdm
 
 from edgemesh.modality import Modality, subset_name
@@ -32,9 +27,9 @@ from .options import ExportOptions
 from .pack import pack_weights
 from .recording_heldout import load_recording_heldout
 from .source import ExportSource, check_subsets, load_source
+from .staging import staged_folder, tool_versions
 from .targets import TARGETS, Built, ExportContext
 
-OUTPUT_DIR_MODE = 0o755  # mkdtemp makes 0o700; the graphs are meant to be read by the runtime's user
 
 
 def manifest_facts(source: ExportSource, opset: int, out_dir: Path) -> dict[str, Any]:
@@ -127,23 +122,11 @@ def _manifest(ctx: ExportContext, facts: dict[str, Any], graphs: list[Built], co
         raw["calibration"] = {**ctx.heldout.describe(), "int8_mode": opts.int8_mode,
                               "method": opts.calibration_method, "activations": opts.int8_activation}
     raw["limits"] = dataclasses.asdict(opts.limits) | {"latency_batches": list(opts.limits.latency_batches)}
-    raw["created_by"] = {"tool": "edgemesh export", "command": command, "torch": str(torch.__version__),
-                         "onnx": str(onnx.__version__), "onnxruntime": str(onnxruntime.__version__),
+    raw["created_by"] = {"tool": "edgemesh export", "command": command, **tool_versions(),
                          "body_model_file": None if source.body_file is None else str(source.body_file.resolve()),
                          "box_scale_from": source.box_scale_from}
     raw["graphs"] = [b.entry.to_dict() for b in graphs]
     return raw
-
-
-def _replace_dir(tmp: Path, target: Path) -> None:
-    """Move ``tmp`` to ``target``; an existing target is moved aside first and removed after."""
-    old = None
-    if target.exists():
-        old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=target.parent))
-        target.rename(old / target.name)
-    tmp.rename(target)
-    if old is not None:
-        shutil.rmtree(old, ignore_errors=True)
 
 
 def load_calibration(opts: ExportOptions, source: ExportSource, subsets: tuple[tuple[Modality, ...], ...]) -> HeldOut:
@@ -170,18 +153,11 @@ def export_checkpoint(opts: ExportOptions, command: str = "") -> Path:
         heldout = load_calibration(opts, source, subsets)
     n_check = max(opts.limits.parity_samples, *opts.limits.latency_batches)
     check_crops = generated_crops(n_check, source.cfg.crop_hw, source.normalisation, opts.limits.parity_seed)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.partial-", dir=target.parent))
-    tmp.chmod(OUTPUT_DIR_MODE)
-    try:
+    with staged_folder(target) as tmp:
         ctx = ExportContext(tmp, source, manifest_facts(source, opts.opset, target), check_crops, heldout, opts)
         graphs = _build_all(ctx, subsets)
         facts = ctx.facts
         if opts.share_weights:
             facts = pack_weights(tmp, graphs, facts, check_crops, opts.limits.latency_threads)
         write_manifest(tmp, _manifest(ctx, facts, graphs, command))
-        _replace_dir(tmp, target)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     return target

@@ -1,0 +1,71 @@
+"""Cost of the committed box refiner on a four-person frame: what it adds to the learned detector's stage.
+
+Run: pytest perf/test_perf_box_refiner.py -s   (prints the figures; pytest-benchmark's table follows)
+
+Timed: ``LearnedDetector.refine`` for the frame's kept boxes (full-resolution LiDAR projection and IR
+warp, the crops, one FP32 graph run for all boxes, NMS), every sensor present, the runtime config's
+threads. Printed beside it: the detector call without the refiner, in the same process, and the ratio.
+The refiner has no budget of its own: detector plus refiner must stay within the detector stage's.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from edgemesh.runtime.config import load_runtime_config
+from perf_helpers import perf_config, rendered_scene, stage_budget
+
+REPO = Path(__file__).resolve().parents[1]
+REFINER_DIR = REPO / "edgemesh" / "models" / "box_refiner"
+DETECTOR_DIR = REPO / "edgemesh" / "models" / "detector"
+STAGE_BUDGET = stage_budget(perf_config(), "detect_onnx_ms")
+
+pytestmark = pytest.mark.skipif(not (REFINER_DIR / "manifest.yaml").is_file(), reason=f"no committed refiner in {REFINER_DIR}")
+
+
+@pytest.fixture(scope="module")
+def frame():
+    return rendered_scene(4, night=True)
+
+
+def test_refiner_cost_beside_the_detector(benchmark, frame):
+    from edgemesh.detect.box_refine import BoxRefiner
+    from edgemesh.detect.learned import DetectorRig, LearnedDetector
+    from edgemesh.modality import MODALITIES
+
+    rendered, rig = frame
+    threads = load_runtime_config("cpu-2core").inference.intra_op_threads
+    det = LearnedDetector.from_manifest(DETECTOR_DIR, DetectorRig(rig.rgb.K, rig.rgb.hw, rig.T_lidar_to_cam, rig.ir.K,
+                                                                rig.T_rgb_to_ir), precision="fp32",
+                                        intra_op_threads=threads)
+    det.refiner = BoxRefiner.from_manifest(REFINER_DIR, intra_op_threads=threads)
+    sensors = {"rgb": rendered.rgb.image, "points": rendered.lidar.points, "ir": rendered.ir.image}
+    refiner, det.refiner = det.refiner, None
+    found = det(**sensors)
+    det.refiner = refiner
+    assert len(found) >= 1
+    refine = (found, tuple(MODALITIES), sensors["rgb"], sensors["points"], sensors["ir"])
+    det.refine(*refine)
+    benchmark.pedantic(det.refine, refine, rounds=30, warmup_rounds=3)
+    plain = []
+    for _ in range(20):
+        det.refiner = None
+        t0 = time.perf_counter()
+        det(**sensors)
+        plain.append(time.perf_counter() - t0)
+    det.refiner = refiner
+    if benchmark.stats is None:
+        return
+    median_ms = benchmark.stats.stats.median * 1e3
+    plain_ms = float(np.median(plain)) * 1e3
+    benchmark.extra_info.update({"value": median_ms, "unit": "ms", "boxes": len(found), "detector_ms": plain_ms,
+                                 "budget": STAGE_BUDGET.value, "limit": STAGE_BUDGET.limit})
+    print(f"\nbox refiner on {len(found)} boxes: median {median_ms:.2f} ms (min {benchmark.stats.stats.min * 1e3:.2f}); "
+          f"the detector call alone {plain_ms:.2f} ms; together {median_ms + plain_ms:.2f} ms, {threads} threads")
+    assert median_ms + plain_ms <= STAGE_BUDGET.limit, (
+        f"expected detector + refiner <= {STAGE_BUDGET.limit:.0f} ms ({STAGE_BUDGET.source} {STAGE_BUDGET.how}), "
+        f"got {median_ms:.2f} + {plain_ms:.2f} ms")
