@@ -189,3 +189,23 @@ def test_a_pipeline_config_turns_the_refiner_on(refiner):
     adapter, why = build_onnx_detector(DetectorConfig(box_refiner=True, box_refiner_dir=str(refiner["onnx"])), calib,
                                        InferenceConfig(intra_op_threads=1), load_manifest(DEFAULT_MODEL_DIR))
     assert why is None and adapter.detector.refiner is not None and len(adapter.detector.refiner.subsets()) == 7
+
+
+def test_crops_from_the_windows_rectangle_equal_crops_from_the_whole_grid():
+    from detector_fixtures import placed_frame, rig_of
+    from edgemesh.body import load_body_model
+    from edgemesh.detect.box_refine_input import full_res_grids, windows_roi
+
+    rendered, rig = placed_frame(load_body_model(), [("lying_side", 11.0, 0.5, 0.4)], night=False, seed=2)
+    d = rig_of(rig)
+    args = (rendered.rgb.image, rendered.lidar.points, rendered.ir.image, d.rgb_K, d.rgb_hw, d.T_lidar_to_cam, d.ir_K,
+            d.T_rgb_to_ir, FULL_RES)
+    spec = RefinerSpec()
+    win = refine_windows(np.array([[250, 260, 330, 285], [600, 300, 639, 479]], np.float32), spec)
+    roi = windows_roi(win, d.rgb_hw)
+    assert roi[2] == 640 and roi[3] == 480 and roi[0] > 0
+    whole, part = full_res_grids(*args), full_res_grids(*args, roi=roi)
+    assert part.ir.shape == (roi[3] - roi[1], roi[2] - roi[0]) and (part.lidar_depth_m > 0).any()
+    names = ("rgb", "lidar", "ir")
+    for k, v in refiner_crops(whole, win, spec, names).items():
+        np.testing.assert_array_equal(refiner_crops(part, win, spec, names)[k], v)

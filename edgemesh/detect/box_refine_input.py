@@ -26,9 +26,10 @@ from dataclasses import asdict, dataclass
 import cv2
 import numpy as np
 
-from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_on_grid,
+from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid,
                                            normalise_lidar_log, spec_fields)
 from edgemesh.errors import InputError
+from edgemesh.vision.lidar_projection import project_lidar_to_depth
 from edgemesh.vision.normalise import DEFAULT_NORMALISATION, Normalisation, normalise_ir, normalise_rgb
 
 
@@ -59,33 +60,46 @@ class RefinerSpec:
 
 @dataclass(frozen=True)
 class FullResGrids:
-    """The sensors on the RGB camera's own pixel grid; a modality not given is None."""
+    """The sensors on the RGB camera's own pixel grid, or on a rectangle of it whose top-left image pixel
+    is ``origin`` (x, y); a modality not given is None."""
 
     rgb: np.ndarray | None  # (H, W, 3) uint8
     lidar_depth_m: np.ndarray | None  # (H, W) float32 (or float16), 0 = no return
     ir: np.ndarray | None  # (H, W) uint8
+    origin: tuple[int, int] = (0, 0)
 
-    @property
-    def hw(self) -> tuple[int, int]:
-        for a in (self.rgb, self.lidar_depth_m, self.ir):
-            if a is not None:
-                return int(a.shape[0]), int(a.shape[1])
-        raise InputError("box refiner: expected at least one of rgb, lidar, ir grids, got none")
+
+def windows_roi(windows: np.ndarray, image_hw: tuple[int, int]) -> tuple[int, int, int, int]:
+    """The image rectangle (x0, y0, x1, y1), end exclusive, that holds every window's pixels inside the image."""
+    w = np.asarray(windows, np.int64).reshape(-1, 3)
+    h_img, w_img = image_hw
+    x0, y0 = max(int(w[:, 0].min()), 0), max(int(w[:, 1].min()), 0)
+    x1, y1 = min(int((w[:, 0] + w[:, 2]).max()), w_img), min(int((w[:, 1] + w[:, 2]).max()), h_img)
+    return x0, y0, max(x1, x0 + 1), max(y1, y0 + 1)
 
 
 def full_res_grids(rgb: np.ndarray | None, points: np.ndarray | None, ir: np.ndarray | None, rgb_K: np.ndarray,
                    rgb_hw: tuple[int, int], T_lidar_to_cam: np.ndarray, ir_K: np.ndarray, T_rgb_to_ir: np.ndarray,
-                   spec: DetectorInputSpec) -> FullResGrids:
-    """Sensor data -> ``FullResGrids`` by the detector's own drawing code at scale 1."""
-    grid = InputGrid.fit(rgb_hw, rgb_hw)
-    if rgb is not None and tuple(np.shape(rgb)[:2]) != tuple(rgb_hw):
-        raise InputError(f"box refiner rgb: expected {tuple(rgb_hw)} pixels, got {np.shape(rgb)}")
-    depth = None if points is None else lidar_on_grid(points, T_lidar_to_cam, rgb_K, grid)
-    ir_grid = None
+                   spec: DetectorInputSpec, roi: tuple[int, int, int, int] | None = None) -> FullResGrids:
+    """Sensor data -> ``FullResGrids`` by the detector's own drawing code at scale 1, on the image rectangle
+    ``roi`` (x0, y0, x1, y1; None: the whole image). A rectangle holds the same values as the whole grid
+    there: the LiDAR is projected and the IR warped straight into it (a shifted camera, a shifted homography)."""
+    h, w = int(rgb_hw[0]), int(rgb_hw[1])
+    x0, y0, x1, y1 = (0, 0, w, h) if roi is None else (int(v) for v in roi)
+    if not (0 <= x0 < x1 <= w and 0 <= y0 < y1 <= h):
+        raise InputError(f"box refiner roi: expected 0 <= x0 < x1 <= {w} and 0 <= y0 < y1 <= {h}, got {roi}")
+    if rgb is not None and tuple(np.shape(rgb)[:2]) != (h, w):
+        raise InputError(f"box refiner rgb: expected {(h, w)} pixels, got {np.shape(rgb)}")
+    grid = InputGrid.fit((h, w), (h, w))
+    shift = np.array([[1.0, 0.0, -x0], [0.0, 1.0, -y0], [0.0, 0.0, 1.0]])  # image px -> rectangle px
+    part = InputGrid((h, w), (y1 - y0, x1 - x0), (1.0, 1.0), 0, 0)
+    depth = None if points is None else project_lidar_to_depth(points, T_lidar_to_cam, shift @ grid.intrinsics(rgb_K),
+                                                               part.input_hw).depth_m
+    ir_part = None
     if ir is not None:
-        H = ir_homography(ir_K, T_rgb_to_ir, rgb_K, grid, spec.ir_plane_depth_m)
-        ir_grid = ir_on_grid(ir, H, grid, spec.ir_fill)
-    return FullResGrids(rgb, depth, ir_grid)
+        H = ir_homography(ir_K, T_rgb_to_ir, rgb_K, grid, spec.ir_plane_depth_m) @ np.linalg.inv(shift)
+        ir_part = ir_on_grid(ir, H, part, spec.ir_fill)
+    return FullResGrids(None if rgb is None else rgb[y0:y1, x0:x1], depth, ir_part, (x0, y0))
 
 
 def refine_windows(box_xyxy: np.ndarray, spec: RefinerSpec) -> np.ndarray:
@@ -130,6 +144,7 @@ def refiner_crops(grids: FullResGrids, windows: np.ndarray, spec: RefinerSpec, n
                   norm: Normalisation = DEFAULT_NORMALISATION) -> dict[str, np.ndarray]:
     """Normalised crops (N, C, crop, crop) float32 by modality name, for the modalities ``names``."""
     s, n = spec.crop_px, len(windows)
+    windows = np.asarray(windows, np.int64).reshape(-1, 3) - np.array([grids.origin[0], grids.origin[1], 0])
     out: dict[str, np.ndarray] = {}
     if "rgb" in names:
         if grids.rgb is None:

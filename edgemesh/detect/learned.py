@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from edgemesh.detect.box_refine import BoxRefiner
-from edgemesh.detect.box_refine_input import full_res_grids
+from edgemesh.detect.box_refine_input import full_res_grids, refine_windows, windows_roi
 from edgemesh.detect.box_vote import vote_boxes
 from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_on_grid,
                                            network_inputs, rgb_on_grid)
@@ -179,8 +179,9 @@ class LearnedDetector:
                ir: np.ndarray | None) -> Detections:
         """The refiner's boxes for ``det`` (image pixels, clipped), then NMS again: refined duplicates merge."""
         rig = self.rig
+        roi = windows_roi(refine_windows(det.box_xyxy, self.refiner.spec), rig.rgb_hw)  # only where the crops are
         grids = full_res_grids(rgb, points, ir, rig.rgb_K, rig.rgb_hw, rig.T_lidar_to_cam, rig.ir_K, rig.T_rgb_to_ir,
-                               self.spec)
+                               self.spec, roi)
         boxes = self.refiner(grids, subset, det.box_xyxy)
         h, w = rig.rgb_hw
         boxes[:, [0, 2]] = np.clip(boxes[:, [0, 2]], -0.5, w - 0.5)
