@@ -209,3 +209,17 @@ def test_crops_from_the_windows_rectangle_equal_crops_from_the_whole_grid():
     names = ("rgb", "lidar", "ir")
     for k, v in refiner_crops(whole, win, spec, names).items():
         np.testing.assert_array_equal(refiner_crops(part, win, spec, names)[k], v)
+
+
+def test_the_shipped_refiner_configs_load_and_the_fine_tune_starts_from_the_first_run(tmp_path):
+    from pathlib import Path
+
+    from edgemesh_export.detector.refiner_train import load_refiner_train_config
+
+    folder = Path(__file__).parents[1] / "export" / "configs"
+    first = load_refiner_train_config(folder / "box_refiner.yaml")
+    fine = load_refiner_train_config(folder / "box_refiner_fine.yaml")
+    assert first.model == fine.model and fine.init_checkpoint == "runs/box_refiner/ckpt.pt" and fine.fine_fraction > 0
+    with pytest.raises(Exception, match="unknown keys"):
+        (tmp_path / "bad.yaml").write_text("epochz: 3\n")
+        load_refiner_train_config(tmp_path / "bad.yaml")

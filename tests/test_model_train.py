@@ -133,7 +133,7 @@ def test_yaml_configs_load():
     from pathlib import Path
 
     folder = Path(__file__).parents[1] / "export" / "configs"
-    configs = sorted(p for p in folder.glob("*.yaml") if not p.name.startswith("detector"))
+    configs = sorted(p for p in folder.glob("*.yaml") if not p.name.startswith(("detector", "box_refiner")))
     assert len(configs) >= 7, configs
     for path in configs:
         cfg = load_train_config(path)
