@@ -10,7 +10,9 @@ This module thresholds them, suppresses overlaps (``cv2.dnn.NMSBoxes``) and maps
 the RGB image. The RGB-only graph also meets ``edgemesh.detect.onnx_detector``'s single-input
 contract (ImageNet mean/std, ``pad_value`` = the spec's ``rgb_pad``).
 The manifest's ``detector`` block (the input spec) is embedded in each graph's metadata under
-``edgemesh.detector`` too; a graph whose copy differs is refused.
+``edgemesh.detector`` too; a graph whose copy differs is refused. Given a ``BoxRefiner``
+(``edgemesh.detect.box_refine``), the kept boxes are looked at again at the camera's full resolution
+and corrected before a second NMS.
 """
 
 from __future__ import annotations
