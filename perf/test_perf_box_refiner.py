@@ -2,9 +2,10 @@
 
 Run: pytest perf/test_perf_box_refiner.py -s   (prints the figures; pytest-benchmark's table follows)
 
-Timed: ``LearnedDetector.refine`` for the frame's kept boxes (full-resolution LiDAR projection and IR
-warp, the crops, one FP32 graph run for all boxes, NMS), every sensor present, the runtime config's
-threads. Printed beside it: the detector call without the refiner, in the same process, and the ratio.
+Timed: ``LearnedDetector.refine`` for the frame's kept boxes as the pipeline runs it (given the depth
+stage's LiDAR image of the RGB camera; the IR warp of the crops' rectangle, the crops, one FP32 graph run
+for all boxes, NMS), every sensor present, the runtime config's threads; printed too, the refiner
+projecting the LiDAR itself. Printed beside it: the detector call without the refiner, in the same process, and the ratio.
 The refiner has no budget of its own: detector plus refiner must stay within the detector stage's.
 """
 
@@ -35,7 +36,9 @@ def frame():
 def test_refiner_cost_beside_the_detector(benchmark, frame):
     from edgemesh.detect.box_refine import BoxRefiner
     from edgemesh.detect.learned import DetectorRig, LearnedDetector
-    from edgemesh.modality import MODALITIES
+    from edgemesh.detect.camera import CameraView
+    from edgemesh.modality import MODALITIES, Modality
+    from edgemesh.runtime.stages.depth import lidar_in_camera
 
     rendered, rig = frame
     threads = load_runtime_config("cpu-2core").inference.intra_op_threads
@@ -48,9 +51,16 @@ def test_refiner_cost_beside_the_detector(benchmark, frame):
     found = det(**sensors)
     det.refiner = refiner
     assert len(found) >= 1
-    refine = (found, tuple(MODALITIES), sensors["rgb"], sensors["points"], sensors["ir"])
+    view = CameraView(Modality.RGB, rig.rgb.K, rig.rgb.width, rig.rgb.height, rig.T_lidar_to_cam)
+    stage_depth = lidar_in_camera(sensors["points"], view).depth.depth_m  # what the pipeline's depth stage hands on
+    refine = (found, tuple(MODALITIES), sensors["rgb"], sensors["points"], sensors["ir"], stage_depth)
     det.refine(*refine)
     benchmark.pedantic(det.refine, refine, rounds=30, warmup_rounds=3)
+    own = []
+    for _ in range(20):  # the refiner projecting the LiDAR itself (a caller without the depth stage)
+        t0 = time.perf_counter()
+        det.refine(*refine[:-1])
+        own.append(time.perf_counter() - t0)
     plain = []
     for _ in range(20):
         det.refiner = None
@@ -64,8 +74,11 @@ def test_refiner_cost_beside_the_detector(benchmark, frame):
     plain_ms = float(np.median(plain)) * 1e3
     benchmark.extra_info.update({"value": median_ms, "unit": "ms", "boxes": len(found), "detector_ms": plain_ms,
                                  "budget": STAGE_BUDGET.value, "limit": STAGE_BUDGET.limit})
-    print(f"\nbox refiner on {len(found)} boxes: median {median_ms:.2f} ms (min {benchmark.stats.stats.min * 1e3:.2f}); "
-          f"the detector call alone {plain_ms:.2f} ms; together {median_ms + plain_ms:.2f} ms, {threads} threads")
+    own_ms = float(np.median(own)) * 1e3
+    benchmark.extra_info["projecting_itself_ms"] = own_ms
+    print(f"\nbox refiner on {len(found)} boxes, given the depth stage's image: median {median_ms:.2f} ms (min "
+          f"{benchmark.stats.stats.min * 1e3:.2f}; projecting the LiDAR itself {own_ms:.2f}); the detector call alone "
+          f"{plain_ms:.2f} ms; together {median_ms + plain_ms:.2f} ms, {threads} threads")
     assert median_ms + plain_ms <= STAGE_BUDGET.limit, (
         f"expected detector + refiner <= {STAGE_BUDGET.limit:.0f} ms ({STAGE_BUDGET.source} {STAGE_BUDGET.how}), "
         f"got {median_ms:.2f} + {plain_ms:.2f} ms")

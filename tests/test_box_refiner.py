@@ -223,3 +223,23 @@ def test_the_shipped_refiner_configs_load_and_the_fine_tune_starts_from_the_firs
     with pytest.raises(Exception, match="unknown keys"):
         (tmp_path / "bad.yaml").write_text("epochz: 3\n")
         load_refiner_train_config(tmp_path / "bad.yaml")
+
+
+def test_the_pipelines_depth_image_gives_the_refiner_the_lidar_it_would_project():
+    from detector_fixtures import placed_frame, rig_of
+    from edgemesh.body import load_body_model
+    from edgemesh.detect.box_refine_input import full_res_grids, windows_roi
+    from edgemesh.detect.camera import CameraView
+    from edgemesh.runtime.stages.depth import lidar_in_camera
+
+    rendered, rig = placed_frame(load_body_model(), [("lying_supine", 9.0, 0.0, 0.2)], night=True, seed=3)
+    d = rig_of(rig)
+    view = CameraView(Modality.RGB, d.rgb_K, d.rgb_hw[1], d.rgb_hw[0], d.T_lidar_to_cam)
+    stage_depth = lidar_in_camera(rendered.lidar.points, view).depth.depth_m  # what the depth stage hands on
+    win = refine_windows(np.array([[200, 250, 420, 300]], np.float32), RefinerSpec())
+    roi = windows_roi(win, d.rgb_hw)
+    args = (None, rendered.lidar.points, None, d.rgb_K, d.rgb_hw, d.T_lidar_to_cam, d.ir_K, d.T_rgb_to_ir, FULL_RES, roi)
+    own, reused = full_res_grids(*args), full_res_grids(*args, lidar_depth_m=stage_depth)
+    assert (own.lidar_depth_m > 0).sum() > 50
+    np.testing.assert_array_equal(own.lidar_depth_m > 0, reused.lidar_depth_m > 0)
+    np.testing.assert_allclose(own.lidar_depth_m, reused.lidar_depth_m, atol=1e-4)

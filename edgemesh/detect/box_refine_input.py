@@ -80,10 +80,13 @@ def windows_roi(windows: np.ndarray, image_hw: tuple[int, int]) -> tuple[int, in
 
 def full_res_grids(rgb: np.ndarray | None, points: np.ndarray | None, ir: np.ndarray | None, rgb_K: np.ndarray,
                    rgb_hw: tuple[int, int], T_lidar_to_cam: np.ndarray, ir_K: np.ndarray, T_rgb_to_ir: np.ndarray,
-                   spec: DetectorInputSpec, roi: tuple[int, int, int, int] | None = None) -> FullResGrids:
+                   spec: DetectorInputSpec, roi: tuple[int, int, int, int] | None = None,
+                   lidar_depth_m: np.ndarray | None = None) -> FullResGrids:
     """Sensor data -> ``FullResGrids`` by the detector's own drawing code at scale 1, on the image rectangle
     ``roi`` (x0, y0, x1, y1; None: the whole image). A rectangle holds the same values as the whole grid
-    there: the LiDAR is projected and the IR warped straight into it (a shifted camera, a shifted homography)."""
+    there: the LiDAR is projected and the IR warped straight into it (a shifted camera, a shifted homography).
+    ``lidar_depth_m`` (H, W): the LiDAR's sparse depth image in the RGB camera when the caller has made it
+    already (the runtime's depth stage), used in place of projecting ``points`` again."""
     h, w = int(rgb_hw[0]), int(rgb_hw[1])
     x0, y0, x1, y1 = (0, 0, w, h) if roi is None else (int(v) for v in roi)
     if not (0 <= x0 < x1 <= w and 0 <= y0 < y1 <= h):
@@ -93,8 +96,14 @@ def full_res_grids(rgb: np.ndarray | None, points: np.ndarray | None, ir: np.nda
     grid = InputGrid.fit((h, w), (h, w))
     shift = np.array([[1.0, 0.0, -x0], [0.0, 1.0, -y0], [0.0, 0.0, 1.0]])  # image px -> rectangle px
     part = InputGrid((h, w), (y1 - y0, x1 - x0), (1.0, 1.0), 0, 0)
-    depth = None if points is None else project_lidar_to_depth(points, T_lidar_to_cam, shift @ grid.intrinsics(rgb_K),
-                                                               part.input_hw).depth_m
+    if points is None:
+        depth = None
+    elif lidar_depth_m is not None:
+        if tuple(np.shape(lidar_depth_m)) != (h, w):
+            raise InputError(f"box refiner lidar depth: expected {(h, w)}, got {np.shape(lidar_depth_m)}")
+        depth = lidar_depth_m[y0:y1, x0:x1]
+    else:
+        depth = project_lidar_to_depth(points, T_lidar_to_cam, shift @ grid.intrinsics(rgb_K), part.input_hw).depth_m
     ir_part = None
     if ir is not None:
         H = ir_homography(ir_K, T_rgb_to_ir, rgb_K, grid, spec.ir_plane_depth_m) @ np.linalg.inv(shift)

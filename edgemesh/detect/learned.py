@@ -170,20 +170,22 @@ class LearnedDetector:
         return Detections(image_boxes, scores[keep], subset[0], Modality.RGB)
 
     def __call__(self, rgb: np.ndarray | None = None, points: np.ndarray | None = None,
-                 ir: np.ndarray | None = None) -> Detections:
+                 ir: np.ndarray | None = None, lidar_depth_m: np.ndarray | None = None) -> Detections:
+        """``lidar_depth_m``: the LiDAR's sparse depth image in the RGB camera, if already made (the refiner
+        reads it instead of projecting ``points`` again)."""
         subset, feed = self.preprocess(rgb, points, ir)
         det = self.postprocess(*self.inference(subset, feed), subset)
         if self.refiner is None or len(det.score) == 0:
             return det
-        return self.refine(det, subset, rgb, points, ir)
+        return self.refine(det, subset, rgb, points, ir, lidar_depth_m)
 
     def refine(self, det: Detections, subset: tuple[Modality, ...], rgb: np.ndarray | None, points: np.ndarray | None,
-               ir: np.ndarray | None) -> Detections:
+               ir: np.ndarray | None, lidar_depth_m: np.ndarray | None = None) -> Detections:
         """The refiner's boxes for ``det`` (image pixels, clipped), then NMS again: refined duplicates merge."""
         rig = self.rig
         roi = windows_roi(refine_windows(det.box_xyxy, self.refiner.spec), rig.rgb_hw)  # only where the crops are
         grids = full_res_grids(rgb, points, ir, rig.rgb_K, rig.rgb_hw, rig.T_lidar_to_cam, rig.ir_K, rig.T_rgb_to_ir,
-                               self.spec, roi)
+                               self.spec, roi, lidar_depth_m)
         boxes = self.refiner(grids, subset, det.box_xyxy)
         h, w = rig.rgb_hw
         boxes[:, [0, 2]] = np.clip(boxes[:, [0, 2]], -0.5, w - 0.5)

@@ -28,6 +28,7 @@ from edgemesh.runtime.config import DetectorConfig, InferenceConfig
 from edgemesh.runtime.inputs import SensorFrame
 from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import Manifest, load_manifest
+from edgemesh.runtime.stages.depth import CameraDepth
 from edgemesh.runtime.session import create_session
 
 
@@ -68,15 +69,17 @@ class LearnedOnFrame:
         inside = [s for s in self.subsets if set(s) <= present]
         return max(inside, key=len) if inside else None
 
-    def __call__(self, frame: SensorFrame) -> Detections:
+    def __call__(self, frame: SensorFrame, rgb_depth: CameraDepth | None = None) -> Detections:
+        """``rgb_depth``: the depth stage's LiDAR in the RGB camera (the box refiner reuses its depth image)."""
         subset = self.choose(frame)
         T = frame.T_lidar_to_cam
         # the detector reads its rig's transform: this frame's (e.g. Spot's moving arm) when it has one
         self.detector.rig = self.rig if T is None else dataclasses.replace(self.rig, T_lidar_to_cam=np.asarray(T))
         data = {m: (frame.data(m) if m in subset else None) for m in MODALITIES}
         ir = data[Modality.IR]
+        depth = None if rgb_depth is None or data[Modality.LIDAR] is None else rgb_depth.depth.depth_m
         return self.detector(rgb=data[Modality.RGB], points=data[Modality.LIDAR],
-                             ir=None if ir is None else image_uint8(ir))
+                             ir=None if ir is None else image_uint8(ir), lidar_depth_m=depth)
 
 
 def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: InferenceConfig,
