@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from edgemesh.runtime.config import load_runtime_config
-from perf_helpers import perf_config, rendered_scene, stage_budget
+from perf_helpers import perf_config, record_and_check, rendered_scene, stage_budget
 
 REPO = Path(__file__).resolve().parents[1]
 REFINER_DIR = REPO / "edgemesh" / "models" / "box_refiner"
@@ -72,13 +72,10 @@ def test_refiner_cost_beside_the_detector(benchmark, frame):
         return
     median_ms = benchmark.stats.stats.median * 1e3
     plain_ms = float(np.median(plain)) * 1e3
-    benchmark.extra_info.update({"value": median_ms, "unit": "ms", "boxes": len(found), "detector_ms": plain_ms,
-                                 "budget": STAGE_BUDGET.value, "limit": STAGE_BUDGET.limit})
     own_ms = float(np.median(own)) * 1e3
-    benchmark.extra_info["projecting_itself_ms"] = own_ms
     print(f"\nbox refiner on {len(found)} boxes, given the depth stage's image: median {median_ms:.2f} ms (min "
           f"{benchmark.stats.stats.min * 1e3:.2f}; projecting the LiDAR itself {own_ms:.2f}); the detector call alone "
-          f"{plain_ms:.2f} ms; together {median_ms + plain_ms:.2f} ms, {threads} threads")
-    assert median_ms + plain_ms <= STAGE_BUDGET.limit, (
-        f"expected detector + refiner <= {STAGE_BUDGET.limit:.0f} ms ({STAGE_BUDGET.source} {STAGE_BUDGET.how}), "
-        f"got {median_ms:.2f} + {plain_ms:.2f} ms")
+          f"{plain_ms:.2f} ms, {threads} threads")
+    record_and_check(benchmark, f"learned detector + box refiner ({len(found)} boxes), every sensor", STAGE_BUDGET,
+                     value=median_ms + plain_ms, refiner_ms=median_ms, detector_ms=plain_ms,
+                     refiner_projecting_itself_ms=own_ms, boxes=len(found))
