@@ -94,3 +94,19 @@ def test_cli_scores_a_recording_and_writes_its_tables(tmp_path):
     bad = subprocess.run([sys.executable, "-m", "edgemesh.cli.main", "triage-score", str(tmp_path / "nowhere")],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and "nowhere" in bad.stderr
+
+
+def test_box_refiner_flag_turns_the_refiner_on_in_the_scored_config():
+    import argparse
+
+    from edgemesh.cli import triage_score
+
+    parser = argparse.ArgumentParser()
+    triage_score.add_parser(parser.add_subparsers())
+    plain = triage_score._config(parser.parse_args(["triage-score", "rec"]))
+    bundled = triage_score._config(parser.parse_args(["triage-score", "rec", "--box-refiner"]))
+    other = triage_score._config(parser.parse_args(["triage-score", "rec", "--box-refiner", "some/dir"]))
+    assert not plain.detector.box_refiner
+    assert bundled.detector.box_refiner and bundled.detector.box_refiner_dir is None
+    assert other.detector.box_refiner and other.detector.box_refiner_dir == "some/dir"
+    assert bundled.alertness == plain.alertness and bundled.budget.frame_budget_ms == 1e9
