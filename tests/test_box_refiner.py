@@ -243,3 +243,18 @@ def test_the_pipelines_depth_image_gives_the_refiner_the_lidar_it_would_project(
     assert (own.lidar_depth_m > 0).sum() > 50
     np.testing.assert_array_equal(own.lidar_depth_m > 0, reused.lidar_depth_m > 0)
     np.testing.assert_allclose(own.lidar_depth_m, reused.lidar_depth_m, atol=1e-4)
+
+
+def test_the_refiner_runs_on_a_frame_without_rgb(refiner):
+    from detector_fixtures import DEFAULT_MODEL_DIR, placed_frame, rig_of
+    from edgemesh.body import load_body_model
+    from edgemesh.detect.learned import LearnedDetector, LearnedDetectorParams
+
+    rendered, rig = placed_frame(load_body_model(), [("standing", 8.0, 0.0, 0.0)], night=True, seed=5)
+    plain = LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig), LearnedDetectorParams(score_threshold=0.1),
+                                          precision="fp32")
+    refined = LearnedDetector(plain.pool, plain.spec, plain.rig, plain.params, "fp32",
+                              refiner=BoxRefiner.from_manifest(refiner["onnx"], intra_op_threads=1))
+    before = plain(points=rendered.lidar.points, ir=rendered.ir.image)
+    after = refined(points=rendered.lidar.points, ir=rendered.ir.image)
+    assert len(before) >= 1 and 1 <= len(after) <= len(before) and after.modality is Modality.LIDAR

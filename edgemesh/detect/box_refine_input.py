@@ -40,9 +40,9 @@ class RefinerSpec:
     crop_px: int = 64  # side of the square crop the network sees
     context: float = 2.0  # window side over the box's longer side: room for a box that is too small
     min_side_px: int = 32  # smallest window (image px): tiny boxes keep some surroundings
-    delta_scale: tuple[float, float, float, float] = (0.1, 0.1, 0.2, 0.2)  # the graph's deltas are in these units
+    delta_scale: tuple[float, float, float, float] = (0.1, 0.1, 0.2, 0.2)  # read-out units (the graph outputs deltas)
     max_log_size_change: float = 1.0  # |log w or h change| is clamped to this (x e at most)
-    lidar: DetectorInputSpec = DetectorInputSpec()  # log-depth constants and fill values, as the detector's
+    lidar: DetectorInputSpec = DetectorInputSpec()  # the detector's input spec: log-depth constants, fill values
 
     def to_dict(self) -> dict:
         d = asdict(self)
