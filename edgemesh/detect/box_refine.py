@@ -44,6 +44,7 @@ class BoxRefiner:
         self.spec = refiner_spec(pool.manifest)
         self.norm = Normalisation.from_dict(pool.manifest.normalisation)
         self._block = pool.manifest.raw[TASK]
+        self._checked: set[tuple[Modality, ...]] = set()  # subsets whose graph's embedded block matched
 
     @classmethod
     def from_manifest(cls, root: str | Path, providers: tuple = ("CPUExecutionProvider",),
@@ -55,18 +56,23 @@ class BoxRefiner:
         return self.pool.manifest.subsets(TASK, PRECISION)
 
     def _check_block(self, subset: tuple[Modality, ...]) -> None:
+        if subset in self._checked:
+            return
         loaded = self.pool.graph(subset, PRECISION)
         text = loaded.session.get_modelmeta().custom_metadata_map.get(REFINER_METADATA_KEY)
         if text is None or json.loads(text) != self._block:
             raise ManifestError(f"graph {loaded.entry.name}: embedded '{REFINER_METADATA_KEY}' "
                                 f"{text!r} differs from the manifest's '{TASK}' block {self._block!r}")
+        self._checked.add(subset)
 
-    def __call__(self, grids: FullResGrids, subset: tuple[Modality, ...], box_xyxy: np.ndarray) -> np.ndarray:
+    def __call__(self, grids: FullResGrids, subset: tuple[Modality, ...], box_xyxy: np.ndarray,
+                 windows: np.ndarray | None = None) -> np.ndarray:
+        """``windows``: the boxes' ``refine_windows`` when the caller has them already."""
         boxes = np.asarray(box_xyxy, np.float32).reshape(-1, 4)
         if len(boxes) == 0:
             return boxes
         self._check_block(subset)
-        windows = refine_windows(boxes, self.spec)
+        windows = refine_windows(boxes, self.spec) if windows is None else windows
         crops = refiner_crops(grids, windows, self.spec, tuple(m.value for m in subset), self.norm)
         deltas = self.pool.run(subset, PRECISION, crops)[DELTAS]
         return apply_deltas(boxes, deltas, windows, self.spec)

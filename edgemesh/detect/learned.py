@@ -183,10 +183,10 @@ class LearnedDetector:
                ir: np.ndarray | None, lidar_depth_m: np.ndarray | None = None) -> Detections:
         """The refiner's boxes for ``det`` (image pixels, clipped), then NMS again: refined duplicates merge."""
         rig = self.rig
-        roi = windows_roi(refine_windows(det.box_xyxy, self.refiner.spec), rig.rgb_hw)  # only where the crops are
+        windows = refine_windows(det.box_xyxy, self.refiner.spec)
         grids = full_res_grids(rgb, points, ir, rig.rgb_K, rig.rgb_hw, rig.T_lidar_to_cam, rig.ir_K, rig.T_rgb_to_ir,
-                               self.spec, roi, lidar_depth_m)
-        boxes = self.refiner(grids, subset, det.box_xyxy)
+                               self.spec, windows_roi(windows, rig.rgb_hw), lidar_depth_m)  # only where the crops are
+        boxes = self.refiner(grids, subset, det.box_xyxy, windows)
         h, w = rig.rgb_hw
         boxes[:, [0, 2]] = np.clip(boxes[:, [0, 2]], -0.5, w - 0.5)
         boxes[:, [1, 3]] = np.clip(boxes[:, [1, 3]], -0.5, h - 0.5)

@@ -35,7 +35,7 @@ from edgemesh.runtime.config import DetectorConfig, InferenceConfig
 from edgemesh.runtime.inputs import SensorFrame, SkipRecord
 from edgemesh.runtime.manifest import Manifest
 from edgemesh.runtime.stages.depth import CameraDepth, person_box_depths
-from edgemesh.runtime.stages.onnx_detectors import LearnedOnFrame, build_onnx_detector
+from edgemesh.runtime.stages.onnx_detectors import build_onnx_detector
 from edgemesh.runtime.stages.params import MeshParams
 
 RUN_ORDER = ("caller", "onnx", "hog", "lidar_cluster", "ir_warm")  # LiDAR before IR: IR boxes take its depths
@@ -170,10 +170,10 @@ class DetectionStage:
         if name == "lidar_cluster":
             ir_view = views.get(Modality.IR) if space is Modality.RGB else None
             return self.detectors[name](frame.lidar_points, views[space], ir_view)
-        if name == "onnx" and isinstance(self.detectors[name], LearnedOnFrame):
+        if name == "onnx":
             det = self.detectors[name](frame, depths.get(Modality.RGB))
         else:
-            det = self.detectors[name](frame if name == "onnx" else frame.data(self.needs[name]))
+            det = self.detectors[name](frame.data(self.needs[name]))
         return self._into_box_space(det, views, depths, found.get("lidar_cluster"))
 
     def _into_box_space(self, det: Detections, views: Views, depths: dict[Modality, CameraDepth],

@@ -5,7 +5,8 @@
 - Otherwise the learned multimodal detector (``edgemesh.detect.learned``, issue 9) from the
   detector export the pipeline found: the largest exported subset of the frame's sensors runs.
 Both adapters give ``choose(frame)`` (the sensors they would use, None when they cannot run),
-``sensor`` (named in skip records) and ``__call__(frame) -> Detections``.
+``sensor`` (named in skip records) and ``__call__(frame, rgb_depth=None) -> Detections`` (``rgb_depth``:
+the depth stage's LiDAR in the RGB camera, which the learned detector's box refiner reads).
 """
 
 from __future__ import annotations
@@ -51,7 +52,8 @@ class GenericOnFrame:
     def choose(self, frame: SensorFrame) -> tuple[Modality, ...] | None:
         return (self.sensor,) if frame.data(self.sensor) is not None else None
 
-    def __call__(self, frame: SensorFrame) -> Detections:
+    def __call__(self, frame: SensorFrame, rgb_depth: CameraDepth | None = None) -> Detections:
+        """``rgb_depth`` is the depth stage's LiDAR image, which a single-image detector has no use for."""
         return self.detector(image_uint8(frame.data(self.sensor)))
 
 

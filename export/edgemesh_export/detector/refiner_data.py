@@ -100,7 +100,8 @@ class RefinerSamples(torch.utils.data.Dataset):
             deltas[0] = -deltas[0] - _flip_shift(windows[0], prop[0])
         sample = {k: torch.from_numpy(v[0]) for k, v in crops.items()}
         sample |= {"deltas": torch.from_numpy(deltas), "available": torch.from_numpy(a["available"][f].copy()),
-                   "proposal": torch.from_numpy(prop[0]), "truth": torch.from_numpy(truth[0]), "index": torch.tensor(i)}
+                   "proposal": torch.from_numpy(prop[0]), "truth": torch.from_numpy(truth[0]),
+                   "window": torch.from_numpy(windows[0]), "index": torch.tensor(i)}
         return sample
 
 

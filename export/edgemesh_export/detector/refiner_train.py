@@ -21,7 +21,7 @@ from torch.nn import functional as F
 from torch.utils.data import DataLoader
 from tqdm import tqdm
 
-from edgemesh.detect.box_refine_input import RefinerSpec, apply_deltas, refine_windows
+from edgemesh.detect.box_refine_input import RefinerSpec, apply_deltas
 from edgemesh.detect.learned_input import DetectorInputSpec
 from edgemesh.detect.types import iou_matrix
 from edgemesh.vision.normalise import DEFAULT_NORMALISATION
@@ -97,7 +97,7 @@ def validate(model: BoxRefinerNet, val: RefinerSamples) -> dict[str, float]:
     rows: dict[str, list[np.ndarray]] = {"before": [], "all": [], "rgb": []}
     for b in DataLoader(val, batch_size=256, shuffle=False):
         prop, truth = b["proposal"].numpy(), b["truth"].numpy()
-        windows = np.stack([_window(val, int(i)) for i in b["index"]])
+        windows = b["window"].numpy()
         rows["before"].append(_ious(prop, truth))
         for name, presence in (("all", (1.0, 1.0, 1.0)), ("rgb", (1.0, 0.0, 0.0))):
             p = torch.tensor(presence).expand(len(prop), 3)
@@ -105,10 +105,6 @@ def validate(model: BoxRefinerNet, val: RefinerSamples) -> dict[str, float]:
             rows[name].append(_ious(apply_deltas(prop, deltas, windows, val.spec), truth))
     return {f"val_iou50_{k}": float((np.concatenate(v) >= 0.5).mean()) for k, v in rows.items()} | \
         {f"val_mean_iou_{k}": float(np.concatenate(v).mean()) for k, v in rows.items()}
-
-
-def _window(data: RefinerSamples, i: int) -> np.ndarray:
-    return refine_windows(data.proposal(i)[0], data.spec)[0]
 
 
 def _ious(a: np.ndarray, b: np.ndarray) -> np.ndarray:
