@@ -108,6 +108,7 @@ class LearnedDetector:
         self.grid = InputGrid.fit(rig.rgb_hw, spec.input_hw)
         self.H_grid_to_ir = ir_homography(rig.ir_K, rig.T_rgb_to_ir, rig.rgb_K, self.grid, spec.ir_plane_depth_m)
         self._block = pool.manifest.raw[TASK]
+        self._checked: set[str] = set()  # graphs whose embedded detector block matched the manifest's
 
     @classmethod
     def from_manifest(cls, root: str | Path, rig: DetectorRig, params: LearnedDetectorParams | None = None,
@@ -154,10 +155,13 @@ class LearnedDetector:
         return boxes[0], scores[0]
 
     def _check_block(self, loaded) -> None:
+        if loaded.entry.name in self._checked:
+            return
         text = loaded.session.get_modelmeta().custom_metadata_map.get(DETECTOR_METADATA_KEY)
         if text is None or json.loads(text) != self._block:
             raise ManifestError(f"graph {loaded.entry.name}: embedded '{DETECTOR_METADATA_KEY}' "
                                 f"{text!r} differs from the manifest's '{TASK}' block {self._block!r}")
+        self._checked.add(loaded.entry.name)
 
     def postprocess(self, boxes: np.ndarray, scores: np.ndarray, subset: tuple[Modality, ...]) -> Detections:
         """Threshold, NMS, best ``max_detections``, boxes into RGB image pixels."""
