@@ -25,7 +25,7 @@ SMALL_MODEL = dict(size="tiny", crop_hw=[32, 32], patch=16, dim=64, depth=1, hea
                    head_depth=1, head_heads=2, head_dim_head=32, head_mlp_dim=128)
 HELD_OUT = 64  # test-split samples, every sensor available: 32 calibrate + 32 score
 CALIBRATION = 32
-INT8_BOUND_MM = 5.0  # INT8 vs FP32 MPJPE this test accepts on held-out crops (export refuses > 25 mm)
+INT8_BOUND_MM = 5.0  # INT8 vs FP32 MPJPE this test accepts on held-out crops (export refuses a median > 10 mm)
 FAST_LATENCY = dict(latency_warmup=1, latency_repeats=3)  # latency is timed, but briefly
 _CACHE: dict[str, object] = {}
 

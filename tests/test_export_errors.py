@@ -160,8 +160,8 @@ def test_failed_graph_leaves_previous_export_in_place(run, tmp_path):
 def test_int8_accuracy_guard_names_the_graph_and_in_mixed_mode_the_remedy(run, tmp_path, mode):
     from edgemesh_export.exporter.options import ExportLimits
 
-    strict = ExportLimits(int8_max_mpjpe_vs_fp32_mm=-1.0, **FAST_LATENCY)  # no INT8 graph can pass
-    with pytest.raises(ExportError, match=r"graph mesh-rgb-int8: INT8 vs FP32 MPJPE") as err:
+    strict = ExportLimits(int8_max_median_mpjpe_vs_fp32_mm=-1.0, **FAST_LATENCY)  # no INT8 graph can pass
+    with pytest.raises(ExportError, match=r"graph mesh-rgb-int8: INT8 vs FP32 median MPJPE") as err:
         _export(export_options(run, tmp_path / mode, int8_mode=mode, subsets=parse_subsets("rgb"),
                                limits=strict, measure_latency=False))
     assert ("--int8-mode dynamic" in str(err.value)) == (mode == "mixed")

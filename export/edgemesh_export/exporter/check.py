@@ -90,10 +90,11 @@ def _int8_parity(manifest: Manifest, crops: dict, body: BodyModel, limits: Expor
         run_f = ort_runner(open_session(manifest.root / fp32.file, threads))
         acc = int8_accuracy(run_f, run_q, subset_feed(crops, entry.subset), body, None, limits.calibration_batch)
         recorded = (entry.extra.get("parity") or {}).get("mpjpe_vs_fp32_mm")
-        line = (f"{entry.name} vs FP32: MPJPE {acc['mpjpe_vs_fp32_mm']:.3f} mm "
-                f"(export recorded {recorded if recorded is None else round(recorded, 3)})")
-        if acc["mpjpe_vs_fp32_mm"] > limits.int8_max_mpjpe_vs_fp32_mm:
-            report.failures.append(f"{line}; expected <= {limits.int8_max_mpjpe_vs_fp32_mm} mm")
+        line = (f"{entry.name} vs FP32: MPJPE {acc['mpjpe_vs_fp32_mm']:.3f} mm, median "
+                f"{acc['median_mpjpe_vs_fp32_mm']:.3f} mm (export recorded "
+                f"{recorded if recorded is None else round(recorded, 3)})")
+        if acc["median_mpjpe_vs_fp32_mm"] > limits.int8_max_median_mpjpe_vs_fp32_mm:
+            report.failures.append(f"{line}; expected a median <= {limits.int8_max_median_mpjpe_vs_fp32_mm} mm")
         else:
             report.lines.append(line)
 

@@ -13,9 +13,11 @@ import numpy as np
 import onnxruntime as ort
 
 from edgemesh.body import BodyModel, lbs
+from edgemesh.body.rotations import geodesic_angle
 from edgemesh_export.evaluate.metrics import mpjpe_mm, pa_mpjpe_mm
 
 OUTPUTS = ("pred_rotmat", "pred_betas", "pred_cam", "confidences")
+ROOT_FLIP_RAD = np.pi / 2  # INT8's root rotation this far from FP32's: the body faces another way (a flipped bin)
 Runner = Callable[[dict[str, np.ndarray]], dict[str, np.ndarray]]
 
 
@@ -64,12 +66,22 @@ def batched(run: Runner, feed: dict[str, np.ndarray], batch: int) -> dict[str, n
 
 def int8_accuracy(fp32: Runner, int8: Runner, feed: dict[str, np.ndarray], body: BodyModel,
                   gt_joints: np.ndarray | None, batch: int) -> dict[str, float]:
-    """INT8 vs FP32 joints (MPJPE / PA-MPJPE, 24 joints, mm) and, with ground truth, each vs truth."""
+    """INT8 vs FP32 joints (MPJPE / PA-MPJPE, 24 joints, mm) and, with ground truth, each vs truth.
+
+    The median and the share of samples whose root turns by more than 90 degrees are kept beside
+    the mean: with root bins (ModelConfig.root_bins) a few samples whose heading is ambiguous flip
+    to another bin under any small perturbation and move by hundreds of mm, which sets the mean;
+    a broken graph moves every sample, which sets the median.
+    """
     out_f, out_q = batched(fp32, feed, batch), batched(int8, feed, batch)
     j_f, j_q = joints(body, out_f), joints(body, out_q)
+    per_sample = mpjpe_mm(j_q, j_f)
+    root_turn = geodesic_angle(out_q["pred_rotmat"][:, 0], out_f["pred_rotmat"][:, 0])
     res = {"samples": int(len(j_f)), "joints": 24,
-           "mpjpe_vs_fp32_mm": float(mpjpe_mm(j_q, j_f).mean()),
-           "pa_mpjpe_vs_fp32_mm": float(pa_mpjpe_mm(j_q, j_f).mean())}
+           "mpjpe_vs_fp32_mm": float(per_sample.mean()),
+           "median_mpjpe_vs_fp32_mm": float(np.median(per_sample)),
+           "pa_mpjpe_vs_fp32_mm": float(pa_mpjpe_mm(j_q, j_f).mean()),
+           "root_flip_share_vs_fp32": float(np.mean(root_turn > ROOT_FLIP_RAD))}
     res.update({k + "_vs_fp32": v for k, v in max_abs_diff(out_q, out_f).items()})
     if gt_joints is not None:
         for name, j in (("fp32", j_f), ("int8", j_q)):

@@ -36,11 +36,15 @@ class ExportLimits:
     min_accuracy_samples: int = 16
     # Scored at most (the rest of the split after calibration). 256 left the INT8-FP32 MPJPE delta a
     # noise of about 2 mm for a model with root bins, where a sample whose bin flips moves by hundreds
-    # of mm (session 13); more only costs export time (seconds at 64 x 48).
-    max_accuracy_samples: int = 1024
-    # INT8 vs FP32 MPJPE on the hold-out above which the INT8 graph is refused (export fails):
-    # beyond this the quantised unifier is broken, not merely less precise.
-    int8_max_mpjpe_vs_fp32_mm: float = 25.0
+    # of mm (session 13), and 582-744 still +-3 mm (session 15); more only costs export time (seconds
+    # at 64 x 48).
+    max_accuracy_samples: int = 4000
+    # Median per-sample INT8 vs FP32 MPJPE on the hold-out above which the INT8 graph is refused (export
+    # fails): beyond this the quantised graph is broken, not merely less precise. The median, not the
+    # mean: with root bins the 2-4 % of crops whose heading is ambiguous flip bins under any small
+    # perturbation (one grey level of camera noise flips about as many in FP32; docs/int8_findings.md,
+    # session 15) and set the mean (15-24 mm in mixed mode), while every other sample stays within 1-2 mm.
+    int8_max_median_mpjpe_vs_fp32_mm: float = 10.0
     # Goal of issue 5: INT8 at most this much worse than FP32 against ground truth (warned, stored).
     int8_goal_mpjpe_delta_mm: float = 2.0
     int8_goal_speedup: float = 1.8  # goal of issue 5: INT8 latency at least this many times lower

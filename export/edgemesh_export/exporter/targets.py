@@ -115,15 +115,15 @@ def build_int8(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str,
                              gt, limits.calibration_batch)
     check = int8_accuracy(fp32.runner, runner, subset_feed(check_crops, subset), source.body, None,
                           limits.calibration_batch)
-    bound = limits.int8_max_mpjpe_vs_fp32_mm
-    if accuracy["mpjpe_vs_fp32_mm"] > bound:
-        # Seen with mixed mode on session 5's default, whose stem uses the LiDAR crop: 29.9 mm.
+    bound = limits.int8_max_median_mpjpe_vs_fp32_mm
+    if accuracy["median_mpjpe_vs_fp32_mm"] > bound:
+        # Seen with mixed mode on session 5's default, whose stem uses the LiDAR crop (mean 29.9 mm).
         hint = (" (mode mixed: the conv stem's U8 activations are the usual cause; --int8-mode dynamic "
                 "keeps the convs in float)" if opts.int8_mode == "mixed" else "")
-        raise ExportError(f"graph {entry.name}: INT8 vs FP32 MPJPE {accuracy['mpjpe_vs_fp32_mm']:.1f} mm on "
-                          f"{accuracy['samples']} held-out crops; expected <= {bound} mm "
-                          f"(ExportLimits.int8_max_mpjpe_vs_fp32_mm): the quantised graph is broken{hint}")
-    accuracy["max_mpjpe_vs_fp32_mm"] = bound
+        raise ExportError(f"graph {entry.name}: INT8 vs FP32 median MPJPE {accuracy['median_mpjpe_vs_fp32_mm']:.1f} "
+                          f"mm on {accuracy['samples']} held-out crops; expected <= {bound} mm "
+                          f"(ExportLimits.int8_max_median_mpjpe_vs_fp32_mm): the quantised graph is broken{hint}")
+    accuracy["max_median_mpjpe_vs_fp32_mm"] = bound
     _judge_goal(accuracy, entry.name, limits.int8_goal_mpjpe_delta_mm)
     parity_figures = {"vs": "fp32", "inputs": "generated", **check}
     extra = {"parity": parity_figures, "accuracy": accuracy,

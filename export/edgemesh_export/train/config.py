@@ -84,6 +84,9 @@ class TrainConfig:
     # (TRAINING.md, session 13: 1.4x faster steps on a CPU with AVX-512 BF16, slower on one without);
     # "off": float32 throughout, as every committed model was trained. Validation is always float32.
     autocast: str = "off"
+    # Quantisation-aware fine-tuning of the conv stems (train/qat.py): BatchNorm folded, each stem conv's
+    # input, weight and output rounded in training as the exporter's ``mixed`` INT8 mode runs them.
+    qat_stem: bool = False
 
     def __post_init__(self) -> None:
         names = tuple(parse_modality(m).value for m in self.modalities)

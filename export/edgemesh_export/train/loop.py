@@ -30,6 +30,7 @@ from .crop_jitter import jitter_batch, pad_values
 from .dataset import ShardDataset, read_meta
 from .distributed import ProcessEnv, all_reduce_mean, setup_process, teardown_process
 from .init_weights import init_from_checkpoint
+from .qat import prepare_qat_stem
 from .root_centres import set_root_centres
 from .sampling import ShardOrderSampler, modality_dropout
 from .schedule import learning_rate, phase_of
@@ -75,6 +76,10 @@ def build_run(cfg: TrainConfig) -> Run:
     copied = init_from_checkpoint(model, cfg.init_checkpoint)["copied"] if cfg.init_checkpoint else []
     if mcfg.root_bins and "root_centres" not in copied:
         set_root_centres(model, cfg.data_dir, cfg.seed)
+    if cfg.qat_stem:
+        convs = prepare_qat_stem(model)
+        if env.is_main:
+            tqdm.write(f"qat_stem: {len(convs)} stem convs round as INT8 in training (BatchNorm folded)")
     model.to(env.device)
     disc = Discriminator(num_betas=mcfg.num_betas).to(env.device)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
