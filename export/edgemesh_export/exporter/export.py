@@ -103,7 +103,9 @@ def _summary(b: Built) -> str:
     e = b.entry.extra
     text = f"{b.entry.precision}"
     if "accuracy" in e:
-        text += f" MPJPE vs fp32 {e['accuracy']['mpjpe_vs_fp32_mm']:.2f} mm"
+        a = e["accuracy"]
+        text += (f" MPJPE vs fp32 {a['mpjpe_vs_fp32_mm']:.2f} mm (median {a['median_mpjpe_vs_fp32_mm']:.2f}, "
+                 f"root flips {100 * a['root_flip_share_vs_fp32']:.1f} %)")
     elif "parity" in e:
         text += f" parity {max(e['parity']['max_abs_rotmat'], e['parity']['max_abs_betas']):.1e}"
     if "latency_ms" in e:
