@@ -115,6 +115,15 @@ def test_fp32_graphs_match_torch(export_dir, run_paths):
         assert entry.extra["parity"]["max_abs_rotmat"] <= 1e-4 and entry.extra["parity"]["batches"] == [1, 8]
 
 
+def test_every_graph_is_simplified_and_still_matches_its_manifest(export_dir):
+    manifest = load_manifest(export_dir)
+    for entry in manifest.graphs:
+        info = entry.extra["simplified"]
+        assert info["tool"] == "onnxslim" and 0 < info["nodes_after"] < info["nodes_before"], entry.name
+        assert len(onnx.load(str(export_dir / entry.file), load_external_data=False).graph.node) == info["nodes_after"]
+    assert "onnxslim" in manifest.raw["created_by"]
+
+
 def test_absent_modalities_get_zero_confidence(export_dir):
     manifest = load_manifest(export_dir)
     entry = manifest.find("mesh", all_subsets()[3], "fp32")  # rgb+lidar

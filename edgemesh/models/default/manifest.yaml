@@ -28,11 +28,11 @@ source_checkpoint:
 weights:
   files:
   - file: weights.bin
-    sha256: e7a8c663793414d6273f0bdf16e096d9cbb3005b305a5624642c451b725fe262
-    bytes: 16578624
+    sha256: b20f616f6deba2829b242a460c47d569fe891f572ff514d511988a67f86da1d1
+    bytes: 16615488
   - file: weights_1.bin
-    sha256: f0d79d42c62e21615abeb105018ec8901aa31d90a74f337935f6f91d10ac6c47
-    bytes: 10935488
+    sha256: 12ba70d2aa599ee74dc7f4d44a4adb93265a65c8f44dc1461f7fd0de1ac40e9d
+    bytes: 10898624
 model:
   size: tiny
   config:
@@ -139,6 +139,7 @@ created_by:
   torch: 2.13.0+cpu
   onnx: 1.24.0
   onnxruntime: 1.32.0
+  onnxslim: 0.1.98
   body_model_file: null
   box_scale_from: data/samples_64/meta.yaml
 graphs:
@@ -160,31 +161,36 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 97a93fd5cb541a9152cfa5550fc01de64fe07e9dd702c696ecaed5fe45e95657
+  sha256: 1e173051b9a0d9726e92ddbbd50c32419e683fdb453c7244d51d3d39341303ca
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 2.980232238769531e-07
+    max_abs_rotmat: 3.5762786865234375e-07
     max_abs_betas: 3.2782554626464844e-07
-    max_abs_cam: 1.7881393432617188e-07
+    max_abs_cam: 1.9371509552001953e-07
     max_abs_confidences: 1.1920928955078125e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 1105
+    nodes_after: 587
   latency_ms:
-    batch_1: 3.419
-    batch_1_min: 2.49
-    batch_4: 9.653
-    batch_4_min: 5.825
-    cpu_1thread_batch_1: 3.463
-    cpu_1thread_batch_1_min: 3.289
-    cpu_1thread_batch_4: 7.767
-    cpu_1thread_batch_4_min: 7.369
+    batch_1: 1.248
+    batch_1_min: 1.032
+    batch_4: 7.156
+    batch_4_min: 3.157
+    cpu_1thread_batch_1: 1.572
+    cpu_1thread_batch_1_min: 1.516
+    cpu_1thread_batch_4: 4.955
+    cpu_1thread_batch_4_min: 4.833
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.33
+    load_average_1min: 1.29
 - name: mesh-rgb-int8
   task: mesh
   subset: rgb
@@ -203,31 +209,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 36dde5cb7beea88c33df77683294f043687797c5c0d541331e48b9d89ebd3190
+  sha256: 089c73cdbe604293930c51d3abc8e056fe2fae1ad1b1996cd20588941974d323
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 1.3008065223693848
-    median_mpjpe_vs_fp32_mm: 1.2426462173461914
-    pa_mpjpe_vs_fp32_mm: 1.197487235069275
+    mpjpe_vs_fp32_mm: 1.3008062839508057
+    median_mpjpe_vs_fp32_mm: 1.2426409721374512
+    pa_mpjpe_vs_fp32_mm: 1.1974873542785645
     root_flip_share_vs_fp32: 0.0
     max_abs_rotmat_vs_fp32: 0.02255842089653015
     max_abs_betas_vs_fp32: 0.00448983907699585
     max_abs_cam_vs_fp32: 0.009600400924682617
-    max_abs_confidences_vs_fp32: 0.0018835365772247314
+    max_abs_confidences_vs_fp32: 0.001883476972579956
   accuracy:
     samples: 4000
     joints: 24
     mpjpe_vs_fp32_mm: 23.984603881835938
-    median_mpjpe_vs_fp32_mm: 0.9353464841842651
-    pa_mpjpe_vs_fp32_mm: 1.6050069332122803
+    median_mpjpe_vs_fp32_mm: 0.9353517293930054
+    pa_mpjpe_vs_fp32_mm: 1.6050066947937012
     root_flip_share_vs_fp32: 0.03875
-    max_abs_rotmat_vs_fp32: 1.9895775318145752
-    max_abs_betas_vs_fp32: 0.029573053121566772
-    max_abs_cam_vs_fp32: 0.06008280813694
-    max_abs_confidences_vs_fp32: 0.0411701500415802
+    max_abs_rotmat_vs_fp32: 1.9895776510238647
+    max_abs_betas_vs_fp32: 0.029573112726211548
+    max_abs_cam_vs_fp32: 0.060082778334617615
+    max_abs_confidences_vs_fp32: 0.04117017984390259
     mpjpe_gt_fp32_mm: 367.6266174316406
     pa_mpjpe_gt_fp32_mm: 130.66574096679688
     mpjpe_gt_int8_mm: 367.1475524902344
@@ -239,6 +245,11 @@ graphs:
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 649
+    nodes_after: 596
   quantisation:
     mode: mixed
     quantised_nodes: 40
@@ -259,25 +270,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 2.175
-    batch_1_min: 1.74
-    batch_4: 8.371
-    batch_4_min: 3.37
-    cpu_1thread_batch_1: 2.286
-    cpu_1thread_batch_1_min: 2.163
-    cpu_1thread_batch_4: 4.116
-    cpu_1thread_batch_4_min: 3.875
+    batch_1: 0.818
+    batch_1_min: 0.715
+    batch_4: 2.435
+    batch_4_min: 2.117
+    cpu_1thread_batch_1: 0.803
+    cpu_1thread_batch_1_min: 0.774
+    cpu_1thread_batch_4: 2.183
+    cpu_1thread_batch_4_min: 2.114
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.33
+    load_average_1min: 1.29
     speedup_vs_fp32:
-      batch_1: 1.572
-      batch_1_min: 1.431
-      cpu_1thread_batch_1: 1.515
-      batch_4: 1.153
-      batch_4_min: 1.728
-      cpu_1thread_batch_4: 1.887
+      batch_1: 1.526
+      batch_1_min: 1.443
+      cpu_1thread_batch_1: 1.958
+      batch_4: 2.939
+      batch_4_min: 1.491
+      cpu_1thread_batch_4: 2.27
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-lidar-fp32
@@ -298,31 +309,36 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: fb2198e1e3a9319411eb9b12c2c3525e359acce7538767d3b01d9432e87ee0bd
+  sha256: df14f23e961e0a0116f3da1c41da268f64ca1b36d8d6ece0ac7ed4a57211fd33
   parity:
     vs: torch
     inputs: generated+heldout
     max_abs_rotmat: 1.1175870895385742e-06
-    max_abs_betas: 2.384185791015625e-07
+    max_abs_betas: 2.086162567138672e-07
     max_abs_cam: 1.1920928955078125e-07
-    max_abs_confidences: 8.940696716308594e-08
+    max_abs_confidences: 8.195638656616211e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 1105
+    nodes_after: 587
   latency_ms:
-    batch_1: 2.324
-    batch_1_min: 1.953
-    batch_4: 8.707
-    batch_4_min: 5.248
-    cpu_1thread_batch_1: 3.225
-    cpu_1thread_batch_1_min: 3.009
-    cpu_1thread_batch_4: 7.189
-    cpu_1thread_batch_4_min: 6.938
+    batch_1: 1.769
+    batch_1_min: 1.237
+    batch_4: 6.533
+    batch_4_min: 3.42
+    cpu_1thread_batch_1: 1.911
+    cpu_1thread_batch_1_min: 1.848
+    cpu_1thread_batch_4: 5.31
+    cpu_1thread_batch_4_min: 5.174
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.41
+    load_average_1min: 1.43
 - name: mesh-lidar-int8
   task: mesh
   subset: lidar
@@ -341,42 +357,47 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 332f60cb5b34628318082193e609e73b1e7e3addc7496fcaf76c323befaf8d58
+  sha256: 6d6e309c544ed4f0bb82db02079e0cc73360cc4bcdd6e6477cd4fc76471f9280
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
     mpjpe_vs_fp32_mm: 77.380859375
-    median_mpjpe_vs_fp32_mm: 1.5708677768707275
-    pa_mpjpe_vs_fp32_mm: 1.3404432535171509
+    median_mpjpe_vs_fp32_mm: 1.570868730545044
+    pa_mpjpe_vs_fp32_mm: 1.3404388427734375
     root_flip_share_vs_fp32: 0.125
     max_abs_rotmat_vs_fp32: 1.2117557525634766
     max_abs_betas_vs_fp32: 0.0039016008377075195
     max_abs_cam_vs_fp32: 0.010517418384552002
-    max_abs_confidences_vs_fp32: 0.0002072751522064209
+    max_abs_confidences_vs_fp32: 0.0002073049545288086
   accuracy:
     samples: 4000
     joints: 24
     mpjpe_vs_fp32_mm: 15.284847259521484
-    median_mpjpe_vs_fp32_mm: 0.7613598108291626
-    pa_mpjpe_vs_fp32_mm: 1.1989699602127075
+    median_mpjpe_vs_fp32_mm: 0.761360764503479
+    pa_mpjpe_vs_fp32_mm: 1.198970079421997
     root_flip_share_vs_fp32: 0.0255
     max_abs_rotmat_vs_fp32: 1.9894707202911377
     max_abs_betas_vs_fp32: 0.02230164408683777
-    max_abs_cam_vs_fp32: 0.033868804574012756
+    max_abs_cam_vs_fp32: 0.03386884927749634
     max_abs_confidences_vs_fp32: 0.043579041957855225
-    mpjpe_gt_fp32_mm: 353.195556640625
+    mpjpe_gt_fp32_mm: 353.1955261230469
     pa_mpjpe_gt_fp32_mm: 125.42414093017578
     mpjpe_gt_int8_mm: 353.9253845214844
     pa_mpjpe_gt_int8_mm: 125.44708251953125
-    mpjpe_delta_mm: 0.729827880859375
+    mpjpe_delta_mm: 0.7298583984375
     pa_mpjpe_delta_mm: 0.02294158935546875
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 649
+    nodes_after: 596
   quantisation:
     mode: mixed
     quantised_nodes: 40
@@ -397,25 +418,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.529
-    batch_1_min: 1.309
-    batch_4: 7.282
-    batch_4_min: 2.757
-    cpu_1thread_batch_1: 2.079
-    cpu_1thread_batch_1_min: 1.88
-    cpu_1thread_batch_4: 3.781
-    cpu_1thread_batch_4_min: 3.254
+    batch_1: 1.036
+    batch_1_min: 0.856
+    batch_4: 2.896
+    batch_4_min: 2.175
+    cpu_1thread_batch_1: 0.999
+    cpu_1thread_batch_1_min: 0.922
+    cpu_1thread_batch_4: 2.398
+    cpu_1thread_batch_4_min: 2.316
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.41
+    load_average_1min: 1.43
     speedup_vs_fp32:
-      batch_1: 1.52
-      batch_1_min: 1.492
-      cpu_1thread_batch_1: 1.551
-      batch_4: 1.196
-      batch_4_min: 1.904
-      cpu_1thread_batch_4: 1.901
+      batch_1: 1.708
+      batch_1_min: 1.445
+      cpu_1thread_batch_1: 1.913
+      batch_4: 2.256
+      batch_4_min: 1.572
+      cpu_1thread_batch_4: 2.214
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-ir-fp32
@@ -436,31 +457,36 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 9d964db9329e8be382be8e62bd9c5d5e7d6a445a16cea85681183fc73b41e339
+  sha256: 74246903bef2c99d7dbea530f6689fcd5589488b209be9e18004cc43f4d25d39
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 7.82310962677002e-07
-    max_abs_betas: 2.384185791015625e-07
-    max_abs_cam: 1.1920928955078125e-07
+    max_abs_rotmat: 7.972121238708496e-07
+    max_abs_betas: 2.086162567138672e-07
+    max_abs_cam: 1.3783574104309082e-07
     max_abs_confidences: 5.960464477539063e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 1105
+    nodes_after: 587
   latency_ms:
-    batch_1: 7.239
-    batch_1_min: 2.679
-    batch_4: 9.328
-    batch_4_min: 4.933
-    cpu_1thread_batch_1: 3.071
-    cpu_1thread_batch_1_min: 2.659
-    cpu_1thread_batch_4: 7.289
-    cpu_1thread_batch_4_min: 7.117
+    batch_1: 2.071
+    batch_1_min: 1.595
+    batch_4: 10.046
+    batch_4_min: 5.818
+    cpu_1thread_batch_1: 2.282
+    cpu_1thread_batch_1_min: 2.141
+    cpu_1thread_batch_4: 6.002
+    cpu_1thread_batch_4_min: 5.937
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.5
+    load_average_1min: 1.44
 - name: mesh-ir-int8
   task: mesh
   subset: ir
@@ -479,31 +505,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 3c979f20f7ea4d53d2fa60482560a2c3fc219f9914a90ebf6d05a7c97cfc003a
+  sha256: 6bfa36c80cd527ced4e53bd6ea80b93aee938c90ee267e567baea5b1f17405b9
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 70.73477172851562
-    median_mpjpe_vs_fp32_mm: 1.5942142009735107
-    pa_mpjpe_vs_fp32_mm: 1.9290919303894043
+    mpjpe_vs_fp32_mm: 70.7347640991211
+    median_mpjpe_vs_fp32_mm: 1.594214677810669
+    pa_mpjpe_vs_fp32_mm: 1.9290943145751953
     root_flip_share_vs_fp32: 0.25
     max_abs_rotmat_vs_fp32: 1.84664785861969
-    max_abs_betas_vs_fp32: 0.01661515235900879
-    max_abs_cam_vs_fp32: 0.014538612216711044
+    max_abs_betas_vs_fp32: 0.016615156084299088
+    max_abs_cam_vs_fp32: 0.014538627117872238
     max_abs_confidences_vs_fp32: 0.0013952255249023438
   accuracy:
     samples: 3266
     joints: 24
-    mpjpe_vs_fp32_mm: 17.973533630371094
-    median_mpjpe_vs_fp32_mm: 1.0646235942840576
-    pa_mpjpe_vs_fp32_mm: 1.690335750579834
+    mpjpe_vs_fp32_mm: 17.97353172302246
+    median_mpjpe_vs_fp32_mm: 1.0646240711212158
+    pa_mpjpe_vs_fp32_mm: 1.6903356313705444
     root_flip_share_vs_fp32: 0.029087568891610533
     max_abs_rotmat_vs_fp32: 1.9895586967468262
-    max_abs_betas_vs_fp32: 0.027151107788085938
+    max_abs_betas_vs_fp32: 0.027151167392730713
     max_abs_cam_vs_fp32: 0.03826332092285156
-    max_abs_confidences_vs_fp32: 0.07346844673156738
+    max_abs_confidences_vs_fp32: 0.073468416929245
     mpjpe_gt_fp32_mm: 318.31396484375
     pa_mpjpe_gt_fp32_mm: 121.18219757080078
     mpjpe_gt_int8_mm: 318.1276550292969
@@ -515,6 +541,11 @@ graphs:
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 649
+    nodes_after: 596
   quantisation:
     mode: mixed
     quantised_nodes: 40
@@ -535,25 +566,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 4.826
-    batch_1_min: 1.553
-    batch_4: 3.623
-    batch_4_min: 2.798
-    cpu_1thread_batch_1: 1.934
-    cpu_1thread_batch_1_min: 1.554
-    cpu_1thread_batch_4: 3.845
-    cpu_1thread_batch_4_min: 3.679
+    batch_1: 1.187
+    batch_1_min: 1.027
+    batch_4: 3.5
+    batch_4_min: 2.797
+    cpu_1thread_batch_1: 1.21
+    cpu_1thread_batch_1_min: 1.121
+    cpu_1thread_batch_4: 2.78
+    cpu_1thread_batch_4_min: 2.746
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.5
+    load_average_1min: 1.44
     speedup_vs_fp32:
-      batch_1: 1.5
-      batch_1_min: 1.725
-      cpu_1thread_batch_1: 1.588
-      batch_4: 2.575
-      batch_4_min: 1.763
-      cpu_1thread_batch_4: 1.896
+      batch_1: 1.745
+      batch_1_min: 1.553
+      cpu_1thread_batch_1: 1.886
+      batch_4: 2.87
+      batch_4_min: 2.08
+      cpu_1thread_batch_4: 2.159
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar-fp32
@@ -581,11 +612,11 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: a120672a18620035f80cbd8d5236a20070ac7be2f4cd9354ef3dc007a14b56e0
+  sha256: 8f889cd5f22cbab243e12a7ae668511785fd4424b40484685e6a1eca469834ef
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 7.748603820800781e-07
+    max_abs_rotmat: 1.1324882507324219e-06
     max_abs_betas: 2.086162567138672e-07
     max_abs_cam: 1.341104507446289e-07
     max_abs_confidences: 6.705522537231445e-08
@@ -593,19 +624,24 @@ graphs:
     - 1
     - 8
     max_allowed: 0.0001
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 1133
+    nodes_after: 608
   latency_ms:
-    batch_1: 6.263
-    batch_1_min: 3.571
-    batch_4: 16.091
-    batch_4_min: 8.814
-    cpu_1thread_batch_1: 4.617
-    cpu_1thread_batch_1_min: 4.433
-    cpu_1thread_batch_4: 10.771
-    cpu_1thread_batch_4_min: 10.586
+    batch_1: 4.035
+    batch_1_min: 3.256
+    batch_4: 17.391
+    batch_4_min: 9.696
+    cpu_1thread_batch_1: 3.681
+    cpu_1thread_batch_1_min: 3.619
+    cpu_1thread_batch_4: 10.628
+    cpu_1thread_batch_4_min: 10.374
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.55
+    load_average_1min: 1.62
 - name: mesh-rgb+lidar-int8
   task: mesh
   subset: rgb+lidar
@@ -631,30 +667,30 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 001491f4c9dc575401ccf64464019308cc3fdd46d724c8e03781bdbf9feb78d5
+  sha256: d5f39bd489059561579bc90e846f3f4e7a2ebb5d63d4541224eb5bacfb18b096
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 1.6986627578735352
-    median_mpjpe_vs_fp32_mm: 1.3115227222442627
-    pa_mpjpe_vs_fp32_mm: 1.3752639293670654
+    mpjpe_vs_fp32_mm: 1.6986547708511353
+    median_mpjpe_vs_fp32_mm: 1.3115098476409912
+    pa_mpjpe_vs_fp32_mm: 1.3752599954605103
     root_flip_share_vs_fp32: 0.0
-    max_abs_rotmat_vs_fp32: 0.023553580045700073
+    max_abs_rotmat_vs_fp32: 0.02355349063873291
     max_abs_betas_vs_fp32: 0.004563719034194946
     max_abs_cam_vs_fp32: 0.007287740707397461
-    max_abs_confidences_vs_fp32: 0.0010065436363220215
+    max_abs_confidences_vs_fp32: 0.0010065734386444092
   accuracy:
     samples: 4000
     joints: 24
     mpjpe_vs_fp32_mm: 16.607166290283203
-    median_mpjpe_vs_fp32_mm: 0.811561107635498
-    pa_mpjpe_vs_fp32_mm: 1.2487425804138184
+    median_mpjpe_vs_fp32_mm: 0.8115670680999756
+    pa_mpjpe_vs_fp32_mm: 1.2487423419952393
     root_flip_share_vs_fp32: 0.0265
     max_abs_rotmat_vs_fp32: 1.9897310733795166
-    max_abs_betas_vs_fp32: 0.019481301307678223
-    max_abs_cam_vs_fp32: 0.03694780915975571
+    max_abs_betas_vs_fp32: 0.019481316208839417
+    max_abs_cam_vs_fp32: 0.03694777935743332
     max_abs_confidences_vs_fp32: 0.04152941703796387
     mpjpe_gt_fp32_mm: 347.30963134765625
     pa_mpjpe_gt_fp32_mm: 124.72276306152344
@@ -667,6 +703,11 @@ graphs:
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 724
+    nodes_after: 671
   quantisation:
     mode: mixed
     quantised_nodes: 49
@@ -687,25 +728,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 3.066
-    batch_1_min: 2.728
-    batch_4: 9.451
-    batch_4_min: 4.524
-    cpu_1thread_batch_1: 2.635
-    cpu_1thread_batch_1_min: 2.468
-    cpu_1thread_batch_4: 4.889
-    cpu_1thread_batch_4_min: 4.673
+    batch_1: 2.315
+    batch_1_min: 1.86
+    batch_4: 9.509
+    batch_4_min: 5.032
+    cpu_1thread_batch_1: 1.792
+    cpu_1thread_batch_1_min: 1.733
+    cpu_1thread_batch_4: 4.593
+    cpu_1thread_batch_4_min: 4.491
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.55
+    load_average_1min: 1.62
     speedup_vs_fp32:
-      batch_1: 2.043
-      batch_1_min: 1.309
-      cpu_1thread_batch_1: 1.752
-      batch_4: 1.703
-      batch_4_min: 1.948
-      cpu_1thread_batch_4: 2.203
+      batch_1: 1.743
+      batch_1_min: 1.751
+      cpu_1thread_batch_1: 2.054
+      batch_4: 1.829
+      batch_4_min: 1.927
+      cpu_1thread_batch_4: 2.314
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+ir-fp32
@@ -733,31 +774,36 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 87f0924deacf5b446795b3da7c516276badb0821a4bcaf15c9468218faf8185d
+  sha256: 0a6d9c06f8bbd5835f7f9e58fe00a6efaa45c048deb21130257b7a4eb06ab3eb
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 5.103647708892822e-07
-    max_abs_betas: 2.384185791015625e-07
-    max_abs_cam: 1.564621925354004e-07
+    max_abs_rotmat: 6.183981895446777e-07
+    max_abs_betas: 2.682209014892578e-07
+    max_abs_cam: 1.7136335372924805e-07
     max_abs_confidences: 1.1920928955078125e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 1133
+    nodes_after: 608
   latency_ms:
-    batch_1: 4.654
-    batch_1_min: 3.806
-    batch_4: 16.916
-    batch_4_min: 9.308
-    cpu_1thread_batch_1: 5.134
-    cpu_1thread_batch_1_min: 4.963
-    cpu_1thread_batch_4: 12.868
-    cpu_1thread_batch_4_min: 12.139
+    batch_1: 3.6
+    batch_1_min: 3.025
+    batch_4: 18.217
+    batch_4_min: 9.171
+    cpu_1thread_batch_1: 3.622
+    cpu_1thread_batch_1_min: 3.466
+    cpu_1thread_batch_4: 10.693
+    cpu_1thread_batch_4_min: 10.342
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.69
+    load_average_1min: 1.6
 - name: mesh-rgb+ir-int8
   task: mesh
   subset: rgb+ir
@@ -783,30 +829,30 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: f099012caef63ef11937343944b1b9416b2980dfd91de38e9123dca3f26840eb
+  sha256: ca3f18ae5a5d404f006d26ae9fc1192e3908e92362dc7bbf504daa630864b55b
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 43.81728744506836
-    median_mpjpe_vs_fp32_mm: 2.4661622047424316
-    pa_mpjpe_vs_fp32_mm: 1.4649568796157837
+    mpjpe_vs_fp32_mm: 43.817291259765625
+    median_mpjpe_vs_fp32_mm: 2.466158390045166
+    pa_mpjpe_vs_fp32_mm: 1.4649560451507568
     root_flip_share_vs_fp32: 0.125
-    max_abs_rotmat_vs_fp32: 1.8467261791229248
-    max_abs_betas_vs_fp32: 0.01298379898071289
-    max_abs_cam_vs_fp32: 0.013843536376953125
-    max_abs_confidences_vs_fp32: 0.003606081008911133
+    max_abs_rotmat_vs_fp32: 1.8467262983322144
+    max_abs_betas_vs_fp32: 0.012983769178390503
+    max_abs_cam_vs_fp32: 0.0138435959815979
+    max_abs_confidences_vs_fp32: 0.003606051206588745
   accuracy:
     samples: 3266
     joints: 24
     mpjpe_vs_fp32_mm: 19.1485595703125
-    median_mpjpe_vs_fp32_mm: 1.01639986038208
-    pa_mpjpe_vs_fp32_mm: 1.5680605173110962
+    median_mpjpe_vs_fp32_mm: 1.0164003372192383
+    pa_mpjpe_vs_fp32_mm: 1.5680606365203857
     root_flip_share_vs_fp32: 0.031537048377219844
     max_abs_rotmat_vs_fp32: 1.98927640914917
-    max_abs_betas_vs_fp32: 0.01957862079143524
-    max_abs_cam_vs_fp32: 0.032704174518585205
+    max_abs_betas_vs_fp32: 0.019578665494918823
+    max_abs_cam_vs_fp32: 0.032704055309295654
     max_abs_confidences_vs_fp32: 0.08930322527885437
     mpjpe_gt_fp32_mm: 314.5166931152344
     pa_mpjpe_gt_fp32_mm: 120.3743667602539
@@ -819,6 +865,11 @@ graphs:
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 724
+    nodes_after: 671
   quantisation:
     mode: mixed
     quantised_nodes: 49
@@ -839,27 +890,27 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 2.882
-    batch_1_min: 2.584
-    batch_4: 14.579
-    batch_4_min: 5.497
-    cpu_1thread_batch_1: 3.097
-    cpu_1thread_batch_1_min: 2.953
-    cpu_1thread_batch_4: 6.401
-    cpu_1thread_batch_4_min: 5.406
+    batch_1: 1.882
+    batch_1_min: 1.755
+    batch_4: 8.867
+    batch_4_min: 4.8
+    cpu_1thread_batch_1: 1.755
+    cpu_1thread_batch_1_min: 1.628
+    cpu_1thread_batch_4: 4.698
+    cpu_1thread_batch_4_min: 4.555
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.69
+    load_average_1min: 1.6
     speedup_vs_fp32:
-      batch_1: 1.615
-      batch_1_min: 1.473
-      cpu_1thread_batch_1: 1.658
-      batch_4: 1.16
-      batch_4_min: 1.693
-      cpu_1thread_batch_4: 2.01
+      batch_1: 1.913
+      batch_1_min: 1.724
+      cpu_1thread_batch_1: 2.064
+      batch_4: 2.054
+      batch_4_min: 1.911
+      cpu_1thread_batch_4: 2.276
     goal_speedup: 1.8
-    meets_goal: false
+    meets_goal: true
 - name: mesh-lidar+ir-fp32
   task: mesh
   subset: lidar+ir
@@ -885,31 +936,36 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: cf19d81b90c7175667ec9e3d04d9ccce046de761664049f8f251c7898d71231d
+  sha256: 1bc0548efeedb076046cc49bfab32bd3bd43960e9464feb6ea51007c5730ea7d
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 7.82310962677002e-07
-    max_abs_betas: 2.086162567138672e-07
-    max_abs_cam: 1.6391277313232422e-07
+    max_abs_rotmat: 4.917383193969727e-07
+    max_abs_betas: 1.7881393432617188e-07
+    max_abs_cam: 1.601874828338623e-07
     max_abs_confidences: 6.705522537231445e-08
     batches:
     - 1
     - 8
     max_allowed: 0.0001
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 1133
+    nodes_after: 608
   latency_ms:
-    batch_1: 3.765
-    batch_1_min: 2.899
-    batch_4: 15.842
-    batch_4_min: 8.869
-    cpu_1thread_batch_1: 3.654
-    cpu_1thread_batch_1_min: 3.367
-    cpu_1thread_batch_4: 10.243
-    cpu_1thread_batch_4_min: 10.009
+    batch_1: 6.405
+    batch_1_min: 2.298
+    batch_4: 11.588
+    batch_4_min: 7.356
+    cpu_1thread_batch_1: 3.564
+    cpu_1thread_batch_1_min: 3.482
+    cpu_1thread_batch_4: 10.529
+    cpu_1thread_batch_4_min: 10.209
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.69
+    load_average_1min: 1.62
 - name: mesh-lidar+ir-int8
   task: mesh
   subset: lidar+ir
@@ -935,31 +991,31 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 2e10253812e6253f7ed610d61603e8d0fefe299a35c2bec72b467a0fae8741e1
+  sha256: 5aeb295a25ee3a1df18a567cafc51a9edcf46eeb47f1ad71c963cfc276c0a52b
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 1.6580967903137207
-    median_mpjpe_vs_fp32_mm: 1.1344821453094482
-    pa_mpjpe_vs_fp32_mm: 1.2371447086334229
+    mpjpe_vs_fp32_mm: 1.6580950021743774
+    median_mpjpe_vs_fp32_mm: 1.1344833374023438
+    pa_mpjpe_vs_fp32_mm: 1.2371419668197632
     root_flip_share_vs_fp32: 0.0
-    max_abs_rotmat_vs_fp32: 0.033009886741638184
-    max_abs_betas_vs_fp32: 0.01010720431804657
-    max_abs_cam_vs_fp32: 0.012580886483192444
-    max_abs_confidences_vs_fp32: 0.0037735402584075928
+    max_abs_rotmat_vs_fp32: 0.03300982713699341
+    max_abs_betas_vs_fp32: 0.010107208043336868
+    max_abs_cam_vs_fp32: 0.012580856680870056
+    max_abs_confidences_vs_fp32: 0.003773599863052368
   accuracy:
     samples: 3266
     joints: 24
     mpjpe_vs_fp32_mm: 14.73177719116211
-    median_mpjpe_vs_fp32_mm: 0.9017365574836731
-    pa_mpjpe_vs_fp32_mm: 1.3585470914840698
+    median_mpjpe_vs_fp32_mm: 0.9017462730407715
+    pa_mpjpe_vs_fp32_mm: 1.3585478067398071
     root_flip_share_vs_fp32: 0.022351500306184935
     max_abs_rotmat_vs_fp32: 1.989566445350647
-    max_abs_betas_vs_fp32: 0.022166892886161804
-    max_abs_cam_vs_fp32: 0.022802697494626045
-    max_abs_confidences_vs_fp32: 0.069190114736557
+    max_abs_betas_vs_fp32: 0.022166937589645386
+    max_abs_cam_vs_fp32: 0.02280275709927082
+    max_abs_confidences_vs_fp32: 0.06919008493423462
     mpjpe_gt_fp32_mm: 314.87591552734375
     pa_mpjpe_gt_fp32_mm: 118.98048400878906
     mpjpe_gt_int8_mm: 313.4371337890625
@@ -971,6 +1027,11 @@ graphs:
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 724
+    nodes_after: 671
   quantisation:
     mode: mixed
     quantised_nodes: 49
@@ -991,25 +1052,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 2.064
-    batch_1_min: 1.704
-    batch_4: 8.825
-    batch_4_min: 4.853
-    cpu_1thread_batch_1: 1.9
-    cpu_1thread_batch_1_min: 1.692
-    cpu_1thread_batch_4: 4.63
-    cpu_1thread_batch_4_min: 4.525
+    batch_1: 1.941
+    batch_1_min: 1.445
+    batch_4: 6.538
+    batch_4_min: 3.259
+    cpu_1thread_batch_1: 1.758
+    cpu_1thread_batch_1_min: 1.66
+    cpu_1thread_batch_4: 4.677
+    cpu_1thread_batch_4_min: 4.44
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.69
+    load_average_1min: 1.62
     speedup_vs_fp32:
-      batch_1: 1.824
-      batch_1_min: 1.701
-      cpu_1thread_batch_1: 1.923
-      batch_4: 1.795
-      batch_4_min: 1.828
-      cpu_1thread_batch_4: 2.212
+      batch_1: 3.3
+      batch_1_min: 1.59
+      cpu_1thread_batch_1: 2.027
+      batch_4: 1.772
+      batch_4_min: 2.257
+      cpu_1thread_batch_4: 2.251
     goal_speedup: 1.8
     meets_goal: false
 - name: mesh-rgb+lidar+ir-fp32
@@ -1044,31 +1105,36 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 536bea6f0b002346ad649bdac21fa495fce80c5f2942d140161e3ab0d9099828
+  sha256: 2a2c313b6ba87727f12acd6d3961eab99b26d90e2dba7aaa24f62da16b72d376
   parity:
     vs: torch
     inputs: generated+heldout
-    max_abs_rotmat: 5.587935447692871e-07
-    max_abs_betas: 5.364418029785156e-07
+    max_abs_rotmat: 6.556510925292969e-07
+    max_abs_betas: 4.470348358154297e-07
     max_abs_cam: 1.4901161193847656e-07
-    max_abs_confidences: 7.078051567077637e-08
+    max_abs_confidences: 1.1920928955078125e-07
     batches:
     - 1
     - 8
     max_allowed: 0.0001
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 1161
+    nodes_after: 629
   latency_ms:
-    batch_1: 6.687
-    batch_1_min: 4.353
-    batch_4: 24.4
-    batch_4_min: 12.576
-    cpu_1thread_batch_1: 4.987
-    cpu_1thread_batch_1_min: 4.814
-    cpu_1thread_batch_4: 15.796
-    cpu_1thread_batch_4_min: 14.177
+    batch_1: 9.581
+    batch_1_min: 5.703
+    batch_4: 23.12
+    batch_4_min: 12.791
+    cpu_1thread_batch_1: 5.046
+    cpu_1thread_batch_1_min: 4.952
+    cpu_1thread_batch_4: 15.011
+    cpu_1thread_batch_4_min: 14.652
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.8
+    load_average_1min: 1.72
 - name: mesh-rgb+lidar+ir-int8
   task: mesh
   subset: rgb+lidar+ir
@@ -1101,29 +1167,29 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 626437a20e587f81106fd9a7133fdfb21265e6adeeb6369f578e5103626f3807
+  sha256: 1f95a5f8a76a20ae5ff0e023497edda38f311f9f8b0140e7a1efa3b702bd4787
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 2.046982765197754
-    median_mpjpe_vs_fp32_mm: 2.075941801071167
-    pa_mpjpe_vs_fp32_mm: 1.4712187051773071
+    mpjpe_vs_fp32_mm: 2.0469799041748047
+    median_mpjpe_vs_fp32_mm: 2.075939655303955
+    pa_mpjpe_vs_fp32_mm: 1.4712162017822266
     root_flip_share_vs_fp32: 0.0
-    max_abs_rotmat_vs_fp32: 0.022671818733215332
+    max_abs_rotmat_vs_fp32: 0.02267172932624817
     max_abs_betas_vs_fp32: 0.008714675903320312
     max_abs_cam_vs_fp32: 0.009887516498565674
-    max_abs_confidences_vs_fp32: 0.003895998001098633
+    max_abs_confidences_vs_fp32: 0.003895878791809082
   accuracy:
     samples: 3266
     joints: 24
     mpjpe_vs_fp32_mm: 15.36785888671875
-    median_mpjpe_vs_fp32_mm: 0.9038664102554321
+    median_mpjpe_vs_fp32_mm: 0.903881311416626
     pa_mpjpe_vs_fp32_mm: 1.3239398002624512
     root_flip_share_vs_fp32: 0.02449479485609308
     max_abs_rotmat_vs_fp32: 1.989288568496704
-    max_abs_betas_vs_fp32: 0.020285874605178833
+    max_abs_betas_vs_fp32: 0.020285800099372864
     max_abs_cam_vs_fp32: 0.029476940631866455
     max_abs_confidences_vs_fp32: 0.05350130796432495
     mpjpe_gt_fp32_mm: 313.59759521484375
@@ -1137,6 +1203,11 @@ graphs:
     goal_basis: mpjpe_delta_mm
     goal_mpjpe_delta_mm: 2.0
     meets_goal: true
+  simplified:
+    tool: onnxslim
+    version: 0.1.98
+    nodes_before: 799
+    nodes_after: 746
   quantisation:
     mode: mixed
     quantised_nodes: 58
@@ -1157,24 +1228,24 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 3.144
-    batch_1_min: 2.486
-    batch_4: 13.841
-    batch_4_min: 7.299
-    cpu_1thread_batch_1: 2.53
-    cpu_1thread_batch_1_min: 2.443
-    cpu_1thread_batch_4: 6.88
-    cpu_1thread_batch_4_min: 6.113
+    batch_1: 3.84
+    batch_1_min: 3.073
+    batch_4: 11.393
+    batch_4_min: 5.403
+    cpu_1thread_batch_1: 2.373
+    cpu_1thread_batch_1_min: 2.293
+    cpu_1thread_batch_4: 6.382
+    cpu_1thread_batch_4_min: 6.269
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.8
+    load_average_1min: 1.72
     speedup_vs_fp32:
-      batch_1: 2.127
-      batch_1_min: 1.751
-      cpu_1thread_batch_1: 1.971
-      batch_4: 1.763
-      batch_4_min: 1.723
-      cpu_1thread_batch_4: 2.296
+      batch_1: 2.495
+      batch_1_min: 1.856
+      cpu_1thread_batch_1: 2.126
+      batch_4: 2.029
+      batch_4_min: 2.367
+      cpu_1thread_batch_4: 2.352
     goal_speedup: 1.8
-    meets_goal: false
+    meets_goal: true

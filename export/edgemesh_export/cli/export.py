@@ -45,6 +45,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                              "uses (mixed loses its LiDAR graph: docs/int8_findings.md)")
     parser.add_argument("--no-int8-pre-process", action="store_true",
                         help="skip onnxruntime's quant_pre_process before quantising (docs/int8_findings.md)")
+    parser.add_argument("--no-simplify", action="store_true",
+                        help="write the graphs as traced, without onnxruntime-independent simplification (onnxslim)")
     parser.add_argument("--calibration-split", default="test", help="held-out split of the folder (default test)")
     parser.add_argument("--calibration-method", default="minmax", choices=CALIBRATION_METHODS)
     parser.add_argument("--activations", default="s8", choices=ACTIVATION_TYPES,
@@ -95,7 +97,7 @@ def run(args: argparse.Namespace) -> int:
             calibration_split=args.calibration_split, calibration_method=args.calibration_method,
             int8_activation=args.activations, opset=args.opset, body_model=args.body_model,
             calibration_profile=args.calibration_profile, int8_mode=args.int8_mode,
-            int8_pre_process=not args.no_int8_pre_process,
+            int8_pre_process=not args.no_int8_pre_process, simplify=not args.no_simplify,
             overwrite=args.overwrite, measure_latency=not args.no_latency,
             share_weights=not args.no_shared_weights)
         from edgemesh_export.exporter.export import export_checkpoint  # torch from here on

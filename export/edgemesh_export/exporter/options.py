@@ -80,6 +80,8 @@ class ExportOptions:
     # quant_pre_process (shape inference + basic optimisation) before quantising, as onnxruntime advises;
     # False measured 8-20 % faster INT8 here with the same kernels, cause not found (docs/int8_findings.md)
     int8_pre_process: bool = True
+    # onnxslim over every graph written (exporter/simplify.py): shape-op chains folded, 5-10 % faster INT8
+    simplify: bool = True
     opset: int = DEFAULT_OPSET
     body_model: Path | None = None  # None: the bundled open model (edgemesh.body.load_body_model())
     overwrite: bool = False  # replace an existing output folder

@@ -40,9 +40,11 @@ def staged_folder(target: Path) -> Iterator[Path]:
 
 
 def tool_versions() -> dict[str, str]:
-    """The versions of torch, onnx and onnxruntime, for a manifest's ``created_by``."""
+    """The versions of torch, onnx, onnxruntime and onnxslim, for a manifest's ``created_by``."""
     import onnx
     import onnxruntime
+    import onnxslim
     import torch
 
-    return {"torch": str(torch.__version__), "onnx": str(onnx.__version__), "onnxruntime": str(onnxruntime.__version__)}
+    return {"torch": str(torch.__version__), "onnx": str(onnx.__version__), "onnxruntime": str(onnxruntime.__version__),
+            "onnxslim": str(onnxslim.__version__)}

@@ -23,6 +23,7 @@ from .int8 import export_int8
 from .measure import Runner, int8_accuracy, open_session, ort_runner, parity
 from .onnx_meta import check_onnx, write_metadata
 from .options import ExportOptions
+from .simplify import simplify_graph
 from .source import ExportSource
 from .wrapper import input_shapes, torch_runner
 
@@ -75,6 +76,7 @@ def build_fp32(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str,
                                                           ctx.heldout, ctx.opts)
     entry = _entry(source, subset, "fp32")
     path = export_fp32(source.model, subset, out_dir / entry.file, opts.opset)
+    simplified = simplify_graph(path) if opts.simplify else None
     entry, sess = _finish(entry, path, facts, opts.limits.latency_threads)
     reference, candidate = torch_runner(source.model, subset), ort_runner(sess)
     figures = {"vs": "torch", "inputs": "generated",
@@ -91,7 +93,7 @@ def build_fp32(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str,
                           f"{figures['max_abs_rotmat']:.2e}, betas {figures['max_abs_betas']:.2e}; expected "
                           f"<= {limit:.0e} (an op exported wrongly; try another --opset)")
     figures["max_allowed"] = limit
-    return Built(dataclasses.replace(entry, extra={"parity": figures}), path, candidate, sess)
+    return Built(dataclasses.replace(entry, extra={"parity": figures, **_simplified(simplified)}), path, candidate, sess)
 
 
 def build_int8(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str, Built]) -> Built:
@@ -108,6 +110,7 @@ def build_int8(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str,
                        activation=opts.int8_activation, method=opts.calibration_method,
                        batch=limits.calibration_batch, desc=f"calibrate {subset_name(subset)}", mode=opts.int8_mode,
                        pre_process=opts.int8_pre_process)
+    simplified = simplify_graph(out_dir / entry.file) if opts.simplify else None
     entry, sess = _finish(entry, out_dir / entry.file, facts, limits.latency_threads)
     runner = ort_runner(sess)
     gt = None if heldout.joints_cam is None else heldout.joints_cam[rows.accuracy]
@@ -126,10 +129,15 @@ def build_int8(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str,
     accuracy["max_median_mpjpe_vs_fp32_mm"] = bound
     _judge_goal(accuracy, entry.name, limits.int8_goal_mpjpe_delta_mm)
     parity_figures = {"vs": "fp32", "inputs": "generated", **check}
-    extra = {"parity": parity_figures, "accuracy": accuracy,
+    extra = {"parity": parity_figures, "accuracy": accuracy, **_simplified(simplified),
              "quantisation": {**info, "calibration_samples": int(len(rows.calibration))
                               if info["calibration_method"] else 0}}
     return Built(dataclasses.replace(entry, extra=extra), out_dir / entry.file, runner, sess)
+
+
+def _simplified(info: dict | None) -> dict[str, dict]:
+    """The manifest's ``simplified`` block when the graph was simplified (ExportOptions.simplify)."""
+    return {} if info is None else {"simplified": info}
 
 
 def _judge_goal(accuracy: dict[str, Any], name: str, goal_mm: float) -> None:
