@@ -189,6 +189,10 @@ def test_a_pipeline_config_turns_the_refiner_on(refiner):
     adapter, why = build_onnx_detector(DetectorConfig(box_refiner=True, box_refiner_dir=str(refiner["onnx"])), calib,
                                        InferenceConfig(intra_op_threads=1), load_manifest(DEFAULT_MODEL_DIR))
     assert why is None and adapter.detector.refiner is not None and len(adapter.detector.refiner.subsets()) == 7
+    # Its sessions follow inference.allow_spinning like the detector's (busy-waiting workers slow the loop).
+    for pool in (adapter.detector.pool, adapter.detector.refiner.pool):
+        options = pool._options()
+        assert options.get_session_config_entry("session.intra_op.allow_spinning") == "0"
 
 
 def test_crops_from_the_windows_rectangle_equal_crops_from_the_whole_grid():

@@ -147,6 +147,8 @@ def test_int8_graphs_run_within_bound_and_differ_from_fp32(export_dir):
         lat = entry.extra["latency_ms"]
         assert lat["batch_1"] > 0 and lat["batch_4"] > 0 and lat["cpu_1thread_batch_4"] > 0
         assert set(lat["speedup_vs_fp32"]) >= {"batch_1", "batch_4", "cpu_1thread_batch_1"}
+        assert lat["meets_goal_cpu_1thread"] == all(lat["speedup_vs_fp32"][f"cpu_1thread_batch_{b}"] >= 1.8
+                                                    for b in (1, 4))
 
 
 def test_int8_default_quantises_the_conv_stem_and_the_linear_layers_only(export_dir):

@@ -179,18 +179,18 @@ graphs:
     nodes_before: 1105
     nodes_after: 587
   latency_ms:
-    batch_1: 1.248
-    batch_1_min: 1.032
-    batch_4: 7.156
-    batch_4_min: 3.157
-    cpu_1thread_batch_1: 1.572
-    cpu_1thread_batch_1_min: 1.516
-    cpu_1thread_batch_4: 4.955
-    cpu_1thread_batch_4_min: 4.833
+    batch_1: 1.947
+    batch_1_min: 1.584
+    batch_4: 9.039
+    batch_4_min: 5.376
+    cpu_1thread_batch_1: 2.019
+    cpu_1thread_batch_1_min: 1.601
+    cpu_1thread_batch_4: 5.672
+    cpu_1thread_batch_4_min: 5.478
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.29
+    load_average_1min: 0.99
 - name: mesh-rgb-int8
   task: mesh
   subset: rgb
@@ -270,27 +270,28 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 0.818
-    batch_1_min: 0.715
-    batch_4: 2.435
-    batch_4_min: 2.117
-    cpu_1thread_batch_1: 0.803
-    cpu_1thread_batch_1_min: 0.774
-    cpu_1thread_batch_4: 2.183
-    cpu_1thread_batch_4_min: 2.114
+    batch_1: 1.235
+    batch_1_min: 0.895
+    batch_4: 3.357
+    batch_4_min: 2.741
+    cpu_1thread_batch_1: 1.02
+    cpu_1thread_batch_1_min: 0.843
+    cpu_1thread_batch_4: 2.602
+    cpu_1thread_batch_4_min: 2.489
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.29
+    load_average_1min: 0.99
     speedup_vs_fp32:
-      batch_1: 1.526
-      batch_1_min: 1.443
-      cpu_1thread_batch_1: 1.958
-      batch_4: 2.939
-      batch_4_min: 1.491
-      cpu_1thread_batch_4: 2.27
+      batch_1: 1.577
+      batch_1_min: 1.77
+      cpu_1thread_batch_1: 1.979
+      batch_4: 2.693
+      batch_4_min: 1.961
+      cpu_1thread_batch_4: 2.18
     goal_speedup: 1.8
     meets_goal: false
+    meets_goal_cpu_1thread: true
 - name: mesh-lidar-fp32
   task: mesh
   subset: lidar
@@ -327,18 +328,18 @@ graphs:
     nodes_before: 1105
     nodes_after: 587
   latency_ms:
-    batch_1: 1.769
-    batch_1_min: 1.237
-    batch_4: 6.533
-    batch_4_min: 3.42
-    cpu_1thread_batch_1: 1.911
-    cpu_1thread_batch_1_min: 1.848
-    cpu_1thread_batch_4: 5.31
-    cpu_1thread_batch_4_min: 5.174
+    batch_1: 1.458
+    batch_1_min: 1.093
+    batch_4: 4.843
+    batch_4_min: 4.279
+    cpu_1thread_batch_1: 1.821
+    cpu_1thread_batch_1_min: 1.692
+    cpu_1thread_batch_4: 5.471
+    cpu_1thread_batch_4_min: 5.301
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.43
+    load_average_1min: 1.07
 - name: mesh-lidar-int8
   task: mesh
   subset: lidar
@@ -418,27 +419,28 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.036
-    batch_1_min: 0.856
-    batch_4: 2.896
-    batch_4_min: 2.175
-    cpu_1thread_batch_1: 0.999
-    cpu_1thread_batch_1_min: 0.922
-    cpu_1thread_batch_4: 2.398
-    cpu_1thread_batch_4_min: 2.316
+    batch_1: 0.871
+    batch_1_min: 0.753
+    batch_4: 2.297
+    batch_4_min: 2.075
+    cpu_1thread_batch_1: 0.96
+    cpu_1thread_batch_1_min: 0.837
+    cpu_1thread_batch_4: 2.43
+    cpu_1thread_batch_4_min: 2.341
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.43
+    load_average_1min: 1.07
     speedup_vs_fp32:
-      batch_1: 1.708
-      batch_1_min: 1.445
-      cpu_1thread_batch_1: 1.913
-      batch_4: 2.256
-      batch_4_min: 1.572
-      cpu_1thread_batch_4: 2.214
+      batch_1: 1.674
+      batch_1_min: 1.452
+      cpu_1thread_batch_1: 1.897
+      batch_4: 2.108
+      batch_4_min: 2.062
+      cpu_1thread_batch_4: 2.251
     goal_speedup: 1.8
     meets_goal: false
+    meets_goal_cpu_1thread: true
 - name: mesh-ir-fp32
   task: mesh
   subset: ir
@@ -475,18 +477,18 @@ graphs:
     nodes_before: 1105
     nodes_after: 587
   latency_ms:
-    batch_1: 2.071
-    batch_1_min: 1.595
-    batch_4: 10.046
-    batch_4_min: 5.818
-    cpu_1thread_batch_1: 2.282
-    cpu_1thread_batch_1_min: 2.141
-    cpu_1thread_batch_4: 6.002
-    cpu_1thread_batch_4_min: 5.937
+    batch_1: 1.598
+    batch_1_min: 1.096
+    batch_4: 6.397
+    batch_4_min: 4.402
+    cpu_1thread_batch_1: 2.009
+    cpu_1thread_batch_1_min: 1.808
+    cpu_1thread_batch_4: 5.647
+    cpu_1thread_batch_4_min: 5.439
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.44
+    load_average_1min: 1.21
 - name: mesh-ir-int8
   task: mesh
   subset: ir
@@ -566,27 +568,28 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.187
-    batch_1_min: 1.027
-    batch_4: 3.5
-    batch_4_min: 2.797
-    cpu_1thread_batch_1: 1.21
-    cpu_1thread_batch_1_min: 1.121
-    cpu_1thread_batch_4: 2.78
-    cpu_1thread_batch_4_min: 2.746
+    batch_1: 0.923
+    batch_1_min: 0.809
+    batch_4: 2.849
+    batch_4_min: 2.118
+    cpu_1thread_batch_1: 1.009
+    cpu_1thread_batch_1_min: 0.922
+    cpu_1thread_batch_4: 2.55
+    cpu_1thread_batch_4_min: 2.441
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.44
+    load_average_1min: 1.21
     speedup_vs_fp32:
-      batch_1: 1.745
-      batch_1_min: 1.553
-      cpu_1thread_batch_1: 1.886
-      batch_4: 2.87
-      batch_4_min: 2.08
-      cpu_1thread_batch_4: 2.159
+      batch_1: 1.731
+      batch_1_min: 1.355
+      cpu_1thread_batch_1: 1.991
+      batch_4: 2.245
+      batch_4_min: 2.078
+      cpu_1thread_batch_4: 2.215
     goal_speedup: 1.8
     meets_goal: false
+    meets_goal_cpu_1thread: true
 - name: mesh-rgb+lidar-fp32
   task: mesh
   subset: rgb+lidar
@@ -630,18 +633,18 @@ graphs:
     nodes_before: 1133
     nodes_after: 608
   latency_ms:
-    batch_1: 4.035
-    batch_1_min: 3.256
-    batch_4: 17.391
-    batch_4_min: 9.696
-    cpu_1thread_batch_1: 3.681
-    cpu_1thread_batch_1_min: 3.619
-    cpu_1thread_batch_4: 10.628
-    cpu_1thread_batch_4_min: 10.374
+    batch_1: 2.591
+    batch_1_min: 1.833
+    batch_4: 9.729
+    batch_4_min: 6.853
+    cpu_1thread_batch_1: 2.887
+    cpu_1thread_batch_1_min: 2.721
+    cpu_1thread_batch_4: 9.338
+    cpu_1thread_batch_4_min: 9.121
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.62
+    load_average_1min: 1.26
 - name: mesh-rgb+lidar-int8
   task: mesh
   subset: rgb+lidar
@@ -728,27 +731,28 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 2.315
-    batch_1_min: 1.86
-    batch_4: 9.509
-    batch_4_min: 5.032
-    cpu_1thread_batch_1: 1.792
-    cpu_1thread_batch_1_min: 1.733
-    cpu_1thread_batch_4: 4.593
-    cpu_1thread_batch_4_min: 4.491
+    batch_1: 1.405
+    batch_1_min: 1.091
+    batch_4: 8.115
+    batch_4_min: 2.944
+    cpu_1thread_batch_1: 1.354
+    cpu_1thread_batch_1_min: 1.246
+    cpu_1thread_batch_4: 3.958
+    cpu_1thread_batch_4_min: 3.834
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.62
+    load_average_1min: 1.26
     speedup_vs_fp32:
-      batch_1: 1.743
-      batch_1_min: 1.751
-      cpu_1thread_batch_1: 2.054
-      batch_4: 1.829
-      batch_4_min: 1.927
-      cpu_1thread_batch_4: 2.314
+      batch_1: 1.844
+      batch_1_min: 1.68
+      cpu_1thread_batch_1: 2.132
+      batch_4: 1.199
+      batch_4_min: 2.328
+      cpu_1thread_batch_4: 2.359
     goal_speedup: 1.8
     meets_goal: false
+    meets_goal_cpu_1thread: true
 - name: mesh-rgb+ir-fp32
   task: mesh
   subset: rgb+ir
@@ -792,18 +796,18 @@ graphs:
     nodes_before: 1133
     nodes_after: 608
   latency_ms:
-    batch_1: 3.6
-    batch_1_min: 3.025
-    batch_4: 18.217
-    batch_4_min: 9.171
-    cpu_1thread_batch_1: 3.622
-    cpu_1thread_batch_1_min: 3.466
-    cpu_1thread_batch_4: 10.693
-    cpu_1thread_batch_4_min: 10.342
+    batch_1: 2.485
+    batch_1_min: 1.791
+    batch_4: 11.459
+    batch_4_min: 7.204
+    cpu_1thread_batch_1: 3.256
+    cpu_1thread_batch_1_min: 2.764
+    cpu_1thread_batch_4: 9.277
+    cpu_1thread_batch_4_min: 9.159
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.6
+    load_average_1min: 1.57
 - name: mesh-rgb+ir-int8
   task: mesh
   subset: rgb+ir
@@ -890,27 +894,28 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.882
-    batch_1_min: 1.755
-    batch_4: 8.867
-    batch_4_min: 4.8
-    cpu_1thread_batch_1: 1.755
-    cpu_1thread_batch_1_min: 1.628
-    cpu_1thread_batch_4: 4.698
-    cpu_1thread_batch_4_min: 4.555
+    batch_1: 1.404
+    batch_1_min: 1.129
+    batch_4: 8.218
+    batch_4_min: 3.01
+    cpu_1thread_batch_1: 1.512
+    cpu_1thread_batch_1_min: 1.293
+    cpu_1thread_batch_4: 3.997
+    cpu_1thread_batch_4_min: 3.899
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.6
+    load_average_1min: 1.57
     speedup_vs_fp32:
-      batch_1: 1.913
-      batch_1_min: 1.724
-      cpu_1thread_batch_1: 2.064
-      batch_4: 2.054
-      batch_4_min: 1.911
-      cpu_1thread_batch_4: 2.276
+      batch_1: 1.77
+      batch_1_min: 1.586
+      cpu_1thread_batch_1: 2.153
+      batch_4: 1.394
+      batch_4_min: 2.393
+      cpu_1thread_batch_4: 2.321
     goal_speedup: 1.8
-    meets_goal: true
+    meets_goal: false
+    meets_goal_cpu_1thread: true
 - name: mesh-lidar+ir-fp32
   task: mesh
   subset: lidar+ir
@@ -954,18 +959,18 @@ graphs:
     nodes_before: 1133
     nodes_after: 608
   latency_ms:
-    batch_1: 6.405
-    batch_1_min: 2.298
-    batch_4: 11.588
-    batch_4_min: 7.356
-    cpu_1thread_batch_1: 3.564
-    cpu_1thread_batch_1_min: 3.482
-    cpu_1thread_batch_4: 10.529
-    cpu_1thread_batch_4_min: 10.209
+    batch_1: 2.921
+    batch_1_min: 1.887
+    batch_4: 10.31
+    batch_4_min: 6.829
+    cpu_1thread_batch_1: 2.873
+    cpu_1thread_batch_1_min: 2.745
+    cpu_1thread_batch_4: 9.402
+    cpu_1thread_batch_4_min: 9.293
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.62
+    load_average_1min: 1.63
 - name: mesh-lidar+ir-int8
   task: mesh
   subset: lidar+ir
@@ -1052,27 +1057,28 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.941
-    batch_1_min: 1.445
-    batch_4: 6.538
-    batch_4_min: 3.259
-    cpu_1thread_batch_1: 1.758
-    cpu_1thread_batch_1_min: 1.66
-    cpu_1thread_batch_4: 4.677
-    cpu_1thread_batch_4_min: 4.44
+    batch_1: 1.484
+    batch_1_min: 1.257
+    batch_4: 4.192
+    batch_4_min: 2.988
+    cpu_1thread_batch_1: 1.342
+    cpu_1thread_batch_1_min: 1.283
+    cpu_1thread_batch_4: 4.03
+    cpu_1thread_batch_4_min: 3.934
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.62
+    load_average_1min: 1.63
     speedup_vs_fp32:
-      batch_1: 3.3
-      batch_1_min: 1.59
-      cpu_1thread_batch_1: 2.027
-      batch_4: 1.772
-      batch_4_min: 2.257
-      cpu_1thread_batch_4: 2.251
+      batch_1: 1.968
+      batch_1_min: 1.501
+      cpu_1thread_batch_1: 2.141
+      batch_4: 2.459
+      batch_4_min: 2.285
+      cpu_1thread_batch_4: 2.333
     goal_speedup: 1.8
-    meets_goal: false
+    meets_goal: true
+    meets_goal_cpu_1thread: true
 - name: mesh-rgb+lidar+ir-fp32
   task: mesh
   subset: rgb+lidar+ir
@@ -1123,18 +1129,18 @@ graphs:
     nodes_before: 1161
     nodes_after: 629
   latency_ms:
-    batch_1: 9.581
-    batch_1_min: 5.703
-    batch_4: 23.12
-    batch_4_min: 12.791
-    cpu_1thread_batch_1: 5.046
-    cpu_1thread_batch_1_min: 4.952
-    cpu_1thread_batch_4: 15.011
-    cpu_1thread_batch_4_min: 14.652
+    batch_1: 6.94
+    batch_1_min: 2.96
+    batch_4: 16.738
+    batch_4_min: 10.853
+    cpu_1thread_batch_1: 4.548
+    cpu_1thread_batch_1_min: 4.421
+    cpu_1thread_batch_4: 13.471
+    cpu_1thread_batch_4_min: 13.188
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.72
+    load_average_1min: 1.61
 - name: mesh-rgb+lidar+ir-int8
   task: mesh
   subset: rgb+lidar+ir
@@ -1228,24 +1234,25 @@ graphs:
     conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 3.84
-    batch_1_min: 3.073
-    batch_4: 11.393
-    batch_4_min: 5.403
-    cpu_1thread_batch_1: 2.373
-    cpu_1thread_batch_1_min: 2.293
-    cpu_1thread_batch_4: 6.382
-    cpu_1thread_batch_4_min: 6.269
+    batch_1: 2.201
+    batch_1_min: 1.892
+    batch_4: 10.334
+    batch_4_min: 4.701
+    cpu_1thread_batch_1: 2.069
+    cpu_1thread_batch_1_min: 1.996
+    cpu_1thread_batch_4: 5.684
+    cpu_1thread_batch_4_min: 5.553
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.72
+    load_average_1min: 1.61
     speedup_vs_fp32:
-      batch_1: 2.495
-      batch_1_min: 1.856
-      cpu_1thread_batch_1: 2.126
-      batch_4: 2.029
-      batch_4_min: 2.367
-      cpu_1thread_batch_4: 2.352
+      batch_1: 3.153
+      batch_1_min: 1.564
+      cpu_1thread_batch_1: 2.198
+      batch_4: 1.62
+      batch_4_min: 2.309
+      cpu_1thread_batch_4: 2.37
     goal_speedup: 1.8
-    meets_goal: true
+    meets_goal: false
+    meets_goal_cpu_1thread: true

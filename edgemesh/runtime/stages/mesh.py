@@ -16,7 +16,7 @@ from edgemesh.modality import MODALITIES, Modality, subset_name
 from edgemesh.runtime.config import InferenceConfig
 from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.inputs import SkipRecord
-from edgemesh.runtime.manifest import Manifest
+from edgemesh.runtime.manifest import PRECISIONS, Manifest
 from edgemesh.runtime.session import apply_spinning, provider_list
 
 TASK = "mesh"
@@ -26,10 +26,11 @@ class SpinControlledPool(GraphPool):
     """A GraphPool whose sessions follow ``inference.allow_spinning`` (GraphPool's options leave
     onnxruntime's busy-waiting worker threads on, which starve the numpy stages on 2 cores)."""
 
-    def __init__(self, manifest: Manifest, inference: InferenceConfig, task: str = TASK) -> None:
+    def __init__(self, manifest: Manifest, inference: InferenceConfig, task: str = TASK,
+                 precisions: tuple[str, ...] = PRECISIONS) -> None:
         self.allow_spinning = inference.allow_spinning
         super().__init__(manifest, provider_list(inference), inference.intra_op_threads, inference.inter_op_threads,
-                         task=task)
+                         task=task, precisions=precisions)
 
     def _options(self):
         options = super()._options()

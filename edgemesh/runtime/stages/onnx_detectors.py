@@ -27,7 +27,6 @@ from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.config import DetectorConfig, InferenceConfig
 from edgemesh.runtime.inputs import SensorFrame
-from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import Manifest, load_manifest
 from edgemesh.runtime.stages.depth import CameraDepth
 from edgemesh.runtime.session import create_session
@@ -110,8 +109,9 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
     refiner = None
     if config.box_refiner:
         root = DEFAULT_REFINER_DIR if config.box_refiner_dir is None else Path(config.box_refiner_dir).expanduser()
-        refiner = BoxRefiner(GraphPool(load_manifest(root), inference.execution_providers, intra_op_threads=threads,
-                                       task=REFINER_TASK, precisions=(REFINER_PRECISION,)))
+        # spin-controlled like the detector's own pool: busy-waiting workers would slow the frame loop 1.2-2x
+        refiner = BoxRefiner(SpinControlledPool(load_manifest(root), dataclasses.replace(inference, intra_op_threads=threads),
+                                                task=REFINER_TASK, precisions=(REFINER_PRECISION,)))
     detector = LearnedDetector(pool, detector_spec(manifest), rig, config.learned, precision, refiner=refiner)
     if not detector.subsets():
         return None, f"the detector export {manifest.root} has no {precision} graphs"

@@ -83,6 +83,10 @@ def _time_subset(built: dict[str, Built], ctx: ExportContext, subset: tuple[Moda
             figures["goal_speedup"] = limits.int8_goal_speedup
             figures["meets_goal"] = all(speedups[f"batch_{b}"] >= limits.int8_goal_speedup
                                         for b in limits.latency_batches)
+            # The compute cost whatever else loads the cores (one-thread CPU time); the wall figures at
+            # latency_threads move by 1.5-2x between runs on a shared machine (docs/int8_findings.md).
+            figures["meets_goal_cpu_1thread"] = all(speedups[f"cpu_1thread_batch_{b}"] >= limits.int8_goal_speedup
+                                                    for b in limits.latency_batches)
         b.entry = dataclasses.replace(b.entry, extra={**b.entry.extra, "latency_ms": figures})
 
 
