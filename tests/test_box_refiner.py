@@ -167,15 +167,19 @@ def test_the_learned_detector_refines_its_kept_boxes(refiner):
     sensors = {"rgb": rendered.rgb.image, "points": rendered.lidar.points, "ir": rendered.ir.image}
     plain = LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig), precision="fp32")
     runtime = BoxRefiner.from_manifest(refiner["onnx"], intra_op_threads=1)
-    refined = LearnedDetector(plain.pool, plain.spec, plain.rig, plain.params, "fp32", refiner=runtime)
-    before, after = plain(**sensors), refined(**sensors)
-    assert len(before) >= 1 and len(after) <= len(before)
+    before = plain(**sensors)
+    assert len(before) >= 1
     d = rig_of(rig)
     grids = full_res_grids(rendered.rgb.image, rendered.lidar.points, rendered.ir.image, d.rgb_K, d.rgb_hw,
                            d.T_lidar_to_cam, d.ir_K, d.T_rgb_to_ir, plain.spec)
-    want = runtime(grids, (Modality.RGB, Modality.LIDAR, Modality.IR), before.box_xyxy)
-    np.testing.assert_allclose(after.box_xyxy, np.clip(want, -0.5, [639.5, 479.5, 639.5, 479.5])[:len(after)], atol=1e-3)
-    assert not np.allclose(after.box_xyxy, before.box_xyxy[:len(after)])  # the trained read-out moved them
+    want = before.box_xyxy
+    for passes in (1, 2):  # each pass refines the last one's boxes, in windows cut around them
+        want = np.clip(runtime(grids, (Modality.RGB, Modality.LIDAR, Modality.IR), want), -0.5, [639.5, 479.5] * 2)
+        params = dataclasses.replace(plain.params, refine_passes=passes)
+        after = LearnedDetector(plain.pool, plain.spec, plain.rig, params, "fp32", refiner=runtime)(**sensors)
+        assert len(after) <= len(before)
+        np.testing.assert_allclose(after.box_xyxy, want[:len(after)], atol=1e-3, err_msg=f"{passes} passes")
+        assert not np.allclose(after.box_xyxy, before.box_xyxy[:len(after)])  # the trained read-out moved them
 
 
 def test_a_pipeline_config_turns_the_refiner_on(refiner):

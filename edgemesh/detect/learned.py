@@ -63,6 +63,11 @@ class LearnedDetectorParams:
         0.3, "cells with less heat than this fraction of the peak's do not vote: lower averages in more "
              "of a neighbour's box", lo=0.0, hi=1.0)
     box_vote_power: float = param(2.0, "votes weigh heat to this power: higher trusts the peak more", lo=0.0)
+    refine_passes: int = param(
+        2, "with the box refiner on (detector.box_refiner): how many times each box is refined, each pass "
+           "cutting its window around the last pass's box: 2 passes raised AP50 by 1-3 points over 1 on the "
+           "held-out frames (edgemesh/models/box_refiner/README.md); each pass costs the refiner's time again",
+        lo=1, hi=5)
 
 
 def voted_peaks(head_maps: np.ndarray, block: dict[str, Any], top_k: int,
@@ -185,14 +190,18 @@ class LearnedDetector:
 
     def refine(self, det: Detections, subset: tuple[Modality, ...], rgb: np.ndarray | None, points: np.ndarray | None,
                ir: np.ndarray | None, lidar_depth_m: np.ndarray | None = None) -> Detections:
-        """The refiner's boxes for ``det`` (image pixels, clipped), then NMS again: refined duplicates merge."""
+        """The refiner's boxes for ``det`` (image pixels, clipped; ``params.refine_passes`` passes, each
+        around the last one's boxes), then NMS again: refined duplicates merge."""
         rig = self.rig
-        windows = refine_windows(det.box_xyxy, self.refiner.spec)
-        grids = full_res_grids(rgb, points, ir, rig.rgb_K, rig.rgb_hw, rig.T_lidar_to_cam, rig.ir_K, rig.T_rgb_to_ir,
-                               self.spec, windows_roi(windows, rig.rgb_hw), lidar_depth_m)  # only where the crops are
-        boxes = self.refiner(grids, subset, det.box_xyxy, windows)
         h, w = rig.rgb_hw
-        boxes[:, [0, 2]] = np.clip(boxes[:, [0, 2]], -0.5, w - 0.5)
-        boxes[:, [1, 3]] = np.clip(boxes[:, [1, 3]], -0.5, h - 0.5)
+        boxes = det.box_xyxy
+        for _ in range(self.params.refine_passes):
+            windows = refine_windows(boxes, self.refiner.spec)
+            grids = full_res_grids(rgb, points, ir, rig.rgb_K, rig.rgb_hw, rig.T_lidar_to_cam, rig.ir_K,
+                                   rig.T_rgb_to_ir, self.spec, windows_roi(windows, rig.rgb_hw),
+                                   lidar_depth_m)  # only where the crops are
+            boxes = self.refiner(grids, subset, boxes, windows)
+            boxes[:, [0, 2]] = np.clip(boxes[:, [0, 2]], -0.5, w - 0.5)
+            boxes[:, [1, 3]] = np.clip(boxes[:, [1, 3]], -0.5, h - 0.5)
         keep = nms(boxes, det.score, 0.0, self.params.nms_iou_threshold)
         return Detections(boxes[keep], det.score[keep], det.modality, det.space)

@@ -87,6 +87,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     ev.add_argument("--full-res-data", type=Path, default=None,
                     help="the same frames at the camera's resolution (`edgemesh detector data ... --input-hw 480 "
                          "640`), which the refiner looks at; needed with --refiner")
+    ev.add_argument("--refiner-passes", type=int, default=None,
+                    help="refinements of each box, each around the last one's (detector.learned.refine_passes; "
+                         "default: the runtime's, 2)")
     ev.set_defaults(func=run_eval)
 
     rt = modes.add_parser("refiner-train", help="train the box refiner on full-resolution frames (YAML config)")
@@ -182,6 +185,10 @@ def run_eval(args: argparse.Namespace) -> int:
         if args.box_vote_radius < 0:
             raise SystemExit(f"--box-vote-radius: expected 0 or more cells, got {args.box_vote_radius}")
         params = dataclasses.replace(params, box_vote_radius=args.box_vote_radius)
+    if args.refiner_passes is not None:
+        if args.refiner_passes < 1:
+            raise SystemExit(f"--refiner-passes: expected 1 or more, got {args.refiner_passes}")
+        params = dataclasses.replace(params, refine_passes=args.refiner_passes)
     if (args.refiner is None) != (args.full_res_data is None):
         raise SystemExit("--refiner and --full-res-data: expected both or neither")
     results = evaluate_export(args.model, args.data, args.split, args.precision, params=params,

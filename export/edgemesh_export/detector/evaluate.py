@@ -117,7 +117,8 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
     norm = Normalisation.from_dict(manifest.normalisation)
     if (refiner_dir is None) != (full_res_dir is None):
         raise ValueError("box refiner: expected both refiner_dir and full_res_dir, or neither")
-    refine = None if refiner_dir is None else FrameRefiner(refiner_dir, full_res_dir, split, spec, data)
+    refine = None if refiner_dir is None else FrameRefiner(refiner_dir, full_res_dir, split, spec, data,
+                                                              passes=params.refine_passes)
     learned = {}
     for subset in all_subsets():
         if subset in manifest.subsets(TASK, precision):

@@ -28,8 +28,9 @@ class FrameRefiner:
     """Refines grid-pixel predictions of the frames of ``split`` with their full-resolution twins."""
 
     def __init__(self, refiner_dir: str | Path, full_res_dir: str | Path, split: str, grid_spec: DetectorInputSpec,
-                 grid_truth: dict[str, np.ndarray], intra_op_threads: int = 2) -> None:
+                 grid_truth: dict[str, np.ndarray], intra_op_threads: int = 2, passes: int = 1) -> None:
         self.refiner = BoxRefiner.from_manifest(refiner_dir, intra_op_threads=intra_op_threads)
+        self.passes = passes  # as LearnedDetectorParams.refine_passes: each pass around the last one's boxes
         meta = read_meta(full_res_dir)
         image_hw = tuple(meta["spec"]["input_hw"])
         self.data = load_split(full_res_dir, split, FULL_RES_KEYS)
@@ -52,7 +53,9 @@ class FrameRefiner:
         pick = scores >= REFINE_MIN_SCORE
         out = boxes.copy()
         if pick.any():
-            refined = self.refiner(grids, subset, self.grid.boxes_to_image(boxes[pick]))
+            refined = self.grid.boxes_to_image(boxes[pick])
+            for _ in range(self.passes):
+                refined = self.refiner(grids, subset, refined)
             out[pick] = self.grid.boxes_to_grid(refined)
         keep = nms(out, scores, 0.0, nms_iou)
         return out[keep], scores[keep]
