@@ -152,24 +152,31 @@ def test_int8_graphs_run_within_bound_and_differ_from_fp32(export_dir):
 
 
 def test_int8_default_quantises_the_conv_stem_and_the_linear_layers_only(export_dir):
-    """Mixed mode: Q/DQ feeds only the patch-embedding convs; integer matmuls only in blocks and head."""
+    """static_full: Q/DQ feeds only the patch-embedding convs and the blocks' and head's MatMuls (float out)."""
     model = onnx.load(str(export_dir / "mesh_rgb+lidar+ir_int8.onnx"))
     consumers = {}
     for node in model.graph.node:
         for name in node.input:
             consumers.setdefault(name, []).append(node)
-    dq_outputs = [n.output[0] for n in model.graph.node if n.op_type == "DequantizeLinear"]
-    assert dq_outputs
-    for out in dq_outputs:
+    dq = {n.output[0]: n for n in model.graph.node if n.op_type == "DequantizeLinear"}
+    assert dq
+    for out in dq:
         for node in consumers[out]:  # Shape: the crop's batch size, read after its Q/DQ pair
-            assert node.op_type == "Shape" or node.name.startswith("/model/embed/"), node.name
-    assert any(n.op_type == "Conv" and n.input[0] in dq_outputs for n in model.graph.node)
-    integer = [n for n in model.graph.node if n.op_type == "MatMulInteger"]
-    assert integer and all(n.name.startswith(("/model/blocks.", "/model/head/")) for n in integer)
-    assert not any(n.op_type == "MatMulInteger" and "/head/dec" in n.name for n in model.graph.node)  # read-outs float
-    kept = {n.op_type for n in model.graph.node if not n.name.startswith("/model/blocks.")}
-    assert "LayerNormalization" in kept or "ReduceMean" in kept
+            assert node.op_type == "Shape" or node.name.startswith(("/model/embed/", "/model/blocks.", "/model/head/")), \
+                node.name
+    convs = [n for n in model.graph.node if n.op_type == "Conv" and n.input[0] in dq and n.input[1] in dq]
+    assert convs and all(n.name.startswith("/model/embed/") for n in convs)
+    assert all(dq[n.input[0]].input[2] for n in convs)  # a zero point: U8 activations
+    matmuls = [n for n in model.graph.node if n.op_type == "MatMul" and n.input[0] in dq and n.input[1] in dq]
+    assert matmuls and all(n.name.startswith(("/model/blocks.", "/model/head/")) for n in matmuls)
+    assert not any(n.op_type == "QuantizeLinear" and n.input[0] in {m.output[0] for m in matmuls}
+                   for n in model.graph.node)  # MatMul outputs stay float
+    assert not any(n.input[0] in dq for n in model.graph.node if "/head/dec" in n.name)  # read-outs float
+    assert not any(n.op_type in ("MatMulInteger", "DynamicQuantizeLinear") for n in model.graph.node)  # no dynamic
     assert "Softmax" in {n.op_type for n in model.graph.node}  # attention scores stay float
+    entry = load_manifest(export_dir).find("mesh", all_subsets()[-1], "int8")
+    assert entry.extra["quantisation"]["mode"] == "static_full"
+    assert entry.extra["quantisation"]["quantised_nodes"] == len(convs) + len(matmuls)
 
 
 def test_graphs_share_one_deduplicated_weights_file(export_dir):

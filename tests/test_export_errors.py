@@ -156,7 +156,7 @@ def test_failed_graph_leaves_previous_export_in_place(run, tmp_path):
     assert not [p for p in tmp_path.iterdir() if ".partial-" in p.name or ".old-" in p.name]
 
 
-@pytest.mark.parametrize("mode", ["mixed", "dynamic"])
+@pytest.mark.parametrize("mode", ["mixed", "static_full", "dynamic"])
 def test_int8_accuracy_guard_names_the_graph_and_in_mixed_mode_the_remedy(run, tmp_path, mode):
     from edgemesh_export.exporter.options import ExportLimits
 
@@ -164,4 +164,4 @@ def test_int8_accuracy_guard_names_the_graph_and_in_mixed_mode_the_remedy(run, t
     with pytest.raises(ExportError, match=r"graph mesh-rgb-int8: INT8 vs FP32 median MPJPE") as err:
         _export(export_options(run, tmp_path / mode, int8_mode=mode, subsets=parse_subsets("rgb"),
                                limits=strict, measure_latency=False))
-    assert ("--int8-mode dynamic" in str(err.value)) == (mode == "mixed")
+    assert ("--int8-mode dynamic" in str(err.value)) == (mode in ("mixed", "static_full"))

@@ -1,4 +1,4 @@
-"""INT8 modes of `edgemesh export`: mixed (default, tests/test_export.py), static QDQ and dynamic quantisation."""
+"""INT8 modes of `edgemesh export`: static_full (default, tests/test_export.py), mixed, static QDQ and dynamic."""
 
 from __future__ import annotations
 
@@ -75,6 +75,6 @@ def test_mixed_mode_adds_the_calibrated_conv_stem_to_dynamic_matmuls(run, tmp_pa
 
 
 def test_unknown_int8_mode_is_refused(run, tmp_path):
-    with pytest.raises(ExportError, match=r"int8 mode: expected one of \('static', 'dynamic', 'mixed'\), "
+    with pytest.raises(ExportError, match=r"int8 mode: expected one of \('static', 'dynamic', 'mixed', 'static_full'\), "
                                           r"got 'qoperator'"):
         export_options(run, tmp_path / "o", int8_mode="qoperator")

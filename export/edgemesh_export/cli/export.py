@@ -38,11 +38,11 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                              f"(default {limits.default_calibration_samples})")
     parser.add_argument("--calibration-profile", default="cpu-2core",
                         help="runtime config whose crop stage and detectors cut a recording's crops")
-    parser.add_argument("--int8-mode", default="mixed", choices=INT8_MODES,
-                        help="mixed (default, the fastest measured): calibrated U8 QDQ of the conv stem plus "
-                             "dynamic quantisation of the blocks' and head's MatMuls; static: calibrated QDQ "
-                             "of the fusion blocks only; dynamic: the MatMuls only, what the committed default "
-                             "uses (mixed loses its LiDAR graph: docs/int8_findings.md)")
+    parser.add_argument("--int8-mode", default="static_full", choices=INT8_MODES,
+                        help="static_full (default): calibrated QDQ of the conv stem and of the blocks' and head's "
+                             "MatMuls, U8 activations; mixed: the stem's QDQ plus dynamic MatMuls, as fast; "
+                             "static: calibrated QDQ of the fusion blocks only; dynamic: the MatMuls only, no "
+                             "calibration (docs/int8_findings.md)")
     parser.add_argument("--no-int8-pre-process", action="store_true",
                         help="skip onnxruntime's quant_pre_process before quantising (docs/int8_findings.md)")
     parser.add_argument("--no-simplify", action="store_true",

@@ -28,6 +28,12 @@ which onnxruntime runs as ``QLinearConv``. U8, because S8 activations left the C
 kernel behind Q/DQ pairs (slower than FP32 here). With the conv stem this was the fastest
 variant measured: 1.56-1.62x over FP32 against 1.29-1.34x for static, single-thread CPU time
 (docs/int8_findings.md, "Conv stem").
+
+``mode="static_full"`` (the default since session 15) is issue 5's static QDQ unifier with the conv
+stem beside it: one calibrated ``quantize_static`` over the stem's convs and the blocks' and head's
+constant-weight MatMuls, S8 weights per channel, U8 activations (the convs need them), MatMul outputs
+left float (``MatMulIntegerToFloat``). On the 64 x 48 default it runs as fast as ``mixed`` (1.82-2.30x
+over FP32, single-thread CPU time) with the same accuracy (docs/int8_findings.md, session 15).
 """
 
 from __future__ import annotations
@@ -127,6 +133,9 @@ def export_int8(fp32_path: Path, out_path: Path, calibration_feed: dict[str, np.
         return _export_dynamic(fp32_path, pre_path, out_path, pre)
     if mode == "mixed":
         return _export_mixed(fp32_path, pre_path, out_path, pre, CropReader(calibration_feed, batch, desc), method)
+    if mode == "static_full":
+        return _export_static_full(fp32_path, pre_path, out_path, pre, CropReader(calibration_feed, batch, desc),
+                                   method)
     nodes = unifier_nodes(onnx.load(str(pre_path)))
     if not nodes:
         raise ExportError(f"{fp32_path.name}: expected constant-weight MatMul/Gemm nodes under {UNIFIER_SCOPES}, "
@@ -175,3 +184,23 @@ def _export_mixed(fp32_path: Path, pre_path: Path, out_path: Path, pre: str, rea
             "quantised_convs": len(convs), "conv_activations": "u8", "conv_format": "qdq",
             "calibration_method": method if convs else None, "scopes": [*CONV_SCOPES, *DYNAMIC_SCOPES],
             "op_types": ["Conv", "MatMul"]}
+
+
+def _export_static_full(fp32_path: Path, pre_path: Path, out_path: Path, pre: str, reader: CropReader,
+                        method: str) -> dict:
+    """One calibrated QDQ pass over the stem's convs and the blocks' and head's MatMuls (U8 activations)."""
+    model = onnx.load(str(pre_path))
+    convs = constant_weight_nodes(model, ("Conv",), CONV_SCOPES)
+    matmuls = constant_weight_nodes(model, ("MatMul",), DYNAMIC_SCOPES)
+    if not matmuls:
+        raise ExportError(f"{fp32_path.name}: expected constant-weight MatMul nodes under {DYNAMIC_SCOPES}, "
+                          "found none (were the model's module names changed?)")
+    quantize_static(
+        str(pre_path), str(out_path), reader, quant_format=QuantFormat.QDQ, per_channel=True, reduce_range=False,
+        activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8, op_types_to_quantize=["Conv", "MatMul"],
+        nodes_to_quantize=convs + matmuls, calibrate_method=CALIBRATION_METHOD_TYPES[method],
+        extra_options={"OpTypesToExcludeOutputQuantization": ["MatMul"]})
+    pre_path.unlink()
+    return {"mode": "static_full", "quantised_nodes": len(convs) + len(matmuls), "quantised_convs": len(convs),
+            "preprocess": pre, "activations": "u8", "weights": "s8_per_channel", "format": "qdq",
+            "calibration_method": method, "scopes": [*CONV_SCOPES, *DYNAMIC_SCOPES], "op_types": ["Conv", "MatMul"]}

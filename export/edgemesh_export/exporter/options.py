@@ -18,7 +18,7 @@ SUPPORTED_OPSETS = (14, 20)
 DEFAULT_OPSET = 17  # LayerNormalization is one op from 17 on (ORT runs it fused)
 ACTIVATION_TYPES = ("s8", "u8")
 CALIBRATION_METHODS = ("minmax", "entropy", "percentile")
-INT8_MODES = ("static", "dynamic", "mixed")
+INT8_MODES = ("static", "dynamic", "mixed", "static_full")
 DEFAULT_OUT_NAME = "onnx"  # -o default: CHECKPOINT_DIR/onnx
 
 
@@ -76,7 +76,9 @@ class ExportOptions:
     int8_activation: str = "s8"  # QDQ activation type; s8 measured >= u8 here (int8.py docstring)
     # static: QDQ unifier calibrated on held-out crops (issue 5); dynamic: blocks' + head's MatMuls quantised
     # per run, no calibration: 1.1-1.3x faster than static for rgb here, on a par for 3 modalities (int8_findings.md)
-    int8_mode: str = "mixed"  # INT8_MODES; exporter/int8.py and docs/int8_findings.md say why
+    # static_full (default): the stem's convs and the blocks' and head's MatMuls in one calibrated QDQ pass,
+    # as fast as mixed (convs QDQ + MatMuls dynamic) and as accurate (int8_findings.md, session 15)
+    int8_mode: str = "static_full"  # INT8_MODES; exporter/int8.py and docs/int8_findings.md say why
     # quant_pre_process (shape inference + basic optimisation) before quantising, as onnxruntime advises;
     # False measured 8-20 % faster INT8 here with the same kernels, cause not found (docs/int8_findings.md)
     int8_pre_process: bool = True

@@ -121,8 +121,8 @@ def build_int8(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str,
     bound = limits.int8_max_median_mpjpe_vs_fp32_mm
     if accuracy["median_mpjpe_vs_fp32_mm"] > bound:
         # Seen with mixed mode on session 5's default, whose stem uses the LiDAR crop (mean 29.9 mm).
-        hint = (" (mode mixed: the conv stem's U8 activations are the usual cause; --int8-mode dynamic "
-                "keeps the convs in float)" if opts.int8_mode == "mixed" else "")
+        hint = (f" (mode {opts.int8_mode}: the conv stem's U8 activations are the usual cause; --int8-mode dynamic "
+                "keeps the convs in float)" if opts.int8_mode in ("mixed", "static_full") else "")
         raise ExportError(f"graph {entry.name}: INT8 vs FP32 median MPJPE {accuracy['median_mpjpe_vs_fp32_mm']:.1f} "
                           f"mm on {accuracy['samples']} held-out crops; expected <= {bound} mm "
                           f"(ExportLimits.int8_max_median_mpjpe_vs_fp32_mm): the quantised graph is broken{hint}")
