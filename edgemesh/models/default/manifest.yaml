@@ -31,8 +31,8 @@ weights:
     sha256: b20f616f6deba2829b242a460c47d569fe891f572ff514d511988a67f86da1d1
     bytes: 16615488
   - file: weights_1.bin
-    sha256: 12ba70d2aa599ee74dc7f4d44a4adb93265a65c8f44dc1461f7fd0de1ac40e9d
-    bytes: 10898624
+    sha256: e572eef403c23c64e47219b48f1ead45c6e7260cb2c5e62bd8ae44e6d3e12b50
+    bytes: 10607680
 model:
   size: tiny
   config:
@@ -110,7 +110,7 @@ calibration:
     rgb+lidar+ir:
       calibration: 256
       accuracy: 3266
-  int8_mode: mixed
+  int8_mode: static_full
   method: minmax
   activations: s8
 limits:
@@ -135,7 +135,7 @@ created_by:
   tool: edgemesh export
   command: edgemesh export export/checkpoints/default/ckpt.pt -o edgemesh/models/default
     --int8 --calibration data/samples_64_heldout --calibration-split val --calibration-count
-    256 --int8-mode mixed --overwrite
+    256 --int8-mode static_full --overwrite
   torch: 2.13.0+cpu
   onnx: 1.24.0
   onnxruntime: 1.32.0
@@ -161,7 +161,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 1e173051b9a0d9726e92ddbbd50c32419e683fdb453c7244d51d3d39341303ca
+  sha256: 70f1e45c925de608f9dd53a1c51dd65d6a2772838ddbe3ca0d072190a2373dfe
   parity:
     vs: torch
     inputs: generated+heldout
@@ -179,18 +179,18 @@ graphs:
     nodes_before: 1105
     nodes_after: 587
   latency_ms:
-    batch_1: 1.947
-    batch_1_min: 1.584
-    batch_4: 9.039
-    batch_4_min: 5.376
-    cpu_1thread_batch_1: 2.019
-    cpu_1thread_batch_1_min: 1.601
-    cpu_1thread_batch_4: 5.672
-    cpu_1thread_batch_4_min: 5.478
+    batch_1: 1.65
+    batch_1_min: 1.409
+    batch_4: 7.991
+    batch_4_min: 5.138
+    cpu_1thread_batch_1: 1.966
+    cpu_1thread_batch_1_min: 1.911
+    cpu_1thread_batch_4: 6.182
+    cpu_1thread_batch_4_min: 6.031
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 0.99
+    load_average_1min: 1.1
 - name: mesh-rgb-int8
   task: mesh
   subset: rgb
@@ -209,37 +209,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 089c73cdbe604293930c51d3abc8e056fe2fae1ad1b1996cd20588941974d323
+  sha256: 1ff242ec319e57ad3ef9fcfedb3866164ee29d0d07800222dae29e12294e3d01
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 1.3008062839508057
-    median_mpjpe_vs_fp32_mm: 1.2426409721374512
-    pa_mpjpe_vs_fp32_mm: 1.1974873542785645
+    mpjpe_vs_fp32_mm: 1.4458162784576416
+    median_mpjpe_vs_fp32_mm: 1.253908395767212
+    pa_mpjpe_vs_fp32_mm: 1.2874047756195068
     root_flip_share_vs_fp32: 0.0
-    max_abs_rotmat_vs_fp32: 0.02255842089653015
-    max_abs_betas_vs_fp32: 0.00448983907699585
-    max_abs_cam_vs_fp32: 0.009600400924682617
-    max_abs_confidences_vs_fp32: 0.001883476972579956
+    max_abs_rotmat_vs_fp32: 0.02441936731338501
+    max_abs_betas_vs_fp32: 0.006195187568664551
+    max_abs_cam_vs_fp32: 0.010359227657318115
+    max_abs_confidences_vs_fp32: 0.0018877983093261719
   accuracy:
     samples: 4000
     joints: 24
-    mpjpe_vs_fp32_mm: 23.984603881835938
-    median_mpjpe_vs_fp32_mm: 0.9353517293930054
-    pa_mpjpe_vs_fp32_mm: 1.6050066947937012
+    mpjpe_vs_fp32_mm: 23.728313446044922
+    median_mpjpe_vs_fp32_mm: 0.9416927099227905
+    pa_mpjpe_vs_fp32_mm: 1.6175763607025146
     root_flip_share_vs_fp32: 0.03875
-    max_abs_rotmat_vs_fp32: 1.9895776510238647
-    max_abs_betas_vs_fp32: 0.029573112726211548
-    max_abs_cam_vs_fp32: 0.060082778334617615
-    max_abs_confidences_vs_fp32: 0.04117017984390259
+    max_abs_rotmat_vs_fp32: 1.9895622730255127
+    max_abs_betas_vs_fp32: 0.031033694744110107
+    max_abs_cam_vs_fp32: 0.05926994979381561
+    max_abs_confidences_vs_fp32: 0.040444761514663696
     mpjpe_gt_fp32_mm: 367.6266174316406
     pa_mpjpe_gt_fp32_mm: 130.66574096679688
-    mpjpe_gt_int8_mm: 367.1475524902344
-    pa_mpjpe_gt_int8_mm: 130.67355346679688
-    mpjpe_delta_mm: -0.47906494140625
-    pa_mpjpe_delta_mm: 0.0078125
+    mpjpe_gt_int8_mm: 367.3896179199219
+    pa_mpjpe_gt_int8_mm: 130.67233276367188
+    mpjpe_delta_mm: -0.23699951171875
+    pa_mpjpe_delta_mm: 0.006591796875
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -248,15 +248,16 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 649
-    nodes_after: 596
+    nodes_before: 611
+    nodes_after: 558
   quantisation:
-    mode: mixed
+    mode: static_full
     quantised_nodes: 40
+    quantised_convs: 9
     preprocess: symbolic_shape
-    activations: u8_dynamic
+    activations: u8
     weights: s8_per_channel
-    format: dynamic_quantize_matmul
+    format: qdq
     calibration_method: minmax
     scopes:
     - /model/embed/
@@ -265,30 +266,27 @@ graphs:
     op_types:
     - Conv
     - MatMul
-    quantised_convs: 9
-    conv_activations: u8
-    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.235
-    batch_1_min: 0.895
-    batch_4: 3.357
-    batch_4_min: 2.741
-    cpu_1thread_batch_1: 1.02
-    cpu_1thread_batch_1_min: 0.843
-    cpu_1thread_batch_4: 2.602
-    cpu_1thread_batch_4_min: 2.489
+    batch_1: 1.137
+    batch_1_min: 1.01
+    batch_4: 7.069
+    batch_4_min: 2.773
+    cpu_1thread_batch_1: 1.084
+    cpu_1thread_batch_1_min: 1.031
+    cpu_1thread_batch_4: 2.872
+    cpu_1thread_batch_4_min: 2.773
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 0.99
+    load_average_1min: 1.1
     speedup_vs_fp32:
-      batch_1: 1.577
-      batch_1_min: 1.77
-      cpu_1thread_batch_1: 1.979
-      batch_4: 2.693
-      batch_4_min: 1.961
-      cpu_1thread_batch_4: 2.18
+      batch_1: 1.451
+      batch_1_min: 1.395
+      cpu_1thread_batch_1: 1.814
+      batch_4: 1.13
+      batch_4_min: 1.853
+      cpu_1thread_batch_4: 2.153
     goal_speedup: 1.8
     meets_goal: false
     meets_goal_cpu_1thread: true
@@ -310,7 +308,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: df14f23e961e0a0116f3da1c41da268f64ca1b36d8d6ece0ac7ed4a57211fd33
+  sha256: f2b92f6f168706f2c26a9ff546a86c52e6ceeec8eee3fae59d953662b0e59ee3
   parity:
     vs: torch
     inputs: generated+heldout
@@ -328,18 +326,18 @@ graphs:
     nodes_before: 1105
     nodes_after: 587
   latency_ms:
-    batch_1: 1.458
-    batch_1_min: 1.093
-    batch_4: 4.843
-    batch_4_min: 4.279
-    cpu_1thread_batch_1: 1.821
-    cpu_1thread_batch_1_min: 1.692
-    cpu_1thread_batch_4: 5.471
-    cpu_1thread_batch_4_min: 5.301
+    batch_1: 2.271
+    batch_1_min: 1.563
+    batch_4: 7.252
+    batch_4_min: 4.688
+    cpu_1thread_batch_1: 2.309
+    cpu_1thread_batch_1_min: 2.066
+    cpu_1thread_batch_4: 6.872
+    cpu_1thread_batch_4_min: 6.473
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.07
+    load_average_1min: 1.16
 - name: mesh-lidar-int8
   task: mesh
   subset: lidar
@@ -358,37 +356,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 6d6e309c544ed4f0bb82db02079e0cc73360cc4bcdd6e6477cd4fc76471f9280
+  sha256: e5c07400f9110acf9eefaecb7fff85b5ae32c7322807dd91086d38b7db004a50
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 77.380859375
-    median_mpjpe_vs_fp32_mm: 1.570868730545044
-    pa_mpjpe_vs_fp32_mm: 1.3404388427734375
+    mpjpe_vs_fp32_mm: 77.5185546875
+    median_mpjpe_vs_fp32_mm: 1.4718012809753418
+    pa_mpjpe_vs_fp32_mm: 1.5871193408966064
     root_flip_share_vs_fp32: 0.125
-    max_abs_rotmat_vs_fp32: 1.2117557525634766
-    max_abs_betas_vs_fp32: 0.0039016008377075195
-    max_abs_cam_vs_fp32: 0.010517418384552002
-    max_abs_confidences_vs_fp32: 0.0002073049545288086
+    max_abs_rotmat_vs_fp32: 1.2117081880569458
+    max_abs_betas_vs_fp32: 0.0036378279328346252
+    max_abs_cam_vs_fp32: 0.011532843112945557
+    max_abs_confidences_vs_fp32: 0.00018364191055297852
   accuracy:
     samples: 4000
     joints: 24
-    mpjpe_vs_fp32_mm: 15.284847259521484
-    median_mpjpe_vs_fp32_mm: 0.761360764503479
-    pa_mpjpe_vs_fp32_mm: 1.198970079421997
-    root_flip_share_vs_fp32: 0.0255
-    max_abs_rotmat_vs_fp32: 1.9894707202911377
-    max_abs_betas_vs_fp32: 0.02230164408683777
-    max_abs_cam_vs_fp32: 0.03386884927749634
-    max_abs_confidences_vs_fp32: 0.043579041957855225
+    mpjpe_vs_fp32_mm: 15.749794006347656
+    median_mpjpe_vs_fp32_mm: 0.780881404876709
+    pa_mpjpe_vs_fp32_mm: 1.2223695516586304
+    root_flip_share_vs_fp32: 0.02675
+    max_abs_rotmat_vs_fp32: 1.989475965499878
+    max_abs_betas_vs_fp32: 0.022064387798309326
+    max_abs_cam_vs_fp32: 0.03415374457836151
+    max_abs_confidences_vs_fp32: 0.043876051902770996
     mpjpe_gt_fp32_mm: 353.1955261230469
     pa_mpjpe_gt_fp32_mm: 125.42414093017578
-    mpjpe_gt_int8_mm: 353.9253845214844
-    pa_mpjpe_gt_int8_mm: 125.44708251953125
-    mpjpe_delta_mm: 0.7298583984375
-    pa_mpjpe_delta_mm: 0.02294158935546875
+    mpjpe_gt_int8_mm: 353.69891357421875
+    pa_mpjpe_gt_int8_mm: 125.43887329101562
+    mpjpe_delta_mm: 0.503387451171875
+    pa_mpjpe_delta_mm: 0.01473236083984375
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -397,15 +395,16 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 649
-    nodes_after: 596
+    nodes_before: 611
+    nodes_after: 558
   quantisation:
-    mode: mixed
+    mode: static_full
     quantised_nodes: 40
+    quantised_convs: 9
     preprocess: symbolic_shape
-    activations: u8_dynamic
+    activations: u8
     weights: s8_per_channel
-    format: dynamic_quantize_matmul
+    format: qdq
     calibration_method: minmax
     scopes:
     - /model/embed/
@@ -414,30 +413,27 @@ graphs:
     op_types:
     - Conv
     - MatMul
-    quantised_convs: 9
-    conv_activations: u8
-    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 0.871
-    batch_1_min: 0.753
-    batch_4: 2.297
-    batch_4_min: 2.075
-    cpu_1thread_batch_1: 0.96
-    cpu_1thread_batch_1_min: 0.837
-    cpu_1thread_batch_4: 2.43
-    cpu_1thread_batch_4_min: 2.341
+    batch_1: 1.399
+    batch_1_min: 1.138
+    batch_4: 3.093
+    batch_4_min: 2.548
+    cpu_1thread_batch_1: 1.252
+    cpu_1thread_batch_1_min: 1.126
+    cpu_1thread_batch_4: 3.25
+    cpu_1thread_batch_4_min: 2.978
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.07
+    load_average_1min: 1.16
     speedup_vs_fp32:
-      batch_1: 1.674
-      batch_1_min: 1.452
-      cpu_1thread_batch_1: 1.897
-      batch_4: 2.108
-      batch_4_min: 2.062
-      cpu_1thread_batch_4: 2.251
+      batch_1: 1.623
+      batch_1_min: 1.373
+      cpu_1thread_batch_1: 1.844
+      batch_4: 2.345
+      batch_4_min: 1.84
+      cpu_1thread_batch_4: 2.114
     goal_speedup: 1.8
     meets_goal: false
     meets_goal_cpu_1thread: true
@@ -459,7 +455,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 74246903bef2c99d7dbea530f6689fcd5589488b209be9e18004cc43f4d25d39
+  sha256: 96d2eacfd64713f9b80fd20e42016a349f6733f09b2ef7c2f891f7b657b8583c
   parity:
     vs: torch
     inputs: generated+heldout
@@ -477,18 +473,18 @@ graphs:
     nodes_before: 1105
     nodes_after: 587
   latency_ms:
-    batch_1: 1.598
-    batch_1_min: 1.096
-    batch_4: 6.397
-    batch_4_min: 4.402
-    cpu_1thread_batch_1: 2.009
-    cpu_1thread_batch_1_min: 1.808
-    cpu_1thread_batch_4: 5.647
-    cpu_1thread_batch_4_min: 5.439
+    batch_1: 1.771
+    batch_1_min: 1.605
+    batch_4: 5.681
+    batch_4_min: 5.04
+    cpu_1thread_batch_1: 2.32
+    cpu_1thread_batch_1_min: 2.212
+    cpu_1thread_batch_4: 6.604
+    cpu_1thread_batch_4_min: 6.38
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.21
+    load_average_1min: 1.22
 - name: mesh-ir-int8
   task: mesh
   subset: ir
@@ -507,37 +503,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 6bfa36c80cd527ced4e53bd6ea80b93aee938c90ee267e567baea5b1f17405b9
+  sha256: 5034f6afeb73dab5195e5199b076be8a2fc81f7ad8bc6ba1e5c2d2da2640a926
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 70.7347640991211
-    median_mpjpe_vs_fp32_mm: 1.594214677810669
-    pa_mpjpe_vs_fp32_mm: 1.9290943145751953
-    root_flip_share_vs_fp32: 0.25
-    max_abs_rotmat_vs_fp32: 1.84664785861969
-    max_abs_betas_vs_fp32: 0.016615156084299088
-    max_abs_cam_vs_fp32: 0.014538627117872238
-    max_abs_confidences_vs_fp32: 0.0013952255249023438
+    mpjpe_vs_fp32_mm: 35.965087890625
+    median_mpjpe_vs_fp32_mm: 1.4941589832305908
+    pa_mpjpe_vs_fp32_mm: 1.8928890228271484
+    root_flip_share_vs_fp32: 0.125
+    max_abs_rotmat_vs_fp32: 1.843392014503479
+    max_abs_betas_vs_fp32: 0.016720835119485855
+    max_abs_cam_vs_fp32: 0.013298168778419495
+    max_abs_confidences_vs_fp32: 0.001536935567855835
   accuracy:
     samples: 3266
     joints: 24
-    mpjpe_vs_fp32_mm: 17.97353172302246
-    median_mpjpe_vs_fp32_mm: 1.0646240711212158
-    pa_mpjpe_vs_fp32_mm: 1.6903356313705444
-    root_flip_share_vs_fp32: 0.029087568891610533
-    max_abs_rotmat_vs_fp32: 1.9895586967468262
-    max_abs_betas_vs_fp32: 0.027151167392730713
-    max_abs_cam_vs_fp32: 0.03826332092285156
-    max_abs_confidences_vs_fp32: 0.073468416929245
+    mpjpe_vs_fp32_mm: 18.230810165405273
+    median_mpjpe_vs_fp32_mm: 1.0842158794403076
+    pa_mpjpe_vs_fp32_mm: 1.6923490762710571
+    root_flip_share_vs_fp32: 0.029393753827311696
+    max_abs_rotmat_vs_fp32: 1.9895570278167725
+    max_abs_betas_vs_fp32: 0.027262777090072632
+    max_abs_cam_vs_fp32: 0.03710579872131348
+    max_abs_confidences_vs_fp32: 0.07483094930648804
     mpjpe_gt_fp32_mm: 318.31396484375
     pa_mpjpe_gt_fp32_mm: 121.18219757080078
-    mpjpe_gt_int8_mm: 318.1276550292969
-    pa_mpjpe_gt_int8_mm: 121.19194030761719
-    mpjpe_delta_mm: -0.186309814453125
-    pa_mpjpe_delta_mm: 0.00974273681640625
+    mpjpe_gt_int8_mm: 318.1339111328125
+    pa_mpjpe_gt_int8_mm: 121.19300079345703
+    mpjpe_delta_mm: -0.1800537109375
+    pa_mpjpe_delta_mm: 0.01080322265625
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -546,15 +542,16 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 649
-    nodes_after: 596
+    nodes_before: 611
+    nodes_after: 558
   quantisation:
-    mode: mixed
+    mode: static_full
     quantised_nodes: 40
+    quantised_convs: 9
     preprocess: symbolic_shape
-    activations: u8_dynamic
+    activations: u8
     weights: s8_per_channel
-    format: dynamic_quantize_matmul
+    format: qdq
     calibration_method: minmax
     scopes:
     - /model/embed/
@@ -563,30 +560,27 @@ graphs:
     op_types:
     - Conv
     - MatMul
-    quantised_convs: 9
-    conv_activations: u8
-    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 0.923
-    batch_1_min: 0.809
-    batch_4: 2.849
-    batch_4_min: 2.118
-    cpu_1thread_batch_1: 1.009
-    cpu_1thread_batch_1_min: 0.922
-    cpu_1thread_batch_4: 2.55
-    cpu_1thread_batch_4_min: 2.441
+    batch_1: 1.425
+    batch_1_min: 1.327
+    batch_4: 4.69
+    batch_4_min: 2.555
+    cpu_1thread_batch_1: 1.258
+    cpu_1thread_batch_1_min: 1.166
+    cpu_1thread_batch_4: 3.28
+    cpu_1thread_batch_4_min: 3.027
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.21
+    load_average_1min: 1.22
     speedup_vs_fp32:
-      batch_1: 1.731
-      batch_1_min: 1.355
-      cpu_1thread_batch_1: 1.991
-      batch_4: 2.245
-      batch_4_min: 2.078
-      cpu_1thread_batch_4: 2.215
+      batch_1: 1.243
+      batch_1_min: 1.209
+      cpu_1thread_batch_1: 1.844
+      batch_4: 1.211
+      batch_4_min: 1.973
+      cpu_1thread_batch_4: 2.013
     goal_speedup: 1.8
     meets_goal: false
     meets_goal_cpu_1thread: true
@@ -615,7 +609,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 8f889cd5f22cbab243e12a7ae668511785fd4424b40484685e6a1eca469834ef
+  sha256: 2604d14b4e7caa4fcdb2c4f74e1a3135eea5127623ff6d98c233ed5af8a87323
   parity:
     vs: torch
     inputs: generated+heldout
@@ -633,18 +627,18 @@ graphs:
     nodes_before: 1133
     nodes_after: 608
   latency_ms:
-    batch_1: 2.591
-    batch_1_min: 1.833
-    batch_4: 9.729
-    batch_4_min: 6.853
-    cpu_1thread_batch_1: 2.887
-    cpu_1thread_batch_1_min: 2.721
-    cpu_1thread_batch_4: 9.338
-    cpu_1thread_batch_4_min: 9.121
+    batch_1: 3.787
+    batch_1_min: 2.511
+    batch_4: 11.615
+    batch_4_min: 8.868
+    cpu_1thread_batch_1: 3.748
+    cpu_1thread_batch_1_min: 3.671
+    cpu_1thread_batch_4: 11.899
+    cpu_1thread_batch_4_min: 11.527
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.26
+    load_average_1min: 1.39
 - name: mesh-rgb+lidar-int8
   task: mesh
   subset: rgb+lidar
@@ -670,37 +664,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: d5f39bd489059561579bc90e846f3f4e7a2ebb5d63d4541224eb5bacfb18b096
+  sha256: d6dc668718e6d8930169c763cb17f778293a033c4df4101c8a235de179cd4ec3
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 1.6986547708511353
-    median_mpjpe_vs_fp32_mm: 1.3115098476409912
-    pa_mpjpe_vs_fp32_mm: 1.3752599954605103
+    mpjpe_vs_fp32_mm: 1.8171039819717407
+    median_mpjpe_vs_fp32_mm: 1.3757368326187134
+    pa_mpjpe_vs_fp32_mm: 1.466805338859558
     root_flip_share_vs_fp32: 0.0
-    max_abs_rotmat_vs_fp32: 0.02355349063873291
-    max_abs_betas_vs_fp32: 0.004563719034194946
-    max_abs_cam_vs_fp32: 0.007287740707397461
-    max_abs_confidences_vs_fp32: 0.0010065734386444092
+    max_abs_rotmat_vs_fp32: 0.02548271417617798
+    max_abs_betas_vs_fp32: 0.004980921745300293
+    max_abs_cam_vs_fp32: 0.007166087627410889
+    max_abs_confidences_vs_fp32: 0.0009228289127349854
   accuracy:
     samples: 4000
     joints: 24
-    mpjpe_vs_fp32_mm: 16.607166290283203
-    median_mpjpe_vs_fp32_mm: 0.8115670680999756
-    pa_mpjpe_vs_fp32_mm: 1.2487423419952393
-    root_flip_share_vs_fp32: 0.0265
-    max_abs_rotmat_vs_fp32: 1.9897310733795166
-    max_abs_betas_vs_fp32: 0.019481316208839417
-    max_abs_cam_vs_fp32: 0.03694777935743332
-    max_abs_confidences_vs_fp32: 0.04152941703796387
+    mpjpe_vs_fp32_mm: 16.613981246948242
+    median_mpjpe_vs_fp32_mm: 0.8597239255905151
+    pa_mpjpe_vs_fp32_mm: 1.270538568496704
+    root_flip_share_vs_fp32: 0.02575
+    max_abs_rotmat_vs_fp32: 1.989732265472412
+    max_abs_betas_vs_fp32: 0.020075440406799316
+    max_abs_cam_vs_fp32: 0.03432565927505493
+    max_abs_confidences_vs_fp32: 0.04047369956970215
     mpjpe_gt_fp32_mm: 347.30963134765625
     pa_mpjpe_gt_fp32_mm: 124.72276306152344
-    mpjpe_gt_int8_mm: 346.378173828125
-    pa_mpjpe_gt_int8_mm: 124.72577667236328
-    mpjpe_delta_mm: -0.93145751953125
-    pa_mpjpe_delta_mm: 0.00301361083984375
+    mpjpe_gt_int8_mm: 345.9956359863281
+    pa_mpjpe_gt_int8_mm: 124.72846984863281
+    mpjpe_delta_mm: -1.313995361328125
+    pa_mpjpe_delta_mm: 0.005706787109375
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -709,15 +703,16 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 724
-    nodes_after: 671
+    nodes_before: 686
+    nodes_after: 633
   quantisation:
-    mode: mixed
+    mode: static_full
     quantised_nodes: 49
+    quantised_convs: 18
     preprocess: symbolic_shape
-    activations: u8_dynamic
+    activations: u8
     weights: s8_per_channel
-    format: dynamic_quantize_matmul
+    format: qdq
     calibration_method: minmax
     scopes:
     - /model/embed/
@@ -726,32 +721,29 @@ graphs:
     op_types:
     - Conv
     - MatMul
-    quantised_convs: 18
-    conv_activations: u8
-    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.405
-    batch_1_min: 1.091
-    batch_4: 8.115
-    batch_4_min: 2.944
-    cpu_1thread_batch_1: 1.354
-    cpu_1thread_batch_1_min: 1.246
-    cpu_1thread_batch_4: 3.958
-    cpu_1thread_batch_4_min: 3.834
+    batch_1: 2.098
+    batch_1_min: 1.644
+    batch_4: 4.68
+    batch_4_min: 4.286
+    cpu_1thread_batch_1: 1.88
+    cpu_1thread_batch_1_min: 1.747
+    cpu_1thread_batch_4: 5.473
+    cpu_1thread_batch_4_min: 5.198
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.26
+    load_average_1min: 1.39
     speedup_vs_fp32:
-      batch_1: 1.844
-      batch_1_min: 1.68
-      cpu_1thread_batch_1: 2.132
-      batch_4: 1.199
-      batch_4_min: 2.328
-      cpu_1thread_batch_4: 2.359
+      batch_1: 1.805
+      batch_1_min: 1.527
+      cpu_1thread_batch_1: 1.994
+      batch_4: 2.482
+      batch_4_min: 2.069
+      cpu_1thread_batch_4: 2.174
     goal_speedup: 1.8
-    meets_goal: false
+    meets_goal: true
     meets_goal_cpu_1thread: true
 - name: mesh-rgb+ir-fp32
   task: mesh
@@ -778,7 +770,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 0a6d9c06f8bbd5835f7f9e58fe00a6efaa45c048deb21130257b7a4eb06ab3eb
+  sha256: 1c286fc608cbc18256ac0e9f99ec1428653343674127bbafd132faf6842de340
   parity:
     vs: torch
     inputs: generated+heldout
@@ -796,18 +788,18 @@ graphs:
     nodes_before: 1133
     nodes_after: 608
   latency_ms:
-    batch_1: 2.485
-    batch_1_min: 1.791
-    batch_4: 11.459
-    batch_4_min: 7.204
-    cpu_1thread_batch_1: 3.256
-    cpu_1thread_batch_1_min: 2.764
-    cpu_1thread_batch_4: 9.277
-    cpu_1thread_batch_4_min: 9.159
+    batch_1: 4.412
+    batch_1_min: 2.551
+    batch_4: 12.548
+    batch_4_min: 8.652
+    cpu_1thread_batch_1: 3.799
+    cpu_1thread_batch_1_min: 3.71
+    cpu_1thread_batch_4: 11.65
+    cpu_1thread_batch_4_min: 11.429
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.57
+    load_average_1min: 1.35
 - name: mesh-rgb+ir-int8
   task: mesh
   subset: rgb+ir
@@ -833,37 +825,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: ca3f18ae5a5d404f006d26ae9fc1192e3908e92362dc7bbf504daa630864b55b
+  sha256: 8766387fcfa8cafbcacadffd2bd4f412c1959989d5e17285bc037c151fc76f66
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 43.817291259765625
-    median_mpjpe_vs_fp32_mm: 2.466158390045166
-    pa_mpjpe_vs_fp32_mm: 1.4649560451507568
+    mpjpe_vs_fp32_mm: 43.846946716308594
+    median_mpjpe_vs_fp32_mm: 2.5241031646728516
+    pa_mpjpe_vs_fp32_mm: 1.5026748180389404
     root_flip_share_vs_fp32: 0.125
-    max_abs_rotmat_vs_fp32: 1.8467262983322144
-    max_abs_betas_vs_fp32: 0.012983769178390503
-    max_abs_cam_vs_fp32: 0.0138435959815979
-    max_abs_confidences_vs_fp32: 0.003606051206588745
+    max_abs_rotmat_vs_fp32: 1.8467556238174438
+    max_abs_betas_vs_fp32: 0.011268705129623413
+    max_abs_cam_vs_fp32: 0.016092538833618164
+    max_abs_confidences_vs_fp32: 0.0036955177783966064
   accuracy:
     samples: 3266
     joints: 24
-    mpjpe_vs_fp32_mm: 19.1485595703125
-    median_mpjpe_vs_fp32_mm: 1.0164003372192383
-    pa_mpjpe_vs_fp32_mm: 1.5680606365203857
-    root_flip_share_vs_fp32: 0.031537048377219844
-    max_abs_rotmat_vs_fp32: 1.98927640914917
-    max_abs_betas_vs_fp32: 0.019578665494918823
-    max_abs_cam_vs_fp32: 0.032704055309295654
-    max_abs_confidences_vs_fp32: 0.08930322527885437
+    mpjpe_vs_fp32_mm: 18.914716720581055
+    median_mpjpe_vs_fp32_mm: 1.039426326751709
+    pa_mpjpe_vs_fp32_mm: 1.5716365575790405
+    root_flip_share_vs_fp32: 0.031230863441518677
+    max_abs_rotmat_vs_fp32: 1.9892761707305908
+    max_abs_betas_vs_fp32: 0.02075609564781189
+    max_abs_cam_vs_fp32: 0.03511357307434082
+    max_abs_confidences_vs_fp32: 0.08864060044288635
     mpjpe_gt_fp32_mm: 314.5166931152344
     pa_mpjpe_gt_fp32_mm: 120.3743667602539
-    mpjpe_gt_int8_mm: 314.6258239746094
-    pa_mpjpe_gt_int8_mm: 120.36563873291016
-    mpjpe_delta_mm: 0.109130859375
-    pa_mpjpe_delta_mm: -0.00872802734375
+    mpjpe_gt_int8_mm: 314.574951171875
+    pa_mpjpe_gt_int8_mm: 120.3723373413086
+    mpjpe_delta_mm: 0.058258056640625
+    pa_mpjpe_delta_mm: -0.0020294189453125
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -872,15 +864,16 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 724
-    nodes_after: 671
+    nodes_before: 686
+    nodes_after: 633
   quantisation:
-    mode: mixed
+    mode: static_full
     quantised_nodes: 49
+    quantised_convs: 18
     preprocess: symbolic_shape
-    activations: u8_dynamic
+    activations: u8
     weights: s8_per_channel
-    format: dynamic_quantize_matmul
+    format: qdq
     calibration_method: minmax
     scopes:
     - /model/embed/
@@ -889,32 +882,29 @@ graphs:
     op_types:
     - Conv
     - MatMul
-    quantised_convs: 18
-    conv_activations: u8
-    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.404
-    batch_1_min: 1.129
-    batch_4: 8.218
-    batch_4_min: 3.01
-    cpu_1thread_batch_1: 1.512
-    cpu_1thread_batch_1_min: 1.293
-    cpu_1thread_batch_4: 3.997
-    cpu_1thread_batch_4_min: 3.899
+    batch_1: 2.005
+    batch_1_min: 1.644
+    batch_4: 5.262
+    batch_4_min: 4.237
+    cpu_1thread_batch_1: 1.992
+    cpu_1thread_batch_1_min: 1.848
+    cpu_1thread_batch_4: 5.416
+    cpu_1thread_batch_4_min: 5.159
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.57
+    load_average_1min: 1.35
     speedup_vs_fp32:
-      batch_1: 1.77
-      batch_1_min: 1.586
-      cpu_1thread_batch_1: 2.153
-      batch_4: 1.394
-      batch_4_min: 2.393
-      cpu_1thread_batch_4: 2.321
+      batch_1: 2.2
+      batch_1_min: 1.552
+      cpu_1thread_batch_1: 1.907
+      batch_4: 2.385
+      batch_4_min: 2.042
+      cpu_1thread_batch_4: 2.151
     goal_speedup: 1.8
-    meets_goal: false
+    meets_goal: true
     meets_goal_cpu_1thread: true
 - name: mesh-lidar+ir-fp32
   task: mesh
@@ -941,7 +931,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 1bc0548efeedb076046cc49bfab32bd3bd43960e9464feb6ea51007c5730ea7d
+  sha256: 6d3653c0d6bd9041fc0717eb623ad6830f918b78d5c6ab21efb20f3d46053fe7
   parity:
     vs: torch
     inputs: generated+heldout
@@ -959,18 +949,18 @@ graphs:
     nodes_before: 1133
     nodes_after: 608
   latency_ms:
-    batch_1: 2.921
-    batch_1_min: 1.887
-    batch_4: 10.31
-    batch_4_min: 6.829
-    cpu_1thread_batch_1: 2.873
-    cpu_1thread_batch_1_min: 2.745
-    cpu_1thread_batch_4: 9.402
-    cpu_1thread_batch_4_min: 9.293
+    batch_1: 7.843
+    batch_1_min: 3.781
+    batch_4: 17.808
+    batch_4_min: 9.796
+    cpu_1thread_batch_1: 4.181
+    cpu_1thread_batch_1_min: 4.007
+    cpu_1thread_batch_4: 11.764
+    cpu_1thread_batch_4_min: 11.647
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.63
+    load_average_1min: 1.43
 - name: mesh-lidar+ir-int8
   task: mesh
   subset: lidar+ir
@@ -996,37 +986,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 5aeb295a25ee3a1df18a567cafc51a9edcf46eeb47f1ad71c963cfc276c0a52b
+  sha256: e3effc3b217184ac67064430d51f1c594f37dff8a8066f50c4d351c293430eab
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 1.6580950021743774
-    median_mpjpe_vs_fp32_mm: 1.1344833374023438
-    pa_mpjpe_vs_fp32_mm: 1.2371419668197632
+    mpjpe_vs_fp32_mm: 1.7382729053497314
+    median_mpjpe_vs_fp32_mm: 1.0558243989944458
+    pa_mpjpe_vs_fp32_mm: 1.2533738613128662
     root_flip_share_vs_fp32: 0.0
-    max_abs_rotmat_vs_fp32: 0.03300982713699341
-    max_abs_betas_vs_fp32: 0.010107208043336868
-    max_abs_cam_vs_fp32: 0.012580856680870056
-    max_abs_confidences_vs_fp32: 0.003773599863052368
+    max_abs_rotmat_vs_fp32: 0.03458830714225769
+    max_abs_betas_vs_fp32: 0.010107431560754776
+    max_abs_cam_vs_fp32: 0.013467639684677124
+    max_abs_confidences_vs_fp32: 0.00377538800239563
   accuracy:
     samples: 3266
     joints: 24
-    mpjpe_vs_fp32_mm: 14.73177719116211
-    median_mpjpe_vs_fp32_mm: 0.9017462730407715
-    pa_mpjpe_vs_fp32_mm: 1.3585478067398071
-    root_flip_share_vs_fp32: 0.022351500306184935
-    max_abs_rotmat_vs_fp32: 1.989566445350647
-    max_abs_betas_vs_fp32: 0.022166937589645386
-    max_abs_cam_vs_fp32: 0.02280275709927082
-    max_abs_confidences_vs_fp32: 0.06919008493423462
+    mpjpe_vs_fp32_mm: 15.212920188903809
+    median_mpjpe_vs_fp32_mm: 0.9348793029785156
+    pa_mpjpe_vs_fp32_mm: 1.3806264400482178
+    root_flip_share_vs_fp32: 0.023270055113288425
+    max_abs_rotmat_vs_fp32: 1.9895654916763306
+    max_abs_betas_vs_fp32: 0.021512284874916077
+    max_abs_cam_vs_fp32: 0.02181696891784668
+    max_abs_confidences_vs_fp32: 0.06556084752082825
     mpjpe_gt_fp32_mm: 314.87591552734375
     pa_mpjpe_gt_fp32_mm: 118.98048400878906
-    mpjpe_gt_int8_mm: 313.4371337890625
-    pa_mpjpe_gt_int8_mm: 118.99569702148438
-    mpjpe_delta_mm: -1.43878173828125
-    pa_mpjpe_delta_mm: 0.0152130126953125
+    mpjpe_gt_int8_mm: 313.4265441894531
+    pa_mpjpe_gt_int8_mm: 118.99659729003906
+    mpjpe_delta_mm: -1.449371337890625
+    pa_mpjpe_delta_mm: 0.01611328125
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -1035,15 +1025,16 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 724
-    nodes_after: 671
+    nodes_before: 686
+    nodes_after: 633
   quantisation:
-    mode: mixed
+    mode: static_full
     quantised_nodes: 49
+    quantised_convs: 18
     preprocess: symbolic_shape
-    activations: u8_dynamic
+    activations: u8
     weights: s8_per_channel
-    format: dynamic_quantize_matmul
+    format: qdq
     calibration_method: minmax
     scopes:
     - /model/embed/
@@ -1052,32 +1043,29 @@ graphs:
     op_types:
     - Conv
     - MatMul
-    quantised_convs: 18
-    conv_activations: u8
-    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.484
-    batch_1_min: 1.257
-    batch_4: 4.192
-    batch_4_min: 2.988
-    cpu_1thread_batch_1: 1.342
-    cpu_1thread_batch_1_min: 1.283
-    cpu_1thread_batch_4: 4.03
-    cpu_1thread_batch_4_min: 3.934
+    batch_1: 2.944
+    batch_1_min: 2.43
+    batch_4: 10.539
+    batch_4_min: 5.964
+    cpu_1thread_batch_1: 2.204
+    cpu_1thread_batch_1_min: 2.033
+    cpu_1thread_batch_4: 5.304
+    cpu_1thread_batch_4_min: 5.202
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.63
+    load_average_1min: 1.43
     speedup_vs_fp32:
-      batch_1: 1.968
-      batch_1_min: 1.501
-      cpu_1thread_batch_1: 2.141
-      batch_4: 2.459
-      batch_4_min: 2.285
-      cpu_1thread_batch_4: 2.333
+      batch_1: 2.664
+      batch_1_min: 1.556
+      cpu_1thread_batch_1: 1.897
+      batch_4: 1.69
+      batch_4_min: 1.643
+      cpu_1thread_batch_4: 2.218
     goal_speedup: 1.8
-    meets_goal: true
+    meets_goal: false
     meets_goal_cpu_1thread: true
 - name: mesh-rgb+lidar+ir-fp32
   task: mesh
@@ -1111,7 +1099,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 2a2c313b6ba87727f12acd6d3961eab99b26d90e2dba7aaa24f62da16b72d376
+  sha256: aa19309e6ba5271f818a5667fb806cd582dd1b5060524d8594648546031d95a4
   parity:
     vs: torch
     inputs: generated+heldout
@@ -1129,18 +1117,18 @@ graphs:
     nodes_before: 1161
     nodes_after: 629
   latency_ms:
-    batch_1: 6.94
-    batch_1_min: 2.96
-    batch_4: 16.738
-    batch_4_min: 10.853
-    cpu_1thread_batch_1: 4.548
-    cpu_1thread_batch_1_min: 4.421
-    cpu_1thread_batch_4: 13.471
-    cpu_1thread_batch_4_min: 13.188
+    batch_1: 8.733
+    batch_1_min: 4.764
+    batch_4: 25.486
+    batch_4_min: 13.552
+    cpu_1thread_batch_1: 5.505
+    cpu_1thread_batch_1_min: 5.36
+    cpu_1thread_batch_4: 16.39
+    cpu_1thread_batch_4_min: 16.106
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.61
+    load_average_1min: 1.58
 - name: mesh-rgb+lidar+ir-int8
   task: mesh
   subset: rgb+lidar+ir
@@ -1173,37 +1161,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 1f95a5f8a76a20ae5ff0e023497edda38f311f9f8b0140e7a1efa3b702bd4787
+  sha256: d122947711baab216333ed0e247aefce7c8ed834aebf6a933a41a26f6327d1e8
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 2.0469799041748047
-    median_mpjpe_vs_fp32_mm: 2.075939655303955
-    pa_mpjpe_vs_fp32_mm: 1.4712162017822266
+    mpjpe_vs_fp32_mm: 2.1230008602142334
+    median_mpjpe_vs_fp32_mm: 2.178770065307617
+    pa_mpjpe_vs_fp32_mm: 1.5460717678070068
     root_flip_share_vs_fp32: 0.0
-    max_abs_rotmat_vs_fp32: 0.02267172932624817
-    max_abs_betas_vs_fp32: 0.008714675903320312
-    max_abs_cam_vs_fp32: 0.009887516498565674
-    max_abs_confidences_vs_fp32: 0.003895878791809082
+    max_abs_rotmat_vs_fp32: 0.026787757873535156
+    max_abs_betas_vs_fp32: 0.012196928262710571
+    max_abs_cam_vs_fp32: 0.01271522045135498
+    max_abs_confidences_vs_fp32: 0.0037048757076263428
   accuracy:
     samples: 3266
     joints: 24
-    mpjpe_vs_fp32_mm: 15.36785888671875
-    median_mpjpe_vs_fp32_mm: 0.903881311416626
-    pa_mpjpe_vs_fp32_mm: 1.3239398002624512
-    root_flip_share_vs_fp32: 0.02449479485609308
-    max_abs_rotmat_vs_fp32: 1.989288568496704
-    max_abs_betas_vs_fp32: 0.020285800099372864
-    max_abs_cam_vs_fp32: 0.029476940631866455
-    max_abs_confidences_vs_fp32: 0.05350130796432495
+    mpjpe_vs_fp32_mm: 16.24606704711914
+    median_mpjpe_vs_fp32_mm: 0.9138931035995483
+    pa_mpjpe_vs_fp32_mm: 1.338896632194519
+    root_flip_share_vs_fp32: 0.025719534598897736
+    max_abs_rotmat_vs_fp32: 1.9892951250076294
+    max_abs_betas_vs_fp32: 0.021360725164413452
+    max_abs_cam_vs_fp32: 0.027560770511627197
+    max_abs_confidences_vs_fp32: 0.050956666469573975
     mpjpe_gt_fp32_mm: 313.59759521484375
     pa_mpjpe_gt_fp32_mm: 119.09130096435547
-    mpjpe_gt_int8_mm: 313.7311706542969
-    pa_mpjpe_gt_int8_mm: 119.0966796875
-    mpjpe_delta_mm: 0.133575439453125
-    pa_mpjpe_delta_mm: 0.00537872314453125
+    mpjpe_gt_int8_mm: 314.0592041015625
+    pa_mpjpe_gt_int8_mm: 119.09382629394531
+    mpjpe_delta_mm: 0.46160888671875
+    pa_mpjpe_delta_mm: 0.00252532958984375
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -1212,15 +1200,16 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 799
-    nodes_after: 746
+    nodes_before: 761
+    nodes_after: 708
   quantisation:
-    mode: mixed
+    mode: static_full
     quantised_nodes: 58
+    quantised_convs: 27
     preprocess: symbolic_shape
-    activations: u8_dynamic
+    activations: u8
     weights: s8_per_channel
-    format: dynamic_quantize_matmul
+    format: qdq
     calibration_method: minmax
     scopes:
     - /model/embed/
@@ -1229,30 +1218,27 @@ graphs:
     op_types:
     - Conv
     - MatMul
-    quantised_convs: 27
-    conv_activations: u8
-    conv_format: qdq
     calibration_samples: 256
   latency_ms:
-    batch_1: 2.201
-    batch_1_min: 1.892
-    batch_4: 10.334
-    batch_4_min: 4.701
-    cpu_1thread_batch_1: 2.069
-    cpu_1thread_batch_1_min: 1.996
-    cpu_1thread_batch_4: 5.684
-    cpu_1thread_batch_4_min: 5.553
+    batch_1: 6.908
+    batch_1_min: 2.991
+    batch_4: 14.041
+    batch_4_min: 7.595
+    cpu_1thread_batch_1: 2.685
+    cpu_1thread_batch_1_min: 2.556
+    cpu_1thread_batch_4: 7.175
+    cpu_1thread_batch_4_min: 7.0
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.61
+    load_average_1min: 1.58
     speedup_vs_fp32:
-      batch_1: 3.153
-      batch_1_min: 1.564
-      cpu_1thread_batch_1: 2.198
-      batch_4: 1.62
-      batch_4_min: 2.309
-      cpu_1thread_batch_4: 2.37
+      batch_1: 1.264
+      batch_1_min: 1.593
+      cpu_1thread_batch_1: 2.05
+      batch_4: 1.815
+      batch_4_min: 1.784
+      cpu_1thread_batch_4: 2.284
     goal_speedup: 1.8
     meets_goal: false
     meets_goal_cpu_1thread: true
