@@ -100,7 +100,8 @@ class DetectorConfig:
         lo=1, hi=256)
     box_refiner: bool = param(
         False, "look at each learned-detector box again at the camera's full resolution and correct it "
-               "(edgemesh.detect.box_refine): tighter boxes on far and lying people, about 1 ms per box")
+               "(edgemesh.detect.box_refine): tighter boxes on far and lying people, about 1.5 ms per box and "
+               "pass (learned.refine_passes)")
     box_refiner_dir: str | None = param(
         None, "export folder of the box refiner (`edgemesh detector refiner-export`); null: edgemesh/models/box_refiner")
     lidar_cluster: LidarClusterParams = param(LidarClusterParams, "LiDAR ground removal, clustering and person gates")

@@ -85,7 +85,7 @@ class TrainConfig:
     # "off": float32 throughout, as every committed model was trained. Validation is always float32.
     autocast: str = "off"
     # Quantisation-aware fine-tuning of the conv stems (train/qat.py): BatchNorm folded, each stem conv's
-    # input, weight and output rounded in training as the exporter's ``mixed`` INT8 mode runs them.
+    # input, weight and output rounded in training as the exporter's static_full / mixed INT8 modes run them.
     qat_stem: bool = False
 
     def __post_init__(self) -> None:

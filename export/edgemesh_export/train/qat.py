@@ -1,12 +1,13 @@
 """Quantisation-aware fine-tuning of the conv stems (``TrainConfig.qat_stem``).
 
-The exporter's ``mixed`` INT8 mode runs every patch-embedding conv as onnxruntime's
-``QLinearConv``: weights S8 symmetric per output channel, the conv's input and output U8 per
-tensor over their calibrated min/max (docs/int8_findings.md). On a VNNI CPU that makes the
-mesh graphs 1.75-2.2x faster than FP32 against 1.3-1.4x for ``dynamic`` (MatMuls only), but the
-stem trained in float moves LiDAR poses by 30-40 mm when its convs are rounded so. Here each
-stem conv rounds as onnxruntime will, in the forward pass of training (straight-through
-gradients), so the network learns weights that survive it.
+The exporter's ``static_full`` and ``mixed`` INT8 modes run every patch-embedding conv as
+onnxruntime's ``QLinearConv``: weights S8 symmetric per output channel, the conv's input and output
+U8 per tensor over their calibrated min/max (docs/int8_findings.md). On a VNNI CPU that makes the
+mesh graphs 1.8-2.3x faster than FP32 against 1.3-1.4x with the convs in float. Here each stem conv
+rounds as onnxruntime will, in the forward pass of training (straight-through gradients), so the
+network learns weights that survive it. On the committed default it did not help (session 15): the
+30-40 mm that sessions 5 and 13 read as the stem's rounding were root-bin flips of ambiguous crops,
+which this fine-tuning leaves as they were; the option stays for a stem whose rounding costs accuracy.
 
 - BatchNorm is folded into the conv before (as the ONNX export folds it) and left as an identity
   (weight 1, bias 0, mean 0, variance 1 - eps): the state-dict keys and the architecture stay the
