@@ -6,7 +6,8 @@ Timed: ``LearnedDetector.refine`` for the frame's kept boxes as the pipeline run
 stage's LiDAR image of the RGB camera; the IR warp of the crops' rectangle, the crops, one FP32 graph run
 for all boxes, NMS), every sensor present, the runtime config's threads; printed too, the refiner
 projecting the LiDAR itself. Printed beside it: the detector call without the refiner, in the same process, and the ratio.
-The refiner has no budget of its own: detector plus refiner must stay within the detector stage's.
+Detector plus refiner (``refine_passes`` of the runtime's default, 2) is held to
+``budget.stages.detect_refined_ms``; the detector alone keeps ``detect_onnx_ms`` (perf/test_perf_detect.py).
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from perf_helpers import perf_config, record_and_check, rendered_scene, stage_bu
 REPO = Path(__file__).resolve().parents[1]
 REFINER_DIR = REPO / "edgemesh" / "models" / "box_refiner"
 DETECTOR_DIR = REPO / "edgemesh" / "models" / "detector"
-STAGE_BUDGET = stage_budget(perf_config(), "detect_onnx_ms")
+STAGE_BUDGET = stage_budget(perf_config(), "detect_refined_ms")
 
 pytestmark = pytest.mark.skipif(not (REFINER_DIR / "manifest.yaml").is_file(), reason=f"no committed refiner in {REFINER_DIR}")
 

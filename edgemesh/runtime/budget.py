@@ -36,6 +36,10 @@ class StageBudgets:
     detect_fallbacks_ms: float = param(10.0, "the fallback detectors of a frame without the primary", lo=0.0,
                                        lo_open=True)
     detect_onnx_ms: float = param(8.0, "one learned / ONNX detector pass at its input size (issue 9: 8 ms INT8)", lo=0.0, lo_open=True)
+    detect_refined_ms: float = param(
+        20.0, "the learned detector with the box refiner on (detector.box_refiner, learned.refine_passes 2), a "
+              "four-person frame: 15.8 ms measured on the 2-core EPYC (perf/test_perf_box_refiner.py)",
+        lo=0.0, lo_open=True)
     crop_ms_per_person: float = param(2.0, "crops and normalisation of every modality", lo=0.0, lo_open=True)
     mesh_ms_per_person: float = param(10.0, "the mesh graph at the profile's precision", lo=0.0, lo_open=True)
     decode_ms_per_person: float = param(0.5, "SMPL decoding, joints only", lo=0.0, lo_open=True)
