@@ -50,6 +50,7 @@ from edgemesh.runtime.stages.crops import CropSpec, CropStage, People, PersonCro
 from edgemesh.runtime.stages.decode import Decoded, Decoder
 from edgemesh.runtime.stages.depth import lidar_depths
 from edgemesh.track.depth_memory import DepthMemory
+from edgemesh.track.root_guard import RootFlipGuard
 from edgemesh.runtime.stages.detection import DetectionStage, FrameDetections
 from edgemesh.runtime.stages.mesh import MeshStage
 from edgemesh.runtime.triage import TriageBook, TriageReport
@@ -133,6 +134,7 @@ class Pipeline:
         self.tracker = Tracker(cfg.tracker)
         self.alertness = AlertnessBook(cfg.alertness)
         self.depth_memory = DepthMemory(cfg.mesh.lidar_depth_carry_s)
+        self.root_guard = RootFlipGuard(cfg.mesh.root_flip_max_turn_deg, cfg.mesh.root_flip_confirm_frames)
         self.governor = BudgetGovernor(cfg.budget, cfg.detector.detect_every_n_frames)
         self.book = TriageBook()
         self.notes = list(self.detection.notes) + ([blas_note] if blas_note else [])
@@ -310,18 +312,20 @@ class Pipeline:
         times, skips, state = front.times, front.skips, front.state
         self.alertness.forget(work.alive)  # here, not at tracking: the previous frame's updates are done
         self.depth_memory.forget(work.alive)
+        self.root_guard.forget(work.alive)
         people, det, crops = work.people, work.det, work.crops
         if crops is None:
             return []
         with self._clock("mesh", times, state):
             mesh = self.mesh(crops.inputs, crops.valid, skips)
         ran = mesh.ran()
+        held = self.root_guard(people.track_id, mesh.rotmat, ran)  # flipped heading bins held back, in place
         decoded, source = None, np.array([None] * len(people), object)
         with self._clock("decode", times, state):
             if ran.any():
                 decoded, source[ran] = self._decode(people, det, mesh, crops, work.views, ran, work.timestamp)
         with self._clock("alertness", times, state):
-            return self._results(people, det, mesh, decoded, source, work.timestamp, skips)
+            return self._results(people, det, mesh, decoded, source, held, work.timestamp, skips)
 
     def _decode(self, people: People, det: FrameDetections | None, mesh, crops, views: dict, ran: np.ndarray,
                 t: float | None) -> tuple[Decoded, np.ndarray]:
@@ -366,7 +370,7 @@ class Pipeline:
         return People(snap.track_id[rows], box, ir_box, depth, index), snap.track_id.tolist()
 
     def _results(self, people: People, det: FrameDetections | None, mesh, decoded, depth_source: np.ndarray,
-                 t: float, skips: list[SkipRecord]) -> list[PersonResult]:
+                 root_held: np.ndarray, t: float, skips: list[SkipRecord]) -> list[PersonResult]:
         out, q = [], 0
         depth = np.full(len(people), np.nan)
         if decoded is not None:
@@ -377,7 +381,7 @@ class Pipeline:
             fields: dict[str, Any] = {"modalities_used": mesh.subset[i] or (), "occluded": bool(occluded[i])}
             if mesh.subset[i] is not None:
                 fields.update(pose_rotmat=mesh.rotmat[i], betas=mesh.betas[i], cam_t=decoded.cam_t[q],
-                              depth_source=str(depth_source[i]),
+                              depth_source=str(depth_source[i]), root_held=bool(root_held[i]),
                               joints_cam=decoded.joints_cam[q],
                               vertices_cam=None if decoded.vertices_cam is None else decoded.vertices_cam[q])
                 q += 1

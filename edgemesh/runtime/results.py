@@ -60,6 +60,8 @@ class PersonResult:
       size spans its box) or ``image`` (the graph's weak-perspective camera alone).
     - ``occluded``: a nearer person's box covers this one's (``alertness.occluded_fraction``): the
       frame's mesh is reported but left out of the alertness evidence.
+    - ``root_held``: with the mesh, the graph's root (heading) had flipped against the track's and the
+      track's last accepted root was reported instead (``edgemesh.track.root_guard``).
     """
 
     track_id: int
@@ -76,6 +78,7 @@ class PersonResult:
     box_space: Modality = Modality.RGB
     depth_source: str | None = None
     occluded: bool = False
+    root_held: bool = False
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -119,6 +122,7 @@ class PersonResult:
             out[name] = None if value is None else value.tolist()
         out["depth_source"] = self.depth_source
         out["occluded"] = bool(self.occluded)
+        out["root_held"] = bool(self.root_held)
         out["alertness"] = self.alertness
         return out
 
@@ -141,7 +145,8 @@ class PersonResult:
             fused_box_xyxy=np.asarray(d["fused_box_xyxy"], np.float32),
             modalities_used=tuple(d["modalities_used"]), confidences=dict(d["confidences"]),
             alertness=d.get("alertness"), box_space=parse_modality(d.get("box_space", "rgb")),
-            depth_source=d.get("depth_source"), occluded=bool(d.get("occluded", False)), **arrays,
+            depth_source=d.get("depth_source"), occluded=bool(d.get("occluded", False)),
+            root_held=bool(d.get("root_held", False)), **arrays,
         )
 
 

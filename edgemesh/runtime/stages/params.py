@@ -50,3 +50,10 @@ class MeshParams:
              "takes the background behind thin ones more often; 1 keeps the plain median", lo=0.05, hi=1.0)
     box_cluster_gap_m: float = param(
         0.75, "depth gap that splits a box core's returns into surfaces (person, occluder, background)", lo=0.05)
+    root_flip_max_turn_deg: float = param(
+        90.0, "a track's root (heading) turning more than this since its last accepted frame is held back as a "
+              "flipped heading bin (edgemesh.track.root_guard): lower holds more real turns; 0 turns the guard off",
+        lo=0.0, hi=180.0)
+    root_flip_confirm_frames: int = param(
+        3, "frames in a row a turned heading must hold before the track accepts it: higher holds flips longer, "
+           "and real turns too", lo=1)
