@@ -40,7 +40,8 @@ alertness:
   # limb motion: the thesis's 15 deg scores -6 triage points on 37 rendered recordings (110 casualties),
   # 10 deg +12 (best 9 deg: +14; thresholds chosen on one half of the recordings and scored on the
   # other: +8 and +12 in all). `edgemesh triage-score REC... --calibrate` (export/checkpoints/default/
-  # TRAINING.md, session 14). Recalibrate for another mesh model.
+  # TRAINING.md, session 14; session 15's INT8 graphs and root flip guard: +14 at 10 deg, best +16 at 9 and 11).
+  # Recalibrate for another mesh model.
   strong_deg: 10.0
   mild_low_deg: 6.667
   mild_high_deg: 10.0
