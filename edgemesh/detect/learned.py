@@ -194,6 +194,9 @@ class LearnedDetector:
         around the last one's boxes), then NMS again: refined duplicates merge."""
         rig = self.rig
         h, w = rig.rgb_hw
+        if lidar_depth_m is None and points is not None and self.params.refine_passes > 1:
+            # once for every pass (the projection's cost is per point, not per pixel of the rectangle)
+            lidar_depth_m = lidar_on_grid(points, rig.T_lidar_to_cam, rig.rgb_K, InputGrid.fit(rig.rgb_hw, rig.rgb_hw))
         boxes = det.box_xyxy
         for _ in range(self.params.refine_passes):
             windows = refine_windows(boxes, self.refiner.spec)
