@@ -1,5 +1,6 @@
 """The root rotation as bins plus a residual (ModelConfig.root_bins): clustering, the forward's
-argmax, the teacher-forced loss, fitting at train time and an exported graph equal to torch."""
+argmax or least-expected-error decision, the teacher-forced loss, fitting at train time and an
+exported graph equal to torch."""
 
 from __future__ import annotations
 
@@ -9,9 +10,11 @@ import torch
 from scipy.spatial.transform import Rotation
 
 from edgemesh.errors import ConfigError
+from edgemesh.modality import parse_subset
 from edgemesh_export.model.losses import loss_terms
 from edgemesh_export.model.network import build_model
 from edgemesh_export.model.root_bins import fit_root_centres, heading_deg, nearest_bin
+from edgemesh_export.model.root_readout import apply_root_readout, resolve_readout, risk_matrix
 from edgemesh_export.model.sizes import model_config
 
 from micro_runs import onnx_and_torch, train_micro
@@ -111,3 +114,80 @@ def test_training_fits_the_centres_and_learns_the_bin(binned_run):
 def test_exported_graph_picks_the_same_bin_as_torch(binned_run, tmp_path):
     got, want = onnx_and_torch(binned_run, "rgb+lidar", tmp_path / "onnx", count=6, seed=11)
     np.testing.assert_allclose(got["pred_rotmat"], want["pred_rotmat"], atol=1e-4, rtol=0)
+
+
+# The root bin's decision (model/root_readout.py): the likeliest bin, or the least expected joint error.
+
+def test_risk_matrix_is_the_mean_joint_distance_between_turned_bodies():
+    centres = np.stack([np.eye(3), Rotation.from_euler("y", 180, degrees=True).as_matrix()])
+    joints = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 2.0, 0.0]])  # pelvis, one joint on x, one on y
+    d = risk_matrix(centres, joints)
+    # Half a turn about y moves the x joint by 2 m and leaves the pelvis and the y joint: mean 2/3 m.
+    np.testing.assert_allclose(d, [[0.0, 2 / 3], [2 / 3, 0.0]], atol=1e-12)
+    np.testing.assert_allclose(risk_matrix(centres, joints + 5.0), d, atol=1e-12)  # about the pelvis
+
+
+def _micro_with_probabilities(p: list[float]):
+    """A micro root-bin model whose bin probabilities are ``p`` for every input; centres 1 and 2 lie
+    10 deg apart, half a turn from centre 0, centre 3 a quarter turn from all."""
+    model = _micro(len(p))
+    turn = lambda deg, axis="y": Rotation.from_euler(axis, deg, degrees=True).as_matrix()
+    centres = np.stack([np.eye(3), turn(180), turn(170), turn(90, "x")])
+    with torch.no_grad():
+        model.root_centres.copy_(torch.from_numpy(centres).float())
+        model.head.decroot.weight[6:] = 0.0
+        model.head.decroot.bias[6:] = torch.log(torch.tensor(p))
+    return model
+
+
+def test_min_risk_picks_the_bin_of_least_expected_error_not_the_likeliest():
+    from edgemesh.body import load_body_model
+
+    body = load_body_model()
+    p = [0.4, 0.33, 0.26, 0.01]
+    model = _micro_with_probabilities(p)
+    inputs = _inputs(model)
+    assert resolve_readout(model, "auto") == "min_risk"
+    with torch.no_grad():
+        argmax = model(*inputs)
+        assert apply_root_readout(model, "min_risk", body) == "min_risk"
+        risk = model(*inputs)
+    centres = model.root_centres.numpy()
+    turned = lambda out: out["pred_rotmat"][:, 0].numpy() @ np.linalg.inv(out["root_residual"].numpy())  # the centre
+    # The likeliest bin is 0; but 1 and 2 together hold 0.59 of the mass half a turn away, so the least
+    # expected error is one of them: 1 (0.4 x far + 0.26 x 10 deg beats 2's 0.4 x far + 0.33 x 10 deg).
+    expected = np.array(p) @ risk_matrix(centres, body.J_template).T
+    assert int(np.argmin(expected)) == 1 and expected[1] < expected[0] - 0.05
+    np.testing.assert_allclose(turned(argmax), np.broadcast_to(centres[0], (3, 3, 3)), atol=1e-5)
+    np.testing.assert_allclose(turned(risk), np.broadcast_to(centres[1], (3, 3, 3)), atol=1e-5)
+    model.set_root_cost(None)  # back to the likeliest bin
+    with torch.no_grad():
+        torch.testing.assert_close(model(*inputs)["pred_rotmat"], argmax["pred_rotmat"])
+
+
+def test_root_readout_names_are_checked():
+    from edgemesh.body import load_body_model
+
+    plain = build_model(model_config(**MICRO_MODEL))
+    assert apply_root_readout(plain, "auto", load_body_model()) == "argmax"
+    with pytest.raises(ValueError, match="min_risk: expected a model with root bins"):
+        resolve_readout(plain, "min_risk")
+    with pytest.raises(ValueError, match="expected one of .*'auto'.*got 'best'"):
+        resolve_readout(_micro(), "best")
+    with pytest.raises(ValueError, match=r"root cost: expected \(4, 4\) for root_bins 4, got \(3, 3\)"):
+        _micro().set_root_cost(torch.zeros(3, 3))
+
+
+def test_export_records_the_readout_and_check_reapplies_it(binned_run, tmp_path):
+    from edgemesh.runtime.manifest import load_manifest
+    from edgemesh_export.exporter.check import check_export_dir
+    from edgemesh_export.exporter.export import export_checkpoint
+    from edgemesh_export.exporter.options import ExportOptions
+
+    for readout in ("argmax", "min_risk"):
+        out = export_checkpoint(ExportOptions(checkpoint=binned_run["ckpt"], out_dir=tmp_path / readout,
+                                              subsets=(parse_subset("rgb"),), body_model=binned_run["body"],
+                                              root_readout=readout, measure_latency=False), command="pytest")
+        assert load_manifest(out).raw["model"]["root_readout"] == readout
+        report = check_export_dir(out, body_model=binned_run["body"])
+        assert not report.failures, report.failures

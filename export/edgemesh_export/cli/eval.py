@@ -6,6 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from edgemesh_export.model.config import ROOT_READOUTS
+
 FIGURE_SAMPLES = 6  # crops drawn in meshes.png
 
 
@@ -36,6 +38,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     parser.add_argument("--max-samples", type=int, default=None, help="score at most this many samples")
     parser.add_argument("--device", default="auto", help="auto, cpu or cuda")
     parser.add_argument("--threads", type=int, default=2, help="torch threads")
+    parser.add_argument("--root-readout", default="auto", choices=ROOT_READOUTS,
+                        help="root-bin models: the likeliest bin (argmax) or the bin of least expected joint "
+                             "error (min_risk; auto picks it for root-bin models)")
     parser.set_defaults(func=run)
     return parser
 
@@ -63,7 +68,7 @@ def run(args: argparse.Namespace) -> int:
         if missing:
             raise FileNotFoundError(f"checkpoint: expected a file at {', '.join(missing)}")
         body = load_body_model(args.body_model)
-        models = load_models(paths, body, device)
+        models = load_models(paths, body, device, args.root_readout)
     except (FileNotFoundError, ValueError) as exc:
         print(f"edgemesh eval: error: {exc}", file=sys.stderr)
         return 2

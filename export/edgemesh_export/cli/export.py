@@ -58,6 +58,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                              "(weights.bin, weights_1.bin, ...)")
     parser.add_argument("--body-model", type=Path, default=None,
                         help="body model the checkpoint was trained on (default: the bundled open model)")
+    parser.add_argument("--root-readout", default="auto", choices=ROOT_READOUTS,
+                        help="root-bin models: the graphs pick the likeliest root bin (argmax) or the bin of least "
+                             "expected joint error (min_risk; auto picks it for root-bin models)")
     parser.add_argument("--overwrite", action="store_true", help="replace an existing output folder")
     parser.add_argument("--no-latency", action="store_true", help="skip the latency measurement")
     parser.set_defaults(func=run)
@@ -98,7 +101,7 @@ def run(args: argparse.Namespace) -> int:
             int8_activation=args.activations, opset=args.opset, body_model=args.body_model,
             calibration_profile=args.calibration_profile, int8_mode=args.int8_mode,
             int8_pre_process=not args.no_int8_pre_process, simplify=not args.no_simplify,
-            overwrite=args.overwrite, measure_latency=not args.no_latency,
+            root_readout=args.root_readout, overwrite=args.overwrite, measure_latency=not args.no_latency,
             share_weights=not args.no_shared_weights)
         from edgemesh_export.exporter.export import export_checkpoint  # torch from here on
 

@@ -15,6 +15,7 @@ from edgemesh.vision.normalise import Normalisation
 from edgemesh_export.body.lbs_torch import TorchBodyModel
 from edgemesh_export.model.checkpoint import load_checkpoint
 from edgemesh_export.model.network import MultimodalHMR
+from edgemesh_export.model.root_readout import apply_root_readout
 from edgemesh_export.train.dataset import ShardDataset
 
 from .metrics import joint_errors_mm
@@ -30,18 +31,22 @@ class LoadedModel:
     model: MultimodalHMR
     ckpt: dict[str, Any]
     path: Path
+    root_readout: str = "argmax"  # the root bin's decision (model.root_readout)
 
     @property
     def modalities(self) -> tuple[str, ...]:
         return tuple(self.ckpt["modalities"])
 
 
-def load_models(paths: dict[str, Path], body: BodyModel, device: torch.device) -> list[LoadedModel]:
-    """Checkpoints by display name; each must be trained on ``body``."""
+def load_models(paths: dict[str, Path], body: BodyModel, device: torch.device,
+                root_readout: str = "auto") -> list[LoadedModel]:
+    """Checkpoints by display name; each must be trained on ``body``. ``root_readout``: the root
+    bin's decision for every root-bin model (``model.root_readout.ROOT_READOUTS``)."""
     loaded = []
     for name, path in paths.items():
         model, ckpt = load_checkpoint(path, expected_body_identity=body.identity)
-        loaded.append(LoadedModel(name, model.to(device), ckpt, Path(path)))
+        readout = apply_root_readout(model, root_readout, body)
+        loaded.append(LoadedModel(name, model.to(device), ckpt, Path(path), readout))
     return loaded
 
 
@@ -98,6 +103,7 @@ def evaluate_all(models: list[LoadedModel], data_dir: Path, split: str, body_mod
             "checkpoint": str(entry.path), "modalities": list(entry.modalities),
             "model_size": entry.ckpt["model_config"]["size"],
             "patch_embed": entry.ckpt["model_config"]["patch_embed"],
+            "root_readout": entry.root_readout,
             "results": evaluate_model(entry, data_dir, split, body, batch_size, device, max_samples),
         }
     return doc

@@ -66,7 +66,8 @@ def _torch_parity(manifest: Manifest, crops: dict, body_file: Path | None, limit
     from .source import load_source  # torch from here on
     from .wrapper import torch_runner
 
-    source = load_source(ckpt, body_file)
+    # Graphs exported before the read-out was recorded picked the likeliest bin.
+    source = load_source(ckpt, body_file, str(manifest.raw.get("model", {}).get("root_readout", "argmax")))
     for entry in (g for g in manifest.graphs if g.precision == "fp32"):
         sess = open_session(manifest.root / entry.file, threads)
         fig = parity(torch_runner(source.model, entry.subset), ort_runner(sess), subset_feed(crops, entry.subset))

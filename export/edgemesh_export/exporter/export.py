@@ -121,7 +121,8 @@ def _manifest(ctx: ExportContext, facts: dict[str, Any], graphs: list[Built], co
     opts, source = ctx.opts, ctx.source
     raw: dict[str, Any] = {"format": MANIFEST_FORMAT, **facts}
     raw["model"] = {"size": source.cfg.size, "config": source.cfg.to_dict(),
-                    "trained_modalities": [m.value for m in source.trained_modalities]}
+                    "trained_modalities": [m.value for m in source.trained_modalities],
+                    "root_readout": source.root_readout}
     raw["check_inputs"] = {"kind": "generated", "seed": opts.limits.parity_seed,
                            "samples": len(next(iter(ctx.check_crops.values())))}
     if ctx.heldout is not None:
@@ -146,7 +147,7 @@ def load_calibration(opts: ExportOptions, source: ExportSource, subsets: tuple[t
 
 def export_checkpoint(opts: ExportOptions, command: str = "") -> Path:
     """Export ``opts.checkpoint`` into ``opts.output_dir``; returns it. Raises ExportError."""
-    source = load_source(opts.checkpoint, opts.body_model)
+    source = load_source(opts.checkpoint, opts.body_model, opts.root_readout)
     subsets = opts.subsets if opts.subsets is not None else source.default_subsets()
     check_subsets(source, subsets)
     target = opts.output_dir

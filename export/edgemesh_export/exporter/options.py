@@ -10,6 +10,8 @@ from pathlib import Path
 
 from edgemesh.modality import MODALITIES, Modality, all_subsets, parse_subset, subset_name
 
+from edgemesh_export.model.config import ROOT_READOUTS
+
 from .errors import ExportError
 
 # The TorchScript exporter (torch.onnx.export(dynamo=False)) writes opsets 14..20 here: 14 is the
@@ -86,6 +88,8 @@ class ExportOptions:
     simplify: bool = True
     opset: int = DEFAULT_OPSET
     body_model: Path | None = None  # None: the bundled open model (edgemesh.body.load_body_model())
+    # root-bin models: the root bin the graphs pick (model/root_readout.py); auto = min_risk for them
+    root_readout: str = "auto"
     overwrite: bool = False  # replace an existing output folder
     measure_latency: bool = True
     share_weights: bool = True  # one deduplicated weights.bin for all graphs (pack.py); False: self-contained files
@@ -105,6 +109,8 @@ class ExportOptions:
             raise ExportError("--subsets: expected at least one modality subset, got none")
         if self.int8_activation not in ACTIVATION_TYPES:
             raise ExportError(f"int8 activation type: expected one of {ACTIVATION_TYPES}, got {self.int8_activation!r}")
+        if self.root_readout not in ROOT_READOUTS:
+            raise ExportError(f"--root-readout: expected one of {ROOT_READOUTS}, got {self.root_readout!r}")
         if self.int8_mode not in INT8_MODES:
             raise ExportError(f"int8 mode: expected one of {INT8_MODES}, got {self.int8_mode!r}")
         if self.calibration_method not in CALIBRATION_METHODS:

@@ -17,6 +17,7 @@ from edgemesh.vision.normalise import Normalisation
 from edgemesh_export.model.checkpoint import read_checkpoint
 from edgemesh_export.model.config import ModelConfig
 from edgemesh_export.model.network import MultimodalHMR, build_model
+from edgemesh_export.model.root_readout import apply_root_readout
 from edgemesh_export.train.dataset import read_meta
 
 from .errors import ExportError
@@ -39,6 +40,7 @@ class ExportSource:
     ckpt: dict[str, Any]
     box_scale: float  # detector-box enlargement the training crops used
     box_scale_from: str  # where box_scale was read: the training samples' meta.yaml or the default
+    root_readout: str = "argmax"  # the root bin's decision the model (and so its graphs) makes
 
     @property
     def crop(self) -> dict[str, Any]:
@@ -93,8 +95,9 @@ def training_box_scale(ckpt: dict[str, Any]) -> tuple[float, str]:
     return float(value), str(Path(data_dir) / "meta.yaml")
 
 
-def load_source(checkpoint: Path, body_model_file: Path | None = None) -> ExportSource:
-    """Read ``checkpoint`` and check it against its config and the body model; raise ExportError."""
+def load_source(checkpoint: Path, body_model_file: Path | None = None, root_readout: str = "auto") -> ExportSource:
+    """Read ``checkpoint`` and check it against its config and the body model; raise ExportError.
+    ``root_readout``: the root bin's decision (``model.root_readout``), set on the model."""
     try:
         ckpt = read_checkpoint(checkpoint)
     except (FileNotFoundError, ValueError) as exc:
@@ -114,13 +117,17 @@ def load_source(checkpoint: Path, body_model_file: Path | None = None) -> Export
         raise ExportError(f"{checkpoint}: trained on body model {ckpt['body_model_identity']!r}, but {which} "
                           f"({body.name}) is {body.identity!r}; pass the training body model with --body-model")
     model = check_state_dict(ckpt["state_dict"], cfg, checkpoint)
+    try:
+        readout = apply_root_readout(model, root_readout, body)
+    except ValueError as exc:
+        raise ExportError(f"{checkpoint}: {exc}") from None
     if not trained:
         raise ExportError(f"{checkpoint}: expected at least one trained modality, got none")
     box_scale, box_scale_from = training_box_scale(ckpt)
     return ExportSource(path=Path(checkpoint), sha256=sha256_file(checkpoint), model=model, cfg=cfg,
                         normalisation=normalisation, body=body, body_file=body_model_file,
                         trained_modalities=tuple(m for m in trained), ckpt=ckpt, box_scale=box_scale,
-                        box_scale_from=box_scale_from)
+                        box_scale_from=box_scale_from, root_readout=readout)
 
 
 def check_subsets(source: ExportSource, subsets: tuple[tuple[Modality, ...], ...]) -> None:

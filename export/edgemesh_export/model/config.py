@@ -14,6 +14,9 @@ MODALITY_CHANNELS: dict[str, int] = {"rgb": 3, "lidar": 2, "ir": 1}
 PATCH_EMBED_KINDS = ("shared", "separate")
 STEM_KINDS = ("linear", "conv", "cnn")
 
+# How a root-bin model picks its bin at inference (model/root_readout.py): "auto" is "min_risk" for
+# root-bin models, "argmax" for the rest.
+ROOT_READOUTS = ("auto", "argmax", "min_risk")
 
 @dataclass(frozen=True)
 class ModelConfig:

@@ -50,6 +50,10 @@ class MultimodalHMR(nn.Module):
         self.token_joints = nn.Linear(cfg.dim, cfg.num_joints) if cfg.aux_token_joints else None
         if cfg.root_bins:  # set by fit_root_centres before training (train.loop), then saved with the weights
             self.register_buffer("root_centres", torch.eye(3).repeat(cfg.root_bins, 1, 1))
+        # The bin decision (model.root_readout): None picks the most likely bin; a (K, K) cost of
+        # answering bin k when bin j is true picks the bin of least expected cost. Derived from the
+        # centres and a body (not saved with the weights), set by ``set_root_cost``.
+        self.register_buffer("root_cost", None, persistent=False)
         self.blocks.apply(_init_linear)
         self.head.layers.apply(_init_linear)
         nn.init.trunc_normal_(self.maf_token, std=0.02)
@@ -116,7 +120,7 @@ class MultimodalHMR(nn.Module):
         # read-out's root (kept, unused, so that weights copy from a model without bins).
         if "root_logits" in head:
             residual = rot6d_to_matrix(head["root_residual6d"])
-            root = compose_root(self.root_centres, head["root_logits"].argmax(dim=1), residual)
+            root = compose_root(self.root_centres, self._root_bin(head["root_logits"]), residual)
             rotmat = torch.cat([root[:, None], rotmat[:, 1:]], dim=1)
         out = {"pred_rotmat": rotmat, "pred_betas": head["betas"], "pred_cam": head["cam"],
                "confidences": confidences}
@@ -128,6 +132,21 @@ class MultimodalHMR(nn.Module):
         if self.token_joints is not None:  # train-time only, like aux: (B, N, J) patch logits
             out["aux_token_logits"] = self.token_joints(fused)
         return out
+
+    def set_root_cost(self, cost: torch.Tensor | None) -> None:
+        """(K, K) cost[k, j] of answering bin k when bin j is true, or None for the most likely bin."""
+        if cost is not None:
+            k = self.cfg.root_bins
+            if not k or tuple(cost.shape) != (k, k):
+                raise ValueError(f"root cost: expected ({k}, {k}) for root_bins {k}, got {tuple(cost.shape)}")
+            cost = cost.to(self.root_centres)
+        self.root_cost = cost
+
+    def _root_bin(self, logits: torch.Tensor) -> torch.Tensor:
+        """(B, K) logits -> (B,) bin: the most likely, or the least expected cost under softmax(logits)."""
+        if self.root_cost is None:
+            return logits.argmax(dim=1)
+        return (torch.softmax(logits, dim=1) @ self.root_cost.T).argmin(dim=1)
 
     def _check_images(self, inputs: dict[str, torch.Tensor | None], batch: int) -> None:
         h, w = self.cfg.crop_hw
