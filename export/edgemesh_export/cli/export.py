@@ -9,6 +9,7 @@ from pathlib import Path
 
 from edgemesh_export.exporter.options import (ACTIVATION_TYPES, CALIBRATION_METHODS, DEFAULT_OPSET, INT8_MODES,
                                               SUPPORTED_OPSETS, ExportLimits)
+from edgemesh_export.model.config import ROOT_READOUTS
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
