@@ -52,8 +52,10 @@ def timed_median_ms(fn, rounds: int, warmup: int) -> float:
 @pytest.fixture(scope="module")
 def default_model():
     """The committed export's source checkpoint as a torch model (eval), after checking its sha256."""
+    from edgemesh.body import load_body_model
     from edgemesh.runtime.manifest import sha256_file
     from edgemesh_export.model.checkpoint import load_checkpoint
+    from edgemesh_export.model.root_readout import apply_root_readout
 
     stage = mesh_stage("fp32")
     src = stage.pool.manifest.source_checkpoint
@@ -63,6 +65,8 @@ def default_model():
     if sha256_file(path) != src["sha256"]:
         pytest.skip(f"{path} is not the checkpoint the committed graphs came from (sha256 differs from the manifest)")
     model, _ = load_checkpoint(path)
+    # The graphs' root-bin decision, so that both engines compute the same thing.
+    apply_root_readout(model, str(stage.pool.manifest.raw["model"].get("root_readout", "argmax")), load_body_model())
     return model
 
 

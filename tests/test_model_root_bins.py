@@ -191,3 +191,30 @@ def test_export_records_the_readout_and_check_reapplies_it(binned_run, tmp_path)
         assert load_manifest(out).raw["model"]["root_readout"] == readout
         report = check_export_dir(out, body_model=binned_run["body"])
         assert not report.failures, report.failures
+
+
+def test_root_risk_loss_is_the_expected_joint_distance_and_spares_near_bins():
+    from edgemesh.body import load_body_model
+
+    body = load_body_model()
+    risks, entropies = [], []
+    for p in ([0.05, 0.05, 0.85, 0.05], [0.85, 0.05, 0.05, 0.05]):  # the mass 10 deg off, or half a turn off
+        model = _micro_with_probabilities(p)
+        apply_root_readout(model, "min_risk", body)
+        out = model(*_inputs(model))
+        gt_root = model.root_centres[[1, 1, 1]].detach()  # the truth is bin 1 for every sample
+        batch = {"rotmat": out["pred_rotmat"].detach().clone(), "betas": torch.zeros(3, 10),
+                 "joints_cam": torch.zeros(3, 24, 3), "joints_2d": torch.zeros(3, 24, 2)}
+        batch["rotmat"][:, 0] = gt_root
+        terms = loss_terms(out, batch, lambda b, r: r[..., 0] + 0 * b[:, :1, None], model.cfg.focal_px,
+                           model.cfg.crop_hw)
+        cost = risk_matrix(model.root_centres.numpy(), body.J_template)
+        assert float(terms["root_risk"]) == pytest.approx(float(np.array(p) @ cost[:, 1]), rel=1e-5)
+        risks.append(float(terms["root_risk"]))
+        entropies.append(float(terms["root_bin"]))
+    # The cross-entropy cannot tell a near miss from the mirror; the expected distance can.
+    assert entropies[0] == pytest.approx(entropies[1], rel=1e-5)
+    assert risks[0] < 0.3 * risks[1]
+    without_cost = {k: v for k, v in out.items() if k != "root_cost"}  # the argmax read-out: no risk term
+    assert "root_risk" not in loss_terms(without_cost, batch, lambda b, r: r[..., 0] + 0 * b[:, :1, None],
+                                         model.cfg.focal_px, model.cfg.crop_hw)

@@ -56,22 +56,30 @@ def table(preds, gt, meta, cfg: EvalConfig, threshold: float) -> dict[str, dict[
             for g, members in groups(gt, meta).items()}
 
 
+def frame_peaks(pool: GraphPool, subset, precision: str, data: dict[str, np.ndarray], i: int,
+                spec: DetectorInputSpec, norm: Normalisation, params: LearnedDetectorParams
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """Frame ``i``'s grid boxes (K, 4) and scores (K,) from the ``subset`` graph, before NMS (box voting
+    too where ``params`` asks, as the runtime's ``LearnedDetector.inference``)."""
+    names = tuple(m.value for m in subset)
+    grids = network_inputs(data["rgb"][i] if "rgb" in names else None,
+                           data["lidar_depth_m"][i].astype(np.float32) if "lidar" in names else None,
+                           data["ir"][i] if "ir" in names else None, spec, norm)
+    out = pool.run(subset, precision, grids)
+    b, s = out[BOXES][0], out[SCORES][0]
+    if params.box_vote_radius > 0:
+        b, s = voted_peaks(out[HEAD_MAPS], pool.manifest.raw[TASK], b.shape[0], params)
+    return b, s
+
+
 def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str, np.ndarray], spec: DetectorInputSpec,
                         norm: Normalisation, params: LearnedDetectorParams, refine: FrameRefiner | None = None
                         ) -> list[tuple[np.ndarray, np.ndarray]]:
     """Every frame's boxes and scores after the runtime's NMS (box voting too where ``params`` asks, and the
     box refiner where ``refine`` is given)."""
-    names = tuple(m.value for m in subset)
-    block = pool.manifest.raw[TASK]
     preds = []
     for i in range(len(data["rgb"])):
-        grids = network_inputs(data["rgb"][i] if "rgb" in names else None,
-                               data["lidar_depth_m"][i].astype(np.float32) if "lidar" in names else None,
-                               data["ir"][i] if "ir" in names else None, spec, norm)
-        out = pool.run(subset, precision, grids)
-        b, s = out[BOXES][0], out[SCORES][0]
-        if params.box_vote_radius > 0:  # as the runtime's LearnedDetector.inference
-            b, s = voted_peaks(out[HEAD_MAPS], block, b.shape[0], params)
+        b, s = frame_peaks(pool, subset, precision, data, i, spec, norm, params)
         if refine is not None:
             preds.append(refine(i, subset, b, s, params.nms_iou_threshold))
             continue

@@ -9,6 +9,8 @@ lying people +0.13 +- 0.43): centre shifted by N(0, ``centre_sigma``) of the box
 width and height each changed by N(0, ``log_size_sigma``), both clipped at 2.5 sigma; a share
 ``fine_fraction`` of proposals has both sigmas times ``fine_scale`` (near misses). Every draw is
 seeded by (seed, epoch, sample); a sample is flipped left-right with probability 0.5.
+With ``detector_boxes`` (the detector's own box for each person, ``refiner_proposals``) a share
+``detector_fraction`` of the people that have one are proposed that box instead of a jittered one.
 """
 
 from __future__ import annotations
@@ -62,7 +64,8 @@ class RefinerSamples(torch.utils.data.Dataset):
     """One sample per counted person and epoch: crops by modality, deltas (4,), available (3,)."""
 
     def __init__(self, data_dir: str | Path, split: str, spec: RefinerSpec, augment: bool, seed: int = 0,
-                 jitter: ProposalJitter = ProposalJitter()) -> None:
+                 jitter: ProposalJitter = ProposalJitter(), detector_boxes: np.ndarray | None = None,
+                 detector_fraction: float = 0.0) -> None:
         meta = read_meta(data_dir)
         if DetectorInputSpec.from_dict(meta["spec"]) != spec.lidar:
             raise ValueError(f"{data_dir}: frames were made with input spec {meta['spec']}, the refiner's is "
@@ -74,6 +77,12 @@ class RefinerSamples(torch.utils.data.Dataset):
                              "(`edgemesh detector data --input-hw 480 640`)")
         self.spec, self.augment, self.seed, self.jitter = spec, augment, seed, jitter
         self.epoch = 0
+        if detector_boxes is not None and np.shape(detector_boxes) != (len(self.people), 4):
+            raise ValueError(f"detector boxes: expected ({len(self.people)}, 4), one per counted person of "
+                             f"{data_dir}/{split}, got {np.shape(detector_boxes)}")
+        if not 0.0 <= detector_fraction <= 1.0:
+            raise ValueError(f"detector_fraction: expected 0..1, got {detector_fraction}")
+        self.detector_boxes, self.detector_fraction = detector_boxes, detector_fraction
 
     def set_epoch(self, epoch: int) -> None:
         self.epoch = epoch
@@ -86,6 +95,9 @@ class RefinerSamples(torch.utils.data.Dataset):
         f, p = self.people[i]
         rng = np.random.default_rng([self.seed, self.epoch if self.augment else 0, i])
         truth = self.arrays["gt_box"][f, p][None].astype(np.float32)
+        if self.detector_boxes is not None and np.isfinite(self.detector_boxes[i]).all() and \
+                rng.random() < self.detector_fraction:
+            return self.detector_boxes[i][None].astype(np.float32), truth, rng
         return jitter_boxes(truth, rng, self.jitter), truth, rng
 
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
@@ -111,3 +123,19 @@ def _flip_shift(window: np.ndarray, proposal: np.ndarray) -> float:
     x0, _, side = (float(v) for v in window)
     window_cx = x0 + (side - 1) / 2
     return 2.0 * ((proposal[0] + proposal[2]) / 2 - window_cx) / side
+
+
+def proposals_path(full_res_dir: str | Path, split: str) -> Path:
+    """Where ``refiner_proposals`` writes the detector's boxes of a split's people."""
+    return Path(full_res_dir) / f"detector_proposals_{split}.npz"
+
+
+def load_detector_boxes(path: str | Path, people: np.ndarray) -> np.ndarray:
+    """The detector's box (M, 4) per counted person from ``refiner_proposals``' file, checked to list the
+    same people in the same order."""
+    with np.load(path, allow_pickle=False) as z:
+        listed, boxes = z["people"], z["box"]
+    if not np.array_equal(listed, people):
+        raise ValueError(f"{path}: lists {len(listed)} people, not the {len(people)} counted in these frames "
+                         "(made from other frames?)")
+    return boxes

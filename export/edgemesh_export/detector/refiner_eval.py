@@ -24,6 +24,13 @@ REFINE_MIN_SCORE = 0.1  # below every useful operating threshold; lower peaks ba
 FULL_RES_KEYS = ("rgb", "ir", "lidar_depth_m", "gt_box", "gt_valid")
 
 
+def same_scenes(full: dict[str, np.ndarray], grid_truth: dict[str, np.ndarray], grid: InputGrid) -> bool:
+    """Whether full-resolution frames and grid frames hold the same people with the same boxes."""
+    return len(full["gt_box"]) == len(grid_truth["gt_box"]) and np.array_equal(
+        full["gt_valid"], grid_truth["gt_valid"]) and np.allclose(
+        grid.boxes_to_grid(full["gt_box"][full["gt_valid"]]), grid_truth["gt_box"][grid_truth["gt_valid"]], atol=0.01)
+
+
 class FrameRefiner:
     """Refines grid-pixel predictions of the frames of ``split`` with their full-resolution twins."""
 
@@ -35,11 +42,7 @@ class FrameRefiner:
         image_hw = tuple(meta["spec"]["input_hw"])
         self.data = load_split(full_res_dir, split, FULL_RES_KEYS)
         self.grid = InputGrid.fit(image_hw, grid_spec.input_hw)
-        same = len(self.data["gt_box"]) == len(grid_truth["gt_box"]) and np.array_equal(
-            self.data["gt_valid"], grid_truth["gt_valid"]) and np.allclose(
-            self.grid.boxes_to_grid(self.data["gt_box"][self.data["gt_valid"]]),
-            grid_truth["gt_box"][grid_truth["gt_valid"]], atol=0.01)
-        if not same:
+        if not same_scenes(self.data, grid_truth, self.grid):
             raise ValueError(f"{full_res_dir}: its {split} frames are not the scored frames at full resolution "
                              "(their people or boxes differ); render the same split with `--input-hw`")
 

@@ -31,7 +31,7 @@ from edgemesh_export.train.schedule import learning_rate
 
 from .config import _typed
 from .dataset import read_meta
-from .refiner_data import ProposalJitter, RefinerSamples
+from .refiner_data import ProposalJitter, RefinerSamples, load_detector_boxes, proposals_path
 from .refiner_network import BoxRefinerNet, RefinerNetConfig
 
 CHECKPOINT_FORMAT = "edgemesh-box-refiner/1"
@@ -57,6 +57,10 @@ class RefinerTrainConfig:
     fine_scale: float = 0.35
     smooth_l1_beta: float = 0.5
     init_checkpoint: str | None = None  # start from this refiner checkpoint's weights (same network config)
+    # The detector's own boxes (refiner_proposals: DATA/detector_proposals_SPLIT.npz) proposed for this share
+    # of the training people that have one (the rest jittered); val is scored on them too (val_det_*) when
+    # the val file is there. 0: jitter only.
+    detector_fraction: float = 0.0
     model: RefinerNetConfig = field(default_factory=RefinerNetConfig)
 
     def to_dict(self) -> dict[str, Any]:
@@ -91,11 +95,15 @@ def _inputs(batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
 
 
 @torch.no_grad()
-def validate(model: BoxRefinerNet, val: RefinerSamples) -> dict[str, float]:
-    """Share of val proposals at IoU >= 0.5 before and after, with every sensor and with RGB alone."""
+def validate(model: BoxRefinerNet, val: RefinerSamples, found_only: bool = False) -> dict[str, float]:
+    """Share of val proposals at IoU >= 0.5 before and after, with every sensor and with RGB alone
+    (``found_only``: only the people with a detector box)."""
     model.eval()
     rows: dict[str, list[np.ndarray]] = {"before": [], "all": [], "rgb": []}
-    for b in DataLoader(val, batch_size=256, shuffle=False):
+    data = val
+    if found_only:
+        data = torch.utils.data.Subset(val, np.flatnonzero(np.isfinite(val.detector_boxes[:, 0])).tolist())
+    for b in DataLoader(data, batch_size=256, shuffle=False):
         prop, truth = b["proposal"].numpy(), b["truth"].numpy()
         windows = b["window"].numpy()
         rows["before"].append(_ious(prop, truth))
@@ -130,6 +138,14 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
     jitter = ProposalJitter(cfg.centre_sigma, cfg.log_size_sigma, cfg.fine_fraction, cfg.fine_scale)
     train = RefinerSamples(cfg.data_dir, "train", spec, True, cfg.seed, jitter)
     val = RefinerSamples(cfg.data_dir, "val", spec, False, cfg.seed + 1, jitter)
+    val_det = None
+    if cfg.detector_fraction > 0:
+        train = RefinerSamples(cfg.data_dir, "train", spec, True, cfg.seed, jitter,
+                               load_detector_boxes(proposals_path(cfg.data_dir, "train"), train.people),
+                               cfg.detector_fraction)
+        if proposals_path(cfg.data_dir, "val").is_file():
+            val_det = RefinerSamples(cfg.data_dir, "val", spec, False, cfg.seed + 1, jitter,
+                                     load_detector_boxes(proposals_path(cfg.data_dir, "val"), val.people), 1.0)
     tqdm.write(f"refiner: {len(train)} train people, {len(val)} val people")
     model = BoxRefinerNet(cfg.model)
     if cfg.init_checkpoint is not None:
@@ -168,8 +184,10 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
             total += float(loss.detach())
             bar.set_postfix(loss=f"{total / (i + 1):.4f}")
         elapsed += time.perf_counter() - t0
-        row = {"epoch": epoch + 1, "steps": i + 1, "lr": lr, "train_loss": total / (i + 1), **validate(model, val),
-               "elapsed_s": round(elapsed, 1)}
+        row = {"epoch": epoch + 1, "steps": i + 1, "lr": lr, "train_loss": total / (i + 1), **validate(model, val)}
+        if val_det is not None:  # the people the detector found, proposed its own box
+            row |= {k.replace("val_", "val_det_"): v for k, v in validate(model, val_det, found_only=True).items()}
+        row["elapsed_s"] = round(elapsed, 1)
         metrics.append(row)
         tqdm.write(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in row.items()))
         save_atomic(out / "ckpt.pt", checkpoint_dict(model, cfg, spec, metrics, command, elapsed, meta))

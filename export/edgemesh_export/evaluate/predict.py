@@ -35,7 +35,8 @@ def predict(model: MultimodalHMR, dataset, indices: np.ndarray, joints_fn: Calla
     Returns ``pred_joints`` (N, 24, 3) body frame, ``pred_joints_cam`` (N, 24, 3) in the camera
     frame through the crop intrinsics, ``gt_joints_cam`` (N, 24, 3), ``pred_rotmat``,
     ``pred_betas``, ``pred_cam``, ``confidences``, ``night`` (N,), ``index`` (N,); with
-    ``ModelConfig.aux_heading`` also ``aux_heading`` (N, 4).
+    ``ModelConfig.aux_heading`` also ``aux_heading`` (N, 4), with ``root_bins`` also
+    ``root_logits`` (N, K) and ``root_residual`` (N, 3, 3).
     """
     model.eval()
     loader = DataLoader(Subset(dataset, indices.tolist()), batch_size=batch_size, shuffle=False)
@@ -55,8 +56,8 @@ def predict(model: MultimodalHMR, dataset, indices: np.ndarray, joints_fn: Calla
         t = translation_in_camera(res["pred_cam"], batch["crop_K"], cfg.focal_px, cfg.crop_hw)
         items = {"pred_joints": joints, "pred_joints_cam": joints + t[:, None],
                  "gt_joints_cam": batch["joints_cam"], "night": batch["night"], "index": batch["index"],
-                 **{k: res[k] for k in ("pred_rotmat", "pred_betas", "pred_cam", "confidences", "aux_heading")
-                    if k in res}}
+                 **{k: res[k] for k in ("pred_rotmat", "pred_betas", "pred_cam", "confidences", "aux_heading",
+                                        "root_logits", "root_residual") if k in res}}
         for k, v in items.items():
             out.setdefault(k, []).append(v.detach().cpu().numpy())
     return {k: np.concatenate(v) for k, v in out.items()}

@@ -20,7 +20,7 @@ PELVIS = 0
 JointsFn = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 TERMS = ("keypoints_3d", "keypoints_2d", "global_orient", "body_pose", "betas", "adversarial",
          "aux_keypoints_3d", "aux_keypoints_2d", "local_keypoints_3d", "aux_token_joints",
-         "root_bin", "aux_heading")
+         "root_bin", "root_risk", "aux_heading")
 # Width (in patch cells) of the Gaussian that spreads a 2D joint over the token grid.
 TOKEN_TARGET_SIGMA_CELLS = 0.75
 
@@ -113,7 +113,9 @@ def loss_terms(output: dict[str, torch.Tensor], batch: dict[str, torch.Tensor], 
 
     batch: ``rotmat (B, 24, 3, 3)``, ``betas (B, 10)``, ``joints_cam (B, 24, 3)``,
     ``joints_2d (B, 24, 2)`` (crop-normalised). With root bins (``root_logits`` in the output) the
-    terms see the root of the true bin and ``root_bin`` is the bin's cross-entropy.
+    terms see the root of the true bin and ``root_bin`` is the bin's cross-entropy; with the min-risk
+    read-out's cost (``root_cost``) also ``root_risk``, the expected mean joint distance (m) between
+    the true bin and a bin drawn from the predicted probabilities.
     """
     rot, gt_rot = output["pred_rotmat"], batch["rotmat"]
     bins = {}
@@ -125,6 +127,9 @@ def loss_terms(output: dict[str, torch.Tensor], batch: dict[str, torch.Tensor], 
         root = compose_root(centres, true_bin, output["root_residual"])
         rot = torch.cat([root[:, None], rot[:, 1:]], dim=1)
         bins["root_bin"] = torch.nn.functional.cross_entropy(output["root_logits"], true_bin)
+        if "root_cost" in output:  # the min-risk read-out's cost: expected joint distance of the bin (m)
+            p = torch.softmax(output["root_logits"], dim=1)
+            bins["root_risk"] = (p * output["root_cost"][:, true_bin].T).sum(dim=1).mean()
     joints, joints_2d = predicted_joints(output, joints_fn, focal_px, crop_hw, rot)
     terms = bins | {
         "keypoints_3d": keypoints_3d_l1(joints, batch["joints_cam"]),

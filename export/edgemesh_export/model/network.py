@@ -129,6 +129,8 @@ class MultimodalHMR(nn.Module):
         if "root_logits" in head:
             out["root_logits"], out["root_residual"] = head["root_logits"], residual
             out["root_centres"] = self.root_centres  # (K, 3, 3), not batched: for the loss
+            if self.root_cost is not None:
+                out["root_cost"] = self.root_cost  # (K, K), not batched: for the loss
         if self.token_joints is not None:  # train-time only, like aux: (B, N, J) patch logits
             out["aux_token_logits"] = self.token_joints(fused)
         return out

@@ -40,6 +40,10 @@ class LossWeights:
     aux_token_joints: float = 0.0
     # Cross-entropy of the root's bin (ModelConfig.root_bins).
     root_bin: float = 0.0
+    # Expected mean joint distance (m) of a root bin drawn from the predicted probabilities against the
+    # true one (the min-risk read-out's cost, model/root_readout.py): unlike the cross-entropy, a bin
+    # 10 deg off costs less than the body's mirror.
+    root_risk: float = 0.0
     # Squared error of the heading read-out of upright bodies (ModelConfig.aux_heading).
     aux_heading: float = 0.0
     scale: float = 1.0  # common factor on every term (and on the discriminator loss)

@@ -23,6 +23,7 @@ from edgemesh_export.model.checkpoint import checkpoint_dict, save_checkpoint
 from edgemesh_export.model.discriminator import Discriminator
 from edgemesh_export.model.losses import discriminator_loss, loss_terms, weighted_total
 from edgemesh_export.model.network import MultimodalHMR, build_model
+from edgemesh_export.model.root_readout import apply_root_readout
 from edgemesh_export.model.sizes import model_config
 
 from .config import TrainConfig
@@ -76,6 +77,8 @@ def build_run(cfg: TrainConfig) -> Run:
     copied = init_from_checkpoint(model, cfg.init_checkpoint)["copied"] if cfg.init_checkpoint else []
     if mcfg.root_bins and "root_centres" not in copied:
         set_root_centres(model, cfg.data_dir, cfg.seed)
+    apply_root_readout(model, "auto", body_model)  # val metrics with the bin decision eval and export use
+                                                   # (a resumed run's centres are the same: fitted seeded)
     if cfg.qat_stem:
         convs = prepare_qat_stem(model)
         if env.is_main:
@@ -165,7 +168,8 @@ def train_epoch(run: Run, loader: DataLoader, epoch: int, steps_done_in_phase: i
         for k, v in terms.items():
             sums[k] = sums.get(k, 0.0) + float(v.detach())
         shown = {"loss": loss, "kp3d": terms["keypoints_3d"]} | {
-            name: terms[k] for name, k in (("bin", "root_bin"), ("heading", "aux_heading")) if k in terms}
+            name: terms[k] for name, k in (("bin", "root_bin"), ("risk", "root_risk"), ("heading", "aux_heading"))
+            if k in terms}
         bar.set_postfix({k: f"{v.item():.3f}" for k, v in shown.items()})
     n = max(1, len(loader))
     means = {f"train_{k}": v / n for k, v in sums.items()}

@@ -1,0 +1,89 @@
+"""The detector's own boxes as box-refiner proposals: the committed detector run on the grid twins of
+rendered full-resolution frames, matched to the people the refiner counts, and a refiner trained on them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from edgemesh.detect.learned import LearnedDetectorParams
+from edgemesh.detect.learned_input import DetectorInputSpec
+from edgemesh.detect.types import iou_matrix
+from edgemesh.modality import parse_subset
+from edgemesh_export.detector.data import DetectorDataConfig, write_detector_data
+from edgemesh_export.detector.dataset import load_split
+from edgemesh_export.detector.refiner_data import (RefinerSamples, counted_people, load_detector_boxes,
+                                                   proposals_path)
+from edgemesh_export.detector.refiner_network import RefinerNetConfig
+from edgemesh_export.detector.refiner_proposals import MIN_MATCH_IOU, detector_proposals
+from edgemesh_export.detector.refiner_train import RefinerTrainConfig, load_refiner, train_refiner
+
+from detector_fixtures import DEFAULT_MODEL_DIR
+
+FULL_RES = DetectorInputSpec(input_hw=(480, 640))
+TINY = RefinerNetConfig(crop_px=32, stem_channels=(8, 8), trunk_channels=(8, 16), hidden=16)
+
+
+@pytest.fixture(scope="module")
+def twins(tmp_path_factory):
+    """The same 10 scenes at full resolution and at the detector's grid, with the detector's proposals."""
+    root = tmp_path_factory.mktemp("refiner_proposals")
+    frames = dict(frames=10, val_fraction=0.2, test_fraction=0.0, shard_size=5, workers=1, progress=False, seed=3)
+    write_detector_data(root / "full", DetectorDataConfig(**frames, spec=FULL_RES))
+    write_detector_data(root / "grid", DetectorDataConfig(**frames))
+    params = LearnedDetectorParams(box_vote_radius=1)
+    arrays = {split: detector_proposals(DEFAULT_MODEL_DIR, root / "grid", root / "full", split, params, seed=0,
+                                        progress=False) for split in ("train", "val")}
+    for split, a in arrays.items():
+        np.savez(proposals_path(root / "full", split), **a)
+    return {"root": root, "full": root / "full", "grid": root / "grid", "arrays": arrays}
+
+
+def test_every_counted_person_gets_the_best_detector_box_or_none(twins):
+    a = twins["arrays"]["train"]
+    full = load_split(twins["full"], "train")
+    np.testing.assert_array_equal(a["people"], counted_people(full))
+    found = np.isfinite(a["box"][:, 0])
+    assert found.sum() >= len(found) // 2, f"the committed detector found {found.sum()} of {len(found)}"
+    for row in np.flatnonzero(found):
+        f, p = a["people"][row]
+        iou = iou_matrix(full["gt_box"][f, p][None].astype(np.float64), a["box"][row][None].astype(np.float64))[0, 0]
+        assert iou == pytest.approx(a["iou"][row], abs=1e-5) and iou >= MIN_MATCH_IOU
+        assert a["score"][row] >= 0.1
+        # The subset drawn for the frame uses only modalities the frame has.
+        assert all(full["available"][f][["rgb", "lidar", "ir"].index(m.value)] for m in parse_subset(a["subset"][row]))
+    assert not a["iou"][~found].any()
+
+
+def test_samples_propose_the_detector_box_at_the_configured_share(twins):
+    spec = load_refiner_spec()
+    plain = RefinerSamples(twins["full"], "train", spec, augment=True)
+    boxes = load_detector_boxes(proposals_path(twins["full"], "train"), plain.people)
+    always = RefinerSamples(twins["full"], "train", spec, augment=True, detector_boxes=boxes, detector_fraction=1.0)
+    for i in range(len(always)):
+        prop = always.proposal(i)[0][0]
+        if np.isfinite(boxes[i]).all():
+            np.testing.assert_array_equal(prop, boxes[i])
+        else:  # nobody found: a jittered box as before
+            np.testing.assert_array_equal(prop, plain.proposal(i)[0][0])
+    with pytest.raises(ValueError, match=r"detector boxes: expected \(\d+, 4\)"):
+        RefinerSamples(twins["full"], "train", spec, augment=True, detector_boxes=boxes[:1], detector_fraction=0.5)
+    with pytest.raises(ValueError, match="lists .* people, not the"):
+        load_detector_boxes(proposals_path(twins["full"], "train"), plain.people[:1])
+
+
+def load_refiner_spec():
+    return RefinerTrainConfig(model=TINY).spec(FULL_RES)
+
+
+def test_a_refiner_trains_on_them_and_is_scored_on_the_val_people_found(twins):
+    cfg = RefinerTrainConfig(data_dir=str(twins["full"]), epochs=1, batch_size=4, warmup_steps=1, threads=1,
+                             model=TINY, detector_fraction=0.5)
+    _, ckpt = load_refiner(train_refiner(cfg, twins["root"] / "run"))
+    row = ckpt["metrics"][-1]
+    assert {"val_iou50_all", "val_det_iou50_before", "val_det_iou50_all"} <= set(row)
+    # The val people the detector found were proposed its boxes: their IoU before refining is theirs.
+    a = twins["arrays"]["val"]
+    found = np.isfinite(a["box"][:, 0])
+    assert row["val_det_mean_iou_before"] == pytest.approx(float(a["iou"][found].mean()), abs=1e-4)
+    assert ckpt["train_config"]["detector_fraction"] == 0.5
