@@ -28,8 +28,8 @@ source_checkpoint:
 weights:
   files:
   - file: weights.bin
-    sha256: b20f616f6deba2829b242a460c47d569fe891f572ff514d511988a67f86da1d1
-    bytes: 16615488
+    sha256: 6b57727773966f7988d0553f312a862249a8f405cde78aac997810be6a4bd125
+    bytes: 16624704
   - file: weights_1.bin
     sha256: e572eef403c23c64e47219b48f1ead45c6e7260cb2c5e62bd8ae44e6d3e12b50
     bytes: 10607680
@@ -79,6 +79,7 @@ model:
   - rgb
   - lidar
   - ir
+  root_readout: min_risk
 check_inputs:
   kind: generated
   seed: 20240
@@ -161,7 +162,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 70f1e45c925de608f9dd53a1c51dd65d6a2772838ddbe3ca0d072190a2373dfe
+  sha256: 63a9386659883dae2ea30646eff682766a79617ac4dd6e31dc97edce743fa1cc
   parity:
     vs: torch
     inputs: generated+heldout
@@ -176,21 +177,21 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 1105
-    nodes_after: 587
+    nodes_before: 1108
+    nodes_after: 589
   latency_ms:
-    batch_1: 1.65
-    batch_1_min: 1.409
-    batch_4: 7.991
-    batch_4_min: 5.138
-    cpu_1thread_batch_1: 1.966
-    cpu_1thread_batch_1_min: 1.911
-    cpu_1thread_batch_4: 6.182
-    cpu_1thread_batch_4_min: 6.031
+    batch_1: 3.175
+    batch_1_min: 2.207
+    batch_4: 9.791
+    batch_4_min: 6.344
+    cpu_1thread_batch_1: 3.027
+    cpu_1thread_batch_1_min: 2.914
+    cpu_1thread_batch_4: 8.019
+    cpu_1thread_batch_4_min: 7.602
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.1
+    load_average_1min: 0.65
 - name: mesh-rgb-int8
   task: mesh
   subset: rgb
@@ -209,15 +210,15 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 1ff242ec319e57ad3ef9fcfedb3866164ee29d0d07800222dae29e12294e3d01
+  sha256: f1b6155f9203b34708cd404ffc691d5833fb9694f5a5e181021b92783667d76f
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 1.4458162784576416
-    median_mpjpe_vs_fp32_mm: 1.253908395767212
-    pa_mpjpe_vs_fp32_mm: 1.2874047756195068
+    mpjpe_vs_fp32_mm: 1.4458110332489014
+    median_mpjpe_vs_fp32_mm: 1.254056692123413
+    pa_mpjpe_vs_fp32_mm: 1.2873826026916504
     root_flip_share_vs_fp32: 0.0
     max_abs_rotmat_vs_fp32: 0.02441936731338501
     max_abs_betas_vs_fp32: 0.006195187568664551
@@ -226,20 +227,20 @@ graphs:
   accuracy:
     samples: 4000
     joints: 24
-    mpjpe_vs_fp32_mm: 23.728313446044922
-    median_mpjpe_vs_fp32_mm: 0.9416927099227905
-    pa_mpjpe_vs_fp32_mm: 1.6175763607025146
-    root_flip_share_vs_fp32: 0.03875
-    max_abs_rotmat_vs_fp32: 1.9895622730255127
+    mpjpe_vs_fp32_mm: 16.289798736572266
+    median_mpjpe_vs_fp32_mm: 0.9491648077964783
+    pa_mpjpe_vs_fp32_mm: 1.6175998449325562
+    root_flip_share_vs_fp32: 0.01525
+    max_abs_rotmat_vs_fp32: 1.9895336627960205
     max_abs_betas_vs_fp32: 0.031033694744110107
     max_abs_cam_vs_fp32: 0.05926994979381561
     max_abs_confidences_vs_fp32: 0.040444761514663696
-    mpjpe_gt_fp32_mm: 367.6266174316406
-    pa_mpjpe_gt_fp32_mm: 130.66574096679688
-    mpjpe_gt_int8_mm: 367.3896179199219
-    pa_mpjpe_gt_int8_mm: 130.67233276367188
-    mpjpe_delta_mm: -0.23699951171875
-    pa_mpjpe_delta_mm: 0.006591796875
+    mpjpe_gt_fp32_mm: 361.086181640625
+    pa_mpjpe_gt_fp32_mm: 130.66561889648438
+    mpjpe_gt_int8_mm: 362.67138671875
+    pa_mpjpe_gt_int8_mm: 130.67222595214844
+    mpjpe_delta_mm: 1.585205078125
+    pa_mpjpe_delta_mm: 0.0066070556640625
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -248,8 +249,8 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 611
-    nodes_after: 558
+    nodes_before: 613
+    nodes_after: 560
   quantisation:
     mode: static_full
     quantised_nodes: 40
@@ -268,28 +269,28 @@ graphs:
     - MatMul
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.137
-    batch_1_min: 1.01
-    batch_4: 7.069
-    batch_4_min: 2.773
-    cpu_1thread_batch_1: 1.084
-    cpu_1thread_batch_1_min: 1.031
-    cpu_1thread_batch_4: 2.872
-    cpu_1thread_batch_4_min: 2.773
+    batch_1: 1.929
+    batch_1_min: 1.587
+    batch_4: 4.789
+    batch_4_min: 3.349
+    cpu_1thread_batch_1: 1.715
+    cpu_1thread_batch_1_min: 1.589
+    cpu_1thread_batch_4: 3.964
+    cpu_1thread_batch_4_min: 3.74
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.1
+    load_average_1min: 0.65
     speedup_vs_fp32:
-      batch_1: 1.451
-      batch_1_min: 1.395
-      cpu_1thread_batch_1: 1.814
-      batch_4: 1.13
-      batch_4_min: 1.853
-      cpu_1thread_batch_4: 2.153
+      batch_1: 1.646
+      batch_1_min: 1.391
+      cpu_1thread_batch_1: 1.765
+      batch_4: 2.044
+      batch_4_min: 1.894
+      cpu_1thread_batch_4: 2.023
     goal_speedup: 1.8
     meets_goal: false
-    meets_goal_cpu_1thread: true
+    meets_goal_cpu_1thread: false
 - name: mesh-lidar-fp32
   task: mesh
   subset: lidar
@@ -308,7 +309,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: f2b92f6f168706f2c26a9ff546a86c52e6ceeec8eee3fae59d953662b0e59ee3
+  sha256: 4062d88b2ea3a94d2e0fa163af97f375e6df64e17b45cbeed165fa787bace99c
   parity:
     vs: torch
     inputs: generated+heldout
@@ -323,21 +324,21 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 1105
-    nodes_after: 587
+    nodes_before: 1108
+    nodes_after: 589
   latency_ms:
-    batch_1: 2.271
-    batch_1_min: 1.563
-    batch_4: 7.252
-    batch_4_min: 4.688
-    cpu_1thread_batch_1: 2.309
-    cpu_1thread_batch_1_min: 2.066
-    cpu_1thread_batch_4: 6.872
-    cpu_1thread_batch_4_min: 6.473
+    batch_1: 4.777
+    batch_1_min: 3.121
+    batch_4: 12.6
+    batch_4_min: 6.58
+    cpu_1thread_batch_1: 3.218
+    cpu_1thread_batch_1_min: 3.03
+    cpu_1thread_batch_4: 9.872
+    cpu_1thread_batch_4_min: 8.188
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.16
+    load_average_1min: 1.04
 - name: mesh-lidar-int8
   task: mesh
   subset: lidar
@@ -356,37 +357,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: e5c07400f9110acf9eefaecb7fff85b5ae32c7322807dd91086d38b7db004a50
+  sha256: 8bdbf00e0aa94a38c88ad5c5ebd7fb0729b97ef120f50f465425906d0825d2fc
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 77.5185546875
-    median_mpjpe_vs_fp32_mm: 1.4718012809753418
-    pa_mpjpe_vs_fp32_mm: 1.5871193408966064
+    mpjpe_vs_fp32_mm: 36.59429931640625
+    median_mpjpe_vs_fp32_mm: 1.471785068511963
+    pa_mpjpe_vs_fp32_mm: 1.5865899324417114
     root_flip_share_vs_fp32: 0.125
-    max_abs_rotmat_vs_fp32: 1.2117081880569458
+    max_abs_rotmat_vs_fp32: 1.684471845626831
     max_abs_betas_vs_fp32: 0.0036378279328346252
     max_abs_cam_vs_fp32: 0.011532843112945557
     max_abs_confidences_vs_fp32: 0.00018364191055297852
   accuracy:
     samples: 4000
     joints: 24
-    mpjpe_vs_fp32_mm: 15.749794006347656
-    median_mpjpe_vs_fp32_mm: 0.780881404876709
-    pa_mpjpe_vs_fp32_mm: 1.2223695516586304
-    root_flip_share_vs_fp32: 0.02675
-    max_abs_rotmat_vs_fp32: 1.989475965499878
+    mpjpe_vs_fp32_mm: 9.536882400512695
+    median_mpjpe_vs_fp32_mm: 0.7715493440628052
+    pa_mpjpe_vs_fp32_mm: 1.2224243879318237
+    root_flip_share_vs_fp32: 0.01125
+    max_abs_rotmat_vs_fp32: 1.990330457687378
     max_abs_betas_vs_fp32: 0.022064387798309326
     max_abs_cam_vs_fp32: 0.03415374457836151
     max_abs_confidences_vs_fp32: 0.043876051902770996
-    mpjpe_gt_fp32_mm: 353.1955261230469
-    pa_mpjpe_gt_fp32_mm: 125.42414093017578
-    mpjpe_gt_int8_mm: 353.69891357421875
+    mpjpe_gt_fp32_mm: 348.1302490234375
+    pa_mpjpe_gt_fp32_mm: 125.42420196533203
+    mpjpe_gt_int8_mm: 347.64727783203125
     pa_mpjpe_gt_int8_mm: 125.43887329101562
-    mpjpe_delta_mm: 0.503387451171875
-    pa_mpjpe_delta_mm: 0.01473236083984375
+    mpjpe_delta_mm: -0.48297119140625
+    pa_mpjpe_delta_mm: 0.01467132568359375
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -395,8 +396,8 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 611
-    nodes_after: 558
+    nodes_before: 613
+    nodes_after: 560
   quantisation:
     mode: static_full
     quantised_nodes: 40
@@ -415,28 +416,28 @@ graphs:
     - MatMul
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.399
-    batch_1_min: 1.138
-    batch_4: 3.093
-    batch_4_min: 2.548
-    cpu_1thread_batch_1: 1.252
-    cpu_1thread_batch_1_min: 1.126
-    cpu_1thread_batch_4: 3.25
-    cpu_1thread_batch_4_min: 2.978
+    batch_1: 3.379
+    batch_1_min: 2.634
+    batch_4: 7.556
+    batch_4_min: 3.267
+    cpu_1thread_batch_1: 1.873
+    cpu_1thread_batch_1_min: 1.736
+    cpu_1thread_batch_4: 5.468
+    cpu_1thread_batch_4_min: 4.03
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.16
+    load_average_1min: 1.04
     speedup_vs_fp32:
-      batch_1: 1.623
-      batch_1_min: 1.373
-      cpu_1thread_batch_1: 1.844
-      batch_4: 2.345
-      batch_4_min: 1.84
-      cpu_1thread_batch_4: 2.114
+      batch_1: 1.414
+      batch_1_min: 1.185
+      cpu_1thread_batch_1: 1.718
+      batch_4: 1.668
+      batch_4_min: 2.014
+      cpu_1thread_batch_4: 1.805
     goal_speedup: 1.8
     meets_goal: false
-    meets_goal_cpu_1thread: true
+    meets_goal_cpu_1thread: false
 - name: mesh-ir-fp32
   task: mesh
   subset: ir
@@ -455,7 +456,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 96d2eacfd64713f9b80fd20e42016a349f6733f09b2ef7c2f891f7b657b8583c
+  sha256: a2e2f91fce93fdceba95b7b87a3cbf259f74f34f98f0348d848e4586349ffcb1
   parity:
     vs: torch
     inputs: generated+heldout
@@ -470,21 +471,21 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 1105
-    nodes_after: 587
+    nodes_before: 1108
+    nodes_after: 589
   latency_ms:
-    batch_1: 1.771
-    batch_1_min: 1.605
-    batch_4: 5.681
-    batch_4_min: 5.04
-    cpu_1thread_batch_1: 2.32
-    cpu_1thread_batch_1_min: 2.212
-    cpu_1thread_batch_4: 6.604
-    cpu_1thread_batch_4_min: 6.38
+    batch_1: 3.279
+    batch_1_min: 2.747
+    batch_4: 15.291
+    batch_4_min: 8.543
+    cpu_1thread_batch_1: 4.71
+    cpu_1thread_batch_1_min: 4.341
+    cpu_1thread_batch_4: 12.551
+    cpu_1thread_batch_4_min: 9.661
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.22
+    load_average_1min: 1.26
 - name: mesh-ir-int8
   task: mesh
   subset: ir
@@ -503,37 +504,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 5034f6afeb73dab5195e5199b076be8a2fc81f7ad8bc6ba1e5c2d2da2640a926
+  sha256: 08205d04a8d4c5e649946fc3f641fdba6d85017d307c271ab22387548b238d70
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 35.965087890625
-    median_mpjpe_vs_fp32_mm: 1.4941589832305908
-    pa_mpjpe_vs_fp32_mm: 1.8928890228271484
-    root_flip_share_vs_fp32: 0.125
-    max_abs_rotmat_vs_fp32: 1.843392014503479
+    mpjpe_vs_fp32_mm: 21.668249130249023
+    median_mpjpe_vs_fp32_mm: 3.261841058731079
+    pa_mpjpe_vs_fp32_mm: 1.892723560333252
+    root_flip_share_vs_fp32: 0.0
+    max_abs_rotmat_vs_fp32: 0.3581717312335968
     max_abs_betas_vs_fp32: 0.016720835119485855
     max_abs_cam_vs_fp32: 0.013298168778419495
     max_abs_confidences_vs_fp32: 0.001536935567855835
   accuracy:
     samples: 3266
     joints: 24
-    mpjpe_vs_fp32_mm: 18.230810165405273
-    median_mpjpe_vs_fp32_mm: 1.0842158794403076
-    pa_mpjpe_vs_fp32_mm: 1.6923490762710571
-    root_flip_share_vs_fp32: 0.029393753827311696
-    max_abs_rotmat_vs_fp32: 1.9895570278167725
+    mpjpe_vs_fp32_mm: 14.124593734741211
+    median_mpjpe_vs_fp32_mm: 1.0973236560821533
+    pa_mpjpe_vs_fp32_mm: 1.6922926902770996
+    root_flip_share_vs_fp32: 0.01837109614206981
+    max_abs_rotmat_vs_fp32: 1.9894700050354004
     max_abs_betas_vs_fp32: 0.027262777090072632
     max_abs_cam_vs_fp32: 0.03710579872131348
     max_abs_confidences_vs_fp32: 0.07483094930648804
-    mpjpe_gt_fp32_mm: 318.31396484375
-    pa_mpjpe_gt_fp32_mm: 121.18219757080078
-    mpjpe_gt_int8_mm: 318.1339111328125
-    pa_mpjpe_gt_int8_mm: 121.19300079345703
-    mpjpe_delta_mm: -0.1800537109375
-    pa_mpjpe_delta_mm: 0.01080322265625
+    mpjpe_gt_fp32_mm: 311.0320129394531
+    pa_mpjpe_gt_fp32_mm: 121.18229675292969
+    mpjpe_gt_int8_mm: 311.6334533691406
+    pa_mpjpe_gt_int8_mm: 121.19316101074219
+    mpjpe_delta_mm: 0.6014404296875
+    pa_mpjpe_delta_mm: 0.0108642578125
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -542,8 +543,8 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 611
-    nodes_after: 558
+    nodes_before: 613
+    nodes_after: 560
   quantisation:
     mode: static_full
     quantised_nodes: 40
@@ -562,28 +563,28 @@ graphs:
     - MatMul
     calibration_samples: 256
   latency_ms:
-    batch_1: 1.425
-    batch_1_min: 1.327
-    batch_4: 4.69
-    batch_4_min: 2.555
-    cpu_1thread_batch_1: 1.258
-    cpu_1thread_batch_1_min: 1.166
-    cpu_1thread_batch_4: 3.28
-    cpu_1thread_batch_4_min: 3.027
+    batch_1: 1.997
+    batch_1_min: 1.612
+    batch_4: 8.547
+    batch_4_min: 4.388
+    cpu_1thread_batch_1: 2.7
+    cpu_1thread_batch_1_min: 2.503
+    cpu_1thread_batch_4: 6.095
+    cpu_1thread_batch_4_min: 5.186
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.22
+    load_average_1min: 1.26
     speedup_vs_fp32:
-      batch_1: 1.243
-      batch_1_min: 1.209
-      cpu_1thread_batch_1: 1.844
-      batch_4: 1.211
-      batch_4_min: 1.973
-      cpu_1thread_batch_4: 2.013
+      batch_1: 1.642
+      batch_1_min: 1.704
+      cpu_1thread_batch_1: 1.744
+      batch_4: 1.789
+      batch_4_min: 1.947
+      cpu_1thread_batch_4: 2.059
     goal_speedup: 1.8
     meets_goal: false
-    meets_goal_cpu_1thread: true
+    meets_goal_cpu_1thread: false
 - name: mesh-rgb+lidar-fp32
   task: mesh
   subset: rgb+lidar
@@ -609,7 +610,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 2604d14b4e7caa4fcdb2c4f74e1a3135eea5127623ff6d98c233ed5af8a87323
+  sha256: 72438eb27822acf90ca1760f94b4ab2c0455c38dcd12b579272f12210e67f850
   parity:
     vs: torch
     inputs: generated+heldout
@@ -624,21 +625,21 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 1133
-    nodes_after: 608
+    nodes_before: 1136
+    nodes_after: 610
   latency_ms:
-    batch_1: 3.787
-    batch_1_min: 2.511
-    batch_4: 11.615
-    batch_4_min: 8.868
-    cpu_1thread_batch_1: 3.748
-    cpu_1thread_batch_1_min: 3.671
-    cpu_1thread_batch_4: 11.899
-    cpu_1thread_batch_4_min: 11.527
+    batch_1: 9.428
+    batch_1_min: 5.38
+    batch_4: 25.283
+    batch_4_min: 14.646
+    cpu_1thread_batch_1: 4.623
+    cpu_1thread_batch_1_min: 4.441
+    cpu_1thread_batch_4: 13.235
+    cpu_1thread_batch_4_min: 12.962
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.39
+    load_average_1min: 1.44
 - name: mesh-rgb+lidar-int8
   task: mesh
   subset: rgb+lidar
@@ -664,15 +665,15 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: d6dc668718e6d8930169c763cb17f778293a033c4df4101c8a235de179cd4ec3
+  sha256: 43629f85daa6886e17a1b30fb044892df1479c077fd743d9ca31bdc3838ac123
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 1.8171039819717407
-    median_mpjpe_vs_fp32_mm: 1.3757368326187134
-    pa_mpjpe_vs_fp32_mm: 1.466805338859558
+    mpjpe_vs_fp32_mm: 1.8171167373657227
+    median_mpjpe_vs_fp32_mm: 1.3757151365280151
+    pa_mpjpe_vs_fp32_mm: 1.466810703277588
     root_flip_share_vs_fp32: 0.0
     max_abs_rotmat_vs_fp32: 0.02548271417617798
     max_abs_betas_vs_fp32: 0.004980921745300293
@@ -681,20 +682,20 @@ graphs:
   accuracy:
     samples: 4000
     joints: 24
-    mpjpe_vs_fp32_mm: 16.613981246948242
-    median_mpjpe_vs_fp32_mm: 0.8597239255905151
-    pa_mpjpe_vs_fp32_mm: 1.270538568496704
-    root_flip_share_vs_fp32: 0.02575
-    max_abs_rotmat_vs_fp32: 1.989732265472412
+    mpjpe_vs_fp32_mm: 12.706457138061523
+    median_mpjpe_vs_fp32_mm: 0.8607262372970581
+    pa_mpjpe_vs_fp32_mm: 1.27048659324646
+    root_flip_share_vs_fp32: 0.01575
+    max_abs_rotmat_vs_fp32: 1.9894942045211792
     max_abs_betas_vs_fp32: 0.020075440406799316
     max_abs_cam_vs_fp32: 0.03432565927505493
     max_abs_confidences_vs_fp32: 0.04047369956970215
-    mpjpe_gt_fp32_mm: 347.30963134765625
-    pa_mpjpe_gt_fp32_mm: 124.72276306152344
-    mpjpe_gt_int8_mm: 345.9956359863281
-    pa_mpjpe_gt_int8_mm: 124.72846984863281
-    mpjpe_delta_mm: -1.313995361328125
-    pa_mpjpe_delta_mm: 0.005706787109375
+    mpjpe_gt_fp32_mm: 340.9413146972656
+    pa_mpjpe_gt_fp32_mm: 124.72264099121094
+    mpjpe_gt_int8_mm: 341.3283996582031
+    pa_mpjpe_gt_int8_mm: 124.72826385498047
+    mpjpe_delta_mm: 0.3870849609375
+    pa_mpjpe_delta_mm: 0.00562286376953125
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -703,8 +704,8 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 686
-    nodes_after: 633
+    nodes_before: 688
+    nodes_after: 635
   quantisation:
     mode: static_full
     quantised_nodes: 49
@@ -723,27 +724,27 @@ graphs:
     - MatMul
     calibration_samples: 256
   latency_ms:
-    batch_1: 2.098
-    batch_1_min: 1.644
-    batch_4: 4.68
-    batch_4_min: 4.286
-    cpu_1thread_batch_1: 1.88
-    cpu_1thread_batch_1_min: 1.747
-    cpu_1thread_batch_4: 5.473
-    cpu_1thread_batch_4_min: 5.198
+    batch_1: 8.229
+    batch_1_min: 3.917
+    batch_4: 16.267
+    batch_4_min: 8.613
+    cpu_1thread_batch_1: 2.436
+    cpu_1thread_batch_1_min: 2.292
+    cpu_1thread_batch_4: 6.047
+    cpu_1thread_batch_4_min: 5.86
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.39
+    load_average_1min: 1.44
     speedup_vs_fp32:
-      batch_1: 1.805
-      batch_1_min: 1.527
-      cpu_1thread_batch_1: 1.994
-      batch_4: 2.482
-      batch_4_min: 2.069
-      cpu_1thread_batch_4: 2.174
+      batch_1: 1.146
+      batch_1_min: 1.374
+      cpu_1thread_batch_1: 1.898
+      batch_4: 1.554
+      batch_4_min: 1.7
+      cpu_1thread_batch_4: 2.189
     goal_speedup: 1.8
-    meets_goal: true
+    meets_goal: false
     meets_goal_cpu_1thread: true
 - name: mesh-rgb+ir-fp32
   task: mesh
@@ -770,7 +771,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 1c286fc608cbc18256ac0e9f99ec1428653343674127bbafd132faf6842de340
+  sha256: 44d1aea746e76cbce9c1d310581386344f1d7176c5f055c077e8bdc6995711a2
   parity:
     vs: torch
     inputs: generated+heldout
@@ -785,21 +786,21 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 1133
-    nodes_after: 608
+    nodes_before: 1136
+    nodes_after: 610
   latency_ms:
-    batch_1: 4.412
-    batch_1_min: 2.551
-    batch_4: 12.548
-    batch_4_min: 8.652
-    cpu_1thread_batch_1: 3.799
-    cpu_1thread_batch_1_min: 3.71
-    cpu_1thread_batch_4: 11.65
-    cpu_1thread_batch_4_min: 11.429
+    batch_1: 7.259
+    batch_1_min: 3.698
+    batch_4: 16.432
+    batch_4_min: 10.659
+    cpu_1thread_batch_1: 4.989
+    cpu_1thread_batch_1_min: 4.66
+    cpu_1thread_batch_4: 13.111
+    cpu_1thread_batch_4_min: 12.622
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.35
+    load_average_1min: 1.5
 - name: mesh-rgb+ir-int8
   task: mesh
   subset: rgb+ir
@@ -825,37 +826,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 8766387fcfa8cafbcacadffd2bd4f412c1959989d5e17285bc037c151fc76f66
+  sha256: e905148dc530406d1e1c94a2e9501f2ae4cd2827a751370af98410107cdd2ff1
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 43.846946716308594
-    median_mpjpe_vs_fp32_mm: 2.5241031646728516
-    pa_mpjpe_vs_fp32_mm: 1.5026748180389404
-    root_flip_share_vs_fp32: 0.125
-    max_abs_rotmat_vs_fp32: 1.8467556238174438
+    mpjpe_vs_fp32_mm: 8.562999725341797
+    median_mpjpe_vs_fp32_mm: 1.9923210144042969
+    pa_mpjpe_vs_fp32_mm: 1.5030698776245117
+    root_flip_share_vs_fp32: 0.0
+    max_abs_rotmat_vs_fp32: 0.3577170670032501
     max_abs_betas_vs_fp32: 0.011268705129623413
     max_abs_cam_vs_fp32: 0.016092538833618164
     max_abs_confidences_vs_fp32: 0.0036955177783966064
   accuracy:
     samples: 3266
     joints: 24
-    mpjpe_vs_fp32_mm: 18.914716720581055
-    median_mpjpe_vs_fp32_mm: 1.039426326751709
-    pa_mpjpe_vs_fp32_mm: 1.5716365575790405
-    root_flip_share_vs_fp32: 0.031230863441518677
+    mpjpe_vs_fp32_mm: 13.386731147766113
+    median_mpjpe_vs_fp32_mm: 1.0591583251953125
+    pa_mpjpe_vs_fp32_mm: 1.571638584136963
+    root_flip_share_vs_fp32: 0.015615431720759338
     max_abs_rotmat_vs_fp32: 1.9892761707305908
     max_abs_betas_vs_fp32: 0.02075609564781189
     max_abs_cam_vs_fp32: 0.03511357307434082
     max_abs_confidences_vs_fp32: 0.08864060044288635
-    mpjpe_gt_fp32_mm: 314.5166931152344
-    pa_mpjpe_gt_fp32_mm: 120.3743667602539
-    mpjpe_gt_int8_mm: 314.574951171875
-    pa_mpjpe_gt_int8_mm: 120.3723373413086
-    mpjpe_delta_mm: 0.058258056640625
-    pa_mpjpe_delta_mm: -0.0020294189453125
+    mpjpe_gt_fp32_mm: 306.5318603515625
+    pa_mpjpe_gt_fp32_mm: 120.37445831298828
+    mpjpe_gt_int8_mm: 308.0293273925781
+    pa_mpjpe_gt_int8_mm: 120.37245178222656
+    mpjpe_delta_mm: 1.497467041015625
+    pa_mpjpe_delta_mm: -0.00200653076171875
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -864,8 +865,8 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 686
-    nodes_after: 633
+    nodes_before: 688
+    nodes_after: 635
   quantisation:
     mode: static_full
     quantised_nodes: 49
@@ -884,25 +885,25 @@ graphs:
     - MatMul
     calibration_samples: 256
   latency_ms:
-    batch_1: 2.005
-    batch_1_min: 1.644
-    batch_4: 5.262
-    batch_4_min: 4.237
-    cpu_1thread_batch_1: 1.992
-    cpu_1thread_batch_1_min: 1.848
-    cpu_1thread_batch_4: 5.416
-    cpu_1thread_batch_4_min: 5.159
+    batch_1: 3.03
+    batch_1_min: 2.372
+    batch_4: 5.876
+    batch_4_min: 4.541
+    cpu_1thread_batch_1: 2.704
+    cpu_1thread_batch_1_min: 2.49
+    cpu_1thread_batch_4: 6.024
+    cpu_1thread_batch_4_min: 5.81
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.35
+    load_average_1min: 1.5
     speedup_vs_fp32:
-      batch_1: 2.2
-      batch_1_min: 1.552
-      cpu_1thread_batch_1: 1.907
-      batch_4: 2.385
-      batch_4_min: 2.042
-      cpu_1thread_batch_4: 2.151
+      batch_1: 2.396
+      batch_1_min: 1.559
+      cpu_1thread_batch_1: 1.845
+      batch_4: 2.796
+      batch_4_min: 2.347
+      cpu_1thread_batch_4: 2.176
     goal_speedup: 1.8
     meets_goal: true
     meets_goal_cpu_1thread: true
@@ -931,7 +932,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: 6d3653c0d6bd9041fc0717eb623ad6830f918b78d5c6ab21efb20f3d46053fe7
+  sha256: 8522164daa7d4e66fa1730a04ffe95bc9f752188b829fa48397d0c65c318d2dd
   parity:
     vs: torch
     inputs: generated+heldout
@@ -946,21 +947,21 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 1133
-    nodes_after: 608
+    nodes_before: 1136
+    nodes_after: 610
   latency_ms:
-    batch_1: 7.843
-    batch_1_min: 3.781
-    batch_4: 17.808
-    batch_4_min: 9.796
-    cpu_1thread_batch_1: 4.181
-    cpu_1thread_batch_1_min: 4.007
-    cpu_1thread_batch_4: 11.764
-    cpu_1thread_batch_4_min: 11.647
+    batch_1: 7.376
+    batch_1_min: 3.157
+    batch_4: 16.466
+    batch_4_min: 9.97
+    cpu_1thread_batch_1: 4.897
+    cpu_1thread_batch_1_min: 4.594
+    cpu_1thread_batch_4: 13.703
+    cpu_1thread_batch_4_min: 12.811
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.43
+    load_average_1min: 1.54
 - name: mesh-lidar+ir-int8
   task: mesh
   subset: lidar+ir
@@ -986,37 +987,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: e3effc3b217184ac67064430d51f1c594f37dff8a8066f50c4d351c293430eab
+  sha256: a0939bd0bae8a531184d62d7da153f09209bb75177344c9d789bf13941419c51
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 1.7382729053497314
-    median_mpjpe_vs_fp32_mm: 1.0558243989944458
-    pa_mpjpe_vs_fp32_mm: 1.2533738613128662
+    mpjpe_vs_fp32_mm: 8.71407413482666
+    median_mpjpe_vs_fp32_mm: 1.5144140720367432
+    pa_mpjpe_vs_fp32_mm: 1.2531638145446777
     root_flip_share_vs_fp32: 0.0
-    max_abs_rotmat_vs_fp32: 0.03458830714225769
+    max_abs_rotmat_vs_fp32: 0.357329785823822
     max_abs_betas_vs_fp32: 0.010107431560754776
     max_abs_cam_vs_fp32: 0.013467639684677124
     max_abs_confidences_vs_fp32: 0.00377538800239563
   accuracy:
     samples: 3266
     joints: 24
-    mpjpe_vs_fp32_mm: 15.212920188903809
-    median_mpjpe_vs_fp32_mm: 0.9348793029785156
-    pa_mpjpe_vs_fp32_mm: 1.3806264400482178
-    root_flip_share_vs_fp32: 0.023270055113288425
+    mpjpe_vs_fp32_mm: 11.98619556427002
+    median_mpjpe_vs_fp32_mm: 0.9299302101135254
+    pa_mpjpe_vs_fp32_mm: 1.3805371522903442
+    root_flip_share_vs_fp32: 0.01653398652786283
     max_abs_rotmat_vs_fp32: 1.9895654916763306
     max_abs_betas_vs_fp32: 0.021512284874916077
     max_abs_cam_vs_fp32: 0.02181696891784668
     max_abs_confidences_vs_fp32: 0.06556084752082825
-    mpjpe_gt_fp32_mm: 314.87591552734375
-    pa_mpjpe_gt_fp32_mm: 118.98048400878906
-    mpjpe_gt_int8_mm: 313.4265441894531
-    pa_mpjpe_gt_int8_mm: 118.99659729003906
-    mpjpe_delta_mm: -1.449371337890625
-    pa_mpjpe_delta_mm: 0.01611328125
+    mpjpe_gt_fp32_mm: 305.93603515625
+    pa_mpjpe_gt_fp32_mm: 118.98046875
+    mpjpe_gt_int8_mm: 305.4508972167969
+    pa_mpjpe_gt_int8_mm: 118.9965591430664
+    mpjpe_delta_mm: -0.485137939453125
+    pa_mpjpe_delta_mm: 0.01609039306640625
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -1025,8 +1026,8 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 686
-    nodes_after: 633
+    nodes_before: 688
+    nodes_after: 635
   quantisation:
     mode: static_full
     quantised_nodes: 49
@@ -1045,25 +1046,25 @@ graphs:
     - MatMul
     calibration_samples: 256
   latency_ms:
-    batch_1: 2.944
-    batch_1_min: 2.43
-    batch_4: 10.539
-    batch_4_min: 5.964
-    cpu_1thread_batch_1: 2.204
-    cpu_1thread_batch_1_min: 2.033
-    cpu_1thread_batch_4: 5.304
-    cpu_1thread_batch_4_min: 5.202
+    batch_1: 2.861
+    batch_1_min: 2.408
+    batch_4: 12.335
+    batch_4_min: 4.9
+    cpu_1thread_batch_1: 2.658
+    cpu_1thread_batch_1_min: 2.283
+    cpu_1thread_batch_4: 6.027
+    cpu_1thread_batch_4_min: 5.699
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.43
+    load_average_1min: 1.54
     speedup_vs_fp32:
-      batch_1: 2.664
-      batch_1_min: 1.556
-      cpu_1thread_batch_1: 1.897
-      batch_4: 1.69
-      batch_4_min: 1.643
-      cpu_1thread_batch_4: 2.218
+      batch_1: 2.578
+      batch_1_min: 1.311
+      cpu_1thread_batch_1: 1.842
+      batch_4: 1.335
+      batch_4_min: 2.035
+      cpu_1thread_batch_4: 2.274
     goal_speedup: 1.8
     meets_goal: false
     meets_goal_cpu_1thread: true
@@ -1099,7 +1100,7 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: aa19309e6ba5271f818a5667fb806cd582dd1b5060524d8594648546031d95a4
+  sha256: 16d44e0842da9d4c96eab1132df3d05f9e08cbacb67e02989d9f3a0e9641659b
   parity:
     vs: torch
     inputs: generated+heldout
@@ -1114,21 +1115,21 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 1161
-    nodes_after: 629
+    nodes_before: 1164
+    nodes_after: 631
   latency_ms:
-    batch_1: 8.733
-    batch_1_min: 4.764
-    batch_4: 25.486
-    batch_4_min: 13.552
-    cpu_1thread_batch_1: 5.505
-    cpu_1thread_batch_1_min: 5.36
-    cpu_1thread_batch_4: 16.39
-    cpu_1thread_batch_4_min: 16.106
+    batch_1: 9.132
+    batch_1_min: 5.216
+    batch_4: 27.548
+    batch_4_min: 18.967
+    cpu_1thread_batch_1: 5.86
+    cpu_1thread_batch_1_min: 5.549
+    cpu_1thread_batch_4: 17.326
+    cpu_1thread_batch_4_min: 16.909
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.58
+    load_average_1min: 1.69
 - name: mesh-rgb+lidar+ir-int8
   task: mesh
   subset: rgb+lidar+ir
@@ -1161,37 +1162,37 @@ graphs:
   - pred_betas
   - pred_cam
   - confidences
-  sha256: d122947711baab216333ed0e247aefce7c8ed834aebf6a933a41a26f6327d1e8
+  sha256: e2ebd9a2370b6656207849f908b4cff4d47854ce43cd372a4415dc2421b9ef65
   parity:
     vs: fp32
     inputs: generated
     samples: 8
     joints: 24
-    mpjpe_vs_fp32_mm: 2.1230008602142334
+    mpjpe_vs_fp32_mm: 8.77575969696045
     median_mpjpe_vs_fp32_mm: 2.178770065307617
-    pa_mpjpe_vs_fp32_mm: 1.5460717678070068
+    pa_mpjpe_vs_fp32_mm: 1.5462570190429688
     root_flip_share_vs_fp32: 0.0
-    max_abs_rotmat_vs_fp32: 0.026787757873535156
+    max_abs_rotmat_vs_fp32: 0.3567018210887909
     max_abs_betas_vs_fp32: 0.012196928262710571
     max_abs_cam_vs_fp32: 0.01271522045135498
     max_abs_confidences_vs_fp32: 0.0037048757076263428
   accuracy:
     samples: 3266
     joints: 24
-    mpjpe_vs_fp32_mm: 16.24606704711914
-    median_mpjpe_vs_fp32_mm: 0.9138931035995483
-    pa_mpjpe_vs_fp32_mm: 1.338896632194519
-    root_flip_share_vs_fp32: 0.025719534598897736
-    max_abs_rotmat_vs_fp32: 1.9892951250076294
+    mpjpe_vs_fp32_mm: 12.10146713256836
+    median_mpjpe_vs_fp32_mm: 0.9286936521530151
+    pa_mpjpe_vs_fp32_mm: 1.3389219045639038
+    root_flip_share_vs_fp32: 0.015309246785058175
+    max_abs_rotmat_vs_fp32: 1.9893581867218018
     max_abs_betas_vs_fp32: 0.021360725164413452
     max_abs_cam_vs_fp32: 0.027560770511627197
     max_abs_confidences_vs_fp32: 0.050956666469573975
-    mpjpe_gt_fp32_mm: 313.59759521484375
-    pa_mpjpe_gt_fp32_mm: 119.09130096435547
-    mpjpe_gt_int8_mm: 314.0592041015625
-    pa_mpjpe_gt_int8_mm: 119.09382629394531
-    mpjpe_delta_mm: 0.46160888671875
-    pa_mpjpe_delta_mm: 0.00252532958984375
+    mpjpe_gt_fp32_mm: 306.1591796875
+    pa_mpjpe_gt_fp32_mm: 119.09123229980469
+    mpjpe_gt_int8_mm: 305.8309326171875
+    pa_mpjpe_gt_int8_mm: 119.09375
+    mpjpe_delta_mm: -0.3282470703125
+    pa_mpjpe_delta_mm: 0.0025177001953125
     max_median_mpjpe_vs_fp32_mm: 10.0
     reference: ground_truth
     goal_basis: mpjpe_delta_mm
@@ -1200,8 +1201,8 @@ graphs:
   simplified:
     tool: onnxslim
     version: 0.1.98
-    nodes_before: 761
-    nodes_after: 708
+    nodes_before: 763
+    nodes_after: 710
   quantisation:
     mode: static_full
     quantised_nodes: 58
@@ -1220,25 +1221,25 @@ graphs:
     - MatMul
     calibration_samples: 256
   latency_ms:
-    batch_1: 6.908
-    batch_1_min: 2.991
-    batch_4: 14.041
-    batch_4_min: 7.595
-    cpu_1thread_batch_1: 2.685
-    cpu_1thread_batch_1_min: 2.556
-    cpu_1thread_batch_4: 7.175
-    cpu_1thread_batch_4_min: 7.0
+    batch_1: 5.422
+    batch_1_min: 3.049
+    batch_4: 15.806
+    batch_4_min: 9.181
+    cpu_1thread_batch_1: 2.963
+    cpu_1thread_batch_1_min: 2.754
+    cpu_1thread_batch_4: 7.665
+    cpu_1thread_batch_4_min: 7.234
     threads: 2
     cpu: AMD EPYC
     cpu_count: 2
-    load_average_1min: 1.58
+    load_average_1min: 1.69
     speedup_vs_fp32:
-      batch_1: 1.264
-      batch_1_min: 1.593
-      cpu_1thread_batch_1: 2.05
-      batch_4: 1.815
-      batch_4_min: 1.784
-      cpu_1thread_batch_4: 2.284
+      batch_1: 1.684
+      batch_1_min: 1.711
+      cpu_1thread_batch_1: 1.978
+      batch_4: 1.743
+      batch_4_min: 2.066
+      cpu_1thread_batch_4: 2.26
     goal_speedup: 1.8
     meets_goal: false
     meets_goal_cpu_1thread: true
