@@ -18,11 +18,11 @@ body_model: {}
 opset: 17
 source_checkpoint:
   file: ../../../export/checkpoints/box_refiner/ckpt.pt
-  sha256: e11a98df4fff9818737e7c378ea5fc831ed9e8954354c9706bc138c5b9364c78
+  sha256: cf9eff58927973884466b2ee59757e3676b5b950e69199516a123ce3ed955c16
 weights:
   files:
   - file: weights.bin
-    sha256: a6fd906c752e86dafd5cf4ad6914376d58e9ecb1e192d05bacea469abf12bc85
+    sha256: cb29e7e1f8ae181a42a8fb469387a9525ba30789ded0e10b680841bf16af1c6f
     bytes: 3254016
 box_refiner:
   spec:
@@ -61,9 +61,9 @@ model:
     - 0.1
     - 0.2
     - 0.2
-  seed: 1
-  train_command: edgemesh detector refiner-train export/configs/box_refiner_fine.yaml
-    --out runs/box_refiner_fine
+  seed: 2
+  train_command: edgemesh detector refiner-train export/configs/box_refiner_proposals.yaml
+    --out runs/box_refiner_proposals
   data:
     dir: data/refiner_480x640
     counts:
@@ -72,17 +72,23 @@ model:
       test: 0
     seed: 14
   metrics:
-    epoch: 20
+    epoch: 10
     steps: 56
-    lr: 1.0000999194807707e-05
-    train_loss: 0.2529275550373963
-    val_iou50_before: 0.7873417721518987
-    val_iou50_all: 0.9493670886075949
-    val_iou50_rgb: 0.9113924050632911
-    val_mean_iou_before: 0.6685075530797854
-    val_mean_iou_all: 0.7481788328256963
-    val_mean_iou_rgb: 0.7211562564376822
-    elapsed_s: 635.9
+    lr: 6.002487701911598e-06
+    train_loss: 0.3281569816172123
+    val_iou50_before: 0.7772151898734178
+    val_iou50_all: 0.9367088607594937
+    val_iou50_rgb: 0.9139240506329114
+    val_mean_iou_before: 0.6602738619817526
+    val_mean_iou_all: 0.7422520420548055
+    val_mean_iou_rgb: 0.7103155003399455
+    val_det_iou50_before: 0.8125
+    val_det_iou50_all: 0.8645833333333334
+    val_det_iou50_rgb: 0.8333333333333334
+    val_det_mean_iou_before: 0.6370215545784835
+    val_det_mean_iou_all: 0.6867728907684508
+    val_det_mean_iou_rgb: 0.6620091390077439
+    elapsed_s: 240.9
 created_by:
   tool: edgemesh detector refiner-export
   command: edgemesh detector refiner-export export/checkpoints/box_refiner/ckpt.pt
@@ -90,6 +96,7 @@ created_by:
   torch: 2.13.0+cpu
   onnx: 1.24.0
   onnxruntime: 1.32.0
+  onnxslim: 0.1.98
 graphs:
 - name: box_refiner-rgb-fp32
   task: box_refiner
@@ -106,14 +113,14 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: bbb93896826f4e8ff22f99e420d57ac8111dc673c47e8cc9bae8bbf49445b72d
+  sha256: 26124052cc434f96ad2c68387ce7ac4227c8f988c19a75b8c773470b89bad30d
   parity:
-    max_abs_deltas: 1.7881393432617188e-07
+    max_abs_deltas: 2.682209014892578e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.631
-    batch_4_min: 1.566
+    batch_4: 1.06
+    batch_4_min: 0.984
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar-fp32
@@ -131,14 +138,14 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: 6aa83dbc2e60af8a41e9b96e45cf56f20d551a8f481241ff8f94ad0f27031299
+  sha256: 85508157352b6e5ebd0d46ad5aa479ea7aacec99c128496d1e3e3ad3c33e085f
   parity:
-    max_abs_deltas: 8.940696716308594e-08
+    max_abs_deltas: 1.1920928955078125e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.668
-    batch_4_min: 1.567
+    batch_4: 1.204
+    batch_4_min: 1.118
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-ir-fp32
@@ -156,14 +163,14 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: cee6595dc20afb47addf67579892482075d018db554c9c532e05d0c44591c0cc
+  sha256: 37dd8da0a84d98a83a8a28c4d4f3b4c22a4726e67f23cdfb3f39b2f49f611e58
   parity:
-    max_abs_deltas: 8.940696716308594e-08
+    max_abs_deltas: 1.862645149230957e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.567
-    batch_4_min: 1.479
+    batch_4: 1.152
+    batch_4_min: 1.096
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar-fp32
@@ -188,14 +195,14 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: ba09776046adca0bc95d7b7dc79ad324d46ca78bc2caad8602375180d0508fe2
+  sha256: 5d4eb06f5b6c2eec37167d97b3cedbf36d3458b3cc8f931b20db3e2edea2b41e
   parity:
-    max_abs_deltas: 1.1920928955078125e-07
+    max_abs_deltas: 2.980232238769531e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 2.013
-    batch_4_min: 1.921
+    batch_4: 1.509
+    batch_4_min: 1.341
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+ir-fp32
@@ -220,14 +227,14 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: 28a6cc78c8558ee958ad0c2bb98f5da15ae2cd3de39a7f540604eadf6c5c3f2a
+  sha256: 16b2e13a35aec87841700c905f55b85e9dbf4720b00470de1968602ec2b96bc1
   parity:
-    max_abs_deltas: 2.384185791015625e-07
+    max_abs_deltas: 1.6391277313232422e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 2.003
-    batch_4_min: 1.06
+    batch_4: 1.457
+    batch_4_min: 1.321
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar+ir-fp32
@@ -252,14 +259,14 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: 522ba630eb6b7163d2de7b669ea522bac1be96ca7295cf7c0a20e8d7d13adfbe
+  sha256: 5db2db63ce2f3ac5c7f888e490c6740f2ea79233ed5568ef591716598cce5bad
   parity:
     max_abs_deltas: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.067
-    batch_4_min: 1.004
+    batch_4: 1.869
+    batch_4_min: 1.491
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar+ir-fp32
@@ -291,13 +298,13 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: b052c24993ed468cd92faf1388d371890ae5a076602aa763f87a17f080a72fee
+  sha256: 5a94a16eedc2c6f6ac4bf526e94f112a1440f2357392d34aba6f0add17988d31
   parity:
     max_abs_deltas: 2.384185791015625e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.27
-    batch_4_min: 1.224
+    batch_4: 2.18
+    batch_4_min: 1.755
     threads: 2
     cpu: AMD EPYC

@@ -77,12 +77,18 @@ class RefinerSamples(torch.utils.data.Dataset):
                              "(`edgemesh detector data --input-hw 480 640`)")
         self.spec, self.augment, self.seed, self.jitter = spec, augment, seed, jitter
         self.epoch = 0
-        if detector_boxes is not None and np.shape(detector_boxes) != (len(self.people), 4):
-            raise ValueError(f"detector boxes: expected ({len(self.people)}, 4), one per counted person of "
-                             f"{data_dir}/{split}, got {np.shape(detector_boxes)}")
-        if not 0.0 <= detector_fraction <= 1.0:
-            raise ValueError(f"detector_fraction: expected 0..1, got {detector_fraction}")
-        self.detector_boxes, self.detector_fraction = detector_boxes, detector_fraction
+        self.detector_boxes, self.detector_fraction = None, 0.0
+        if detector_boxes is not None:
+            self.use_detector_boxes(detector_boxes, detector_fraction)
+
+    def use_detector_boxes(self, boxes: np.ndarray, fraction: float) -> None:
+        """Propose ``boxes`` (M, 4), the detector's for each counted person (NaN: none), to a share ``fraction``."""
+        if np.shape(boxes) != (len(self.people), 4):
+            raise ValueError(f"detector boxes: expected ({len(self.people)}, 4), one per counted person, "
+                             f"got {np.shape(boxes)}")
+        if not 0.0 <= fraction <= 1.0:
+            raise ValueError(f"detector_fraction: expected 0..1, got {fraction}")
+        self.detector_boxes, self.detector_fraction = boxes, fraction
 
     def set_epoch(self, epoch: int) -> None:
         self.epoch = epoch

@@ -8,6 +8,7 @@ and RGB alone): the share of proposals at IoU >= 0.5 with the truth before and a
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import time
 from dataclasses import dataclass, field
@@ -139,13 +140,12 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
     train = RefinerSamples(cfg.data_dir, "train", spec, True, cfg.seed, jitter)
     val = RefinerSamples(cfg.data_dir, "val", spec, False, cfg.seed + 1, jitter)
     val_det = None
-    if cfg.detector_fraction > 0:
-        train = RefinerSamples(cfg.data_dir, "train", spec, True, cfg.seed, jitter,
-                               load_detector_boxes(proposals_path(cfg.data_dir, "train"), train.people),
-                               cfg.detector_fraction)
+    if cfg.detector_fraction > 0:  # the same frames (no second copy), proposing the detector's boxes too
+        train.use_detector_boxes(load_detector_boxes(proposals_path(cfg.data_dir, "train"), train.people),
+                                 cfg.detector_fraction)
         if proposals_path(cfg.data_dir, "val").is_file():
-            val_det = RefinerSamples(cfg.data_dir, "val", spec, False, cfg.seed + 1, jitter,
-                                     load_detector_boxes(proposals_path(cfg.data_dir, "val"), val.people), 1.0)
+            val_det = copy.copy(val)
+            val_det.use_detector_boxes(load_detector_boxes(proposals_path(cfg.data_dir, "val"), val.people), 1.0)
     tqdm.write(f"refiner: {len(train)} train people, {len(val)} val people")
     model = BoxRefinerNet(cfg.model)
     if cfg.init_checkpoint is not None:
