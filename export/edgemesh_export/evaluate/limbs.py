@@ -12,9 +12,7 @@ A model that sees a joint has an error well under the mean pose's and a high cor
 
 from __future__ import annotations
 
-import argparse
 import json
-from pathlib import Path
 
 import numpy as np
 import torch
@@ -25,6 +23,7 @@ from edgemesh.body.model import SMPL_JOINT_NAMES
 from edgemesh.vision.normalise import Normalisation
 from edgemesh_export.evaluate.predict import predict
 from edgemesh_export.evaluate.runner import load_models
+from edgemesh_export.evaluate.split_args import split_parser
 from edgemesh_export.model.heading import heading_errors_deg
 from edgemesh_export.model.root_bins import heading_deg, upright
 from edgemesh_export.train.dataset import ShardDataset
@@ -99,15 +98,9 @@ def markdown(rows: list[dict], header: str, heading: dict | None = None) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("checkpoint", type=Path)
-    parser.add_argument("--data", type=Path, required=True, help="samples folder (edgemesh world samples)")
-    parser.add_argument("--split", default="test")
-    parser.add_argument("--threads", type=int, default=2)
-    parser.add_argument("--out", type=Path, default=None, help="folder for limbs.md and limbs.json")
-    args = parser.parse_args(argv)
+    args = split_parser(__doc__, "limbs.md and limbs.json").parse_args(argv)
     torch.set_num_threads(args.threads)
-    [entry] = load_models({"model": args.checkpoint}, load_body_model(), torch.device("cpu"))
+    [entry] = load_models({"model": args.checkpoint}, load_body_model(), torch.device("cpu"), args.root_readout)
     dataset = ShardDataset(args.data, args.split, Normalisation.from_dict(entry.ckpt["normalisation"]), None)
     res = predict(entry.model, dataset, np.arange(len(dataset)), lambda b, r: torch.zeros(len(b), 24, 3), None, 64,
                   torch.device("cpu"))

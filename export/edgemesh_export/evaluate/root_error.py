@@ -13,9 +13,7 @@ chosen (with the predicted residual: the bins' floor).
 
 from __future__ import annotations
 
-import argparse
 import json
-from pathlib import Path
 
 import numpy as np
 import torch
@@ -27,7 +25,7 @@ from edgemesh_export.body.lbs_torch import TorchBodyModel
 from edgemesh_export.evaluate.metrics import mpjpe_mm
 from edgemesh_export.evaluate.predict import predict
 from edgemesh_export.evaluate.runner import load_models
-from edgemesh_export.model.config import ROOT_READOUTS
+from edgemesh_export.evaluate.split_args import split_parser
 from edgemesh_export.train.dataset import ShardDataset
 
 TOP_K = 5
@@ -87,14 +85,7 @@ def markdown(rows: list[dict], title: str) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("checkpoint", type=Path)
-    parser.add_argument("--data", type=Path, required=True, help="samples folder (edgemesh world samples)")
-    parser.add_argument("--split", default="test")
-    parser.add_argument("--root-readout", default="auto", choices=ROOT_READOUTS)
-    parser.add_argument("--threads", type=int, default=2)
-    parser.add_argument("--out", type=Path, default=None, help="folder for root_error.md and root_error.json")
-    args = parser.parse_args(argv)
+    args = split_parser(__doc__, "root_error.md and root_error.json").parse_args(argv)
     torch.set_num_threads(args.threads)
     body_model = load_body_model()
     body = TorchBodyModel(body_model)
