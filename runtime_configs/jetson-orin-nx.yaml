@@ -13,6 +13,10 @@ inference:
 
 detector:
   kind: onnx
+  # The box refiner looks again at each kept box in a crop at the camera's full resolution (two passes):
+  # +3-17 AP50 points on the 800 held-out frames (edgemesh/models/box_refiner/README.md); on since
+  # session 16, when with the thresholds below it raised the triage score (+17 against +14).
+  box_refiner: true
   learned:
     # Each peak's box is the heat-weighted mean of its 3x3 neighbourhood's boxes: +2-6 AP50 points on the
     # 800 held-out frames (edgemesh/models/detector/README.md). On since session 13, when the 64 x 48 mesh
@@ -37,11 +41,14 @@ tracker:
 
 alertness:
   # Algorithm 2's thresholds for the committed 64 x 48 mesh model (edgemesh/models/default), which damps
-  # limb motion: the thesis's 15 deg scores -6 triage points on 37 rendered recordings (110 casualties),
-  # 10 deg +12 (best 9 deg: +14; thresholds chosen on one half of the recordings and scored on the
-  # other: +8 and +12 in all). `edgemesh triage-score REC... --calibrate` (export/checkpoints/default/
-  # TRAINING.md, session 14; session 15's INT8 graphs and root flip guard: +14 at 10 deg, best +16 at 9 and 11).
-  # Recalibrate for another mesh model.
-  strong_deg: 10.0
-  mild_low_deg: 6.667
-  mild_high_deg: 10.0
+  # limb motion, with the box refiner on (detector.box_refiner). On 37 rendered recordings (110 casualties,
+  # `edgemesh triage-score REC... --calibrate`, export/checkpoints/default/TRAINING.md session 16): 8 deg
+  # +17 triage points (46 right, 29 wrong), against +14 for the profiles before (no refiner, 10 deg), and
+  # at least as many in each half and in the odd and even recordings (+10 / +7, +16 / +1 against +8 / +6,
+  # +15 / -1). 7 deg scores +21 here, but there the demo's still casualty reads abnormal with the true
+  # boxes handed in (tests/test_demo_triage.py): 7 deg is within the mesh model's own noise on a still
+  # body, and reading an unresponsive casualty as moving is the costlier mistake. Recalibrate for another
+  # mesh model or detector.
+  strong_deg: 8.0
+  mild_low_deg: 5.333
+  mild_high_deg: 8.0
