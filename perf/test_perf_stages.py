@@ -86,8 +86,11 @@ def test_detection_stage(benchmark, demo, case):
     assert det is not None and set(det.ran) == set(names), f"expected detectors {names} to run, got {det}"
     field = {"primary": f"detect_{config.detector.kind}_ms", "fallbacks": "detect_fallbacks_ms",
              "learned": "detect_onnx_ms"}[case]
-    record_and_check(benchmark, f"detect ({case}: {'+'.join(names)}), {len(det.proposals)} proposals",
-                     stage_budget(config, field), detectors=names)
+    refined = field == "detect_onnx_ms" and config.detector.box_refiner  # the profile refines the learned boxes
+    if refined:
+        field = "detect_refined_ms"
+    record_and_check(benchmark, f"detect ({case}: {'+'.join(names)}{' + box refiner' if refined else ''}), "
+                                f"{len(det.proposals)} proposals", stage_budget(config, field), detectors=names)
 
 
 @pytest.mark.parametrize("people", PEOPLE)
