@@ -91,6 +91,10 @@ def test_the_demo_walkers_heading_flips_less_with_the_guard():
     source = RecordingSource(DEMO)
     frames = [source[i] for i in range(len(source))]
     on = load_runtime_config("cpu-2core")
+    # Without the box refiner (on in the profiles since session 16): with its boxes the walker's heading
+    # does not flip on the demo at all (0 frame-to-frame turns > 90 deg with the guard off), so there is
+    # nothing to hold; with the detector's own boxes it flips (2 turns off, 0 with the guard).
+    on = dataclasses.replace(on, detector=dataclasses.replace(on.detector, box_refiner=False))
     off = dataclasses.replace(on, mesh=dataclasses.replace(on.mesh, root_flip_max_turn_deg=0.0))
     runs = {}
     for name, cfg in (("on", on), ("off", off)):

@@ -96,17 +96,22 @@ def test_cli_scores_a_recording_and_writes_its_tables(tmp_path):
     assert bad.returncode == 2 and "nowhere" in bad.stderr
 
 
-def test_box_refiner_flag_turns_the_refiner_on_in_the_scored_config():
+def test_box_refiner_flags_turn_the_refiner_on_and_off_in_the_scored_config():
     import argparse
 
     from edgemesh.cli import triage_score
+    from edgemesh.runtime.config import load_runtime_config
 
     parser = argparse.ArgumentParser()
     triage_score.add_parser(parser.add_subparsers())
     plain = triage_score._config(parser.parse_args(["triage-score", "rec"]))
+    off = triage_score._config(parser.parse_args(["triage-score", "rec", "--no-box-refiner"]))
     bundled = triage_score._config(parser.parse_args(["triage-score", "rec", "--box-refiner"]))
     other = triage_score._config(parser.parse_args(["triage-score", "rec", "--box-refiner", "some/dir"]))
-    assert not plain.detector.box_refiner
+    assert plain.detector.box_refiner == load_runtime_config("cpu-2core").detector.box_refiner  # the profile's
+    assert not off.detector.box_refiner and off.alertness == plain.alertness
     assert bundled.detector.box_refiner and bundled.detector.box_refiner_dir is None
     assert other.detector.box_refiner and other.detector.box_refiner_dir == "some/dir"
     assert bundled.alertness == plain.alertness and bundled.budget.frame_budget_ms == 1e9
+    with pytest.raises(SystemExit):  # on and off at once: argparse refuses
+        parser.parse_args(["triage-score", "rec", "--box-refiner", "--no-box-refiner"])

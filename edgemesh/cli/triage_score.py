@@ -31,9 +31,12 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     parser.add_argument("--detector-models", type=Path, default=None,
                         help="learned detector export folder (detector.learned_models_dir; default: the config's)")
     parser.add_argument("--box-vote-radius", type=int, default=None, help="detector.learned.box_vote_radius")
-    parser.add_argument("--box-refiner", nargs="?", const="default", default=None, metavar="DIR",
-                        help="turn the box refiner on (detector.box_refiner), from DIR or the bundled "
-                             "edgemesh/models/box_refiner")
+    refiner = parser.add_mutually_exclusive_group()
+    refiner.add_argument("--box-refiner", nargs="?", const="default", default=None, metavar="DIR",
+                         help="turn the box refiner on (detector.box_refiner), from DIR or the bundled "
+                              "edgemesh/models/box_refiner")
+    refiner.add_argument("--no-box-refiner", action="store_true",
+                         help="turn the box refiner off (the shipped profiles run it)")
     parser.add_argument("--tolerance-m", type=float, default=2.0, help="largest report-to-casualty distance matched")
     parser.add_argument("--out", type=Path, default=None, help=f"folder for {SCORE_FILE} and {TABLE_FILE}")
     parser.add_argument("--calibrate", action="store_true",
@@ -57,6 +60,8 @@ def _config(args: argparse.Namespace):
     if args.box_refiner is not None:
         detector = dataclasses.replace(detector, box_refiner=True,
                                        box_refiner_dir=None if args.box_refiner == "default" else args.box_refiner)
+    if args.no_box_refiner:
+        detector = dataclasses.replace(detector, box_refiner=False)
     return dataclasses.replace(config, detector=detector,
                                budget=dataclasses.replace(config.budget, frame_budget_ms=1e9))
 
