@@ -3,8 +3,10 @@
 The mesh model reads the root's heading as one of 48 bins; on crops whose heading is ambiguous the
 chosen bin jumps to another under any small change (one grey level of camera noise flips 1-3 % of
 held-out crops in FP32, INT8 a few more: docs/int8_findings.md, session 15). On the demo the walker's
-root turned by more than 90 degrees between consecutive frames 16 times in 90 frames, a body spinning
-round at 10 Hz, which no casualty does. So a track keeps the root it last accepted, and a frame whose
+root turned by more than 90 degrees between consecutive frames 16 times in 90 frames (session 15's
+graphs, which answered the likeliest bin; since session 16 they answer the bin of least expected error
+and it turns twice, with the box refiner's boxes not at all), a body spinning round at 10 Hz, which no
+casualty does. So a track keeps the root it last accepted, and a frame whose
 root has turned from it by more than ``max_turn_deg`` keeps the accepted one instead, unless the new
 heading has held (within ``max_turn_deg`` of itself) for ``confirm_frames`` frames in a row: then the
 body did turn, or the model settled, and the new heading is accepted. Only the root (joint 0) is
