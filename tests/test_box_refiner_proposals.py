@@ -70,6 +70,8 @@ def test_samples_propose_the_detector_box_at_the_configured_share(twins):
         RefinerSamples(twins["full"], "train", spec, augment=True, detector_boxes=boxes[:1], detector_fraction=0.5)
     with pytest.raises(ValueError, match="lists .* people, not the"):
         load_detector_boxes(proposals_path(twins["full"], "train"), plain.people[:1])
+    with pytest.raises(FileNotFoundError, match="write it with .*refiner_proposals"):
+        load_detector_boxes(proposals_path(twins["full"], "test"), plain.people)
 
 
 def load_refiner_spec():

@@ -139,6 +139,10 @@ def proposals_path(full_res_dir: str | Path, split: str) -> Path:
 def load_detector_boxes(path: str | Path, people: np.ndarray) -> np.ndarray:
     """The detector's box (M, 4) per counted person from ``refiner_proposals``' file, checked to list the
     same people in the same order."""
+    if not Path(path).is_file():
+        raise FileNotFoundError(f"detector proposals: expected {path}; write it with `python -m "
+                                "edgemesh_export.detector.refiner_proposals --grid-data GRID_FRAMES --full-res-data "
+                                f"{Path(path).parent} --split SPLIT`")
     with np.load(path, allow_pickle=False) as z:
         listed, boxes = z["people"], z["box"]
     if not np.array_equal(listed, people):

@@ -38,10 +38,10 @@ from .refiner_eval import REFINE_MIN_SCORE, same_scenes
 MIN_MATCH_IOU = 0.1  # the looser match the detector README's tables use: the detector found the person
 
 
-def _subset(available: np.ndarray, rng: np.random.Generator) -> tuple[Modality, ...]:
-    """A subset of the available modalities, uniformly among the non-empty ones."""
+def _subset(available: np.ndarray, rng: np.random.Generator) -> tuple[Modality, ...] | None:
+    """A subset of the available modalities, uniformly among the non-empty ones (None: none available)."""
     have = [s for s in all_subsets() if not (np.array(presence_vector(s)) & ~np.asarray(available, bool)).any()]
-    return have[int(rng.integers(len(have)))]
+    return have[int(rng.integers(len(have)))] if have else None
 
 
 def detector_proposals(model_dir: str | Path, grid_dir: str | Path, full_res_dir: str | Path, split: str,
@@ -70,7 +70,7 @@ def detector_proposals(model_dir: str | Path, grid_dir: str | Path, full_res_dir
         by_frame.setdefault(int(f), []).append(row)
     for f, rows in tqdm(sorted(by_frame.items()), desc=f"detector proposals {split}", unit="frame", disable=not progress):
         subset = _subset(grid_data["available"][f], rng)
-        if subset not in manifest.subsets(TASK, precision):
+        if subset is None or subset not in manifest.subsets(TASK, precision):
             continue
         boxes, scores = frame_peaks(pool, subset, precision, grid_data, f, spec, norm, params)
         keep = scores >= REFINE_MIN_SCORE
