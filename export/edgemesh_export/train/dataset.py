@@ -103,6 +103,11 @@ class ShardDataset:
             self._cache[s] = _load_shard(self.paths[s])
         return self._cache[s]
 
+    def lidar_depth_m(self, index: int) -> np.ndarray:
+        """Sample ``index``'s sparse LiDAR depth crop (H, W) in metres (0: no return), unnormalised."""
+        s, r = (int(v) for v in self.rows[index])
+        return self._shard(s)["lidar_depth_m"][r]
+
     def __getitem__(self, index: int) -> dict[str, np.ndarray]:
         s, r = (int(v) for v in self.rows[index])
         a = self._shard(s)
