@@ -104,10 +104,10 @@ def test_box_refiner_flags_turn_the_refiner_on_and_off_in_the_scored_config():
 
     parser = argparse.ArgumentParser()
     triage_score.add_parser(parser.add_subparsers())
-    plain = triage_score._config(parser.parse_args(["triage-score", "rec"]))
-    off = triage_score._config(parser.parse_args(["triage-score", "rec", "--no-box-refiner"]))
-    bundled = triage_score._config(parser.parse_args(["triage-score", "rec", "--box-refiner"]))
-    other = triage_score._config(parser.parse_args(["triage-score", "rec", "--box-refiner", "some/dir"]))
+    plain = triage_score.scoring_config(parser.parse_args(["triage-score", "rec"]))
+    off = triage_score.scoring_config(parser.parse_args(["triage-score", "rec", "--no-box-refiner"]))
+    bundled = triage_score.scoring_config(parser.parse_args(["triage-score", "rec", "--box-refiner"]))
+    other = triage_score.scoring_config(parser.parse_args(["triage-score", "rec", "--box-refiner", "some/dir"]))
     assert plain.detector.box_refiner == load_runtime_config("cpu-2core").detector.box_refiner  # the profile's
     assert not off.detector.box_refiner and off.alertness == plain.alertness
     assert bundled.detector.box_refiner and bundled.detector.box_refiner_dir is None

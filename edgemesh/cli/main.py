@@ -18,6 +18,7 @@ SUBCOMMAND_MODULES: tuple[tuple[str, bool], ...] = (
     ("edgemesh.cli.alertness", False),
     ("edgemesh.cli.run", False),
     ("edgemesh.cli.triage_score", False),
+    ("edgemesh.cli.mesh_score", False),
     ("edgemesh_export.cli.world", True),
     ("edgemesh_export.cli.label", True),
     ("edgemesh_export.cli.train", True),

@@ -26,6 +26,19 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     parser.add_argument("recordings", type=Path, nargs="+", help="recording folders (with gt.jsonl)")
     for m in MODALITIES:
         parser.add_argument(f"--{m.value}", action="store_true", help=f"use the {m.value} sensor")
+    add_runtime_options(parser)
+    parser.add_argument("--tolerance-m", type=float, default=2.0, help="largest report-to-casualty distance matched")
+    parser.add_argument("--out", type=Path, default=None, help=f"folder for {SCORE_FILE} and {TABLE_FILE}")
+    parser.add_argument("--calibrate", action="store_true",
+                        help="also score Algorithm 2's strong/mild thresholds over a grid (the tracks' logged rotations "
+                             "replayed) and write the best as an alertness section for a runtime config "
+                             "(edgemesh/alertness/calibrate.py); calibrate on recordings other than those you judge on")
+    parser.set_defaults(func=run)
+    return parser
+
+
+def add_runtime_options(parser: argparse.ArgumentParser) -> None:
+    """The options of the scoring commands that pick the runtime: profile, exports, detector settings."""
     parser.add_argument("--config", default="cpu-2core", help="runtime profile name or YAML path (default cpu-2core)")
     parser.add_argument("--models", type=Path, default=None, help="mesh export folder (default: edgemesh/models/default)")
     parser.add_argument("--detector-models", type=Path, default=None,
@@ -37,17 +50,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                               "edgemesh/models/box_refiner")
     refiner.add_argument("--no-box-refiner", action="store_true",
                          help="turn the box refiner off (the shipped profiles run it)")
-    parser.add_argument("--tolerance-m", type=float, default=2.0, help="largest report-to-casualty distance matched")
-    parser.add_argument("--out", type=Path, default=None, help=f"folder for {SCORE_FILE} and {TABLE_FILE}")
-    parser.add_argument("--calibrate", action="store_true",
-                        help="also score Algorithm 2's strong/mild thresholds over a grid (the tracks' logged rotations "
-                             "replayed) and write the best as an alertness section for a runtime config "
-                             "(edgemesh/alertness/calibrate.py); calibrate on recordings other than those you judge on")
-    parser.set_defaults(func=run)
-    return parser
 
 
-def _config(args: argparse.Namespace):
+def scoring_config(args: argparse.Namespace):
+    """The runtime config the options name, frame budget lifted (results must not depend on the machine's speed)."""
     from edgemesh.runtime.config import load_runtime_config
 
     config = load_runtime_config(args.config)
@@ -106,7 +112,7 @@ def table(rows: list[dict], totals: dict) -> str:
 def run(args: argparse.Namespace) -> int:
     sensors = tuple(m for m in MODALITIES if getattr(args, m.value)) or MODALITIES
     try:
-        config = _config(args)
+        config = scoring_config(args)
         rows, replays = [], []
         for i, path in enumerate(args.recordings):
             r, replay = score_recording(path, config, args, sensors)

@@ -5,7 +5,8 @@ budget drops, frame order), ``depth`` (LiDAR into each camera), ``detect`` (ever
 primary detector, else the cheap fallbacks; nothing to run: tracker prediction), ``track``
 (ids; people to reconstruct = confirmed tracks), ``crop``, ``mesh`` (graph per person by its
 valid modalities, one batch per subset), ``decode`` (SMPL joints, vertices on request,
-translation with LiDAR refinement), ``alertness``; ``total`` is the whole frame.
+translation with LiDAR refinement), ``alertness``; ``total`` is the whole frame. With ``mesh.lidar_root``,
+``lidar_root`` (after ``crop``) reads lying bodies' directions over the ground from their LiDAR returns.
 
 Nothing raised by one frame escapes ``process``: bad sensor input is dropped with a skip
 record by ``validate_frame``; a failing detector, graph batch or alertness update leaves a
@@ -49,6 +50,7 @@ from edgemesh.runtime.stages.alertness import AlertnessBook, occluded_by_nearer
 from edgemesh.runtime.stages.crops import CropSpec, CropStage, People, PersonCrops, longest_side
 from edgemesh.runtime.stages.decode import Decoded, Decoder
 from edgemesh.runtime.stages.depth import lidar_depths
+from edgemesh.runtime.stages.lidar_root import apply_axes, body_axes, up_in_camera
 from edgemesh.track.depth_memory import DepthMemory
 from edgemesh.track.root_guard import RootFlipGuard
 from edgemesh.runtime.stages.detection import DetectionStage, FrameDetections
@@ -91,6 +93,7 @@ class _Work:
     people: People
     alive: list[int]  # every live track's id (alertness and depth memory forget the others)
     crops: PersonCrops | None = None  # None when nobody is to be reconstructed
+    ground_axes: np.ndarray | None = None  # (P,3) lying bodies' directions from LiDAR (mesh.lidar_root), NaN: none
 
 
 @dataclass
@@ -305,6 +308,12 @@ class Pipeline:
         if len(people):
             with self._clock("crop", times, state):
                 work.crops = self.crops(clean, people, views, depths)
+            lidar = depths.get(self.box_space)
+            if self.config.mesh.lidar_root and lidar is not None:
+                with self._clock("lidar_root", times, state):
+                    work.ground_axes = body_axes(lidar.points_cam, views[self.box_space], people.box_xyxy,
+                                                 work.crops.person_depth_m, self.config.mesh,
+                                                 self.config.detector.lidar_cluster)
         return work
 
     def _reconstruct(self, work: _Work, front: _Front) -> list[PersonResult]:
@@ -319,13 +328,17 @@ class Pipeline:
         with self._clock("mesh", times, state):
             mesh = self.mesh(crops.inputs, crops.valid, skips)
         ran = mesh.ran()
+        from_lidar = np.zeros(len(people), bool)
+        if work.ground_axes is not None:  # lying roots onto their LiDAR direction, in place, before the guard
+            from_lidar = apply_axes(mesh.rotmat, work.ground_axes, up_in_camera(work.views[self.box_space]), ran,
+                                    self.config.mesh.lidar_root_max_tilt_deg)
         held = self.root_guard(people.track_id, mesh.rotmat, ran)  # flipped heading bins held back, in place
         decoded, source = None, np.array([None] * len(people), object)
         with self._clock("decode", times, state):
             if ran.any():
                 decoded, source[ran] = self._decode(people, det, mesh, crops, work.views, ran, work.timestamp)
         with self._clock("alertness", times, state):
-            return self._results(people, det, mesh, decoded, source, held, work.timestamp, skips)
+            return self._results(people, det, mesh, decoded, source, held, from_lidar, work.timestamp, skips)
 
     def _decode(self, people: People, det: FrameDetections | None, mesh, crops, views: dict, ran: np.ndarray,
                 t: float | None) -> tuple[Decoded, np.ndarray]:
@@ -370,7 +383,7 @@ class Pipeline:
         return People(snap.track_id[rows], box, ir_box, depth, index), snap.track_id.tolist()
 
     def _results(self, people: People, det: FrameDetections | None, mesh, decoded, depth_source: np.ndarray,
-                 root_held: np.ndarray, t: float, skips: list[SkipRecord]) -> list[PersonResult]:
+                 root_held: np.ndarray, from_lidar: np.ndarray, t: float, skips: list[SkipRecord]) -> list[PersonResult]:
         out, q = [], 0
         depth = np.full(len(people), np.nan)
         if decoded is not None:
@@ -382,6 +395,7 @@ class Pipeline:
             if mesh.subset[i] is not None:
                 fields.update(pose_rotmat=mesh.rotmat[i], betas=mesh.betas[i], cam_t=decoded.cam_t[q],
                               depth_source=str(depth_source[i]), root_held=bool(root_held[i]),
+                              root_from_lidar=bool(from_lidar[i]),
                               joints_cam=decoded.joints_cam[q],
                               vertices_cam=None if decoded.vertices_cam is None else decoded.vertices_cam[q])
                 q += 1

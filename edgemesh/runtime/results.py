@@ -62,6 +62,8 @@ class PersonResult:
       frame's mesh is reported but left out of the alertness evidence.
     - ``root_held``: with the mesh, the graph's root (heading) had flipped against the track's and the
       track's last accepted root was reported instead (``edgemesh.track.root_guard``).
+    - ``root_from_lidar``: with the mesh, the body lay and its root was turned onto the direction over
+      the ground of its LiDAR returns (``mesh.lidar_root``, ``edgemesh.runtime.stages.lidar_root``).
     """
 
     track_id: int
@@ -79,6 +81,7 @@ class PersonResult:
     depth_source: str | None = None
     occluded: bool = False
     root_held: bool = False
+    root_from_lidar: bool = False
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -123,6 +126,7 @@ class PersonResult:
         out["depth_source"] = self.depth_source
         out["occluded"] = bool(self.occluded)
         out["root_held"] = bool(self.root_held)
+        out["root_from_lidar"] = bool(self.root_from_lidar)
         out["alertness"] = self.alertness
         return out
 
@@ -146,7 +150,7 @@ class PersonResult:
             modalities_used=tuple(d["modalities_used"]), confidences=dict(d["confidences"]),
             alertness=d.get("alertness"), box_space=parse_modality(d.get("box_space", "rgb")),
             depth_source=d.get("depth_source"), occluded=bool(d.get("occluded", False)),
-            root_held=bool(d.get("root_held", False)), **arrays,
+            root_held=bool(d.get("root_held", False)), root_from_lidar=bool(d.get("root_from_lidar", False)), **arrays,
         )
 
 

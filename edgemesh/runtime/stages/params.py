@@ -1,4 +1,4 @@
-"""Config section ``mesh``: when a person's crop counts as usable, and how LiDAR refines depth."""
+"""Config section ``mesh``: when a person's crop counts as usable, how LiDAR refines depth and a lying root."""
 
 from __future__ import annotations
 
@@ -57,3 +57,21 @@ class MeshParams:
     root_flip_confirm_frames: int = param(
         3, "frames in a row a turned heading must hold before the track accepts it: higher holds flips longer, "
            "and real turns too", lo=1)
+    lidar_root: bool = param(
+        False, "turn a lying body's root onto the direction over the ground of its LiDAR returns "
+               "(edgemesh.runtime.stages.lidar_root): the mesh model reads that direction poorly at a distance")
+    lidar_root_min_returns: int = param(
+        6, "fewest of a person's returns above the ground to read a direction from: higher leaves more far "
+           "bodies to the graph", lo=3)
+    lidar_root_min_length_m: float = param(
+        0.5, "the returns must span this along their direction (a lying adult ~1.7 m): higher leaves partly "
+             "hidden bodies to the graph", lo=0.1)
+    lidar_root_min_elongation: float = param(
+        1.5, "their spread along the direction over that across it: lower trusts rounder clouds", lo=1.0)
+    lidar_root_clearance_m: float = param(
+        0.05, "returns lower than this above the local ground are ground", lo=0.0)
+    lidar_root_depth_window_m: float = param(
+        1.2, "returns farther than this in depth from the person's are someone or something else", lo=0.1)
+    lidar_root_max_tilt_deg: float = param(
+        30.0, "only a root whose long axis the graph put within this of the ground (lying) is turned",
+        lo=0.0, hi=90.0)

@@ -1,0 +1,116 @@
+"""A lying body's direction over the ground from its LiDAR returns, put into the mesh's root.
+
+The mesh model reads a lying body's long axis (pelvis to head) close to the ground plane but its
+direction over the ground poorly: at 10 m the ground is seen at a few degrees, and a 64 x 48 crop
+shows the body as a strip (export/checkpoints/default/TRAINING.md, session 16: median 40 deg off,
+sign-free, where the principal axis of the body's returns is 15.7 deg off). The LiDAR sees that
+direction from above the ground plane's grazing angle, so:
+
+1. ``body_axes`` (front half, with the crops): per person, the box-space camera's returns inside the
+   person's box, within ``lidar_root_depth_window_m`` of the person's depth (the LiDAR's, else their
+   median), and higher above the local
+   ground than ``lidar_root_clearance_m`` (``edgemesh.detect.lidar_segment.ground_heights`` on the
+   returns in view: the ground beside a lying body is not the body). Their principal direction over the
+   ground is the body's axis when they span at least ``lidar_root_min_length_m`` along it and at least
+   ``lidar_root_min_elongation`` times their spread across it; else NaN (upright bodies, short or hidden ones).
+2. ``apply_axes`` (back half, after the mesh): a person whose graph put its long axis within
+   ``lidar_root_max_tilt_deg`` of the ground (the model says it lies) and whose returns gave an axis
+   has its root turned about the ground's normal onto that axis, head end on the model's side
+   (the axis has no sign: the smaller turn). Limb rotations are untouched; only joint 0 changes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from edgemesh.detect.camera import CameraView
+from edgemesh.detect.lidar_cluster import LidarClusterParams
+from edgemesh.detect.lidar_segment import ground_heights
+from edgemesh.runtime.stages.params import MeshParams
+from edgemesh.vision.lidar_projection import project_points
+
+UP_LIDAR = np.array([0.0, 0.0, 1.0])  # the LiDAR frame's z is up (edgemesh.detect.lidar_segment)
+TRIM = 0.05  # the body's length is read between these quantiles of its returns along the axis
+
+
+def up_in_camera(view: CameraView) -> np.ndarray:
+    """The ground's normal (3,) in ``view``'s frame: the LiDAR's z axis moved by its rotation."""
+    return np.asarray(view.T_lidar_to_camera, np.float64)[:3, :3] @ UP_LIDAR
+
+
+def ground_basis(up: np.ndarray) -> np.ndarray:
+    """(2, 3) orthonormal directions spanning the plane normal to unit ``up``."""
+    seed = np.array([1.0, 0.0, 0.0]) if abs(up[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    e1 = seed - (seed @ up) * up
+    e1 /= np.linalg.norm(e1)
+    return np.stack([e1, np.cross(up, e1)])
+
+
+def principal_ground_axis(points_cam: np.ndarray, up: np.ndarray, params: MeshParams) -> np.ndarray | None:
+    """Unit direction (3,) over the ground of the returns (n,3), or None when they are not a lying body's
+    (too few, too short along it, too round)."""
+    if len(points_cam) < params.lidar_root_min_returns:
+        return None
+    basis = ground_basis(up)
+    flat = points_cam.astype(np.float64) @ basis.T  # (n, 2) coordinates over the ground
+    centred = flat - flat.mean(axis=0)
+    values, vectors = np.linalg.eigh(centred.T @ centred / len(flat))
+    along = centred @ vectors[:, 1]
+    lo, hi = np.quantile(along, [TRIM, 1.0 - TRIM])
+    across = max(float(np.sqrt(max(values[0], 0.0))), 1e-6)
+    if hi - lo < params.lidar_root_min_length_m or np.sqrt(max(values[1], 0.0)) / across < params.lidar_root_min_elongation:
+        return None
+    return vectors[:, 1] @ basis
+
+
+def body_axes(points_cam: np.ndarray, view: CameraView, box_xyxy: np.ndarray, depth_m: np.ndarray,
+              params: MeshParams, ground: LidarClusterParams) -> np.ndarray:
+    """(P, 3) each person's long axis over the ground in ``view``'s frame from its returns, NaN where none.
+
+    ``points_cam`` (M,3) the returns inside ``view``'s image (``CameraDepth.points_cam``), ``box_xyxy``
+    (P,4) the people's boxes there, ``depth_m`` (P,) their LiDAR depths (NaN: the median of the box's
+    returns above the ground stands in)."""
+    out = np.full((len(box_xyxy), 3), np.nan)
+    todo = np.isfinite(box_xyxy).all(axis=1)
+    if not todo.any() or len(points_cam) == 0:
+        return out
+    T = np.asarray(view.T_lidar_to_camera, np.float64)
+    xyz = (points_cam.astype(np.float64) - T[:3, 3]) @ T[:3, :3]  # camera -> LiDAR frame (rows)
+    height = ground_heights(xyz.T.astype(np.float32), ground.max_range_m, ground.ground_cell_m,
+                            ground.ground_window_cells, ground.ground_max_slope)
+    above = points_cam[height >= params.lidar_root_clearance_m]
+    uv = project_points(above, np.asarray(view.K, np.float32))
+    up = up_in_camera(view)
+    for i in np.flatnonzero(todo).tolist():
+        x0, y0, x1, y1 = box_xyxy[i]
+        body = above[(uv[:, 0] >= x0) & (uv[:, 0] <= x1) & (uv[:, 1] >= y0) & (uv[:, 1] <= y1)]
+        if len(body) < params.lidar_root_min_returns:
+            continue
+        depth = float(depth_m[i]) if np.isfinite(depth_m[i]) else float(np.median(body[:, 2]))
+        axis = principal_ground_axis(body[np.abs(body[:, 2] - depth) < params.lidar_root_depth_window_m], up, params)
+        if axis is not None:
+            out[i] = axis
+    return out
+
+
+def turn_about(axis: np.ndarray, angle_rad: float) -> np.ndarray:
+    """(3,3) rotation by ``angle_rad`` about unit ``axis`` (Rodrigues)."""
+    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + np.sin(angle_rad) * k + (1.0 - np.cos(angle_rad)) * (k @ k)
+
+
+def apply_axes(rotmat: np.ndarray, axes: np.ndarray, up: np.ndarray, ran: np.ndarray, max_tilt_deg: float) -> np.ndarray:
+    """Turn the roots ``rotmat[i, 0]`` (P,24,3,3, in place) of the people ``ran`` (P,) whose axis (P,3) is
+    known and whose root's +Y lies within ``max_tilt_deg`` of the ground onto that axis; (P,) bool: turned."""
+    turned = np.zeros(len(rotmat), bool)
+    for i in np.flatnonzero(ran & np.isfinite(axes).all(axis=1)).tolist():
+        root = rotmat[i, 0].astype(np.float64)
+        long = root[:, 1]
+        if abs(float(long @ up)) >= np.sin(np.radians(max_tilt_deg)):
+            continue
+        flat = long - (long @ up) * up
+        target = axes[i] if float(axes[i] @ flat) >= 0 else -axes[i]
+        angle = np.arctan2(float(np.cross(flat, target) @ up), float(flat @ target))
+        rotmat[i, 0] = (turn_about(up, angle) @ root).astype(rotmat.dtype)
+        turned[i] = True
+    return turned
