@@ -26,6 +26,7 @@ STAGE_FUNCTIONS = {  # (file suffix, function) -> the pipeline stage it is
     ("runtime/stages/detection.py", "run"): "detect",
     ("runtime/pipeline.py", "_track"): "track",
     ("runtime/stages/crops.py", "__call__"): "crop",
+    ("runtime/stages/lidar_root.py", "body_axes"): "lidar_root",
     ("runtime/stages/mesh.py", "__call__"): "mesh",
     ("runtime/stages/decode.py", "__call__"): "decode",
     ("runtime/pipeline.py", "_results"): "alertness",

@@ -39,6 +39,15 @@ tracker:
   max_age_s: 2.0
   max_age_frames: 40
 
+mesh:
+  # A lying body's root turned onto the direction over the ground of its LiDAR returns (stages/lidar_root.py).
+  # On 37 rendered recordings (`edgemesh mesh-score REC...`, 42 lying casualties, detector boxes) the lying
+  # people-frames' MPJPE fell from 431 to 324 mm (median; mean 467 -> 389) and their direction over the
+  # ground from 41.7 to 11.9 deg; upright and sitting bodies unchanged. It cannot tell head from feet: a
+  # body the graph reads head-to-feet comes out exactly so (8 new recordings, 6 lying casualties: 2 better,
+  # 2 worse, 2 unchanged). export/checkpoints/default/TRAINING.md, session 17.
+  lidar_root: true
+
 alertness:
   # Algorithm 2's thresholds for the committed 64 x 48 mesh model (edgemesh/models/default), which damps
   # limb motion, with the box refiner on (detector.box_refiner). On 37 rendered recordings (110 casualties,
