@@ -113,6 +113,8 @@ def test_the_runtime_puts_the_lidar_direction_into_the_demo_casualtys_root():
     for on in (False, True):
         pipeline = Pipeline(dataclasses.replace(base, mesh=dataclasses.replace(base.mesh, lidar_root=on)),
                             source.calibration)
+        # The committed graphs give their root bins' posterior: the decision is taken again given the axis.
+        assert pipeline.mesh.root_bins and pipeline.root_posterior is not None
         errors[on], walker_roots[on], lidar = [], [], []
         for i, frame in enumerate(source):
             people = [p for p in source.ground_truth(i)["people"] if p["rgb"]["box_xyxy"] is not None]
@@ -129,3 +131,17 @@ def test_the_runtime_puts_the_lidar_direction_into_the_demo_casualtys_root():
         assert np.mean(lidar) > (0.5 if on else -1.0) and (on or not any(lidar))
     assert np.median(errors[True]) < 10.0 < np.median(errors[False]), (np.median(errors[True]), np.median(errors[False]))
     assert np.array_equal(np.stack(walker_roots[True]), np.stack(walker_roots[False]))
+
+
+def test_the_bin_posterior_comes_from_the_manifest_and_refuses_a_bad_one():
+    from edgemesh.errors import ManifestError
+    from edgemesh.runtime.stages.lidar_root import BinPosterior
+
+    joints = np.array([[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])
+    centres = np.stack([np.eye(3), np.diag([1.0, -1.0, -1.0])])
+    got = BinPosterior.from_manifest({"root_centres": centres.tolist()}, joints, 30.0)
+    assert got.cost.shape == (2, 2) and got.cost[0, 1] > 0 and got.sigma_deg == 30.0
+    assert BinPosterior.from_manifest({}, joints, 30.0) is None  # graphs without bins
+    assert BinPosterior.from_manifest({"root_centres": centres.tolist()}, joints, 0.0) is None  # turned off
+    with pytest.raises(ManifestError, match=r"expected \(K, 3, 3\) rotations, got shape \(2, 9\)"):
+        BinPosterior.from_manifest({"root_centres": centres.reshape(2, 9).tolist()}, joints, 30.0)

@@ -112,8 +112,22 @@ def test_training_fits_the_centres_and_learns_the_bin(binned_run):
 
 
 def test_exported_graph_picks_the_same_bin_as_torch(binned_run, tmp_path):
+    from edgemesh.runtime.manifest import load_manifest
+
     got, want = onnx_and_torch(binned_run, "rgb+lidar", tmp_path / "onnx", count=6, seed=11)
     np.testing.assert_allclose(got["pred_rotmat"], want["pred_rotmat"], atol=1e-4, rtol=0)
+    # The bin posterior's parts come out too (the runtime's LiDAR-conditioned decision), and the centres
+    # are in the manifest: the graph's root is the chosen centre times the residual.
+    np.testing.assert_allclose(got["root_logits"], want["root_logits"], atol=1e-4, rtol=0)
+    np.testing.assert_allclose(got["root_residual"], want["root_residual"], atol=1e-4, rtol=0)
+    manifest = load_manifest(tmp_path / "onnx")
+    assert manifest.find("mesh", parse_subset("rgb+lidar"), "fp32").outputs[-2:] == ("root_logits", "root_residual")
+    centres = np.asarray(manifest.raw["model"]["root_centres"])
+    ckpt = torch.load(binned_run["ckpt"], weights_only=True)
+    np.testing.assert_allclose(centres, ckpt["state_dict"]["root_centres"].numpy(), atol=1e-6)
+    chosen = centres[None] @ got["root_residual"][:, None]  # (B, K, 3, 3) every candidate
+    gap = np.abs(chosen - got["pred_rotmat"][:, None, 0]).max(axis=(2, 3)).min(axis=1)
+    assert gap.max() < 1e-4
 
 
 # The root bin's decision (model/root_readout.py): the likeliest bin, or the least expected joint error.

@@ -15,6 +15,9 @@ Layout of ``manifest.yaml``::
     crop: {height: 128, width: 96, box_scale: 1.2, focal_px: 2500.0}
     normalisation: {...}            # edgemesh.vision.normalise constants
     opset: 17
+    model: {size, config, trained_modalities, root_readout,
+            root_centres: [K x 3 x 3]}   # a root-bin model's centres (its mesh graphs also output
+                                         # root_logits and root_residual: edgemesh.body.root_bins)
     graphs:
       - {name, task, subset, precision, file, sha256, inputs: [{name, shape, dtype}],
          outputs: [...], parity: {...}, accuracy: {...}, latency_ms: {...}}

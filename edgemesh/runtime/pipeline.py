@@ -50,7 +50,7 @@ from edgemesh.runtime.stages.alertness import AlertnessBook, occluded_by_nearer
 from edgemesh.runtime.stages.crops import CropSpec, CropStage, People, PersonCrops, longest_side
 from edgemesh.runtime.stages.decode import Decoded, Decoder
 from edgemesh.runtime.stages.depth import lidar_depths
-from edgemesh.runtime.stages.lidar_root import apply_axes, body_axes, up_in_camera
+from edgemesh.runtime.stages.lidar_root import BinPosterior, apply_axes, body_axes, up_in_camera
 from edgemesh.track.depth_memory import DepthMemory
 from edgemesh.track.root_guard import RootFlipGuard
 from edgemesh.runtime.stages.detection import DetectionStage, FrameDetections
@@ -137,6 +137,9 @@ class Pipeline:
         self.tracker = Tracker(cfg.tracker)
         self.alertness = AlertnessBook(cfg.alertness)
         self.depth_memory = DepthMemory(cfg.mesh.lidar_depth_carry_s)
+        self.root_posterior = (BinPosterior.from_manifest(self.manifest.raw.get("model") or {}, self.body.J_template,
+                                                          cfg.mesh.lidar_root_sigma_deg, cfg.mesh.lidar_root_decision)
+                               if self.mesh.root_bins else None)
         self.root_guard = RootFlipGuard(cfg.mesh.root_flip_max_turn_deg, cfg.mesh.root_flip_confirm_frames)
         self.governor = BudgetGovernor(cfg.budget, cfg.detector.detect_every_n_frames)
         self.book = TriageBook()
@@ -331,7 +334,8 @@ class Pipeline:
         from_lidar = np.zeros(len(people), bool)
         if work.ground_axes is not None:  # lying roots onto their LiDAR direction, in place, before the guard
             from_lidar = apply_axes(mesh.rotmat, work.ground_axes, up_in_camera(work.views[self.box_space]), ran,
-                                    self.config.mesh.lidar_root_max_tilt_deg)
+                                    self.config.mesh.lidar_root_max_tilt_deg, self.root_posterior,
+                                    mesh.root_logits, mesh.root_residual)
         held = self.root_guard(people.track_id, mesh.rotmat, ran)  # flipped heading bins held back, in place
         decoded, source = None, np.array([None] * len(people), object)
         with self._clock("decode", times, state):

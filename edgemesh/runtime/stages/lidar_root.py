@@ -16,16 +16,24 @@ direction from above the ground plane's grazing angle, so:
 2. ``apply_axes`` (back half, after the mesh): a person whose graph put its long axis within
    ``lidar_root_max_tilt_deg`` of the ground (the model says it lies) and whose returns gave an axis
    has its root turned about the ground's normal onto that axis, head end on the model's side
-   (the axis has no sign: the smaller turn). Limb rotations are untouched; only joint 0 changes.
+   (the axis has no sign: the smaller turn). With graphs that give their root bins' posterior
+   (``edgemesh.body.root_bins``) the root turned is first chosen again under that posterior weighed by
+   each bin's fit to the axis (``lidar_root_sigma_deg``): on the lying test crops with LiDAR, the head end
+   right 76.5 % instead of 72.5 % and MPJPE 389 mm instead of 418 (TRAINING.md, session 17).
+   Limb rotations are untouched; only joint 0 changes.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
+from edgemesh.body.root_bins import head_end_given_axis, risk_matrix, root_given_axis
 from edgemesh.detect.camera import CameraView
 from edgemesh.detect.lidar_cluster import LidarClusterParams
 from edgemesh.detect.lidar_segment import ground_heights
+from edgemesh.errors import ManifestError
 from edgemesh.runtime.stages.params import MeshParams
 from edgemesh.vision.lidar_projection import project_points
 
@@ -99,17 +107,53 @@ def turn_about(axis: np.ndarray, angle_rad: float) -> np.ndarray:
     return np.eye(3) + np.sin(angle_rad) * k + (1.0 - np.cos(angle_rad)) * (k @ k)
 
 
-def apply_axes(rotmat: np.ndarray, axes: np.ndarray, up: np.ndarray, ran: np.ndarray, max_tilt_deg: float) -> np.ndarray:
+@dataclass(frozen=True)
+class BinPosterior:
+    """A root-bin model's centres (K,3,3) and bin cost (K,K) (``edgemesh.body.root_bins``), with the width
+    ``sigma_deg`` of the LiDAR direction's weight; ``from_manifest`` gives None for graphs without bins."""
+
+    centres: np.ndarray
+    cost: np.ndarray
+    sigma_deg: float
+    decision: str = "end"  # MeshParams.lidar_root_decision
+
+    @classmethod
+    def from_manifest(cls, model_section: dict, joints: np.ndarray, sigma_deg: float,
+                      decision: str = "end") -> "BinPosterior | None":
+        centres = model_section.get("root_centres")
+        if centres is None or sigma_deg <= 0:
+            return None
+        c = np.asarray(centres, np.float64)
+        if c.ndim != 3 or c.shape[1:] != (3, 3):
+            raise ManifestError(f"manifest model.root_centres: expected (K, 3, 3) rotations, got shape {c.shape}")
+        return cls(c, risk_matrix(c, joints), float(sigma_deg), decision)
+
+
+def apply_axes(rotmat: np.ndarray, axes: np.ndarray, up: np.ndarray, ran: np.ndarray, max_tilt_deg: float,
+               posterior: BinPosterior | None = None, logits: np.ndarray | None = None,
+               residual: np.ndarray | None = None) -> np.ndarray:
     """Turn the roots ``rotmat[i, 0]`` (P,24,3,3, in place) of the people ``ran`` (P,) whose axis (P,3) is
-    known and whose root's +Y lies within ``max_tilt_deg`` of the ground onto that axis; (P,) bool: turned."""
+    known and whose root's +Y lies within ``max_tilt_deg`` of the ground onto that axis; (P,) bool: turned.
+    With a ``posterior`` and the graphs' ``logits`` (P,K) and ``residual`` (P,3,3) the root turned is the
+    bin decision given the axis (``root_given_axis``), else the graph's own."""
     turned = np.zeros(len(rotmat), bool)
     for i in np.flatnonzero(ran & np.isfinite(axes).all(axis=1)).tolist():
         root = rotmat[i, 0].astype(np.float64)
-        long = root[:, 1]
-        if abs(float(long @ up)) >= np.sin(np.radians(max_tilt_deg)):
+        if abs(float(root[:, 1] @ up)) >= np.sin(np.radians(max_tilt_deg)):
             continue
+        long = root[:, 1]
         flat = long - (long @ up) * up
         target = axes[i] if float(axes[i] @ flat) >= 0 else -axes[i]
+        if posterior is not None and logits is not None and np.isfinite(logits[i]).all():
+            if posterior.decision == "bin":
+                root = root_given_axis(logits[i], residual[i], posterior.centres, posterior.cost, axes[i], up,
+                                       posterior.sigma_deg)
+                long = root[:, 1]
+                flat = long - (long @ up) * up
+                target = axes[i] if float(axes[i] @ flat) >= 0 else -axes[i]
+            else:  # "end": the graph's root, turned onto the end the posterior puts the head at
+                target = head_end_given_axis(logits[i], residual[i], posterior.centres, axes[i], up,
+                                             posterior.sigma_deg)
         angle = np.arctan2(float(np.cross(flat, target) @ up), float(flat @ target))
         rotmat[i, 0] = (turn_about(up, angle) @ root).astype(rotmat.dtype)
         turned[i] = True

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from edgemesh.body.root_bins import ROOT_OUTPUT_KEYS
 from edgemesh.errors import ManifestError
 from edgemesh.modality import MODALITIES, Modality, subset_name
 from edgemesh.runtime.config import InferenceConfig
@@ -41,12 +42,16 @@ class SpinControlledPool(GraphPool):
 @dataclass(frozen=True)
 class MeshOutputs:
     """Per person (P rows): ``subset`` the graph's modalities (None: no graph ran), ``rotmat``
-    (P,24,3,3), ``betas`` (P,10), ``cam`` (P,3) weak-perspective (s, tx, ty); NaN where none ran."""
+    (P,24,3,3), ``betas`` (P,10), ``cam`` (P,3) weak-perspective (s, tx, ty); NaN where none ran.
+    With graphs of a root-bin model (``edgemesh.body.root_bins``) also ``root_logits`` (P,K) and
+    ``root_residual`` (P,3,3), else None."""
 
     subset: list[tuple[Modality, ...] | None]
     rotmat: np.ndarray
     betas: np.ndarray
     cam: np.ndarray
+    root_logits: np.ndarray | None = None
+    root_residual: np.ndarray | None = None
 
     def ran(self) -> np.ndarray:
         """(P,) bool: people with a mesh."""
@@ -66,6 +71,8 @@ class MeshStage:
         self.pool = SpinControlledPool(manifest, inference)
         self.pool.preload([(subset, self.precision) for subset in self.subsets])
         spec = manifest.find(TASK, self.subsets[0], self.precision)
+        self.root_bins = all(k in manifest.find(TASK, s, self.precision).outputs
+                             for s in self.subsets for k in ROOT_OUTPUT_KEYS)
         missing = [k for k in ("pred_rotmat", "pred_betas", "pred_cam") if k not in spec.outputs]
         if missing:
             raise ManifestError(f"mesh graph {spec.name}: expected outputs pred_rotmat, pred_betas, pred_cam, "
@@ -86,11 +93,17 @@ class MeshStage:
         rotmat = np.full((p, 24, 3, 3), np.nan, np.float32)
         betas = np.full((p, 10), np.nan, np.float32)
         cam = np.full((p, 3), np.nan, np.float32)
+        logits = residual = None
         for s in dict.fromkeys(x for x in subset if x is not None):
             rows = np.array([i for i in range(p) if subset[i] == s])
             try:
                 out = self.pool.run(s, self.precision, {m.value: inputs[m.value][rows] for m in s})
                 rotmat[rows], betas[rows], cam[rows] = out["pred_rotmat"], out["pred_betas"][:, :10], out["pred_cam"]
+                if self.root_bins:
+                    if logits is None:
+                        logits = np.full((p, out["root_logits"].shape[1]), np.nan, np.float32)
+                        residual = np.full((p, 3, 3), np.nan, np.float32)
+                    logits[rows], residual[rows] = out["root_logits"], out["root_residual"]
                 bad = ~(np.isfinite(rotmat[rows]).all(axis=(1, 2, 3)) & np.isfinite(cam[rows]).all(axis=1))
                 if bad.any():
                     raise FloatingPointError(f"{int(bad.sum())} of {len(rows)} outputs not finite")
@@ -99,4 +112,4 @@ class MeshStage:
                                         dropped=False, stage="mesh"))
                 for i in rows:
                     subset[i] = None
-        return MeshOutputs(subset, rotmat, betas, cam)
+        return MeshOutputs(subset, rotmat, betas, cam, logits, residual)

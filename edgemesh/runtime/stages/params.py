@@ -72,6 +72,14 @@ class MeshParams:
         0.05, "returns lower than this above the local ground are ground", lo=0.0)
     lidar_root_depth_window_m: float = param(
         1.2, "returns farther than this in depth from the person's are someone or something else", lo=0.1)
+    lidar_root_sigma_deg: float = param(
+        30.0, "with graphs that give their root bins' posterior: each bin weighed by how far its long axis lies "
+              "from the LiDAR's direction (a Gaussian of this width) before the bin of least expected error is "
+              "taken, then turned onto it; 0 turns the graph's own root", lo=0.0)
+    lidar_root_decision: Literal["end", "bin"] = param(
+        "end", "with that weighed posterior: 'end' keeps the graph's root and turns it onto the end of the "
+               "direction that holds more of the posterior (the head end), 'bin' takes the bin of least expected "
+               "error under it (its own roll too)")
     lidar_root_max_tilt_deg: float = param(
         30.0, "only a root whose long axis the graph put within this of the ground (lying) is turned",
         lo=0.0, hi=90.0)

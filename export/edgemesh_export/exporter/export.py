@@ -123,6 +123,8 @@ def _manifest(ctx: ExportContext, facts: dict[str, Any], graphs: list[Built], co
     raw["model"] = {"size": source.cfg.size, "config": source.cfg.to_dict(),
                     "trained_modalities": [m.value for m in source.trained_modalities],
                     "root_readout": source.root_readout}
+    if source.cfg.root_bins:  # the runtime's LiDAR-conditioned bin decision needs the centres (edgemesh.body.root_bins)
+        raw["model"]["root_centres"] = source.model.root_centres.detach().cpu().double().numpy().round(7).tolist()
     raw["check_inputs"] = {"kind": "generated", "seed": opts.limits.parity_seed,
                            "samples": len(next(iter(ctx.check_crops.values())))}
     if ctx.heldout is not None:

@@ -17,7 +17,7 @@ import torch
 
 from edgemesh.modality import Modality
 from edgemesh_export.model.config import MODALITY_CHANNELS
-from edgemesh_export.model.network import OUTPUT_KEYS, MultimodalHMR
+from edgemesh_export.model.network import MultimodalHMR
 
 from .wrapper import BATCH_AXIS, SubsetGraph
 
@@ -25,12 +25,12 @@ TRACE_BATCH = 2  # example batch traced; parity at batch 1 and 8 proves the axis
 
 
 def export_fp32(model: MultimodalHMR, subset: tuple[Modality, ...], path: Path, opset: int) -> Path:
-    """Write the FP32 graph of ``subset`` to ``path``: inputs named by modality, outputs OUTPUT_KEYS."""
+    """Write the FP32 graph of ``subset`` to ``path``: inputs named by modality, outputs ``SubsetGraph.keys``."""
     graph = SubsetGraph(model, subset).eval()
     h, w = model.cfg.crop_hw
     example = tuple(torch.zeros(TRACE_BATCH, MODALITY_CHANNELS[m.value], h, w) for m in subset)
     names = [m.value for m in subset]
-    dynamic = {n: {0: BATCH_AXIS} for n in (*names, *OUTPUT_KEYS)}
+    dynamic = {n: {0: BATCH_AXIS} for n in (*names, *graph.keys)}
     with warnings.catch_warnings():
         # The legacy-exporter notice, and TracerWarnings from shape checks on static dims
         # (e.g. rot6d's last axis is 6); the parity runs at two batch sizes guard the batch axis.
@@ -38,6 +38,6 @@ def export_fp32(model: MultimodalHMR, subset: tuple[Modality, ...], path: Path, 
         warnings.filterwarnings("ignore", message="The feature will be removed", category=DeprecationWarning)
         warnings.filterwarnings("ignore", category=torch.jit.TracerWarning)
         with torch.no_grad():
-            torch.onnx.export(graph, example, str(path), input_names=names, output_names=list(OUTPUT_KEYS),
+            torch.onnx.export(graph, example, str(path), input_names=names, output_names=list(graph.keys),
                               dynamic_axes=dynamic, opset_version=opset, dynamo=False, do_constant_folding=True)
     return path

@@ -13,6 +13,7 @@ import numpy as np
 import onnxruntime as ort
 
 from edgemesh.body import BodyModel, lbs
+from edgemesh.body.root_bins import ROOT_OUTPUT_KEYS
 from edgemesh.body.rotations import geodesic_angle
 from edgemesh_export.evaluate.metrics import mpjpe_mm, pa_mpjpe_mm
 
@@ -36,7 +37,8 @@ def ort_runner(sess: ort.InferenceSession) -> Runner:
 
 def max_abs_diff(a: dict[str, np.ndarray], b: dict[str, np.ndarray]) -> dict[str, float]:
     """Per output ``max_abs_<name>`` of a - b (outputs (B, ...) of the same graph family)."""
-    return {f"max_abs_{k.removeprefix('pred_')}": float(np.max(np.abs(a[k] - b[k]))) for k in OUTPUTS}
+    keys = OUTPUTS + tuple(k for k in ROOT_OUTPUT_KEYS if k in a and k in b)
+    return {f"max_abs_{k.removeprefix('pred_')}": float(np.max(np.abs(a[k] - b[k]))) for k in keys}
 
 
 def _merge_max(rows: list[dict[str, float]]) -> dict[str, float]:

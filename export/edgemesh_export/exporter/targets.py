@@ -13,7 +13,7 @@ from tqdm import tqdm
 
 from edgemesh.modality import Modality, subset_name
 from edgemesh.runtime.manifest import GraphEntry, TensorSpec, embedded_metadata, sha256_file
-from edgemesh_export.model.network import OUTPUT_KEYS
+from edgemesh_export.model.network import output_keys
 
 from .crops import subset_feed
 from .errors import ExportError
@@ -60,7 +60,8 @@ def _entry(source: ExportSource, subset: tuple[Modality, ...], precision: str) -
     shapes = input_shapes(source.model, subset)
     return GraphEntry(name=f"{TASK}-{subset_name(subset)}-{precision}", task=TASK, subset=tuple(subset),
                       precision=precision, file=graph_file(subset, precision), sha256="",
-                      inputs=tuple(TensorSpec(n, s, "float32") for n, s in shapes.items()), outputs=OUTPUT_KEYS)
+                      inputs=tuple(TensorSpec(n, s, "float32") for n, s in shapes.items()),
+                      outputs=output_keys(source.model))
 
 
 def _finish(entry: GraphEntry, path: Path, facts: dict[str, Any], threads: int) -> tuple[GraphEntry, Any]:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
+from edgemesh.body.root_bins import ROOT_OUTPUT_KEYS
 from edgemesh_export.body.rotations_torch import rot6d_to_matrix
 
 from .attention import EncoderBlock
@@ -17,6 +18,13 @@ from .scorenet import ScoreNet
 from .unifier import unify
 
 OUTPUT_KEYS = ("pred_rotmat", "pred_betas", "pred_cam", "confidences")
+# A root-bin model's graphs also give ROOT_OUTPUT_KEYS, the bin posterior's parts: the runtime conditions it
+# on a lying body's LiDAR direction (mesh.lidar_root, edgemesh.body.root_bins).
+
+
+def output_keys(model: "MultimodalHMR") -> tuple[str, ...]:
+    """The exported graphs' outputs: OUTPUT_KEYS, and ROOT_OUTPUT_KEYS for a root-bin model."""
+    return OUTPUT_KEYS + (ROOT_OUTPUT_KEYS if model.cfg.root_bins else ())
 
 
 def _init_linear(module: nn.Module) -> None:

@@ -15,19 +15,10 @@ import numpy as np
 import torch
 
 from edgemesh.body import BodyModel
+from edgemesh.body.root_bins import risk_matrix  # noqa: F401 (re-exported: the bin cost lives with the runtime)
 
 from .config import ROOT_READOUTS
 from .network import MultimodalHMR
-
-
-def risk_matrix(centres: np.ndarray, joints: np.ndarray) -> np.ndarray:
-    """(K, 3, 3) rotations, (J, 3) body-frame joints -> (K, K) mean joint distance (m) between the
-    joints turned by centre k and by centre j, both about the first joint (the pelvis)."""
-    c = np.asarray(centres, np.float64)
-    j = np.asarray(joints, np.float64)
-    j = j - j[:1]
-    turned = np.einsum("kab,nb->kna", c, j)  # (K, J, 3)
-    return np.linalg.norm(turned[:, None] - turned[None], axis=-1).mean(axis=-1)
 
 
 def resolve_readout(model: MultimodalHMR, readout: str) -> str:
