@@ -58,12 +58,12 @@ tracker:
   max_age_frames: 60
 
 mesh:
-  # A lying body's root turned onto the direction over the ground of its LiDAR returns (stages/lidar_root.py).
-  # On 37 rendered recordings (`edgemesh mesh-score REC...`, 42 lying casualties, detector boxes) the lying
-  # people-frames' MPJPE fell from 431 to 324 mm (median; mean 467 -> 389) and their direction over the
-  # ground from 41.7 to 11.9 deg; upright and sitting bodies unchanged. It cannot tell head from feet: a
-  # body the graph reads head-to-feet comes out exactly so (8 new recordings, 6 lying casualties: 2 better,
-  # 2 worse, 2 unchanged). export/checkpoints/default/TRAINING.md, session 17.
+  # A lying body's root turned onto the direction over the ground of its LiDAR returns, head at the end that
+  # holds more of the graph's root-bin posterior weighed by each bin's fit to it (stages/lidar_root.py,
+  # lidar_root_decision: end). On 45 rendered recordings (`edgemesh mesh-score REC...`, 48 lying casualties,
+  # detector boxes) the lying people-frames' MPJPE fell from 474 to 313 mm (median; mean 484 -> 367), their
+  # direction over the ground from 49.9 to 9.8 deg off, and 20 % are still read head-to-feet (25 % before);
+  # upright and sitting bodies unchanged, triage unchanged. export/checkpoints/default/TRAINING.md, session 17.
   lidar_root: true
 
 alertness:

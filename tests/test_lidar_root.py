@@ -145,3 +145,29 @@ def test_the_bin_posterior_comes_from_the_manifest_and_refuses_a_bad_one():
     assert BinPosterior.from_manifest({"root_centres": centres.tolist()}, joints, 0.0) is None  # turned off
     with pytest.raises(ManifestError, match=r"expected \(K, 3, 3\) rotations, got shape \(2, 9\)"):
         BinPosterior.from_manifest({"root_centres": centres.reshape(2, 9).tolist()}, joints, 30.0)
+
+
+def test_the_posterior_puts_the_head_at_the_end_it_holds_keeping_the_graphs_roll():
+    """The graph's root points its head 20 deg off +axis; its bins' posterior holds the -axis end. "end"
+    turns the graph's root (roll kept: its front stays up) half round onto -axis; "bin" answers that bin."""
+    from edgemesh.body.root_bins import risk_matrix
+    from edgemesh.runtime.stages.lidar_root import BinPosterior
+
+    e1, _ = ground_basis(UP)
+    centres = np.stack([_lying_root(0.0), _lying_root(180.0), _lying_root(90.0)])  # heads along +e1, -e1, e2
+    joints = np.array([[0.0, 0.0, 0.0], [0.0, 0.6, 0.0], [0.2, -0.8, 0.1], [-0.2, -0.8, 0.1]])
+    logits = np.log(np.array([[0.3, 0.4, 0.3]]))
+    axes = e1[None]
+    for decision in ("end", "bin"):
+        posterior = BinPosterior(centres, risk_matrix(centres, joints), 30.0, decision)
+        rotmat = np.tile(np.eye(3, dtype=np.float32), (1, 24, 1, 1))
+        rotmat[0, 0] = _lying_root(20.0)
+        assert apply_axes(rotmat, axes, UP, np.ones(1, bool), 30.0, posterior, logits, np.eye(3)[None]).all()
+        np.testing.assert_allclose(rotmat[0, 0][:, 1], -e1, atol=1e-5)
+        np.testing.assert_allclose(rotmat[0, 0][:, 2], UP, atol=1e-5)  # front up: the roll kept
+        if decision == "bin":
+            np.testing.assert_allclose(rotmat[0, 0], centres[1], atol=1e-5)
+    plain = np.tile(np.eye(3, dtype=np.float32), (1, 24, 1, 1))
+    plain[0, 0] = _lying_root(20.0)
+    apply_axes(plain, axes, UP, np.ones(1, bool), 30.0)  # no posterior: the nearer end
+    np.testing.assert_allclose(plain[0, 0][:, 1], e1, atol=1e-5)

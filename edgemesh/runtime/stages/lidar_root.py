@@ -15,12 +15,12 @@ direction from above the ground plane's grazing angle, so:
    ``lidar_root_min_elongation`` times their spread across it; else NaN (upright bodies, short or hidden ones).
 2. ``apply_axes`` (back half, after the mesh): a person whose graph put its long axis within
    ``lidar_root_max_tilt_deg`` of the ground (the model says it lies) and whose returns gave an axis
-   has its root turned about the ground's normal onto that axis, head end on the model's side
-   (the axis has no sign: the smaller turn). With graphs that give their root bins' posterior
-   (``edgemesh.body.root_bins``) the root turned is first chosen again under that posterior weighed by
-   each bin's fit to the axis (``lidar_root_sigma_deg``): on the lying test crops with LiDAR, the head end
-   right 76.5 % instead of 72.5 % and MPJPE 389 mm instead of 418 (TRAINING.md, session 17).
-   Limb rotations are untouched; only joint 0 changes.
+   has its root turned about the ground's normal onto that axis. The axis has no sign: the head goes to
+   the end that holds more of the graph's root-bin posterior weighed by each bin's fit to the axis
+   (``edgemesh.body.root_bins``, ``lidar_root_sigma_deg``, ``lidar_root_decision: end``), or, with graphs
+   that give no posterior or ``lidar_root_sigma_deg`` 0, the end nearer the graph's root (the smaller
+   turn). On 45 rendered recordings the lying bodies' MPJPE falls from 474 to 313 mm (median; the smaller
+   turn alone: 368), TRAINING.md session 17. Limb rotations are untouched; only joint 0 changes.
 """
 
 from __future__ import annotations
@@ -129,31 +129,37 @@ class BinPosterior:
         return cls(c, risk_matrix(c, joints), float(sigma_deg), decision)
 
 
+def _over_ground(direction: np.ndarray, up: np.ndarray) -> np.ndarray:
+    return direction - (direction @ up) * up
+
+
+def _nearer_end(root: np.ndarray, axis: np.ndarray, up: np.ndarray) -> np.ndarray:
+    """``axis`` or its opposite, whichever is nearer ``root``'s long axis over the ground."""
+    return axis if float(axis @ _over_ground(root[:, 1], up)) >= 0 else -axis
+
+
 def apply_axes(rotmat: np.ndarray, axes: np.ndarray, up: np.ndarray, ran: np.ndarray, max_tilt_deg: float,
                posterior: BinPosterior | None = None, logits: np.ndarray | None = None,
                residual: np.ndarray | None = None) -> np.ndarray:
     """Turn the roots ``rotmat[i, 0]`` (P,24,3,3, in place) of the people ``ran`` (P,) whose axis (P,3) is
     known and whose root's +Y lies within ``max_tilt_deg`` of the ground onto that axis; (P,) bool: turned.
-    With a ``posterior`` and the graphs' ``logits`` (P,K) and ``residual`` (P,3,3) the root turned is the
-    bin decision given the axis (``root_given_axis``), else the graph's own."""
+    The head goes to the axis's end nearer the graph's root; with a ``posterior`` and the graphs' ``logits``
+    (P,K) and ``residual`` (P,3,3), to the end the weighed posterior holds (``decision`` "end"), or the root
+    turned is the bin of least expected error under it (``decision`` "bin")."""
     turned = np.zeros(len(rotmat), bool)
     for i in np.flatnonzero(ran & np.isfinite(axes).all(axis=1)).tolist():
         root = rotmat[i, 0].astype(np.float64)
         if abs(float(root[:, 1] @ up)) >= np.sin(np.radians(max_tilt_deg)):
             continue
-        long = root[:, 1]
-        flat = long - (long @ up) * up
-        target = axes[i] if float(axes[i] @ flat) >= 0 else -axes[i]
+        target = _nearer_end(root, axes[i], up)
         if posterior is not None and logits is not None and np.isfinite(logits[i]).all():
+            args = (logits[i], residual[i], posterior.centres)
             if posterior.decision == "bin":
-                root = root_given_axis(logits[i], residual[i], posterior.centres, posterior.cost, axes[i], up,
-                                       posterior.sigma_deg)
-                long = root[:, 1]
-                flat = long - (long @ up) * up
-                target = axes[i] if float(axes[i] @ flat) >= 0 else -axes[i]
-            else:  # "end": the graph's root, turned onto the end the posterior puts the head at
-                target = head_end_given_axis(logits[i], residual[i], posterior.centres, axes[i], up,
-                                             posterior.sigma_deg)
+                root = root_given_axis(*args, posterior.cost, axes[i], up, posterior.sigma_deg)
+                target = _nearer_end(root, axes[i], up)
+            else:
+                target = head_end_given_axis(*args, axes[i], up, posterior.sigma_deg)
+        flat = _over_ground(root[:, 1], up)
         angle = np.arctan2(float(np.cross(flat, target) @ up), float(flat @ target))
         rotmat[i, 0] = (turn_about(up, angle) @ root).astype(rotmat.dtype)
         turned[i] = True
