@@ -43,7 +43,7 @@ mesh:
   # A lying body's root turned onto the direction over the ground of its LiDAR returns, head at the end that
   # holds more of the graph's root-bin posterior weighed by each bin's fit to it (stages/lidar_root.py,
   # lidar_root_decision: end). On 45 rendered recordings (`edgemesh mesh-score REC...`, 48 lying casualties,
-  # detector boxes) the lying people-frames' MPJPE fell from 474 to 313 mm (median; mean 484 -> 367), their
+  # detector boxes) the lying people-frames' MPJPE fell from 474 to 313 mm (median; mean 484 -> 369), their
   # direction over the ground from 49.9 to 9.8 deg off, and 20 % are still read head-to-feet (25 % before);
   # upright and sitting bodies unchanged, triage unchanged. export/checkpoints/default/TRAINING.md, session 17.
   lidar_root: true

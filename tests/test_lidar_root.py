@@ -171,3 +171,39 @@ def test_the_posterior_puts_the_head_at_the_end_it_holds_keeping_the_graphs_roll
     plain[0, 0] = _lying_root(20.0)
     apply_axes(plain, axes, UP, np.ones(1, bool), 30.0)  # no posterior: the nearer end
     np.testing.assert_allclose(plain[0, 0][:, 1], e1, atol=1e-5)
+
+
+def test_a_sitting_body_with_its_legs_out_is_too_tall_to_give_a_direction():
+    """body_axes on a hand-made sweep: a LiDAR 1.5 m above flat ground, a camera on it looking along x; a
+    lying body (1.7 m x 0.4 m, up to 0.3 m high) and a sitting one (legs out 1 m along the ground, torso up
+    to 0.9 m). The lying one gives its direction; the sitting one only once the height cap is lifted."""
+    from edgemesh.detect.camera import CameraView
+    from edgemesh.modality import Modality
+
+    rng = np.random.default_rng(1)
+    gx, gy = np.meshgrid(np.arange(4.0, 14.0, 0.1), np.arange(-4.0, 4.0, 0.1))
+    ground = np.stack([gx.ravel(), gy.ravel(), np.full(gx.size, -1.5)], axis=1)
+    lying = np.stack([8.0 + rng.uniform(-0.85, 0.85, 150), -1.0 + rng.uniform(-0.2, 0.2, 150),
+                      -1.5 + rng.uniform(0.06, 0.3, 150)], axis=1)  # long along x
+    legs = np.stack([8.0 + rng.uniform(-0.5, 0.5, 80), 1.0 + rng.uniform(-0.15, 0.15, 80),
+                     -1.5 + rng.uniform(0.06, 0.2, 80)], axis=1)
+    torso = np.stack([8.5 + rng.uniform(-0.12, 0.12, 50), 1.0 + rng.uniform(-0.2, 0.2, 50),
+                      -1.5 + rng.uniform(0.2, 0.9, 50)], axis=1)
+    points = np.concatenate([ground, lying, legs, torso])
+    T = np.array([[0.0, -1.0, 0.0, 0.0], [0.0, 0.0, -1.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
+    K = np.array([[500.0, 0.0, 320.0], [0.0, 500.0, 240.0], [0.0, 0.0, 1.0]])
+    view = CameraView(Modality.RGB, K, 640, 480, T)
+    cam = points @ T[:3, :3].T
+
+    def box(part):
+        p = part @ T[:3, :3].T
+        q = p[:, :2] / p[:, 2:] * 500.0 + [320.0, 240.0]
+        return [*(q.min(axis=0) - 3), *(q.max(axis=0) + 3)]
+    boxes = np.array([box(lying), box(np.concatenate([legs, torso]))])
+    ground_params = load_runtime_config("cpu-2core").detector.lidar_cluster
+    axes = body_axes(cam.astype(np.float32), view, boxes, np.array([8.0, 8.0]), PARAMS, ground_params)
+    along_x = T[:3, :3] @ np.array([1.0, 0.0, 0.0])
+    assert abs(abs(axes[0] @ along_x) - 1.0) < 0.02
+    assert np.isnan(axes[1]).all()
+    lifted = dataclasses.replace(PARAMS, lidar_root_max_height_m=2.0)
+    assert np.isfinite(body_axes(cam.astype(np.float32), view, boxes, np.array([8.0, 8.0]), lifted, ground_params)[1]).all()

@@ -61,6 +61,10 @@ def test_people_match_one_to_one_by_box_and_summaries_count_them(demo_truth):
     assert summary["all"]["n"] == 2 and summary["lying"]["flat_n"] == 1 and summary["upright"]["flat_n"] == 0
     assert summary["lying"]["axis_ground_median_deg"] == pytest.approx(30.0, abs=0.1)
     assert summary["lying"]["axis_flipped_share"] == 0.0
+    assert summary["all"]["people_n"] == 2
+    assert summary["all"]["person_mpjpe_mean_mm"] == pytest.approx(np.mean([r["mpjpe_mm"] for r in rows]))
+    again = summarise(rows + [dict(rows[0], mpjpe_mm=rows[0]["mpjpe_mm"] + 10.0), dict(rows[0], recording="other")])
+    assert again["all"]["people_n"] == 3  # the same id in another recording is another person
 
 
 def test_the_command_scores_the_demo_with_true_boxes(tmp_path, capsys):

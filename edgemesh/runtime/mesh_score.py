@@ -95,8 +95,9 @@ def score_frames(results: Sequence[Any], truth_frames: Sequence[dict], min_iou: 
 
 
 def summarise(rows: Sequence[dict]) -> dict[str, dict[str, float]]:
-    """Per posture group and ``all``: ``n``, median / mean MPJPE and root angle, and for the flat bodies
-    the median ground-direction error and the share of it over 90 deg (``flipped``)."""
+    """Per posture group and ``all``: ``n``, median / mean MPJPE and root angle; per person (a recording's
+    ground-truth id: ``people_n``) the median and mean of each one's median MPJPE; for the flat bodies the
+    median ground-direction error and the share of it over 90 deg (``axis_flipped_share``)."""
     groups = {g: [r for r in rows if r["group"] == g] for g in (*POSTURE_GROUPS, "other")}
     out = {}
     for name, members in {**groups, "all": list(rows)}.items():
@@ -106,7 +107,13 @@ def summarise(rows: Sequence[dict]) -> dict[str, dict[str, float]]:
         root = np.array([r["root_deg"] for r in members])
         axis = np.array([r["axis_ground_deg"] for r in members])
         axis = axis[np.isfinite(axis)]
+        people: dict[tuple, list[float]] = {}
+        for r in members:  # one casualty: its recording's ground-truth id (rows of several recordings)
+            people.setdefault((r.get("recording"), r["gt_id"]), []).append(r["mpjpe_mm"])
+        per_person = np.array([np.median(v) for v in people.values()])
         out[name] = {"n": len(members), "mpjpe_median_mm": float(np.median(mpjpe)), "mpjpe_mean_mm": float(mpjpe.mean()),
+                     "people_n": len(per_person), "person_mpjpe_median_mm": float(np.median(per_person)),
+                     "person_mpjpe_mean_mm": float(per_person.mean()),
                      "root_median_deg": float(np.median(root)), "root_mean_deg": float(root.mean()),
                      "flat_n": int(axis.size),
                      "axis_ground_median_deg": float(np.median(axis)) if axis.size else float("nan"),
@@ -117,11 +124,12 @@ def summarise(rows: Sequence[dict]) -> dict[str, dict[str, float]]:
 
 def summary_table(summary: dict[str, dict[str, float]]) -> str:
     """``summarise``'s dict as a markdown table."""
-    lines = ["| postures | people-frames | MPJPE median / mean (mm) | root median / mean (deg) | flat bodies | "
-             "ground direction median (deg) | > 90 deg | root from LiDAR |", "|---|---|---|---|---|---|---|---|"]
+    lines = ["| postures | people-frames | MPJPE median / mean (mm) | people | per person median / mean (mm) | "
+             "root median / mean (deg) | flat bodies | ground direction median (deg) | > 90 deg | root from LiDAR |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for name, s in summary.items():
         flat = (f"{s['axis_ground_median_deg']:.1f} | {s['axis_flipped_share']:.2f}" if s["flat_n"] else "- | -")
-        lines.append(f"| {name} | {s['n']} | {s['mpjpe_median_mm']:.1f} / {s['mpjpe_mean_mm']:.1f} | "
-                     f"{s['root_median_deg']:.1f} / {s['root_mean_deg']:.1f} | {s['flat_n']} | {flat} | "
+        lines.append(f"| {name} | {s['n']} | {s['mpjpe_median_mm']:.1f} / {s['mpjpe_mean_mm']:.1f} | {s['people_n']} | "
+                     f"{s['person_mpjpe_median_mm']:.1f} / {s['person_mpjpe_mean_mm']:.1f} | {s['root_median_deg']:.1f} / {s['root_mean_deg']:.1f} | {s['flat_n']} | {flat} | "
                      f"{s['root_from_lidar_share']:.2f} |")
     return "\n".join(lines) + "\n"

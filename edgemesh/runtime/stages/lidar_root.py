@@ -11,8 +11,9 @@ direction from above the ground plane's grazing angle, so:
    median), and higher above the local
    ground than ``lidar_root_clearance_m`` (``edgemesh.detect.lidar_segment.ground_heights`` on the
    returns in view: the ground beside a lying body is not the body). Their principal direction over the
-   ground is the body's axis when they span at least ``lidar_root_min_length_m`` along it and at least
-   ``lidar_root_min_elongation`` times their spread across it; else NaN (upright bodies, short or hidden ones).
+   ground is the body's axis when they stay low (90 % below ``lidar_root_max_height_m``), span at least
+   ``lidar_root_min_length_m`` along it and at least ``lidar_root_min_elongation`` times their spread
+   across it; else NaN (upright and sitting bodies, short or hidden ones).
 2. ``apply_axes`` (back half, after the mesh): a person whose graph put its long axis within
    ``lidar_root_max_tilt_deg`` of the ground (the model says it lies) and whose returns gave an axis
    has its root turned about the ground's normal onto that axis. The axis has no sign: the head goes to
@@ -86,16 +87,21 @@ def body_axes(points_cam: np.ndarray, view: CameraView, box_xyxy: np.ndarray, de
     xyz = (points_cam.astype(np.float64) - T[:3, 3]) @ T[:3, :3]  # camera -> LiDAR frame (rows)
     height = ground_heights(xyz.T.astype(np.float32), ground.max_range_m, ground.ground_cell_m,
                             ground.ground_window_cells, ground.ground_max_slope)
-    above = points_cam[height >= params.lidar_root_clearance_m]
+    keep = height >= params.lidar_root_clearance_m
+    above, above_m = points_cam[keep], height[keep]
     uv = project_points(above, np.asarray(view.K, np.float32))
     up = up_in_camera(view)
     for i in np.flatnonzero(todo).tolist():
         x0, y0, x1, y1 = box_xyxy[i]
-        body = above[(uv[:, 0] >= x0) & (uv[:, 0] <= x1) & (uv[:, 1] >= y0) & (uv[:, 1] <= y1)]
+        inside = (uv[:, 0] >= x0) & (uv[:, 0] <= x1) & (uv[:, 1] >= y0) & (uv[:, 1] <= y1)
+        body, body_m = above[inside], above_m[inside]
         if len(body) < params.lidar_root_min_returns:
             continue
         depth = float(depth_m[i]) if np.isfinite(depth_m[i]) else float(np.median(body[:, 2]))
-        axis = principal_ground_axis(body[np.abs(body[:, 2] - depth) < params.lidar_root_depth_window_m], up, params)
+        near = np.abs(body[:, 2] - depth) < params.lidar_root_depth_window_m
+        if near.sum() < params.lidar_root_min_returns or np.quantile(body_m[near], 0.9) >= params.lidar_root_max_height_m:
+            continue  # too few, or too tall for a lying body (sitting with the legs out)
+        axis = principal_ground_axis(body[near], up, params)
         if axis is not None:
             out[i] = axis
     return out

@@ -68,6 +68,10 @@ class MeshParams:
              "hidden bodies to the graph", lo=0.1)
     lidar_root_min_elongation: float = param(
         1.5, "their spread along the direction over that across it: lower trusts rounder clouds", lo=1.0)
+    lidar_root_max_height_m: float = param(
+        0.7, "the returns' 90th-percentile height above the ground must stay below this (a lying body's ~0.3-0.45 m, "
+             "a sitting one's ~0.7): higher lets sitting bodies with their legs out through, lower drops lying "
+             "bodies with someone beside them", lo=0.1)
     lidar_root_clearance_m: float = param(
         0.05, "returns lower than this above the local ground are ground", lo=0.0)
     lidar_root_depth_window_m: float = param(
