@@ -207,3 +207,37 @@ def test_a_sitting_body_with_its_legs_out_is_too_tall_to_give_a_direction():
     assert np.isnan(axes[1]).all()
     lifted = dataclasses.replace(PARAMS, lidar_root_max_height_m=2.0)
     assert np.isfinite(body_axes(cam.astype(np.float32), view, boxes, np.array([8.0, 8.0]), lifted, ground_params)[1]).all()
+
+
+def test_a_failing_direction_or_turn_leaves_the_graphs_roots_and_keeps_the_frame(monkeypatch):
+    """mesh.lidar_root is a refinement: when reading the directions or turning the roots raises, the frame
+    goes on with the graphs' roots and a skip record names the stage."""
+    import edgemesh.runtime.pipeline as pipeline_module
+
+    source = RecordingSource(DEMO_DIR)
+    base = load_runtime_config("cpu-2core")
+    base = dataclasses.replace(base, budget=dataclasses.replace(base.budget, frame_budget_ms=1e9),
+                               detector=dataclasses.replace(base.detector, kind="caller", fallbacks=()))
+
+    def run(pipeline):  # six frames: the tracks are confirmed by the last
+        results = []
+        for i in range(6):
+            boxes = [p["rgb"]["box_xyxy"] for p in source.ground_truth(i)["people"] if p["rgb"]["box_xyxy"] is not None]
+            results.append(pipeline.process(source[i], boxes=boxes))
+        return results
+
+    plain = run(Pipeline(dataclasses.replace(base, mesh=dataclasses.replace(base.mesh, lidar_root=False)),
+                         source.calibration))[-1]
+    for name in ("body_axes", "apply_axes"):
+        def broken(*args, **kwargs):
+            raise ValueError("no")
+        with monkeypatch.context() as m:
+            m.setattr(pipeline_module, name, broken)
+            results = run(Pipeline(base, source.calibration))
+        result = results[-1]
+        assert not any(r.skipped for r in results)
+        assert len(result.persons) == len(plain.persons) == 2
+        assert {s.stage for s in result.skip_records if s.reason.endswith("ValueError: no")} == {"lidar_root"}, result.skip_records
+        for a, b in zip(result.persons, plain.persons):
+            np.testing.assert_allclose(a.pose_rotmat, b.pose_rotmat, atol=1e-6)
+            assert not a.root_from_lidar

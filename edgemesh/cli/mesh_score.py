@@ -23,9 +23,6 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                      "ground truth's by box IoU and report, per posture group, the pelvis-centred MPJPE, the root "
                      "rotation's error and, for lying bodies, the error of their direction over the ground. "
                      "Recordings come from `edgemesh world --out DIR --people N --seed S`."))
-    parser.add_argument("recordings", type=Path, nargs="+", help="recording folders (with gt.jsonl)")
-    for m in MODALITIES:
-        parser.add_argument(f"--{m.value}", action="store_true", help=f"use the {m.value} sensor")
     add_runtime_options(parser)
     parser.add_argument("--true-boxes", action="store_true",
                         help="hand the ground truth's RGB boxes in as caller boxes (detection out of the question)")

@@ -23,9 +23,6 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                      "2 m and score +1 right, -1 wrong, 0 not_testable or missed (DARPA Triage Challenge); casualties never "
                      "25 % visible and not found are counted as hidden. "
                      "Recordings come from `edgemesh world --out DIR --people N --seed S`."))
-    parser.add_argument("recordings", type=Path, nargs="+", help="recording folders (with gt.jsonl)")
-    for m in MODALITIES:
-        parser.add_argument(f"--{m.value}", action="store_true", help=f"use the {m.value} sensor")
     add_runtime_options(parser)
     parser.add_argument("--tolerance-m", type=float, default=2.0, help="largest report-to-casualty distance matched")
     parser.add_argument("--out", type=Path, default=None, help=f"folder for {SCORE_FILE} and {TABLE_FILE}")
@@ -38,7 +35,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
 
 
 def add_runtime_options(parser: argparse.ArgumentParser) -> None:
-    """The options of the scoring commands that pick the runtime: profile, exports, detector settings."""
+    """The scoring commands' recordings, sensors and runtime: profile, exports, detector settings."""
+    parser.add_argument("recordings", type=Path, nargs="+", help="recording folders (with gt.jsonl)")
+    for m in MODALITIES:
+        parser.add_argument(f"--{m.value}", action="store_true", help=f"use the {m.value} sensor")
     parser.add_argument("--config", default="cpu-2core", help="runtime profile name or YAML path (default cpu-2core)")
     parser.add_argument("--models", type=Path, default=None, help="mesh export folder (default: edgemesh/models/default)")
     parser.add_argument("--detector-models", type=Path, default=None,

@@ -314,9 +314,13 @@ class Pipeline:
             lidar = depths.get(self.box_space)
             if self.config.mesh.lidar_root and lidar is not None:
                 with self._clock("lidar_root", times, state):
-                    work.ground_axes = body_axes(lidar.points_cam, views[self.box_space], people.box_xyxy,
-                                                 work.crops.person_depth_m, self.config.mesh,
-                                                 self.config.detector.lidar_cluster)
+                    try:  # a refinement: its failure leaves the graphs' roots, never the frame
+                        work.ground_axes = body_axes(lidar.points_cam, views[self.box_space], people.box_xyxy,
+                                                     work.crops.person_depth_m, self.config.mesh,
+                                                     self.config.detector.lidar_cluster)
+                    except Exception as exc:
+                        skips.append(SkipRecord(Modality.LIDAR, f"lying root directions: {type(exc).__name__}: {exc}",
+                                                dropped=False, stage="lidar_root"))
         return work
 
     def _reconstruct(self, work: _Work, front: _Front) -> list[PersonResult]:
@@ -333,9 +337,13 @@ class Pipeline:
         ran = mesh.ran()
         from_lidar = np.zeros(len(people), bool)
         if work.ground_axes is not None:  # lying roots onto their LiDAR direction, in place, before the guard
-            from_lidar = apply_axes(mesh.rotmat, work.ground_axes, up_in_camera(work.views[self.box_space]), ran,
-                                    self.config.mesh.lidar_root_max_tilt_deg, self.root_posterior,
-                                    mesh.root_logits, mesh.root_residual)
+            try:
+                from_lidar = apply_axes(mesh.rotmat, work.ground_axes, up_in_camera(work.views[self.box_space]), ran,
+                                        self.config.mesh.lidar_root_max_tilt_deg, self.root_posterior,
+                                        mesh.root_logits, mesh.root_residual)
+            except Exception as exc:  # the roots turned before the failure keep their turn (each one whole)
+                skips.append(SkipRecord(None, f"lying roots from LiDAR: {type(exc).__name__}: {exc}", dropped=False,
+                                        stage="lidar_root"))
         held = self.root_guard(people.track_id, mesh.rotmat, ran)  # flipped heading bins held back, in place
         decoded, source = None, np.array([None] * len(people), object)
         with self._clock("decode", times, state):
