@@ -75,5 +75,19 @@ def test_the_command_scores_the_demo_with_true_boxes(tmp_path, capsys):
     assert doc["summary"]["all"]["n"] == len(doc["rows"]) > 150  # two people, most of 100 frames
     assert doc["summary"]["lying"]["root_from_lidar_share"] > 0.5
     assert "| lying |" in (tmp_path / "mesh_score.md").read_text()
+    # The contact sheet: one frame's two people, lying first, reported mesh beside the true one.
+    import cv2
+
+    from edgemesh.runtime.mesh_figure import TILE_HW, contact_sheet
+
+    sheet = cv2.imread(str(tmp_path / "mesh_score_examples.png"))
+    assert sheet.shape == (TILE_HW[0], 4 * TILE_HW[1], 3)
+    left, right = sheet[:, : 2 * TILE_HW[1]], sheet[:, 2 * TILE_HW[1]:]
+    assert left.std() > 10 and right.std() > 10  # both tiles drawn
+    first_pred, first_true = sheet[:, : TILE_HW[1]].astype(int), sheet[:, TILE_HW[1]: 2 * TILE_HW[1]].astype(int)
+    assert ((first_pred[..., 2] - first_pred[..., 0]) > 60).mean() > 0.01  # the reported mesh, orange (BGR)
+    assert ((first_true[..., 1] - first_true[..., 2]) > 40).mean() > 0.01  # the true one, green
+    with pytest.raises(ValueError, match="expected at least one example"):
+        contact_sheet([])
     assert main(["mesh-score", str(tmp_path / "nowhere")]) == 2
     assert "error" in capsys.readouterr().err
