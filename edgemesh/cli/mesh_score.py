@@ -50,7 +50,7 @@ def _config(args: argparse.Namespace):
 def score_recording(path: Path, config, args: argparse.Namespace, sensors) -> tuple[list[dict], list]:
     """Its rows (``mesh_score.score_frames``, with the recording's name) and, with ``--out``, the examples of
     one frame for the contact sheet (the middle frame with a lying person matched, else with anyone)."""
-    from edgemesh.runtime.mesh_score import match_people, score_frames
+    from edgemesh.runtime.mesh_score import score_frames
     from edgemesh.runtime.pipeline import Pipeline
     from edgemesh.runtime.sources import RecordingSource
 
@@ -64,11 +64,13 @@ def score_recording(path: Path, config, args: argparse.Namespace, sensors) -> tu
         boxes = [p["rgb"]["box_xyxy"] for p in t["people"] if p["rgb"]["box_xyxy"] is not None]
         results.append(pipeline.process(frame, boxes=boxes if args.true_boxes else None))
     rows = [{"recording": path.name, **row} for row in score_frames(results, truth)]
-    return rows, [] if args.out is None else _examples(path, source, pipeline, results, truth, rows, match_people)
+    return rows, [] if args.out is None else _examples(path, source, pipeline, results, truth, rows)
 
 
-def _examples(path: Path, source, pipeline, results, truth, rows: list[dict], match_people) -> list:
+def _examples(path: Path, source, pipeline, results, truth, rows: list[dict]) -> list:
+    """The contact sheet's ``Example``s of one frame of a scored recording (none without RGB)."""
     from edgemesh.runtime.mesh_figure import Example, true_vertices
+    from edgemesh.runtime.mesh_score import match_people
 
     frames = sorted({r["frame"] for r in rows if r["group"] == "lying"}) or sorted({r["frame"] for r in rows})
     if not frames:
