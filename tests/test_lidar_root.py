@@ -10,7 +10,7 @@ import pytest
 
 from edgemesh.body.rotations import axis_angle_to_matrix, geodesic_angle
 from edgemesh.runtime.config import load_runtime_config
-from edgemesh.runtime.mesh_score import ground_direction_deg, up_in_camera as truth_up
+from edgemesh.runtime.mesh_score import ground_direction_deg, true_up_in_camera as truth_up
 from edgemesh.runtime.pipeline import Pipeline
 from edgemesh.runtime.sources import RecordingSource
 from edgemesh.runtime.stages.depth import lidar_depths

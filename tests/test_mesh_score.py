@@ -10,10 +10,9 @@ import pytest
 from edgemesh.body.rotations import axis_angle_to_matrix
 from edgemesh.cli.main import main
 from edgemesh.runtime.mesh_score import (ground_direction_deg, match_people, person_errors, posture_group, summarise,
-                                         up_in_camera)
+                                         true_up_in_camera)
 from edgemesh.runtime.results import PersonResult
 from edgemesh.runtime.sources import RecordingSource
-from edgemesh.runtime.stages.lidar_root import turn_about
 from test_demo_triage import DEMO_DIR
 
 
@@ -24,9 +23,9 @@ def demo_truth():
 
 def _as_reported(gt: dict, track_id: int, root_turn_deg: float = 0.0, box_shift_px: float = 0.0) -> PersonResult:
     """A PersonResult carrying the ground truth's own mesh, its root turned about the world's up by ``root_turn_deg``."""
-    up = up_in_camera(gt)
+    up = true_up_in_camera(gt)
     R = axis_angle_to_matrix(np.asarray(gt["pose_aa"], np.float64).reshape(24, 3))
-    turn = turn_about(up, np.radians(root_turn_deg))
+    turn = axis_angle_to_matrix(up * np.radians(root_turn_deg))
     joints = np.asarray(gt["joints_cam"], np.float64)
     joints = (joints - joints[0]) @ turn.T + joints[0]
     R[0] = turn @ R[0]
@@ -46,7 +45,7 @@ def test_the_truth_scores_zero_and_a_swapped_lying_body_180(demo_truth):
     turned = person_errors(_as_reported(lying, 3, 40.0), lying)
     assert turned["axis_ground_deg"] == pytest.approx(40.0, abs=0.1)
     assert np.isnan(person_errors(_as_reported(walker, 4, 40.0), walker)["axis_ground_deg"])  # upright: no direction
-    up = up_in_camera(lying)
+    up = true_up_in_camera(lying)
     assert np.isnan(ground_direction_deg(up, np.array([1.0, 0.0, 0.0]), up))  # a vertical axis has no direction
 
 

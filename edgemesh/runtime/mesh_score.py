@@ -39,7 +39,7 @@ def posture_group(posture: str) -> str:
     return next((g for g, names in POSTURE_GROUPS.items() if posture in names), "other")
 
 
-def up_in_camera(gt_person: dict) -> np.ndarray:
+def true_up_in_camera(gt_person: dict) -> np.ndarray:
     """The world's up (3,) in the RGB camera frame from a ground-truth person's root in both frames."""
     R_cam = axis_angle_to_matrix(np.asarray(gt_person["pose_aa"][0], np.float64))
     R_world = axis_angle_to_matrix(np.asarray(gt_person["world"]["global_orient_aa"], np.float64))
@@ -62,7 +62,7 @@ def person_errors(person: Any, gt: dict) -> dict[str, Any]:
     mpjpe = float(np.linalg.norm((pred - pred[0]) - (true - true[0]), axis=1).mean() * 1000.0)
     R_true = axis_angle_to_matrix(np.asarray(gt["pose_aa"][0], np.float64))
     R_pred = np.asarray(person.pose_rotmat[0], np.float64)
-    up = up_in_camera(gt)
+    up = true_up_in_camera(gt)
     flat = abs(float(R_true[:, 1] @ up)) < np.sin(np.radians(FLAT_AXIS_DEG))
     return {"gt_id": int(gt["id"]), "track_id": int(person.track_id), "posture": gt["posture"],
             "group": posture_group(gt["posture"]), "mpjpe_mm": mpjpe,

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from edgemesh.body.root_bins import head_end_given_axis, risk_matrix, root_given_axis
+from edgemesh.body.rotations import axis_angle_to_matrix
 from edgemesh.detect.camera import CameraView
 from edgemesh.detect.lidar_cluster import LidarClusterParams
 from edgemesh.detect.lidar_segment import ground_heights
@@ -107,12 +108,6 @@ def body_axes(points_cam: np.ndarray, view: CameraView, box_xyxy: np.ndarray, de
     return out
 
 
-def turn_about(axis: np.ndarray, angle_rad: float) -> np.ndarray:
-    """(3,3) rotation by ``angle_rad`` about unit ``axis`` (Rodrigues)."""
-    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
-    return np.eye(3) + np.sin(angle_rad) * k + (1.0 - np.cos(angle_rad)) * (k @ k)
-
-
 @dataclass(frozen=True)
 class BinPosterior:
     """A root-bin model's centres (K,3,3) and bin cost (K,K) (``edgemesh.body.root_bins``), with the width
@@ -167,6 +162,6 @@ def apply_axes(rotmat: np.ndarray, axes: np.ndarray, up: np.ndarray, ran: np.nda
                 target = head_end_given_axis(*args, axes[i], up, posterior.sigma_deg)
         flat = _over_ground(root[:, 1], up)
         angle = np.arctan2(float(np.cross(flat, target) @ up), float(flat @ target))
-        rotmat[i, 0] = (turn_about(up, angle) @ root).astype(rotmat.dtype)
+        rotmat[i, 0] = (axis_angle_to_matrix(up * angle) @ root).astype(rotmat.dtype)
         turned[i] = True
     return turned

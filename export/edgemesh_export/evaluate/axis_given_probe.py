@@ -23,6 +23,7 @@ import torch
 
 from edgemesh.body import load_body_model
 from edgemesh.body.root_bins import head_end_given_axis, risk_matrix, root_given_axis
+from edgemesh.body.rotations import axis_angle_to_matrix
 from edgemesh.vision.normalise import Normalisation
 from edgemesh_export.body.lbs_torch import TorchBodyModel
 from edgemesh_export.evaluate.lidar_axis_probe import LYING
@@ -37,15 +38,13 @@ DECISIONS = ("turned", "end", "bin")
 
 
 def turn_onto(u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """(3,3) the smallest rotation taking direction ``u`` onto ``v``."""
+    """(3,3) the smallest rotation taking direction ``u`` onto ``v`` (about u x v)."""
     u, v = u / np.linalg.norm(u), v / np.linalg.norm(v)
-    axis, c = np.cross(u, v), float(u @ v)
+    axis = np.cross(u, v)
     s = float(np.linalg.norm(axis))
     if s < 1e-12:
         return np.eye(3)
-    k = axis / s
-    K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + s * K + (1.0 - c) * (K @ K)
+    return axis_angle_to_matrix(axis / s * np.arctan2(s, float(u @ v)))
 
 
 def perpendicular(a: np.ndarray, rng: np.random.Generator) -> np.ndarray:
