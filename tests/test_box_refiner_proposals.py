@@ -12,8 +12,8 @@ from edgemesh.detect.types import iou_matrix
 from edgemesh.modality import parse_subset
 from edgemesh_export.detector.data import DetectorDataConfig, write_detector_data
 from edgemesh_export.detector.dataset import load_split
-from edgemesh_export.detector.refiner_data import (RefinerSamples, counted_people, load_detector_boxes,
-                                                   proposals_path)
+from edgemesh_export.detector.refiner_data import (RefinerSamples, counted_people, detector_boxes_path,
+                                                   load_detector_boxes, proposals_path)
 from edgemesh_export.detector.refiner_network import RefinerNetConfig
 from edgemesh_export.detector.refiner_proposals import MIN_MATCH_IOU, detector_proposals
 from edgemesh_export.detector.refiner_train import RefinerTrainConfig, load_refiner, train_refiner
@@ -32,11 +32,13 @@ def twins(tmp_path_factory):
     write_detector_data(root / "full", DetectorDataConfig(**frames, spec=FULL_RES))
     write_detector_data(root / "grid", DetectorDataConfig(**frames))
     params = LearnedDetectorParams(box_vote_radius=1)
-    arrays = {split: detector_proposals(DEFAULT_MODEL_DIR, root / "grid", root / "full", split, params, seed=0,
-                                        progress=False) for split in ("train", "val")}
-    for split, a in arrays.items():
-        np.savez(proposals_path(root / "full", split), **a)
-    return {"root": root, "full": root / "full", "grid": root / "grid", "arrays": arrays}
+    made = {split: detector_proposals(DEFAULT_MODEL_DIR, root / "grid", root / "full", split, params, seed=0,
+                                      progress=False) for split in ("train", "val")}
+    arrays, every = {k: v[0] for k, v in made.items()}, {k: v[1] for k, v in made.items()}
+    for split in made:
+        np.savez(proposals_path(root / "full", split), **arrays[split])
+        np.savez(detector_boxes_path(root / "full", split), **every[split])
+    return {"root": root, "full": root / "full", "grid": root / "grid", "arrays": arrays, "every": every}
 
 
 def test_every_counted_person_gets_the_best_detector_box_or_none(twins):
@@ -53,6 +55,21 @@ def test_every_counted_person_gets_the_best_detector_box_or_none(twins):
         # The subset drawn for the frame uses only modalities the frame has.
         assert all(full["available"][f][["rgb", "lidar", "ir"].index(m.value)] for m in parse_subset(a["subset"][row]))
     assert not a["iou"][~found].any()
+
+
+def test_every_kept_box_is_listed_with_each_persons_best(twins):
+    """detector_boxes_SPLIT holds every box after NMS scoring >= 0.1, the persons' best boxes among them."""
+    a, every = twins["arrays"]["train"], twins["every"]["train"]
+    assert len(every["frame"]) >= np.isfinite(a["box"][:, 0]).sum()
+    assert (every["score"] >= 0.1).all() and every["box"].shape == (len(every["frame"]), 4)
+    for row in np.flatnonzero(np.isfinite(a["box"][:, 0])):
+        f = a["people"][row][0]
+        mine = every["box"][every["frame"] == f]  # the person's best peak, or the kept box that suppressed it
+        assert iou_matrix(a["box"][row][None].astype(np.float64), mine.astype(np.float64)).max() > 0.5 - 1e-6
+        assert set(every["subset"][every["frame"] == f]) == {a["subset"][row]}
+    for f in np.unique(every["frame"]):  # NMS ran: no two kept boxes of a frame overlap by more than 0.5
+        iou = iou_matrix(every["box"][every["frame"] == f].astype(np.float64), every["box"][every["frame"] == f].astype(np.float64))
+        assert (iou[~np.eye(len(iou), dtype=bool)] <= 0.5 + 1e-6).all()
 
 
 def test_samples_propose_the_detector_box_at_the_configured_share(twins):

@@ -7,8 +7,10 @@
 The export (``python -m edgemesh_export.detector.refiner_export``) lists one FP32 graph per modality
 subset (task ``box_refiner``); each takes its modalities' crops (N, C, crop, crop) and returns
 ``deltas`` (N, 4): the centre shift over the window side and the log width and height change
-(``box_refine_input.apply_deltas``). The manifest's ``box_refiner`` block is the crop spec, also
-embedded in every graph's metadata; a graph whose copy differs is refused.
+(``box_refine_input.apply_deltas``); a refiner with a quality read-out (session 18) also returns
+``quality`` (N,) in [0, 1], the refined box's expected IoU with the person it is on (0 on nobody), which
+``LearnedDetector.refine`` mixes into the detector's score. The manifest's ``box_refiner`` block is the
+crop spec, also embedded in every graph's metadata; a graph whose copy differs is refused.
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ from edgemesh.vision.normalise import Normalisation
 TASK = "box_refiner"
 REFINER_METADATA_KEY = "edgemesh.box_refiner"
 DELTAS = "deltas"
+QUALITY = "quality"
 PRECISION = "fp32"  # a few crops a frame: INT8 would save nothing worth its accuracy risk
 
 
@@ -65,14 +68,31 @@ class BoxRefiner:
                                 f"{text!r} differs from the manifest's '{TASK}' block {self._block!r}")
         self._checked.add(subset)
 
+    @property
+    def has_quality(self) -> bool:
+        """Whether the graphs also give each refined box's ``quality``."""
+        return QUALITY in self._block.get("outputs", {})
+
     def __call__(self, grids: FullResGrids, subset: tuple[Modality, ...], box_xyxy: np.ndarray,
                  windows: np.ndarray | None = None) -> np.ndarray:
         """``windows``: the boxes' ``refine_windows`` when the caller has them already."""
+        return self.refine(grids, subset, box_xyxy, windows)[0]
+
+    def refine(self, grids: FullResGrids, subset: tuple[Modality, ...], box_xyxy: np.ndarray,
+               windows: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
+        """Refined boxes (N, 4) and their quality (N,) in [0, 1] (None from graphs without the read-out)."""
         boxes = np.asarray(box_xyxy, np.float32).reshape(-1, 4)
         if len(boxes) == 0:
-            return boxes
+            return boxes, (np.zeros(0, np.float32) if self.has_quality else None)
         self._check_block(subset)
         windows = refine_windows(boxes, self.spec) if windows is None else windows
         crops = refiner_crops(grids, windows, self.spec, tuple(m.value for m in subset), self.norm)
-        deltas = self.pool.run(subset, PRECISION, crops)[DELTAS]
-        return apply_deltas(boxes, deltas, windows, self.spec)
+        out = self.pool.run(subset, PRECISION, crops)
+        quality = None
+        if self.has_quality:
+            quality = np.asarray(out[QUALITY], np.float32).reshape(-1)
+            if quality.shape != (len(boxes),) or not np.isfinite(quality).all():
+                raise ManifestError(f"box refiner graph {subset}: expected {QUALITY} ({len(boxes)},) finite, "
+                                    f"got {np.shape(out[QUALITY])}")
+            quality = np.clip(quality, 0.0, 1.0)
+        return apply_deltas(boxes, out[DELTAS], windows, self.spec), quality

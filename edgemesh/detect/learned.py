@@ -68,6 +68,16 @@ class LearnedDetectorParams:
            "cutting its window around the last pass's box: 2 passes raised AP50 by 1-3 points over 1 on the "
            "held-out frames (edgemesh/models/box_refiner/README.md); each pass costs the refiner's time again",
         lo=1, hi=5)
+    refiner_score_weight: float = param(
+        0.0, "with a box refiner whose graphs give each refined box's quality (its expected IoU with the person "
+             "it is on): a refined box scores detector score^(1 - w) x quality^w, so loose boxes and boxes on "
+             "nobody rank lower (0: the detector's score alone; edgemesh/models/box_refiner/README.md)",
+        lo=0.0, hi=1.0)
+    rescore_min_score: float = param(
+        0.2, "with refiner_score_weight > 0: peaks scoring at least this are refined and rescored too, and "
+             "score_threshold applies to the mixed score (lower lets the refiner bring back more faint people, "
+             "at the refiner's time per box)",
+        lo=0.0, hi=1.0)
 
 
 def voted_peaks(head_maps: np.ndarray, block: dict[str, Any], top_k: int,
@@ -75,6 +85,13 @@ def voted_peaks(head_maps: np.ndarray, block: dict[str, Any], top_k: int,
     """The top-k peaks of a graph's ``head_maps`` with voted boxes (grid px), by the manifest's detector block."""
     return vote_boxes(head_maps, int(block["output_stride"]), float(block.get("max_log_size", DEFAULT_MAX_LOG_SIZE)),
                       top_k, params.box_vote_radius, params.box_vote_min_rel, params.box_vote_power)
+
+
+def mixed_score(score: np.ndarray, quality: np.ndarray, weight: float) -> np.ndarray:
+    """score^(1 - weight) x quality^weight (N,) float32: the detector's confidence and the refiner's quality."""
+    s = np.clip(np.asarray(score, np.float64), 0.0, 1.0)
+    q = np.clip(np.asarray(quality, np.float64), 0.0, 1.0)
+    return (s ** (1.0 - weight) * q ** weight).astype(np.float32)
 
 
 @dataclass(frozen=True)
@@ -168,12 +185,15 @@ class LearnedDetector:
                                 f"{text!r} differs from the manifest's '{TASK}' block {self._block!r}")
         self._checked.add(loaded.entry.name)
 
-    def postprocess(self, boxes: np.ndarray, scores: np.ndarray, subset: tuple[Modality, ...]) -> Detections:
-        """Threshold, NMS, best ``max_detections``, boxes into RGB image pixels."""
+    def postprocess(self, boxes: np.ndarray, scores: np.ndarray, subset: tuple[Modality, ...],
+                    threshold: float | None = None) -> Detections:
+        """Threshold (``params.score_threshold`` unless given), NMS, best ``max_detections``, boxes into RGB
+        image pixels."""
         p = self.params
         finite = np.isfinite(boxes).all(axis=1) & np.isfinite(scores)
         boxes, scores = boxes[finite], np.clip(scores[finite], 0.0, 1.0)
-        keep = nms(boxes, scores, p.score_threshold, p.nms_iou_threshold)[: p.max_detections]
+        keep = nms(boxes, scores, p.score_threshold if threshold is None else threshold,
+                   p.nms_iou_threshold)[: p.max_detections]
         image_boxes = self.grid.boxes_to_image(boxes[keep])
         image_boxes = np.sort(image_boxes.reshape(-1, 2, 2), axis=1).reshape(-1, 4)
         return Detections(image_boxes, scores[keep], subset[0], Modality.RGB)
@@ -183,15 +203,23 @@ class LearnedDetector:
         """``lidar_depth_m``: the LiDAR's sparse depth image in the RGB camera, if already made (the refiner
         reads it instead of projecting ``points`` again)."""
         subset, feed = self.preprocess(rgb, points, ir)
-        det = self.postprocess(*self.inference(subset, feed), subset)
+        p = self.params
+        det = self.postprocess(*self.inference(subset, feed), subset,
+                               min(p.score_threshold, p.rescore_min_score) if self.rescores else None)
         if self.refiner is None or len(det.score) == 0:
             return det
         return self.refine(det, subset, rgb, points, ir, lidar_depth_m)
 
+    @property
+    def rescores(self) -> bool:
+        """Whether refined boxes take the refiner's quality into their score (``refiner_score_weight``)."""
+        return self.refiner is not None and self.params.refiner_score_weight > 0 and self.refiner.has_quality
+
     def refine(self, det: Detections, subset: tuple[Modality, ...], rgb: np.ndarray | None, points: np.ndarray | None,
                ir: np.ndarray | None, lidar_depth_m: np.ndarray | None = None) -> Detections:
         """The refiner's boxes for ``det`` (image pixels, clipped; ``params.refine_passes`` passes, each
-        around the last one's boxes), then NMS again: refined duplicates merge."""
+        around the last one's boxes), then NMS again: refined duplicates merge. With ``rescores``, each box's
+        score mixes in the last pass's quality and ``score_threshold`` applies to the mixed score."""
         rig = self.rig
         h, w = rig.rgb_hw
         if lidar_depth_m is None and points is not None and self.params.refine_passes > 1:
@@ -203,8 +231,12 @@ class LearnedDetector:
             grids = full_res_grids(rgb, points, ir, rig.rgb_K, rig.rgb_hw, rig.T_lidar_to_cam, rig.ir_K,
                                    rig.T_rgb_to_ir, self.spec, windows_roi(windows, rig.rgb_hw),
                                    lidar_depth_m)  # only where the crops are
-            boxes = self.refiner(grids, subset, boxes, windows)
+            boxes, quality = self.refiner.refine(grids, subset, boxes, windows)
             boxes[:, [0, 2]] = np.clip(boxes[:, [0, 2]], -0.5, w - 0.5)
             boxes[:, [1, 3]] = np.clip(boxes[:, [1, 3]], -0.5, h - 0.5)
-        keep = nms(boxes, det.score, 0.0, self.params.nms_iou_threshold)
-        return Detections(boxes[keep], det.score[keep], det.modality, det.space)
+        score, threshold = det.score, 0.0
+        if self.rescores and quality is not None:
+            score = mixed_score(det.score, quality, self.params.refiner_score_weight)
+            threshold = self.params.score_threshold
+        keep = nms(boxes, score, threshold, self.params.nms_iou_threshold)
+        return Detections(boxes[keep], score[keep], det.modality, det.space)

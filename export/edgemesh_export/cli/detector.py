@@ -90,6 +90,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     ev.add_argument("--refiner-passes", type=int, default=None,
                     help="refinements of each box, each around the last one's (detector.learned.refine_passes; "
                          "default: the runtime's, 2)")
+    ev.add_argument("--refiner-score-weight", type=float, default=None,
+                    help="mix the refiner's quality into each refined box's score, score^(1-w) x quality^w "
+                         "(detector.learned.refiner_score_weight; needs a refiner with the quality read-out; "
+                         "default: the runtime's, 0)")
     ev.set_defaults(func=run_eval)
 
     rt = modes.add_parser("refiner-train", help="train the box refiner on full-resolution frames (YAML config)")
@@ -189,6 +193,10 @@ def run_eval(args: argparse.Namespace) -> int:
         if args.refiner_passes < 1:
             raise SystemExit(f"--refiner-passes: expected 1 or more, got {args.refiner_passes}")
         params = dataclasses.replace(params, refine_passes=args.refiner_passes)
+    if args.refiner_score_weight is not None:
+        if not 0.0 <= args.refiner_score_weight <= 1.0:
+            raise SystemExit(f"--refiner-score-weight: expected a weight in [0, 1], got {args.refiner_score_weight}")
+        params = dataclasses.replace(params, refiner_score_weight=args.refiner_score_weight)
     if (args.refiner is None) != (args.full_res_data is None):
         raise SystemExit("--refiner and --full-res-data: expected both or neither")
     results = evaluate_export(args.model, args.data, args.split, args.precision, params=params,

@@ -126,7 +126,8 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
     if (refiner_dir is None) != (full_res_dir is None):
         raise ValueError("box refiner: expected both refiner_dir and full_res_dir, or neither")
     refine = None if refiner_dir is None else FrameRefiner(refiner_dir, full_res_dir, split, spec, data,
-                                                              passes=params.refine_passes)
+                                                              passes=params.refine_passes,
+                                                              score_weight=params.refiner_score_weight)
     learned = {}
     for subset in all_subsets():
         if subset in manifest.subsets(TASK, precision):
@@ -154,7 +155,8 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
         "operating_threshold": params.score_threshold, "nms_iou_threshold": params.nms_iou_threshold,
         "box_vote_radius": params.box_vote_radius,
         "box_refiner": None if refiner_dir is None else {"model_dir": str(refiner_dir), "full_res_data": str(full_res_dir),
-                                                         "min_score": REFINE_MIN_SCORE},
+                                                         "min_score": REFINE_MIN_SCORE,
+                                                         "score_weight": params.refiner_score_weight},
         "baseline_threshold": BASELINE_THRESHOLD, "eval_config": cfg.__dict__.copy(),
         "learned": learned, "baselines": baselines, "hog": hog, "goals": goals,
         "latency_ms": {g.name: g.extra.get("latency_ms", {}) for g in manifest.graphs},

@@ -23,6 +23,7 @@ import torch
 
 from edgemesh.detect.box_refine_input import FullResGrids, RefinerSpec, box_deltas, refine_windows, refiner_crops
 from edgemesh.detect.learned_input import DetectorInputSpec
+from edgemesh.detect.types import iou_matrix
 
 from .dataset import load_split, read_meta
 
@@ -119,7 +120,59 @@ class RefinerSamples(torch.utils.data.Dataset):
         sample = {k: torch.from_numpy(v[0]) for k, v in crops.items()}
         sample |= {"deltas": torch.from_numpy(deltas), "available": torch.from_numpy(a["available"][f].copy()),
                    "proposal": torch.from_numpy(prop[0]), "truth": torch.from_numpy(truth[0]),
-                   "window": torch.from_numpy(windows[0]), "index": torch.tensor(i)}
+                   "window": torch.from_numpy(windows[0]), "index": torch.tensor(i),
+                   "person": torch.tensor(True), "has_truth": torch.tensor(True)}
+        return sample
+
+
+class DetectorBoxSamples(torch.utils.data.Dataset):
+    """Every detector box of a split (``refiner_proposals``' ``detector_boxes_SPLIT.npz``), on a person or not,
+    for the quality read-out: the same keys as ``RefinerSamples``, ``deltas`` towards the valid person the box
+    overlaps most (``has_truth``; IoU >= ``min_iou``) or zeros, ``person`` False (no delta loss), ``available``
+    the modalities the detector ran on. Shares ``samples``' frames."""
+
+    def __init__(self, samples: RefinerSamples, path: str | Path, min_iou: float = 0.1) -> None:
+        if not Path(path).is_file():
+            raise FileNotFoundError(f"detector boxes: expected {path}; write it with `python -m "
+                                    "edgemesh_export.detector.refiner_proposals`")
+        with np.load(path, allow_pickle=False) as z:
+            self.frame, self.box, self.subset = z["frame"], z["box"].astype(np.float32), z["subset"]
+        a = samples.arrays
+        if len(self.frame) and int(self.frame.max()) >= len(a["gt_box"]):
+            raise ValueError(f"{path}: frame {int(self.frame.max())} is past the {len(a['gt_box'])} frames of the split")
+        self.samples, self.truth = samples, np.zeros((len(self.frame), 4), np.float32)
+        self.has_truth = np.zeros(len(self.frame), bool)
+        for k, f in enumerate(self.frame.tolist()):
+            valid = a["gt_valid"][f]
+            if valid.any():
+                iou = iou_matrix(self.box[k][None].astype(np.float64), a["gt_box"][f][valid].astype(np.float64))[0]
+                j = int(np.argmax(iou))
+                if iou[j] >= min_iou:
+                    self.truth[k], self.has_truth[k] = a["gt_box"][f][valid][j], True
+        self.presence = np.array([[m in str(s).split("+") for m in ("rgb", "lidar", "ir")] for s in self.subset], bool)
+
+    def __len__(self) -> int:
+        return len(self.frame)
+
+    def __getitem__(self, k: int) -> dict[str, torch.Tensor]:
+        s, f = self.samples, int(self.frame[k])
+        a = s.arrays
+        prop = self.box[k][None]
+        windows = refine_windows(prop, s.spec)
+        crops = refiner_crops(FullResGrids(a["rgb"][f], a["lidar_depth_m"][f], a["ir"][f]), windows, s.spec,
+                              ("rgb", "lidar", "ir"))
+        deltas = box_deltas(prop, self.truth[k][None], windows)[0] if self.has_truth[k] else np.zeros(4, np.float32)
+        rng = np.random.default_rng([s.seed, s.epoch if s.augment else 0, 1_000_000 + k])
+        if s.augment and rng.random() < 0.5:
+            crops = {key: np.ascontiguousarray(v[..., ::-1]) for key, v in crops.items()}
+            if self.has_truth[k]:
+                deltas[0] = -deltas[0] - _flip_shift(windows[0], prop[0])
+        sample = {key: torch.from_numpy(v[0]) for key, v in crops.items()}
+        sample |= {"deltas": torch.from_numpy(deltas.astype(np.float32)),
+                   "available": torch.from_numpy(self.presence[k] & a["available"][f]),
+                   "proposal": torch.from_numpy(prop[0]), "truth": torch.from_numpy(self.truth[k]),
+                   "window": torch.from_numpy(windows[0]), "index": torch.tensor(k),
+                   "person": torch.tensor(False), "has_truth": torch.tensor(bool(self.has_truth[k]))}
         return sample
 
 
@@ -134,6 +187,11 @@ def _flip_shift(window: np.ndarray, proposal: np.ndarray) -> float:
 def proposals_path(full_res_dir: str | Path, split: str) -> Path:
     """Where ``refiner_proposals`` writes the detector's boxes of a split's people."""
     return Path(full_res_dir) / f"detector_proposals_{split}.npz"
+
+
+def detector_boxes_path(full_res_dir: str | Path, split: str) -> Path:
+    """Where ``refiner_proposals`` writes every detector box of a split's frames."""
+    return Path(full_res_dir) / f"detector_boxes_{split}.npz"
 
 
 def load_detector_boxes(path: str | Path, people: np.ndarray) -> np.ndarray:

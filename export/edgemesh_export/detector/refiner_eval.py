@@ -4,6 +4,8 @@ The detector runs on its grid frames as always; each frame's boxes scoring at le
 ``REFINE_MIN_SCORE`` go to image pixels, are refined on the same scene's full-resolution frame (the
 same test split rendered with ``--input-hw`` at the camera's size: the world's test scenes are fixed)
 and come back to the grid, where the runtime's NMS runs again. Lower-scoring peaks stay as they were.
+With ``score_weight`` > 0 and a refiner with the quality read-out, refined peaks score as the runtime's
+``LearnedDetector.refine`` scores them (``mixed_score``).
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import numpy as np
 
 from edgemesh.detect.box_refine import BoxRefiner
 from edgemesh.detect.box_refine_input import FullResGrids
+from edgemesh.detect.learned import mixed_score
 from edgemesh.detect.learned_input import DetectorInputSpec, InputGrid
 from edgemesh.detect.types import nms
 from edgemesh.modality import Modality
@@ -35,9 +38,14 @@ class FrameRefiner:
     """Refines grid-pixel predictions of the frames of ``split`` with their full-resolution twins."""
 
     def __init__(self, refiner_dir: str | Path, full_res_dir: str | Path, split: str, grid_spec: DetectorInputSpec,
-                 grid_truth: dict[str, np.ndarray], intra_op_threads: int = 2, passes: int = 1) -> None:
+                 grid_truth: dict[str, np.ndarray], intra_op_threads: int = 2, passes: int = 1,
+                 score_weight: float = 0.0) -> None:
         self.refiner = BoxRefiner.from_manifest(refiner_dir, intra_op_threads=intra_op_threads)
         self.passes = passes  # as LearnedDetectorParams.refine_passes: each pass around the last one's boxes
+        if score_weight > 0 and not self.refiner.has_quality:
+            raise ValueError(f"{refiner_dir}: a refiner score weight needs graphs with the quality read-out; "
+                             "these give deltas only")
+        self.score_weight = score_weight  # as LearnedDetectorParams.refiner_score_weight
         meta = read_meta(full_res_dir)
         image_hw = tuple(meta["spec"]["input_hw"])
         self.data = load_split(full_res_dir, split, FULL_RES_KEYS)
@@ -54,11 +62,13 @@ class FrameRefiner:
         grids = FullResGrids(a["rgb"][i] if "rgb" in names else None,
                              a["lidar_depth_m"][i] if "lidar" in names else None, a["ir"][i] if "ir" in names else None)
         pick = scores >= REFINE_MIN_SCORE
-        out = boxes.copy()
+        out, scores = boxes.copy(), scores.copy()
         if pick.any():
             refined = self.grid.boxes_to_image(boxes[pick])
             for _ in range(self.passes):
-                refined = self.refiner(grids, subset, refined)
+                refined, quality = self.refiner.refine(grids, subset, refined)
             out[pick] = self.grid.boxes_to_grid(refined)
+            if self.score_weight > 0:
+                scores[pick] = mixed_score(scores[pick], quality, self.score_weight)
         keep = nms(out, scores, 0.0, nms_iou)
         return out[keep], scores[keep]

@@ -5,6 +5,8 @@ Inputs (N crops of side c, ``edgemesh.detect.box_refine_input.refiner_crops``): 
 ``lidar`` (N, 2, c, c), ``ir`` (N, 1, c, c), ``presence`` (N, 3) in canonical order. Output: ``deltas``
 (N, 4) in the box's own terms (centre shift over the window side, log width and height change):
 the read-out's values times ``RefinerSpec.delta_scale``, so the loss can weigh normalised units.
+With ``quality_head`` also ``quality`` (N,) logits, from the same hidden layer: the refined box's
+expected IoU with the person it is on (0 on nobody), which the runtime mixes into the detector's score.
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ class RefinerNetConfig:
     trunk_channels: tuple[int, int] = (96, 128)  # two more stride-2 stages: crop / 16
     hidden: int = 256  # width of the read-out's hidden layer
     delta_scale: tuple[float, float, float, float] = (0.1, 0.1, 0.2, 0.2)
+    quality_head: bool = False  # a second read-out: the refined box's IoU with its person (session 18)
 
     def __post_init__(self) -> None:
         if self.crop_px % 16:
@@ -59,21 +62,37 @@ class BoxRefinerNet(nn.Module):
         nn.init.zeros_(self.readout[-1].weight)  # starts as "keep the box"
         nn.init.zeros_(self.readout[-1].bias)
         self.register_buffer("scale", torch.tensor(cfg.delta_scale, dtype=torch.float32), persistent=False)
+        self.quality = nn.Linear(cfg.hidden, 1) if cfg.quality_head else None
 
     def forward(self, inputs: dict[str, torch.Tensor], presence: torch.Tensor,
                 names: tuple[str, ...] = MODALITY_NAMES) -> torch.Tensor:
         """Crops by name (those in ``names``), presence (N, len(names)) -> deltas (N, 4)."""
+        return self.forward_both(inputs, presence, names)[0]
+
+    def forward_both(self, inputs: dict[str, torch.Tensor], presence: torch.Tensor,
+                     names: tuple[str, ...] = MODALITY_NAMES) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """-> deltas (N, 4) and the quality logits (N,) (None without ``quality_head``)."""
         fused = fuse([self.stems[m](inputs[m]) for m in names], presence)
-        return self.readout(self.trunk(fused)) * self.scale
+        hidden = self.readout[:-1](self.trunk(fused))
+        deltas = self.readout[-1](hidden) * self.scale
+        return deltas, None if self.quality is None else self.quality(hidden)[:, 0]
+
+    def add_quality_head(self) -> None:
+        """Grow a quality read-out on a trained refiner (its deltas unchanged)."""
+        if self.quality is None:
+            self.cfg = dataclasses.replace(self.cfg, quality_head=True)
+            self.quality = nn.Linear(self.cfg.hidden, 1)
 
 
 class RefinerSubsetGraph(nn.Module):
-    """The exported graph of one modality subset: its crops in canonical order -> deltas (N, 4)."""
+    """The exported graph of one modality subset: its crops in canonical order -> deltas (N, 4), and with a
+    quality head also the quality (N,) in [0, 1] (its sigmoid)."""
 
     def __init__(self, model: BoxRefinerNet, subset: tuple[str, ...]) -> None:
         super().__init__()
         self.model, self.subset = model, tuple(subset)
 
-    def forward(self, *tensors: torch.Tensor) -> torch.Tensor:
+    def forward(self, *tensors: torch.Tensor) -> torch.Tensor | tuple[torch.Tensor, torch.Tensor]:
         weights = torch.ones(tensors[0].shape[0], len(self.subset), dtype=tensors[0].dtype, device=tensors[0].device)
-        return self.model(dict(zip(self.subset, tensors)), weights, self.subset)
+        deltas, quality = self.model.forward_both(dict(zip(self.subset, tensors)), weights, self.subset)
+        return deltas if quality is None else (deltas, torch.sigmoid(quality))

@@ -11,7 +11,10 @@ grid frames of the refiner's training scenes (the same split rendered at the det
 modalities drawn at random (seeded), and gives every person the refiner counts the best-overlapping
 box scoring at least ``REFINE_MIN_SCORE`` (IoU >= ``MIN_MATCH_IOU``; NaN where none), in image pixels.
 Writes ``FULL_RES/detector_proposals_SPLIT.npz``: ``people`` (M, 2) frame and person as
-``refiner_data.counted_people`` orders them, ``box`` (M, 4), ``score``, ``iou`` (M,), ``subset`` (M,).
+``refiner_data.counted_people`` orders them, ``box`` (M, 4), ``score``, ``iou`` (M,), ``subset`` (M,);
+and ``FULL_RES/detector_boxes_SPLIT.npz``: every box of those frames scoring at least
+``REFINE_MIN_SCORE``, on a person or not (``frame``, ``box`` (K, 4), ``score``, ``subset`` (K,)): what the
+refiner's quality read-out learns to score (``refiner_data.DetectorBoxSamples``).
 """
 
 from __future__ import annotations
@@ -24,7 +27,7 @@ from tqdm import tqdm
 
 from edgemesh.detect.learned import TASK, LearnedDetectorParams, detector_spec
 from edgemesh.detect.learned_input import DetectorInputSpec, InputGrid
-from edgemesh.detect.types import iou_matrix
+from edgemesh.detect.types import iou_matrix, nms
 from edgemesh.modality import Modality, all_subsets, presence_vector, subset_name
 from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import load_manifest
@@ -32,7 +35,7 @@ from edgemesh.vision.normalise import Normalisation
 
 from .dataset import load_split, read_meta
 from .evaluate import frame_peaks
-from .refiner_data import counted_people, proposals_path
+from .refiner_data import counted_people, detector_boxes_path, proposals_path
 from .refiner_eval import REFINE_MIN_SCORE, same_scenes
 
 MIN_MATCH_IOU = 0.1  # the looser match the detector README's tables use: the detector found the person
@@ -46,8 +49,8 @@ def _subset(available: np.ndarray, rng: np.random.Generator) -> tuple[Modality, 
 
 def detector_proposals(model_dir: str | Path, grid_dir: str | Path, full_res_dir: str | Path, split: str,
                        params: LearnedDetectorParams, seed: int = 0, precision: str = "fp32",
-                       progress: bool = True) -> dict[str, np.ndarray]:
-    """The arrays the module docstring names."""
+                       progress: bool = True) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
+    """The two files' arrays the module docstring names: per person, and every box."""
     manifest = load_manifest(model_dir)
     spec = detector_spec(manifest)
     if DetectorInputSpec.from_dict(read_meta(grid_dir)["spec"]) != spec:
@@ -65,6 +68,7 @@ def detector_proposals(model_dir: str | Path, grid_dir: str | Path, full_res_dir
     out = {"people": people, "box": np.full((len(people), 4), np.nan, np.float32),
            "score": np.zeros(len(people), np.float32), "iou": np.zeros(len(people), np.float32),
            "subset": np.full(len(people), "", dtype="<U16")}
+    every: dict[str, list] = {"frame": [], "box": [], "score": [], "subset": []}
     by_frame: dict[int, list[int]] = {}
     for row, (f, _) in enumerate(people):
         by_frame.setdefault(int(f), []).append(row)
@@ -77,6 +81,11 @@ def detector_proposals(model_dir: str | Path, grid_dir: str | Path, full_res_dir
         if not keep.any():
             continue
         boxes, scores = grid.boxes_to_image(boxes[keep]), scores[keep]
+        kept = nms(boxes, scores, 0.0, params.nms_iou_threshold)  # the boxes the runtime would refine
+        every["frame"] += [f] * len(kept)
+        every["box"].append(boxes[kept])
+        every["score"].append(scores[kept])
+        every["subset"] += [subset_name(subset)] * len(kept)
         truth = full["gt_box"][f, [int(people[r][1]) for r in rows]]
         iou = iou_matrix(truth.astype(np.float64), boxes.astype(np.float64))  # (people, boxes)
         best = np.argmax(iou, axis=1)
@@ -84,7 +93,11 @@ def detector_proposals(model_dir: str | Path, grid_dir: str | Path, full_res_dir
             if iou[j, best[j]] >= MIN_MATCH_IOU:
                 out["box"][r], out["score"][r], out["iou"][r] = boxes[best[j]], scores[best[j]], iou[j, best[j]]
             out["subset"][r] = subset_name(subset)
-    return out
+    boxes_out = {"frame": np.asarray(every["frame"], np.int64),
+                 "box": np.concatenate(every["box"]).astype(np.float32) if every["box"] else np.zeros((0, 4), np.float32),
+                 "score": np.concatenate(every["score"]).astype(np.float32) if every["score"] else np.zeros(0, np.float32),
+                 "subset": np.asarray(every["subset"], dtype="<U16")}
+    return out, boxes_out
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -97,12 +110,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--box-vote-radius", type=int, default=1, help="as the shipped profiles (1)")
     args = parser.parse_args(argv)
     params = LearnedDetectorParams(box_vote_radius=args.box_vote_radius)
-    arrays = detector_proposals(args.model, args.grid_data, args.full_res_data, args.split, params, args.seed)
+    arrays, every = detector_proposals(args.model, args.grid_data, args.full_res_data, args.split, params, args.seed)
     path = proposals_path(args.full_res_data, args.split)
     np.savez_compressed(path, **arrays)
+    np.savez_compressed(detector_boxes_path(args.full_res_data, args.split), **every)
     found = np.isfinite(arrays["box"][:, 0])
     print(f"wrote {path}: {found.sum()} of {len(found)} people with a detector box, IoU >= 0.5 for "
-          f"{(arrays['iou'] >= 0.5).mean():.2f}, median IoU of the found {np.median(arrays['iou'][found]):.2f}")
+          f"{(arrays['iou'] >= 0.5).mean():.2f}, median IoU of the found {np.median(arrays['iou'][found]):.2f}; "
+          f"{len(every['frame'])} boxes in all")
     return 0
 
 

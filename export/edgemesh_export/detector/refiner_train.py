@@ -4,6 +4,12 @@ Writes ``OUT/ckpt.pt`` (weights, network config, crop spec, metrics: ``torch.loa
 after every epoch. Loss: smooth L1 of the deltas in ``delta_scale`` units. Modality dropout is the
 mesh model's. Validation (every epoch, the val split, one fixed proposal per person, every sensor
 and RGB alone): the share of proposals at IoU >= 0.5 with the truth before and after refinement.
+
+With ``model.quality_head`` the refiner also learns each refined box's IoU with its person (binary cross
+entropy on the IoU of the refined box, detached, as a soft target; 0 for boxes on nobody), on the people's
+proposals and on every box the detector kept in the training frames (``refiner_proposals``'
+``detector_boxes_SPLIT.npz``, ``quality_boxes_per_epoch`` of them drawn each epoch); val reports how well
+it ranks the val frames' detector boxes (``val_quality_auc``: refined IoU >= 0.5 against the rest).
 """
 
 from __future__ import annotations
@@ -32,7 +38,8 @@ from edgemesh_export.train.schedule import learning_rate
 
 from .config import _typed
 from .dataset import read_meta
-from .refiner_data import ProposalJitter, RefinerSamples, load_detector_boxes, proposals_path
+from .refiner_data import (DetectorBoxSamples, ProposalJitter, RefinerSamples, detector_boxes_path, load_detector_boxes,
+                           proposals_path)
 from .refiner_network import BoxRefinerNet, RefinerNetConfig
 
 CHECKPOINT_FORMAT = "edgemesh-box-refiner/1"
@@ -62,6 +69,8 @@ class RefinerTrainConfig:
     # of the training people that have one (the rest jittered); val is scored on them too (val_det_*) when
     # the val file is there. 0: jitter only.
     detector_fraction: float = 0.0
+    quality_loss_weight: float = 1.0  # the quality read-out's BCE against the delta loss (model.quality_head)
+    quality_boxes_per_epoch: int = 0  # detector boxes drawn each epoch for the quality read-out (0: all)
     model: RefinerNetConfig = field(default_factory=RefinerNetConfig)
 
     def to_dict(self) -> dict[str, Any]:
@@ -89,6 +98,46 @@ def load_refiner(path: str | Path) -> tuple[BoxRefinerNet, dict[str, Any]]:
 def refiner_loss(pred: torch.Tensor, target: torch.Tensor, scale: torch.Tensor, beta: float) -> torch.Tensor:
     """Smooth L1 of predicted against true deltas (N, 4), both divided by ``scale`` (4,)."""
     return F.smooth_l1_loss(pred / scale, target / scale, beta=beta)
+
+
+def refined_iou(pred: torch.Tensor, batch: dict[str, torch.Tensor], spec: RefinerSpec) -> torch.Tensor:
+    """(N,) IoU of each proposal moved by ``pred`` with the box its target deltas reach (0 where the sample
+    has no truth). Both deltas share the sample's mirroring, so the IoU is the unmirrored one."""
+    prop, windows = batch["proposal"].numpy(), batch["window"].numpy()
+    refined = apply_deltas(prop, pred.detach().numpy(), windows, spec)
+    target = apply_deltas(prop, batch["deltas"].numpy(), windows, spec)
+    iou = _ious(refined, target) * batch["has_truth"].numpy()
+    return torch.from_numpy(iou.astype(np.float32))
+
+
+def auc(score: np.ndarray, positive: np.ndarray) -> float:
+    """Probability that a random positive outscores a random negative (ties half); NaN without both."""
+    pos, neg = score[positive], score[~positive]
+    if len(pos) == 0 or len(neg) == 0:
+        return float("nan")
+    order = np.argsort(np.concatenate([pos, neg]), kind="stable")
+    ranks = np.empty(len(order))
+    ranks[order] = np.arange(1, len(order) + 1)
+    allv = np.concatenate([pos, neg])
+    for v in np.unique(allv):  # average ranks of ties
+        tie = allv == v
+        ranks[tie] = ranks[tie].mean()
+    return float((ranks[: len(pos)].sum() - len(pos) * (len(pos) + 1) / 2) / (len(pos) * len(neg)))
+
+
+@torch.no_grad()
+def validate_quality(model: BoxRefinerNet, boxes: DetectorBoxSamples) -> dict[str, float]:
+    """On the val frames' detector boxes (their own modalities): AUC of the quality for refined IoU >= 0.5,
+    and its mean absolute error against the refined IoU."""
+    model.eval()
+    q, iou = [], []
+    for b in DataLoader(boxes, batch_size=256, shuffle=False):
+        deltas, logits = model.forward_both(_inputs(b), b["available"].float())
+        q.append(torch.sigmoid(logits).numpy())
+        iou.append(refined_iou(deltas, b, boxes.samples.spec).numpy())
+    q, iou = np.concatenate(q), np.concatenate(iou)
+    return {"val_quality_auc": auc(q, iou >= 0.5), "val_quality_mae": float(np.abs(q - iou).mean()),
+            "val_boxes_iou50": float((iou >= 0.5).mean())}
 
 
 def _inputs(batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
@@ -146,17 +195,29 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
         if proposals_path(cfg.data_dir, "val").is_file():
             val_det = copy.copy(val)
             val_det.use_detector_boxes(load_detector_boxes(proposals_path(cfg.data_dir, "val"), val.people), 1.0)
-    tqdm.write(f"refiner: {len(train)} train people, {len(val)} val people")
+    boxes = val_boxes = None
+    if cfg.model.quality_head:
+        boxes = DetectorBoxSamples(train, detector_boxes_path(cfg.data_dir, "train"))
+        if detector_boxes_path(cfg.data_dir, "val").is_file():
+            val_boxes = DetectorBoxSamples(val, detector_boxes_path(cfg.data_dir, "val"))
+    tqdm.write(f"refiner: {len(train)} train people, {len(val)} val people"
+               + ("" if boxes is None else f", {len(boxes)} detector boxes for the quality read-out"))
     model = BoxRefinerNet(cfg.model)
     if cfg.init_checkpoint is not None:
         start, ckpt = load_refiner(cfg.init_checkpoint)
+        if cfg.model.quality_head and not start.cfg.quality_head and \
+                dataclasses.replace(start.cfg, quality_head=True) == cfg.model:
+            start.add_quality_head()  # a trained refiner grows the read-out; its deltas start as they were
+            start.quality.load_state_dict(model.quality.state_dict())
         if start.cfg != cfg.model:
             raise ValueError(f"init_checkpoint {cfg.init_checkpoint}: expected network config {cfg.model.to_dict()}, "
                              f"got {ckpt['model_config']}")
         model.load_state_dict(start.state_dict())
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     scale = torch.tensor(cfg.model.delta_scale)
-    steps_per_epoch = len(train) // cfg.batch_size
+    n_boxes = 0 if boxes is None else (len(boxes) if cfg.quality_boxes_per_epoch <= 0
+                                       else min(len(boxes), cfg.quality_boxes_per_epoch))
+    steps_per_epoch = (len(train) + n_boxes) // cfg.batch_size
     metrics: list[dict] = []
     elapsed = 0.0
     for epoch in range(cfg.epochs):
@@ -164,7 +225,12 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
         train.set_epoch(epoch)
         order = torch.Generator().manual_seed(cfg.seed * 1_000_003 + epoch)
         drop = torch.Generator().manual_seed(cfg.seed * 7919 + epoch)
-        loader = DataLoader(train, batch_size=cfg.batch_size, shuffle=True, generator=order, drop_last=True)
+        epoch_data: torch.utils.data.Dataset = train
+        if boxes is not None:
+            boxes.samples.set_epoch(epoch)
+            pick = torch.randperm(len(boxes), generator=order)[:n_boxes].tolist()
+            epoch_data = torch.utils.data.ConcatDataset([train, torch.utils.data.Subset(boxes, pick)])
+        loader = DataLoader(epoch_data, batch_size=cfg.batch_size, shuffle=True, generator=order, drop_last=True)
         model.train()
         total = 0.0
         bar = tqdm(loader, desc=f"refiner epoch {epoch + 1}/{cfg.epochs}", leave=False)
@@ -174,8 +240,12 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
             for group in opt.param_groups:
                 group["lr"] = lr
             presence = modality_dropout(batch["available"], cfg.modality_dropout_p, drop)
-            pred = model(_inputs(batch), presence)
-            loss = refiner_loss(pred, batch["deltas"], scale, cfg.smooth_l1_beta)
+            pred, logits = model.forward_both(_inputs(batch), presence)
+            person = batch["person"]
+            loss = refiner_loss(pred[person], batch["deltas"][person], scale, cfg.smooth_l1_beta)
+            if logits is not None:
+                target = refined_iou(pred, batch, spec)
+                loss = loss + cfg.quality_loss_weight * F.binary_cross_entropy_with_logits(logits, target)
             if not torch.isfinite(loss):
                 raise FloatingPointError(f"refiner epoch {epoch + 1} step {i}: loss {loss.item()}")
             opt.zero_grad(set_to_none=True)
@@ -187,6 +257,8 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
         row = {"epoch": epoch + 1, "steps": i + 1, "lr": lr, "train_loss": total / (i + 1), **validate(model, val)}
         if val_det is not None:  # the people the detector found, proposed its own box
             row |= {k.replace("val_", "val_det_"): v for k, v in validate(model, val_det, found_only=True).items()}
+        if val_boxes is not None:
+            row |= validate_quality(model, val_boxes)
         row["elapsed_s"] = round(elapsed, 1)
         metrics.append(row)
         tqdm.write(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in row.items()))

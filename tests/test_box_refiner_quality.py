@@ -1,0 +1,221 @@
+"""The box refiner's quality read-out (session 18): learnt on rendered frames from the people's proposals and
+every box the committed detector keeps, exported beside the deltas, and mixed into the learned detector's
+score at run time (``detector.learned.refiner_score_weight``)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+import torch
+
+from edgemesh.detect.box_refine import BoxRefiner
+from edgemesh.detect.box_refine_input import FullResGrids, refine_windows, refiner_crops
+from edgemesh.detect.learned import LearnedDetector, LearnedDetectorParams, mixed_score
+from edgemesh.detect.learned_input import DetectorInputSpec
+from edgemesh.detect.types import iou_matrix
+from edgemesh.modality import Modality
+from edgemesh_export.detector.data import DetectorDataConfig, write_detector_data
+from edgemesh_export.detector.refiner_data import (DetectorBoxSamples, RefinerSamples, detector_boxes_path,
+                                                   proposals_path)
+from edgemesh_export.detector.refiner_eval import FrameRefiner
+from edgemesh_export.detector.refiner_export import export_refiner
+from edgemesh_export.detector.refiner_network import BoxRefinerNet, RefinerNetConfig, RefinerSubsetGraph
+from edgemesh_export.detector.refiner_proposals import detector_proposals
+from edgemesh_export.detector.refiner_train import (RefinerTrainConfig, auc, load_refiner, refined_iou,
+                                                    train_refiner)
+
+from detector_fixtures import DEFAULT_MODEL_DIR, placed_frame, rig_of
+
+FULL_RES = DetectorInputSpec(input_hw=(480, 640))
+TINY = RefinerNetConfig(crop_px=32, stem_channels=(8, 8), trunk_channels=(8, 16), hidden=16)
+TINY_Q = dataclasses.replace(TINY, quality_head=True)
+EVERY = (Modality.RGB, Modality.LIDAR, Modality.IR)
+
+
+@pytest.fixture(scope="module")
+def quality(tmp_path_factory):
+    """12 scenes at full resolution and at the detector's grid, the committed detector's boxes on them, a tiny
+    refiner without the read-out, one grown from it with the read-out, and the latter's export."""
+    root = tmp_path_factory.mktemp("refiner_quality")
+    frames = dict(frames=12, val_fraction=0.25, test_fraction=0.0, shard_size=6, workers=1, progress=False, seed=5)
+    write_detector_data(root / "full", DetectorDataConfig(**frames, spec=FULL_RES))
+    write_detector_data(root / "grid", DetectorDataConfig(**frames))
+    for split in ("train", "val"):
+        people, every = detector_proposals(DEFAULT_MODEL_DIR, root / "grid", root / "full", split,
+                                           LearnedDetectorParams(box_vote_radius=1), seed=0, progress=False)
+        np.savez(proposals_path(root / "full", split), **people)
+        np.savez(detector_boxes_path(root / "full", split), **every)
+    base = RefinerTrainConfig(data_dir=str(root / "full"), epochs=1, batch_size=8, warmup_steps=1, threads=1, model=TINY)
+    plain = train_refiner(base, root / "plain")
+    grown = dataclasses.replace(base, epochs=2, model=TINY_Q, init_checkpoint=str(plain), quality_boxes_per_epoch=16)
+    ckpt = train_refiner(grown, root / "quality")
+    return {"root": root, "full": root / "full", "plain": plain, "ckpt": ckpt,
+            "onnx": export_refiner(ckpt, root / "onnx", root / "full", measure_latency=False),
+            "plain_onnx": export_refiner(plain, root / "plain_onnx", root / "full", measure_latency=False)}
+
+
+def test_mixed_score_is_the_weighted_geometric_mean():
+    s, q = np.array([0.8, 0.4, 0.9]), np.array([0.5, 1.0, 0.0])
+    np.testing.assert_allclose(mixed_score(s, q, 0.5), np.sqrt(s * q), rtol=1e-6)
+    np.testing.assert_allclose(mixed_score(s, q, 0.0), s, rtol=1e-6)
+    np.testing.assert_allclose(mixed_score(s, q, 1.0), q, rtol=1e-6)
+
+
+def test_auc_counts_pairs_ranked_right():
+    assert auc(np.array([0.9, 0.8, 0.1, 0.2]), np.array([True, True, False, False])) == 1.0
+    assert auc(np.array([0.1, 0.9, 0.5]), np.array([True, False, False])) == 0.0
+    assert auc(np.array([0.5, 0.5]), np.array([True, False])) == 0.5
+    assert np.isnan(auc(np.array([0.5]), np.array([True])))
+
+
+def test_a_grown_quality_head_leaves_the_deltas_as_they_were():
+    torch.manual_seed(0)
+    net = BoxRefinerNet(TINY)
+    torch.nn.init.normal_(net.readout[-1].weight, std=0.1)
+    x = {m: torch.randn(3, c, 32, 32) for m, c in (("rgb", 3), ("lidar", 2), ("ir", 1))}
+    net.eval()
+    before = net(x, torch.ones(3, 3))
+    net.add_quality_head()
+    deltas, logits = net.forward_both(x, torch.ones(3, 3))
+    assert net.cfg.quality_head and logits.shape == (3,)
+    assert torch.equal(deltas, before)
+
+
+@pytest.mark.parametrize("augment", [False, True])
+def test_refined_iou_reaches_the_person_and_is_zero_on_nobody(quality, augment):
+    _, ckpt = load_refiner(quality["ckpt"])
+    samples = RefinerSamples(quality["full"], "train", load_spec(ckpt), augment=augment, seed=0)
+    boxes = DetectorBoxSamples(samples, detector_boxes_path(quality["full"], "train"))
+    assert boxes.has_truth.any() and len(boxes) >= len(samples) // 2
+    rows = [samples[i] for i in range(len(samples))] + [boxes[k] for k in range(len(boxes))]
+    batch = torch.utils.data.default_collate(rows)
+    # Predicting the target deltas reaches the person exactly; boxes on nobody score 0 whatever is predicted.
+    np.testing.assert_allclose(refined_iou(batch["deltas"], batch, samples.spec).numpy(),
+                               batch["has_truth"].numpy().astype(np.float32), atol=1e-5)
+    keep = torch.zeros_like(batch["deltas"])  # no move: the proposal's own IoU with its truth
+    got = refined_iou(keep, batch, samples.spec).numpy()
+    prop, truth = batch["proposal"].numpy(), batch["truth"].numpy()
+    want = np.array([iou_matrix(p[None], t[None])[0, 0] for p, t in zip(prop, truth)]) * batch["has_truth"].numpy()
+    # Mirrored samples' deltas take the proposal to the mirrored truth about the window's centre, which sits
+    # within a pixel of the proposal's: their IoU differs by that rounding only.
+    np.testing.assert_allclose(got, want, atol=0.05 if augment else 2e-3)  # float32 deltas
+
+
+def load_spec(ckpt):
+    from edgemesh.detect.box_refine_input import RefinerSpec
+
+    return RefinerSpec.from_dict(ckpt["spec"])
+
+
+def test_training_scores_the_val_boxes_and_the_quality_loss_falls(quality):
+    model, ckpt = load_refiner(quality["ckpt"])
+    row = ckpt["metrics"][-1]
+    assert {"val_quality_auc", "val_quality_mae", "val_boxes_iou50", "val_iou50_all"} <= set(row)
+    assert 0.0 <= row["val_quality_mae"] <= 1.0
+    # Overfit a few samples' quality: the BCE against the refined IoU falls to the targets' own entropy (its
+    # floor for soft targets; the deltas stay at zero here, so the targets stay put).
+    spec = load_spec(ckpt)
+    samples = RefinerSamples(quality["full"], "train", spec, augment=False)
+    boxes = DetectorBoxSamples(samples, detector_boxes_path(quality["full"], "train"))
+    batch = torch.utils.data.default_collate([samples[i] for i in range(6)] + [boxes[k] for k in range(6)])
+    torch.manual_seed(0)
+    net = BoxRefinerNet(TINY_Q)
+    opt = torch.optim.Adam(net.parameters(), lr=3e-3)
+    losses = []
+    for _ in range(60):
+        deltas, logits = net.forward_both({m: batch[m] for m in ("rgb", "lidar", "ir")}, torch.ones(12, 3))
+        target = refined_iou(deltas, batch, spec)
+        loss = torch.nn.functional.binary_cross_entropy_with_logits(logits, target)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        losses.append(float(loss.detach()))
+    t = target.clamp(1e-6, 1 - 1e-6)
+    floor = float(-(t * t.log() + (1 - t) * (1 - t).log()).mean())
+    assert losses[-1] - floor < 0.2 * (losses[0] - floor), (floor, losses[::10])
+
+
+def test_the_grown_refiners_deltas_started_from_the_plain_one(quality):
+    plain, _ = load_refiner(quality["plain"])
+    grown, ckpt = load_refiner(quality["ckpt"])
+    assert ckpt["train_config"]["init_checkpoint"] == str(quality["plain"]) and grown.cfg.quality_head
+    with pytest.raises(ValueError, match="expected network config"):  # a start of another shape is refused
+        cfg = RefinerTrainConfig(data_dir=str(quality["full"]), epochs=1, batch_size=8, threads=1,
+                                 model=dataclasses.replace(TINY_Q, hidden=32), init_checkpoint=str(quality["plain"]))
+        train_refiner(cfg, quality["root"] / "refused")
+
+
+def test_the_export_gives_the_quality_and_the_runtime_reads_it(quality):
+    model, _ = load_refiner(quality["ckpt"])
+    runtime = BoxRefiner.from_manifest(quality["onnx"], intra_op_threads=1)
+    assert runtime.has_quality and not BoxRefiner.from_manifest(quality["plain_onnx"], intra_op_threads=1).has_quality
+    val = RefinerSamples(quality["full"], "val", runtime.spec, augment=False)
+    a = val.arrays
+    f, p = (int(v) for v in val.people[0])
+    box = a["gt_box"][f, p][None] + np.array([[-3, 2, 4, -1], [20, -10, 30, 5]], np.float32)
+    grids = FullResGrids(a["rgb"][f], a["lidar_depth_m"][f], a["ir"][f])
+    boxes, q = runtime.refine(grids, EVERY, box)
+    crops = refiner_crops(grids, refine_windows(box, runtime.spec), runtime.spec, ("rgb", "lidar", "ir"))
+    with torch.no_grad():
+        _, want = RefinerSubsetGraph(model, ("rgb", "lidar", "ir"))(*(torch.from_numpy(crops[m]) for m in crops))
+    np.testing.assert_allclose(q, want.numpy(), atol=1e-4)
+    assert q.shape == (2,) and ((q >= 0) & (q <= 1)).all()
+    np.testing.assert_array_equal(boxes, runtime(grids, EVERY, box))
+    empty_boxes, empty_q = runtime.refine(grids, EVERY, np.zeros((0, 4), np.float32))
+    assert empty_boxes.shape == (0, 4) and empty_q.shape == (0,)
+
+
+def test_the_learned_detector_mixes_the_quality_into_its_scores(quality):
+    from edgemesh.body import load_body_model
+    from edgemesh.detect.box_refine_input import full_res_grids
+
+    rendered, rig = placed_frame(load_body_model(), [("lying_supine", 12.0, 0.5, 0.4), ("standing", 9.0, -1.5, 1.0)],
+                                 night=True)
+    sensors = {"rgb": rendered.rgb.image, "points": rendered.lidar.points, "ir": rendered.ir.image}
+    plain = LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig), precision="fp32")
+    refiner = BoxRefiner.from_manifest(quality["onnx"], intra_op_threads=1)
+    params = dataclasses.replace(plain.params, refine_passes=1, score_threshold=0.0, rescore_min_score=0.0)
+    unmixed = LearnedDetector(plain.pool, plain.spec, plain.rig, params, "fp32", refiner=refiner)
+    assert not unmixed.rescores
+    before = unmixed(**sensors)
+    weighted = dataclasses.replace(params, refiner_score_weight=0.5)
+    mixed = LearnedDetector(plain.pool, plain.spec, plain.rig, weighted, "fp32", refiner=refiner)
+    assert mixed.rescores
+    after = mixed(**sensors)
+    d = rig_of(rig)
+    grids = full_res_grids(rendered.rgb.image, rendered.lidar.points, rendered.ir.image, d.rgb_K, d.rgb_hw,
+                           d.T_lidar_to_cam, d.ir_K, d.T_rgb_to_ir, plain.spec)
+    subset, feed = plain.preprocess(rendered.rgb.image, rendered.lidar.points, rendered.ir.image)
+    kept = plain.postprocess(*plain.inference(subset, feed), subset, 0.0)
+    refined, q = refiner.refine(grids, EVERY, kept.box_xyxy)
+    refined = np.clip(refined, -0.5, [639.5, 479.5] * 2)
+    assert len(after) >= 1 and len(before) >= 1
+    for box, score in zip(after.box_xyxy, after.score):  # each kept box is a refined one, scored by the mix
+        k = int(np.argmin(np.abs(refined - box).max(axis=1)))
+        np.testing.assert_allclose(refined[k], box, atol=1e-3)
+        assert score == pytest.approx(float(mixed_score(kept.score[k:k + 1], q[k:k + 1], 0.5)[0]), abs=1e-5)
+    assert not np.allclose(np.sort(after.score), np.sort(before.score)[:len(after)])
+    # The threshold applies to the mixed score; peaks down to rescore_min_score get the chance.
+    strict = dataclasses.replace(weighted, score_threshold=float(np.median(after.score)) + 1e-6)
+    assert (LearnedDetector(plain.pool, plain.spec, plain.rig, strict, "fp32", refiner=refiner)(**sensors).score
+            >= strict.score_threshold).all()
+    # Without the read-out the weight changes nothing.
+    no_q = BoxRefiner.from_manifest(quality["plain_onnx"], intra_op_threads=1)
+    assert not LearnedDetector(plain.pool, plain.spec, plain.rig, weighted, "fp32", refiner=no_q).rescores
+
+
+def test_eval_rescoring_needs_the_read_out(quality):
+    from edgemesh_export.detector.dataset import load_split
+
+    truth = load_split(quality["root"] / "grid", "val")
+    with pytest.raises(ValueError, match="quality read-out"):
+        FrameRefiner(quality["plain_onnx"], quality["full"], "val", DetectorInputSpec(), truth, intra_op_threads=1,
+                     score_weight=0.5)
+    scored = FrameRefiner(quality["onnx"], quality["full"], "val", DetectorInputSpec(), truth, intra_op_threads=1,
+                          score_weight=0.5)
+    boxes = np.array([[10, 10, 40, 80], [100, 100, 120, 110]], np.float32)
+    out_b, out_s = scored(0, EVERY, boxes, np.array([0.9, 0.05], np.float32), 0.5)
+    assert np.isclose(out_s, 0.05).sum() == 1  # below REFINE_MIN_SCORE: neither refined nor rescored
+    assert not np.isclose(out_s, 0.9).any()  # the refined one was rescored
