@@ -2,7 +2,8 @@
 
 Run: pytest perf/test_perf_box_refiner.py -s   (prints the figures; pytest-benchmark's table follows)
 
-Timed: ``LearnedDetector.refine`` for the frame's kept boxes as the pipeline runs it (given the depth
+Timed: ``LearnedDetector.refine`` for the frame's kept boxes as the pipeline runs it, with the runtime
+config's ``detector.learned`` (with ``refiner_score_weight`` the boxes down to ``rescore_min_score``; given the depth
 stage's LiDAR image of the RGB camera; the IR warp of the crops' rectangle, the crops, one FP32 graph run
 for all boxes, NMS), every sensor present, the runtime config's threads; printed too, the refiner
 projecting the LiDAR itself. Printed beside it: the detector call without the refiner, in the same process, and the ratio.
@@ -42,15 +43,18 @@ def test_refiner_cost_beside_the_detector(benchmark, frame):
     from edgemesh.runtime.stages.depth import lidar_in_camera
 
     rendered, rig = frame
-    threads = load_runtime_config("cpu-2core").inference.intra_op_threads
+    profile = load_runtime_config("cpu-2core")
+    threads = profile.inference.intra_op_threads
     det = LearnedDetector.from_manifest(DETECTOR_DIR, DetectorRig(rig.rgb.K, rig.rgb.hw, rig.T_lidar_to_cam, rig.ir.K,
-                                                                rig.T_rgb_to_ir), precision="fp32",
-                                        intra_op_threads=threads)
+                                                                rig.T_rgb_to_ir), profile.detector.learned,
+                                        precision="fp32", intra_op_threads=threads)
     det.refiner = BoxRefiner.from_manifest(REFINER_DIR, intra_op_threads=threads)
     sensors = {"rgb": rendered.rgb.image, "points": rendered.lidar.points, "ir": rendered.ir.image}
-    refiner, det.refiner = det.refiner, None
-    found = det(**sensors)
-    det.refiner = refiner
+    subset, feed = det.preprocess(sensors["rgb"], sensors["points"], sensors["ir"])
+    p = det.params
+    found = det.postprocess(*det.inference(subset, feed), subset,  # the boxes LearnedDetector.__call__ refines
+                            min(p.score_threshold, p.rescore_min_score) if det.rescores else None)
+    refiner = det.refiner
     assert len(found) >= 1
     view = CameraView(Modality.RGB, rig.rgb.K, rig.rgb.width, rig.rgb.height, rig.T_lidar_to_cam)
     stage_depth = lidar_in_camera(sensors["points"], view).depth.depth_m  # what the pipeline's depth stage hands on

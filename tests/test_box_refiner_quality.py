@@ -70,17 +70,19 @@ def test_auc_counts_pairs_ranked_right():
     assert np.isnan(auc(np.array([0.5]), np.array([True])))
 
 
-def test_a_grown_quality_head_leaves_the_deltas_as_they_were():
+@pytest.mark.parametrize("own_hidden", [0, 12])
+def test_a_grown_quality_head_leaves_the_deltas_as_they_were(own_hidden):
     torch.manual_seed(0)
     net = BoxRefinerNet(TINY)
     torch.nn.init.normal_(net.readout[-1].weight, std=0.1)
     x = {m: torch.randn(3, c, 32, 32) for m, c in (("rgb", 3), ("lidar", 2), ("ir", 1))}
     net.eval()
     before = net(x, torch.ones(3, 3))
-    net.add_quality_head()
+    net.add_quality_head(own_hidden)
     deltas, logits = net.forward_both(x, torch.ones(3, 3))
-    assert net.cfg.quality_head and logits.shape == (3,)
+    assert net.cfg.quality_head and net.cfg.quality_hidden == own_hidden and logits.shape == (3,)
     assert torch.equal(deltas, before)
+    assert BoxRefinerNet(net.cfg).load_state_dict(net.state_dict()) is not None  # the grown config rebuilds it
 
 
 @pytest.mark.parametrize("augment", [False, True])
@@ -219,3 +221,38 @@ def test_eval_rescoring_needs_the_read_out(quality):
     out_b, out_s = scored(0, EVERY, boxes, np.array([0.9, 0.05], np.float32), 0.5)
     assert np.isclose(out_s, 0.05).sum() == 1  # below REFINE_MIN_SCORE: neither refined nor rescored
     assert not np.isclose(out_s, 0.9).any()  # the refined one was rescored
+
+
+def test_a_profile_turns_the_rescoring_on(quality):
+    from edgemesh.runtime.calibration import Calibration
+    from edgemesh.runtime.config import DetectorConfig, InferenceConfig
+    from edgemesh.runtime.manifest import load_manifest
+    from edgemesh.runtime.stages.onnx_detectors import build_onnx_detector
+
+    calib = Calibration.load(DEFAULT_MODEL_DIR.parents[1] / "data" / "demo" / "calibration.yaml")
+    for folder, weight, rescores in ((quality["onnx"], 0.5, True), (quality["onnx"], 0.0, False),
+                                     (quality["plain_onnx"], 0.5, False)):
+        config = DetectorConfig(box_refiner=True, box_refiner_dir=str(folder),
+                                learned=LearnedDetectorParams(refiner_score_weight=weight))
+        adapter, why = build_onnx_detector(config, calib, InferenceConfig(intra_op_threads=1),
+                                           load_manifest(DEFAULT_MODEL_DIR))
+        assert why is None and adapter.detector.rescores is rescores, (folder, weight)
+
+
+def test_quality_only_training_keeps_every_other_weight(quality):
+    own = dataclasses.replace(TINY_Q, quality_hidden=8)  # its own hidden layer on the frozen trunk
+    cfg = RefinerTrainConfig(data_dir=str(quality["full"]), epochs=1, batch_size=8, warmup_steps=1, threads=1,
+                             model=own, init_checkpoint=str(quality["plain"]), quality_only=True,
+                             quality_boxes_per_epoch=16)
+    grown, _ = load_refiner(train_refiner(cfg, quality["root"] / "quality_only"))
+    plain, _ = load_refiner(quality["plain"])
+    torch.manual_seed(cfg.seed)  # the read-out the trainer started from (its first draw after seeding)
+    start = BoxRefinerNet(own).state_dict()
+    for name, value in grown.state_dict().items():
+        if name.startswith("quality."):
+            continue
+        assert torch.equal(value, plain.state_dict()[name]), name  # batch-norm statistics included
+    assert grown.cfg.quality_hidden == 8
+    assert all(not torch.equal(grown.state_dict()[k], start[k]) for k in start if k.startswith("quality."))
+    with pytest.raises(ValueError, match="quality_only"):
+        train_refiner(dataclasses.replace(cfg, model=TINY), quality["root"] / "refused_quality_only")

@@ -30,6 +30,9 @@ class RefinerNetConfig:
     hidden: int = 256  # width of the read-out's hidden layer
     delta_scale: tuple[float, float, float, float] = (0.1, 0.1, 0.2, 0.2)
     quality_head: bool = False  # a second read-out: the refined box's IoU with its person (session 18)
+    # Width of the quality read-out's own hidden layer on the trunk's features; 0: it reads the deltas' hidden
+    # layer (one Linear). Its own layer lets it learn on a frozen refiner (quality_only) with room to spare.
+    quality_hidden: int = 0
 
     def __post_init__(self) -> None:
         if self.crop_px % 16:
@@ -47,6 +50,16 @@ class RefinerNetConfig:
         return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in d.items()})
 
 
+def quality_readout(cfg: RefinerNetConfig) -> nn.Module:
+    """The quality logit's read-out: one Linear on the deltas' hidden layer, or its own hidden layer on the
+    trunk's (flattened) features when ``cfg.quality_hidden`` > 0."""
+    if not cfg.quality_hidden:
+        return nn.Linear(cfg.hidden, 1)
+    side = cfg.crop_px // 16
+    return nn.Sequential(nn.Flatten(), nn.Linear(cfg.trunk_channels[1] * side * side, cfg.quality_hidden),
+                         nn.ReLU(inplace=True), nn.Linear(cfg.quality_hidden, 1))
+
+
 class BoxRefinerNet(nn.Module):
     def __init__(self, cfg: RefinerNetConfig = RefinerNetConfig()) -> None:
         super().__init__()
@@ -62,7 +75,7 @@ class BoxRefinerNet(nn.Module):
         nn.init.zeros_(self.readout[-1].weight)  # starts as "keep the box"
         nn.init.zeros_(self.readout[-1].bias)
         self.register_buffer("scale", torch.tensor(cfg.delta_scale, dtype=torch.float32), persistent=False)
-        self.quality = nn.Linear(cfg.hidden, 1) if cfg.quality_head else None
+        self.quality = quality_readout(cfg) if cfg.quality_head else None
 
     def forward(self, inputs: dict[str, torch.Tensor], presence: torch.Tensor,
                 names: tuple[str, ...] = MODALITY_NAMES) -> torch.Tensor:
@@ -73,15 +86,18 @@ class BoxRefinerNet(nn.Module):
                      names: tuple[str, ...] = MODALITY_NAMES) -> tuple[torch.Tensor, torch.Tensor | None]:
         """-> deltas (N, 4) and the quality logits (N,) (None without ``quality_head``)."""
         fused = fuse([self.stems[m](inputs[m]) for m in names], presence)
-        hidden = self.readout[:-1](self.trunk(fused))
+        features = self.trunk(fused)
+        hidden = self.readout[:-1](features)
         deltas = self.readout[-1](hidden) * self.scale
-        return deltas, None if self.quality is None else self.quality(hidden)[:, 0]
+        if self.quality is None:
+            return deltas, None
+        return deltas, self.quality(features if self.cfg.quality_hidden else hidden)[:, 0]
 
-    def add_quality_head(self) -> None:
+    def add_quality_head(self, quality_hidden: int = 0) -> None:
         """Grow a quality read-out on a trained refiner (its deltas unchanged)."""
         if self.quality is None:
-            self.cfg = dataclasses.replace(self.cfg, quality_head=True)
-            self.quality = nn.Linear(self.cfg.hidden, 1)
+            self.cfg = dataclasses.replace(self.cfg, quality_head=True, quality_hidden=quality_hidden)
+            self.quality = quality_readout(self.cfg)
 
 
 class RefinerSubsetGraph(nn.Module):

@@ -71,6 +71,9 @@ class RefinerTrainConfig:
     detector_fraction: float = 0.0
     quality_loss_weight: float = 1.0  # the quality read-out's BCE against the delta loss (model.quality_head)
     quality_boxes_per_epoch: int = 0  # detector boxes drawn each epoch for the quality read-out (0: all)
+    # Train the quality read-out alone on the start's frozen features (batch norms in eval mode too): the
+    # deltas, and so every box, stay exactly the start's.
+    quality_only: bool = False
     model: RefinerNetConfig = field(default_factory=RefinerNetConfig)
 
     def to_dict(self) -> dict[str, Any]:
@@ -205,15 +208,21 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
     model = BoxRefinerNet(cfg.model)
     if cfg.init_checkpoint is not None:
         start, ckpt = load_refiner(cfg.init_checkpoint)
-        if cfg.model.quality_head and not start.cfg.quality_head and \
-                dataclasses.replace(start.cfg, quality_head=True) == cfg.model:
-            start.add_quality_head()  # a trained refiner grows the read-out; its deltas start as they were
+        if cfg.model.quality_head and not start.cfg.quality_head and dataclasses.replace(
+                start.cfg, quality_head=True, quality_hidden=cfg.model.quality_hidden) == cfg.model:
+            start.add_quality_head(cfg.model.quality_hidden)  # a trained refiner grows the read-out; deltas as they were
             start.quality.load_state_dict(model.quality.state_dict())
         if start.cfg != cfg.model:
             raise ValueError(f"init_checkpoint {cfg.init_checkpoint}: expected network config {cfg.model.to_dict()}, "
                              f"got {ckpt['model_config']}")
         model.load_state_dict(start.state_dict())
-    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    if cfg.quality_only and model.quality is None:
+        raise ValueError("quality_only: expected model.quality_head true")
+    trained = model.quality.parameters() if cfg.quality_only else model.parameters()
+    if cfg.quality_only:
+        for name, weight in model.named_parameters():
+            weight.requires_grad_(name.startswith("quality."))
+    opt = torch.optim.AdamW(trained, lr=cfg.lr, weight_decay=cfg.weight_decay)
     scale = torch.tensor(cfg.model.delta_scale)
     n_boxes = 0 if boxes is None else (len(boxes) if cfg.quality_boxes_per_epoch <= 0
                                        else min(len(boxes), cfg.quality_boxes_per_epoch))
@@ -231,7 +240,7 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
             pick = torch.randperm(len(boxes), generator=order)[:n_boxes].tolist()
             epoch_data = torch.utils.data.ConcatDataset([train, torch.utils.data.Subset(boxes, pick)])
         loader = DataLoader(epoch_data, batch_size=cfg.batch_size, shuffle=True, generator=order, drop_last=True)
-        model.train()
+        model.train(not cfg.quality_only)  # frozen features keep their batch-norm statistics
         total = 0.0
         bar = tqdm(loader, desc=f"refiner epoch {epoch + 1}/{cfg.epochs}", leave=False)
         for i, batch in enumerate(bar):
@@ -243,6 +252,8 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
             pred, logits = model.forward_both(_inputs(batch), presence)
             person = batch["person"]
             loss = refiner_loss(pred[person], batch["deltas"][person], scale, cfg.smooth_l1_beta)
+            if cfg.quality_only:
+                loss = loss.detach()  # reported; only the read-out learns
             if logits is not None:
                 target = refined_iou(pred, batch, spec)
                 loss = loss + cfg.quality_loss_weight * F.binary_cross_entropy_with_logits(logits, target)
