@@ -22,6 +22,16 @@ detector:
     # 800 held-out frames (edgemesh/models/detector/README.md). On since session 13, when the 64 x 48 mesh
     # model kept the demo's labels with it (they had flipped with session 5's model).
     box_vote_radius: 1
+    # The refiner's quality read-out (its refined box's expected IoU with a person) mixed into each refined box's
+    # score, sqrt(detector score x quality): on the 800 held-out frames +1-7 AP50 points in every subset
+    # (RGB+LiDAR at night: standing 0.845 -> 0.868, lying 0.598 -> 0.644). Only peaks the detector alone keeps
+    # (>= 0.35) are rescored, and the mixed score must reach 0.40: on the refiner's 150 val frames the same recall
+    # with a fifth fewer false alarms (every sensor 24 against 30), the triage score on 37 recordings unchanged
+    # (+17). Rescoring fainter peaks (rescore_min_score 0.2) finds more people but let a debris pile on the demo
+    # through as a casualty (edgemesh/models/box_refiner/README.md, session 18).
+    refiner_score_weight: 0.5
+    rescore_min_score: 0.35
+    score_threshold: 0.40
   fallbacks: [lidar_cluster, ir_warm]
   detect_every_n_frames: 1         # learned detector on every frame: newcomers found at once
 

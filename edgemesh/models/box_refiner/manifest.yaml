@@ -18,12 +18,12 @@ body_model: {}
 opset: 17
 source_checkpoint:
   file: ../../../export/checkpoints/box_refiner/ckpt.pt
-  sha256: cf9eff58927973884466b2ee59757e3676b5b950e69199516a123ce3ed955c16
+  sha256: c59bfbccda0d12fe1d361ed59b2be49d966905e3362608cc6ca69e1fb93d9057
 weights:
   files:
   - file: weights.bin
-    sha256: cb29e7e1f8ae181a42a8fb469387a9525ba30789ded0e10b680841bf16af1c6f
-    bytes: 3254016
+    sha256: 8a24e25aca3389846d9a898a4b0b33ef493098c8368ff984063b4e35abbb754f
+    bytes: 5353216
 box_refiner:
   spec:
     crop_px: 64
@@ -46,6 +46,7 @@ box_refiner:
       rgb_pad: 0
   outputs:
     deltas: (N, 4) centre shift x, y over the window side; log width and height change
+    quality: (N,) the refined box's expected IoU with the person it is on, 0 on nobody
 model:
   config:
     crop_px: 64
@@ -61,9 +62,11 @@ model:
     - 0.1
     - 0.2
     - 0.2
-  seed: 2
-  train_command: edgemesh detector refiner-train export/configs/box_refiner_proposals.yaml
-    --out runs/box_refiner_proposals
+    quality_head: true
+    quality_hidden: 256
+  seed: 3
+  train_command: edgemesh detector refiner-train export/configs/box_refiner_quality_head.yaml
+    --out runs/box_refiner_quality_head
   data:
     dir: data/refiner_480x640
     counts:
@@ -72,23 +75,26 @@ model:
       test: 0
     seed: 14
   metrics:
-    epoch: 10
-    steps: 56
-    lr: 6.002487701911598e-06
-    train_loss: 0.3281569816172123
-    val_iou50_before: 0.7772151898734178
-    val_iou50_all: 0.9367088607594937
+    epoch: 6
+    steps: 119
+    lr: 2.0005020490472196e-05
+    train_loss: 0.8372501255083484
+    val_iou50_before: 0.8
+    val_iou50_all: 0.9443037974683545
     val_iou50_rgb: 0.9139240506329114
-    val_mean_iou_before: 0.6602738619817526
-    val_mean_iou_all: 0.7422520420548055
-    val_mean_iou_rgb: 0.7103155003399455
+    val_mean_iou_before: 0.6726187493132861
+    val_mean_iou_all: 0.7505536134462905
+    val_mean_iou_rgb: 0.7179861737290276
     val_det_iou50_before: 0.8125
     val_det_iou50_all: 0.8645833333333334
     val_det_iou50_rgb: 0.8333333333333334
     val_det_mean_iou_before: 0.6370215545784835
     val_det_mean_iou_all: 0.6867728907684508
     val_det_mean_iou_rgb: 0.6620091390077439
-    elapsed_s: 240.9
+    val_quality_auc: 0.9668861811718955
+    val_quality_mae: 0.14143697917461395
+    val_boxes_iou50: 0.38188073394495414
+    elapsed_s: 297.9
 created_by:
   tool: edgemesh detector refiner-export
   command: edgemesh detector refiner-export export/checkpoints/box_refiner/ckpt.pt
@@ -113,14 +119,15 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: 26124052cc434f96ad2c68387ce7ac4227c8f988c19a75b8c773470b89bad30d
+  - quality
+  sha256: 20f4450371d322ebcb0b042fd94326efaf565fe6dcb2b8d0dced25b86009efba
   parity:
-    max_abs_deltas: 2.682209014892578e-07
+    max_abs_outputs: 2.682209014892578e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.06
-    batch_4_min: 0.984
+    batch_4: 7.315
+    batch_4_min: 1.434
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar-fp32
@@ -138,14 +145,15 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: 85508157352b6e5ebd0d46ad5aa479ea7aacec99c128496d1e3e3ad3c33e085f
+  - quality
+  sha256: a9b3f9a912802d2e2231ddcf88632a9387f3e313d209f0793bce9fa60b66621a
   parity:
-    max_abs_deltas: 1.1920928955078125e-07
+    max_abs_outputs: 1.1920928955078125e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.204
-    batch_4_min: 1.118
+    batch_4: 5.778
+    batch_4_min: 1.207
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-ir-fp32
@@ -163,14 +171,15 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: 37dd8da0a84d98a83a8a28c4d4f3b4c22a4726e67f23cdfb3f39b2f49f611e58
+  - quality
+  sha256: 0fa3071800c66651ed210bf5bc5fdd7b5d622b355594bcbab5b781efe9fbf5b6
   parity:
-    max_abs_deltas: 1.862645149230957e-07
+    max_abs_outputs: 2.086162567138672e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.152
-    batch_4_min: 1.096
+    batch_4: 6.549
+    batch_4_min: 1.055
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar-fp32
@@ -195,14 +204,15 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: 5d4eb06f5b6c2eec37167d97b3cedbf36d3458b3cc8f931b20db3e2edea2b41e
+  - quality
+  sha256: 87f105233e06183f8cf3e95733e63141bf13aeacdbcc02e93e44497e4cc12ba0
   parity:
-    max_abs_deltas: 2.980232238769531e-07
+    max_abs_outputs: 2.980232238769531e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.509
-    batch_4_min: 1.341
+    batch_4: 6.54
+    batch_4_min: 1.536
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+ir-fp32
@@ -227,14 +237,15 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: 16b2e13a35aec87841700c905f55b85e9dbf4720b00470de1968602ec2b96bc1
+  - quality
+  sha256: 43be3a26b9976349aa9a78c49197dea0a0198e7af806c47b4dbb098249888ba7
   parity:
-    max_abs_deltas: 1.6391277313232422e-07
+    max_abs_outputs: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.457
-    batch_4_min: 1.321
+    batch_4: 5.903
+    batch_4_min: 1.546
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar+ir-fp32
@@ -259,14 +270,15 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: 5db2db63ce2f3ac5c7f888e490c6740f2ea79233ed5568ef591716598cce5bad
+  - quality
+  sha256: 4b9feddc41f88fa6447f98a50f0c9286a477c5de5a8a83751c127cc4a75c4eb5
   parity:
-    max_abs_deltas: 1.7881393432617188e-07
+    max_abs_outputs: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.869
-    batch_4_min: 1.491
+    batch_4: 6.735
+    batch_4_min: 1.552
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar+ir-fp32
@@ -298,13 +310,14 @@ graphs:
     dtype: float32
   outputs:
   - deltas
-  sha256: 5a94a16eedc2c6f6ac4bf526e94f112a1440f2357392d34aba6f0add17988d31
+  - quality
+  sha256: f4745299bf01fe7ab0b5d87d0f97e2cedfa77fdef26b8c0dc04ae79832c71168
   parity:
-    max_abs_deltas: 2.384185791015625e-07
+    max_abs_outputs: 2.384185791015625e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 2.18
-    batch_4_min: 1.755
+    batch_4: 8.957
+    batch_4_min: 1.836
     threads: 2
     cpu: AMD EPYC
