@@ -59,3 +59,15 @@ def placed_frame(model, postures_at: list[tuple[str, float, float, float]], nigh
     background = build_background([], Surface.GROUND_DIRT, lighting, rng)
     scene = build_scene(model, people, background, lighting, [])
     return render_frame(model, scene, rig, rng), rig
+
+
+def lying_and_standing_at_night():
+    """A night frame with a supine person at 12 m and a standing one at 9 m, its sensors by the learned
+    detector's argument names, and the committed detector (FP32) on its rig: (rendered, rig, sensors, detector)."""
+    from edgemesh.body import load_body_model
+    from edgemesh.detect.learned import LearnedDetector
+
+    rendered, rig = placed_frame(load_body_model(), [("lying_supine", 12.0, 0.5, 0.4), ("standing", 9.0, -1.5, 1.0)],
+                                 night=True)
+    sensors = {"rgb": rendered.rgb.image, "points": rendered.lidar.points, "ir": rendered.ir.image}
+    return rendered, rig, sensors, LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig), precision="fp32")

@@ -157,15 +157,11 @@ def test_untrained_refiner_keeps_the_box():
 
 
 def test_the_learned_detector_refines_its_kept_boxes(refiner):
-    from detector_fixtures import DEFAULT_MODEL_DIR, placed_frame, rig_of
-    from edgemesh.body import load_body_model
+    from detector_fixtures import lying_and_standing_at_night, rig_of
     from edgemesh.detect.box_refine_input import full_res_grids
     from edgemesh.detect.learned import LearnedDetector
 
-    rendered, rig = placed_frame(load_body_model(), [("lying_supine", 12.0, 0.5, 0.4), ("standing", 9.0, -1.5, 1.0)],
-                                 night=True)
-    sensors = {"rgb": rendered.rgb.image, "points": rendered.lidar.points, "ir": rendered.ir.image}
-    plain = LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig), precision="fp32")
+    rendered, rig, sensors, plain = lying_and_standing_at_night()
     runtime = BoxRefiner.from_manifest(refiner["onnx"], intra_op_threads=1)
     before = plain(**sensors)
     assert len(before) >= 1

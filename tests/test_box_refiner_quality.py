@@ -26,7 +26,7 @@ from edgemesh_export.detector.refiner_proposals import detector_proposals
 from edgemesh_export.detector.refiner_train import (RefinerTrainConfig, auc, load_refiner, refined_iou,
                                                     train_refiner)
 
-from detector_fixtures import DEFAULT_MODEL_DIR, placed_frame, rig_of
+from detector_fixtures import DEFAULT_MODEL_DIR, lying_and_standing_at_night, rig_of
 
 FULL_RES = DetectorInputSpec(input_hw=(480, 640))
 TINY = RefinerNetConfig(crop_px=32, stem_channels=(8, 8), trunk_channels=(8, 16), hidden=16)
@@ -170,13 +170,9 @@ def test_the_export_gives_the_quality_and_the_runtime_reads_it(quality):
 
 
 def test_the_learned_detector_mixes_the_quality_into_its_scores(quality):
-    from edgemesh.body import load_body_model
     from edgemesh.detect.box_refine_input import full_res_grids
 
-    rendered, rig = placed_frame(load_body_model(), [("lying_supine", 12.0, 0.5, 0.4), ("standing", 9.0, -1.5, 1.0)],
-                                 night=True)
-    sensors = {"rgb": rendered.rgb.image, "points": rendered.lidar.points, "ir": rendered.ir.image}
-    plain = LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig), precision="fp32")
+    rendered, rig, sensors, plain = lying_and_standing_at_night()
     refiner = BoxRefiner.from_manifest(quality["onnx"], intra_op_threads=1)
     params = dataclasses.replace(plain.params, refine_passes=1, score_threshold=0.0, rescore_min_score=0.0)
     unmixed = LearnedDetector(plain.pool, plain.spec, plain.rig, params, "fp32", refiner=refiner)

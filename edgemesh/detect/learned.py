@@ -74,9 +74,9 @@ class LearnedDetectorParams:
              "nobody rank lower (0: the detector's score alone; edgemesh/models/box_refiner/README.md)",
         lo=0.0, hi=1.0)
     rescore_min_score: float = param(
-        0.2, "with refiner_score_weight > 0: peaks scoring at least this are refined and rescored too, and "
-             "score_threshold applies to the mixed score (lower lets the refiner bring back more faint people, "
-             "at the refiner's time per box)",
+        0.35, "with refiner_score_weight > 0: peaks scoring at least this are refined and rescored, and "
+              "score_threshold applies to the mixed score (0.35, the plain threshold: no box the detector alone "
+              "would drop; lower lets the refiner bring back fainter people, and phantoms, at its time per box)",
         lo=0.0, hi=1.0)
 
 
