@@ -6,7 +6,14 @@ description: 2-core x86 CPU, INT8 graphs, learned detector every 2nd frame with 
 inference:
   precision: int8                  # INT8 QDQ is ~2x FP32 on VNNI cores; costs a little accuracy
   execution_providers: [CPUExecutionProvider]  # nothing else exists here
-  intra_op_threads: 2              # both cores inside each operator
+  # The mesh graphs on one core: at 12-48 tokens a node is too small to split, and while a frame's mesh runs
+  # the next frame is detected on the other core (overlap_frames). On this 2-core EPYC (session 18, the demo
+  # loop overlapped, chunks interleaved in one process) one thread against two: 75.9 / 51.4 FPS against
+  # 71.2 / 49.6 (1 / 4 people, fallback detection, fast machine state), 44.1 / 33.5 against 44.0 / 32.0 (slow
+  # state); with the learned detector 50.0 / 42.0 against 49.7 / 39.0 and 45.7 / 28.1 against 47.8 / 27.2:
+  # throughput level within 5 %, the mesh stage's median 4-26 % lower in all eight. The INT8 graphs alone run as
+  # fast or faster on one thread, FP32 at batch 4 slower (perf/README.md). The detector keeps both cores.
+  intra_op_threads: 1
   inter_op_threads: 1              # the graphs are sequential; more threads only contend
   # edgemesh run: a frame's mesh, decode and alertness on a second thread while the next frame is
   # detected and cropped (Pipeline.stream). Same results; on this 2-core Xeon 1.3-1.5x the frames a
@@ -40,6 +47,7 @@ detector:
   fallbacks_between_primary: false # IR-warm proposals between detector frames started phantom tracks on the demo
   detect_every_n_frames: 2         # learned detector every 2nd frame (~9 ms), tracking in between
   learned_precision: fp32          # its small conv graphs: FP32 8.7 ms vs INT8 9.7 ms a stage here (median, 2 threads)
+  learned_intra_op_threads: 2      # the detector and box refiner on both cores (the mesh graphs on one)
 
 budget:
   frame_budget_ms: 100.0           # 10 FPS for up to four people (issue 6); one person fits ~33 ms
