@@ -226,3 +226,20 @@ def test_an_old_export_is_upgraded_to_output_head_maps_with_its_decode_unchanged
         np.testing.assert_array_equal(after[key], before[key])
     np.testing.assert_allclose(after["head_maps"], reference["head_maps"], atol=1e-6)
     assert load_manifest(old).raw["upgrades"] and upgrade(old) == []  # recorded; a second run has nothing to do
+
+
+def test_eval_cli_takes_the_operating_threshold(artifacts, tmp_path):
+    import json
+
+    from edgemesh.cli.main import main
+
+    args = ["detector", "eval", "--model", str(artifacts["onnx"]), "--data", str(artifacts["data"]), "--precision",
+            "fp32"]
+    assert main(args + ["--out", str(tmp_path / "plain")]) == 0
+    assert main(args + ["--out", str(tmp_path / "strict"), "--score-threshold", "0.9"]) == 0
+    plain, strict = (json.loads((tmp_path / d / "metrics.json").read_text()) for d in ("plain", "strict"))
+    assert plain["operating_threshold"] == LearnedDetectorParams().score_threshold and strict["operating_threshold"] == 0.9
+    cell = lambda r: r["learned"]["rgb"]["all"]["all"]  # noqa: E731
+    assert cell(strict)["ap50"] == cell(plain)["ap50"] and cell(strict)["hits"] <= cell(plain)["hits"]
+    with pytest.raises(SystemExit, match="--score-threshold"):
+        main(args + ["--out", str(tmp_path / "bad"), "--score-threshold", "1.5"])

@@ -90,6 +90,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     ev.add_argument("--refiner-passes", type=int, default=None,
                     help="refinements of each box, each around the last one's (detector.learned.refine_passes; "
                          "default: the runtime's, 2)")
+    ev.add_argument("--score-threshold", type=float, default=None,
+                    help="operating threshold the recall and precision columns are taken at "
+                         "(detector.learned.score_threshold; default: the code's, 0.35; the shipped profiles rescore "
+                         "with the refiner and use 0.40); AP50 does not depend on it")
     ev.add_argument("--refiner-score-weight", type=float, default=None,
                     help="mix the refiner's quality into each refined box's score, score^(1-w) x quality^w "
                          "(detector.learned.refiner_score_weight; needs a refiner with the quality read-out; "
@@ -193,6 +197,10 @@ def run_eval(args: argparse.Namespace) -> int:
         if args.refiner_passes < 1:
             raise SystemExit(f"--refiner-passes: expected 1 or more, got {args.refiner_passes}")
         params = dataclasses.replace(params, refine_passes=args.refiner_passes)
+    if args.score_threshold is not None:
+        if not 0.0 <= args.score_threshold <= 1.0:
+            raise SystemExit(f"--score-threshold: expected a score in [0, 1], got {args.score_threshold}")
+        params = dataclasses.replace(params, score_threshold=args.score_threshold)
     if args.refiner_score_weight is not None:
         if not 0.0 <= args.refiner_score_weight <= 1.0:
             raise SystemExit(f"--refiner-score-weight: expected a weight in [0, 1], got {args.refiner_score_weight}")
