@@ -252,3 +252,19 @@ def test_quality_only_training_keeps_every_other_weight(quality):
     assert all(not torch.equal(grown.state_dict()[k], start[k]) for k in start if k.startswith("quality."))
     with pytest.raises(ValueError, match="quality_only"):
         train_refiner(dataclasses.replace(cfg, model=TINY), quality["root"] / "refused_quality_only")
+
+
+def test_training_and_the_figure_command_draw_the_quality_against_the_refined_iou(quality, tmp_path):
+    import cv2
+
+    from edgemesh_export.detector.refiner_quality_figure import main as figure_main
+    from edgemesh_export.detector.refiner_train import QUALITY_FIGURE
+
+    drawn = cv2.imread(str(quality["ckpt"].parent / QUALITY_FIGURE))  # refiner-train wrote it beside ckpt.pt
+    assert drawn is not None and drawn.shape[0] > 200 and drawn.shape[1] > 400
+    assert not (quality["plain"].parent / QUALITY_FIGURE).exists()  # no read-out, no figure
+    out = tmp_path / "q.png"
+    assert figure_main([str(quality["ckpt"]), "--data", str(quality["full"]), "--out", str(out)]) == 0
+    assert cv2.imread(str(out)) is not None
+    with pytest.raises(SystemExit, match="quality read-out"):
+        figure_main([str(quality["plain"]), "--data", str(quality["full"]), "--out", str(tmp_path / "no.png")])

@@ -42,8 +42,10 @@ from .dataset import read_meta
 from .refiner_data import (DetectorBoxSamples, ProposalJitter, RefinerSamples, detector_boxes_path, load_detector_boxes,
                            proposals_path)
 from .refiner_network import BoxRefinerNet, RefinerNetConfig
+from .refiner_quality_figure import quality_figure
 
 CHECKPOINT_FORMAT = "edgemesh-box-refiner/1"
+QUALITY_FIGURE = "quality_val.png"  # written beside ckpt.pt when a quality read-out was trained and val boxes exist
 MIN_LR_RATIO = 0.02
 
 
@@ -124,16 +126,21 @@ def auc(score: np.ndarray, positive: np.ndarray) -> float:
 
 
 @torch.no_grad()
-def validate_quality(model: BoxRefinerNet, boxes: DetectorBoxSamples) -> dict[str, float]:
-    """On the val frames' detector boxes (their own modalities): AUC of the quality for refined IoU >= 0.5,
-    and its mean absolute error against the refined IoU."""
+def quality_pairs(model: BoxRefinerNet, boxes: DetectorBoxSamples) -> tuple[np.ndarray, np.ndarray]:
+    """(predicted quality (N,), refined IoU (N,)) of ``boxes``, each on its own modalities."""
     model.eval()
     q, iou = [], []
     for b in DataLoader(boxes, batch_size=256, shuffle=False):
         deltas, logits = model.forward_both(_inputs(b), b["available"].float())
         q.append(torch.sigmoid(logits).numpy())
         iou.append(refined_iou(deltas, b, boxes.samples.spec).numpy())
-    q, iou = np.concatenate(q), np.concatenate(iou)
+    return np.concatenate(q), np.concatenate(iou)
+
+
+def validate_quality(model: BoxRefinerNet, boxes: DetectorBoxSamples) -> dict[str, float]:
+    """On the val frames' detector boxes (their own modalities): AUC of the quality for refined IoU >= 0.5,
+    and its mean absolute error against the refined IoU."""
+    q, iou = quality_pairs(model, boxes)
     return {"val_quality_auc": auc(q, iou >= 0.5), "val_quality_mae": float(np.abs(q - iou).mean()),
             "val_boxes_iou50": float((iou >= 0.5).mean())}
 
@@ -269,4 +276,7 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
         metrics.append(row)
         tqdm.write(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in row.items()))
         save_atomic(out / "ckpt.pt", checkpoint_dict(model, cfg, spec, metrics, command, elapsed, meta))
+    if val_boxes is not None:  # how the read-out's quality tracks the refined IoU, as a picture
+        quality_figure(*quality_pairs(model, val_boxes), out / QUALITY_FIGURE,
+                       f"{out.name}: {len(val_boxes)} val detector boxes, epoch {cfg.epochs}")
     return out / "ckpt.pt"
