@@ -44,16 +44,13 @@ def test_refiner_cost_beside_the_detector(benchmark, frame):
 
     rendered, rig = frame
     profile = load_runtime_config("cpu-2core")
-    threads = profile.inference.intra_op_threads
+    threads = profile.detector.learned_threads(profile.inference)
     det = LearnedDetector.from_manifest(DETECTOR_DIR, DetectorRig(rig.rgb.K, rig.rgb.hw, rig.T_lidar_to_cam, rig.ir.K,
                                                                 rig.T_rgb_to_ir), profile.detector.learned,
                                         precision="fp32", intra_op_threads=threads)
     det.refiner = BoxRefiner.from_manifest(REFINER_DIR, intra_op_threads=threads)
     sensors = {"rgb": rendered.rgb.image, "points": rendered.lidar.points, "ir": rendered.ir.image}
-    subset, feed = det.preprocess(sensors["rgb"], sensors["points"], sensors["ir"])
-    p = det.params
-    found = det.postprocess(*det.inference(subset, feed), subset,  # the boxes LearnedDetector.__call__ refines
-                            min(p.score_threshold, p.rescore_min_score) if det.rescores else None)
+    _, found = det.candidates(**sensors)  # the boxes LearnedDetector.__call__ refines
     refiner = det.refiner
     assert len(found) >= 1
     view = CameraView(Modality.RGB, rig.rgb.K, rig.rgb.width, rig.rgb.height, rig.T_lidar_to_cam)

@@ -34,7 +34,8 @@ def test_int8_graph_latency(benchmark, frame, subset):
     from edgemesh.detect.learned import DetectorRig, LearnedDetector
 
     rendered, rig = frame
-    threads = load_runtime_config("cpu-2core").inference.intra_op_threads
+    profile = load_runtime_config("cpu-2core")
+    threads = profile.detector.learned_threads(profile.inference)  # as the runtime runs the detector
     det = LearnedDetector.from_manifest(MODEL_DIR, DetectorRig(rig.rgb.K, rig.rgb.hw, rig.T_lidar_to_cam, rig.ir.K,
                                                                rig.T_rgb_to_ir), intra_op_threads=threads)
     sensors = {"rgb": rendered.rgb.image, "points": rendered.lidar.points if "lidar" in subset else None,

@@ -202,13 +202,19 @@ class LearnedDetector:
                  ir: np.ndarray | None = None, lidar_depth_m: np.ndarray | None = None) -> Detections:
         """``lidar_depth_m``: the LiDAR's sparse depth image in the RGB camera, if already made (the refiner
         reads it instead of projecting ``points`` again)."""
-        subset, feed = self.preprocess(rgb, points, ir)
-        p = self.params
-        det = self.postprocess(*self.inference(subset, feed), subset,
-                               min(p.score_threshold, p.rescore_min_score) if self.rescores else None)
+        subset, det = self.candidates(rgb, points, ir)
         if self.refiner is None or len(det.score) == 0:
             return det
         return self.refine(det, subset, rgb, points, ir, lidar_depth_m)
+
+    def candidates(self, rgb: np.ndarray | None = None, points: np.ndarray | None = None,
+                   ir: np.ndarray | None = None) -> tuple[tuple[Modality, ...], Detections]:
+        """The subset present and the boxes kept for the refiner (or reported without one): above
+        ``score_threshold``, or ``rescore_min_score`` when ``rescores``."""
+        subset, feed = self.preprocess(rgb, points, ir)
+        p = self.params
+        return subset, self.postprocess(*self.inference(subset, feed), subset,
+                                        min(p.score_threshold, p.rescore_min_score) if self.rescores else None)
 
     @property
     def rescores(self) -> bool:

@@ -121,6 +121,11 @@ class DetectorConfig:
         if len(set(self.fallbacks)) != len(self.fallbacks):
             raise ConfigError(f"fallbacks: expected no repeats, got {list(self.fallbacks)}")
 
+    def learned_threads(self, inference: "InferenceConfig") -> int:
+        """Intra-op threads of the learned detector and its box refiner: ``learned_intra_op_threads``, else
+        ``inference.intra_op_threads``."""
+        return inference.intra_op_threads if self.learned_intra_op_threads is None else self.learned_intra_op_threads
+
 
 @dataclass(frozen=True)
 class InputLimits:

@@ -103,7 +103,7 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
     rig = DetectorRig(calib.K_rgb, (h, w), eye if calib.T_lidar_to_cam is None else calib.T_lidar_to_cam,
                       calib.K_rgb if calib.K_ir is None else calib.K_ir,  # without an IR camera IR never arrives
                       eye if calib.T_rgb_to_ir is None else calib.T_rgb_to_ir)
-    threads = inference.intra_op_threads if config.learned_intra_op_threads is None else config.learned_intra_op_threads
+    threads = config.learned_threads(inference)
     precision = inference.precision if config.learned_precision is None else config.learned_precision
     pool = SpinControlledPool(manifest, dataclasses.replace(inference, intra_op_threads=threads), task="detector")
     refiner = None

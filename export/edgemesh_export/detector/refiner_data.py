@@ -24,6 +24,7 @@ import torch
 from edgemesh.detect.box_refine_input import FullResGrids, RefinerSpec, box_deltas, refine_windows, refiner_crops
 from edgemesh.detect.learned_input import DetectorInputSpec
 from edgemesh.detect.types import iou_matrix
+from edgemesh.modality import parse_subset, presence_vector
 
 from .dataset import load_split, read_meta
 
@@ -108,21 +109,32 @@ class RefinerSamples(torch.utils.data.Dataset):
         return jitter_boxes(truth, rng, self.jitter), truth, rng
 
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
-        a, f = self.arrays, int(self.people[i][0])
+        f = int(self.people[i][0])
         prop, truth, rng = self.proposal(i)
-        grids = FullResGrids(a["rgb"][f], a["lidar_depth_m"][f], a["ir"][f])
-        windows = refine_windows(prop, self.spec)
-        crops = refiner_crops(grids, windows, self.spec, ("rgb", "lidar", "ir"))
-        deltas = box_deltas(prop, truth, windows)[0]
-        if self.augment and rng.random() < 0.5:  # mirror the crops, the centre shift with them
-            crops = {k: np.ascontiguousarray(v[..., ::-1]) for k, v in crops.items()}
-            deltas[0] = -deltas[0] - _flip_shift(windows[0], prop[0])
-        sample = {k: torch.from_numpy(v[0]) for k, v in crops.items()}
-        sample |= {"deltas": torch.from_numpy(deltas), "available": torch.from_numpy(a["available"][f].copy()),
-                   "proposal": torch.from_numpy(prop[0]), "truth": torch.from_numpy(truth[0]),
-                   "window": torch.from_numpy(windows[0]), "index": torch.tensor(i),
-                   "person": torch.tensor(True), "has_truth": torch.tensor(True)}
-        return sample
+        flip = self.augment and rng.random() < 0.5
+        return crop_sample(self.arrays, f, prop, truth, self.spec, self.arrays["available"][f].copy(), flip, i,
+                           person=True)
+
+
+def crop_sample(arrays: dict[str, np.ndarray], frame: int, proposal: np.ndarray, truth: np.ndarray | None,
+                spec: RefinerSpec, available: np.ndarray, flip: bool, index: int, person: bool) -> dict[str, torch.Tensor]:
+    """One training sample: the crops of ``proposal`` (1, 4) in ``frame``, the deltas to ``truth`` (1, 4; None:
+    nobody, zero deltas and ``has_truth`` False), mirrored left-right with ``flip`` (the centre shift too)."""
+    windows = refine_windows(proposal, spec)
+    crops = refiner_crops(FullResGrids(arrays["rgb"][frame], arrays["lidar_depth_m"][frame], arrays["ir"][frame]),
+                          windows, spec, ("rgb", "lidar", "ir"))
+    deltas = np.zeros(4, np.float32) if truth is None else box_deltas(proposal, truth, windows)[0]
+    if flip:
+        crops = {k: np.ascontiguousarray(v[..., ::-1]) for k, v in crops.items()}
+        if truth is not None:
+            deltas[0] = -deltas[0] - _flip_shift(windows[0], proposal[0])
+    sample = {k: torch.from_numpy(v[0]) for k, v in crops.items()}
+    sample |= {"deltas": torch.from_numpy(deltas.astype(np.float32)), "available": torch.from_numpy(available),
+               "proposal": torch.from_numpy(proposal[0]),
+               "truth": torch.from_numpy(np.zeros(4, np.float32) if truth is None else truth[0]),
+               "window": torch.from_numpy(windows[0]), "index": torch.tensor(index),
+               "person": torch.tensor(person), "has_truth": torch.tensor(truth is not None)}
+    return sample
 
 
 class DetectorBoxSamples(torch.utils.data.Dataset):
@@ -149,31 +161,17 @@ class DetectorBoxSamples(torch.utils.data.Dataset):
                 j = int(np.argmax(iou))
                 if iou[j] >= min_iou:
                     self.truth[k], self.has_truth[k] = a["gt_box"][f][valid][j], True
-        self.presence = np.array([[m in str(s).split("+") for m in ("rgb", "lidar", "ir")] for s in self.subset], bool)
+        self.presence = np.array([presence_vector(parse_subset(str(s))) for s in self.subset], bool).reshape(-1, 3)
 
     def __len__(self) -> int:
         return len(self.frame)
 
     def __getitem__(self, k: int) -> dict[str, torch.Tensor]:
         s, f = self.samples, int(self.frame[k])
-        a = s.arrays
-        prop = self.box[k][None]
-        windows = refine_windows(prop, s.spec)
-        crops = refiner_crops(FullResGrids(a["rgb"][f], a["lidar_depth_m"][f], a["ir"][f]), windows, s.spec,
-                              ("rgb", "lidar", "ir"))
-        deltas = box_deltas(prop, self.truth[k][None], windows)[0] if self.has_truth[k] else np.zeros(4, np.float32)
         rng = np.random.default_rng([s.seed, s.epoch if s.augment else 0, 1_000_000 + k])
-        if s.augment and rng.random() < 0.5:
-            crops = {key: np.ascontiguousarray(v[..., ::-1]) for key, v in crops.items()}
-            if self.has_truth[k]:
-                deltas[0] = -deltas[0] - _flip_shift(windows[0], prop[0])
-        sample = {key: torch.from_numpy(v[0]) for key, v in crops.items()}
-        sample |= {"deltas": torch.from_numpy(deltas.astype(np.float32)),
-                   "available": torch.from_numpy(self.presence[k] & a["available"][f]),
-                   "proposal": torch.from_numpy(prop[0]), "truth": torch.from_numpy(self.truth[k]),
-                   "window": torch.from_numpy(windows[0]), "index": torch.tensor(k),
-                   "person": torch.tensor(False), "has_truth": torch.tensor(bool(self.has_truth[k]))}
-        return sample
+        flip = s.augment and rng.random() < 0.5
+        return crop_sample(s.arrays, f, self.box[k][None], self.truth[k][None] if self.has_truth[k] else None, s.spec,
+                           self.presence[k] & s.arrays["available"][f], flip, k, person=False)
 
 
 def _flip_shift(window: np.ndarray, proposal: np.ndarray) -> float:

@@ -5,8 +5,9 @@ Inputs (N crops of side c, ``edgemesh.detect.box_refine_input.refiner_crops``): 
 ``lidar`` (N, 2, c, c), ``ir`` (N, 1, c, c), ``presence`` (N, 3) in canonical order. Output: ``deltas``
 (N, 4) in the box's own terms (centre shift over the window side, log width and height change):
 the read-out's values times ``RefinerSpec.delta_scale``, so the loss can weigh normalised units.
-With ``quality_head`` also ``quality`` (N,) logits, from the same hidden layer: the refined box's
-expected IoU with the person it is on (0 on nobody), which the runtime mixes into the detector's score.
+With ``quality_head`` also ``quality`` (N,) logits, from the deltas' hidden layer or (``quality_hidden``)
+from its own on the trunk's features: the refined box's expected IoU with the person it is on (0 on
+nobody), which the runtime mixes into the detector's score.
 """
 
 from __future__ import annotations
