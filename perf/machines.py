@@ -28,7 +28,8 @@ def write_record(info: dict, targets: list[dict], folder: Path = MACHINES) -> Pa
     record = {"cpu": info["cpu"], "logical_cpus": info["logical_cpus"], "int8_flags": info["int8_flags"],
               "date": info.get("date", ""), "calibration_ms": round(float(info["calibration_ms"]), 2),
               "onnxruntime": info["onnxruntime"],
-              "targets": {t["name"]: {"figure": t["figure"], "verdict": t["verdict"]} for t in targets}}
+              "targets": {t["name"]: {"figure": t["figure"], "verdict": t["verdict"]} | ({"note": t["note"]} if t.get("note") else {})
+                          for t in targets}}
     path = folder / f"{machine_slug(info)}.json"
     path.write_text(json.dumps(record, indent=1) + "\n")
     return path
@@ -46,7 +47,8 @@ def machines_table(records: list[dict[str, Any]], names: list[str]) -> list[str]
         cells = []
         for n in names:
             t = r["targets"].get(n, {})
-            cells.append(t.get("figure", "-") + (" (missed)" if t.get("verdict") == "missed" else ""))
+            missed = f" (missed{'; ' + t['note'] if t.get('note') else ''})" if t.get("verdict") == "missed" else ""
+            cells.append(t.get("figure", "-") + missed)
         rows.append("| " + " | ".join([r["cpu"], ", ".join(r["int8_flags"]) or "none", r["date"][:10],
                                        f"{r['calibration_ms']:g}" if r.get("calibration_ms") else "-", *cells]) + " |")
     return rows

@@ -22,8 +22,8 @@ class Target:
 
 
 TARGETS = {t.name: t for t in (
-    Target("fps_1_person", 30.0, True, "FPS", "one person end to end, INT8 (demo frame loop)"),
-    Target("fps_4_people", 10.0, True, "FPS", "four people end to end, INT8 (demo frame loop)"),
+    Target("fps_1_person", 30.0, True, "FPS", "one person end to end, INT8 where the CPU has VNNI (demo frame loop)"),
+    Target("fps_4_people", 10.0, True, "FPS", "four people end to end, INT8 where the CPU has VNNI (demo frame loop)"),
     Target("int8_vs_fp32", 1.8, True, "x", "INT8 graph speed-up over FP32 (same subset and batch)"),
     Target("ort_vs_torch", 2.0, True, "x", "onnxruntime FP32 speed-up over PyTorch eager, same weights"),
     Target("hmr2_per_crop", 100.0, True, "x", "cheaper per crop than the hmr2 size (HMR 2.0 ViT-H)"),

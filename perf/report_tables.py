@@ -10,6 +10,7 @@ from perf_targets import TARGETS
 
 REGENERATE = "python perf/report.py"
 SHORT_MODE = "pytest perf --benchmark-max-time=0.05 --benchmark-min-rounds=3"
+CEILING_CASE, TOKENS_CASE = "peak 1024x1024x1024", "tokens 48x192x768"  # perf/test_perf_int8_ceiling.py's cases
 
 
 def _by_name(benchmarks: list[dict]) -> dict[str, dict]:
@@ -46,7 +47,8 @@ def judge_targets(benchmarks: list[dict]) -> list[dict[str, Any]]:
             continue
         name_o = f"test_frame_loop_overlapped[{people}]"
         speedup, one = _extra(benchmarks, name_o, "overlap_speedup"), _extra(benchmarks, name_o, "sequential_fps")
-        row(name, overlapped, "frames / wall time with the mesh half of each frame overlapped (Pipeline.stream, "
+        precision = _by_name(benchmarks)[name_o].get("extra_info", {}).get("mesh_precision", "int8")
+        row(name, overlapped, f"mesh graphs {precision} (the profile's `inference.precision` on this CPU); frames / wall time with the mesh half of each frame overlapped (Pipeline.stream, "
             f"`inference.overlap_frames`, as `edgemesh run` runs), perf/test_perf_frame_overlap.py; one thread in "
             f"the same run {one:.1f} FPS (frames / wall, {speedup:.2f}x less); one thread as 1 / median frame "
             f"{sequential or float('nan'):.1f} FPS (perf/test_perf_frame_stages.py; a median passes over the slow frames)")
@@ -56,12 +58,28 @@ def judge_targets(benchmarks: list[dict]) -> list[dict[str, Any]]:
         how = (f"median of {len(cases)} cases (range {min(values):.2f}-{max(values):.2f}x), "
                "perf/test_perf_ratios.py" if cases else "perf/test_perf_ratios.py")
         row(name, statistics.median(values) if values else None, how)
+    _int8_ceiling(benchmarks, next(r for r in rows if r["name"] == "int8_vs_fp32"))
     flops = _extra(benchmarks, "test_hmr2_per_crop", "flops_ratio")
     row("hmr2_per_crop", _extra(benchmarks, "test_hmr2_per_crop", "time_ratio_vs_int8"),
         "hmr2 torch eager ms / default ORT INT8 ms per RGB crop" + (f"; FLOPs ratio {flops:.0f}x" if flops else ""))
     row("rss_mb", _extra(benchmarks, "test_peak_rss_edgemesh_run", "value"), "ru_maxrss of the child, whole demo")
     row("cold_start_s", _extra(benchmarks, "test_cold_start", "value"), "spawn to Pipeline ready, median of 3")
     return rows
+
+
+def _int8_ceiling(benchmarks: list[dict], int8_row: dict[str, Any]) -> None:
+    """Adds to the INT8 target's row what this CPU's integer matmul kernel gives alone (its peak bounds any graph)."""
+    peak = _extra(benchmarks, f"test_int8_matmul_ceiling[{CEILING_CASE}]", "int8_kernel_vs_fp32")
+    if peak is None:
+        return
+    tokens = _extra(benchmarks, f"test_int8_matmul_ceiling[{TOKENS_CASE}]", "int8_kernel_vs_fp32")
+    int8_row["how"] += (f"; this CPU's INT8 matmul kernel alone: {peak:.2f}x FP32 at 1024^3"
+                        + (f", {tokens:.2f}x at the graphs' 48x192x768" if tokens is not None else "")
+                        + " (perf/test_perf_int8_ceiling.py)")
+    if not TARGETS["int8_vs_fp32"].met(peak):
+        int8_row["note"] = f"CPU kernel ceiling {peak:.2f}x"
+        int8_row["verdict"] = "missed"
+        int8_row["how"] += ": the target is above what this CPU's integer kernels can give"
 
 
 def _table(header: list[str], rows: list[list[Any]]) -> list[str]:
@@ -126,7 +144,8 @@ def markdown_report(info: dict, outcome: dict, benchmarks: list[dict], targets: 
     out += [f"- {line}" for line in outcome.get("failures", [])]
     out += ["", "## Issue 7 targets", ""]
     out += _table(["target", "goal", "measured", "verdict", "how"],
-                  [[t["what"], t["target"], t["figure"], t["verdict"], t["how"]] for t in targets])
+                  [[t["what"], t["target"], t["figure"], t["verdict"] + (f" ({t['note']})" if t.get("note") else ""),
+                    t["how"]] for t in targets])
     if machines:
         out += ["", "## The same targets on every machine measured (perf/machines/*.json)", "",
                 "Machines of this kind differ by 2-7x per stage; each row is the latest full run on that CPU.", ""]

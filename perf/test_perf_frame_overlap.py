@@ -61,4 +61,5 @@ def test_frame_loop_overlapped(benchmark, request, people):
           f"speed-up {sequential_ms / per_frame_ms:.2f}x (same run, interleaved chunks of {CHUNK})")
     record_and_check(benchmark, f"frame loop on the demo, {persons(people)}, overlapped (stream)", budget,
                      value=per_frame_ms, people=people, fps=1e3 / per_frame_ms, sequential_ms=sequential_ms,
-                     sequential_fps=1e3 / sequential_ms, overlap_speedup=sequential_ms / per_frame_ms)
+                     sequential_fps=1e3 / sequential_ms, overlap_speedup=sequential_ms / per_frame_ms,
+                     mesh_precision=streamed.mesh.precision)

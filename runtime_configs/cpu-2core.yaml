@@ -1,10 +1,10 @@
 # Two x86 cores (AVX-512 VNNI), no accelerator: the project's reference machine.
 # Fields left out take the defaults listed in runtime_configs/README.md.
 name: cpu-2core
-description: 2-core x86 CPU, INT8 graphs, learned detector every 2nd frame with tracking between
+description: 2-core x86 CPU, INT8 graphs where the CPU has VNNI (else FP32), learned detector every 2nd frame with tracking between
 
 inference:
-  precision: int8                  # INT8 QDQ is ~2x FP32 on VNNI cores; costs a little accuracy
+  precision: auto                  # int8 on VNNI / AMX / ARM-dotprod cores (~2x FP32, a little less accurate), fp32 on AVX2 alone
   execution_providers: [CPUExecutionProvider]  # nothing else exists here
   # The mesh graphs on one core: at 12-48 tokens a node is too small to split, and while a frame's mesh runs
   # the next frame is detected on the other core (overlap_frames). On this 2-core EPYC (session 18, the demo

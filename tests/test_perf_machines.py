@@ -39,3 +39,30 @@ def test_the_committed_records_read_back_with_every_target():
     assert records, "perf/machines/ holds no record"
     for r in records:
         assert {"fps_1_person", "int8_vs_fp32", "rss_mb"} <= set(r["targets"]), r["file"]
+
+
+def _ratio_benchmarks(int8_ratio: float, ceiling: float | None) -> list[dict]:
+    from report_tables import CEILING_CASE, TOKENS_CASE
+
+    cases = [{"name": f"test_engines_round_robin[rgb-{b}]",
+              "extra_info": {"label": f"engines rgb batch {b}", "int8_vs_fp32": int8_ratio, "ort_fp32_vs_torch": 2.5}}
+             for b in (1, 4)]
+    if ceiling is not None:
+        cases += [{"name": f"test_int8_matmul_ceiling[{c}]", "extra_info": {"int8_kernel_vs_fp32": ceiling}}
+                  for c in (CEILING_CASE, TOKENS_CASE)]
+    return cases
+
+
+def test_the_int8_target_names_the_cpus_kernel_ceiling_when_it_is_below_the_target(tmp_path):
+    from report_tables import judge_targets
+
+    avx2 = next(t for t in judge_targets(_ratio_benchmarks(0.97, 1.04)) if t["name"] == "int8_vs_fp32")
+    assert avx2["verdict"] == "missed" and avx2["note"] == "CPU kernel ceiling 1.04x"
+    assert "1.04x FP32 at 1024^3" in avx2["how"] and "above what this CPU" in avx2["how"]
+    vnni = next(t for t in judge_targets(_ratio_benchmarks(2.0, 3.1)) if t["name"] == "int8_vs_fp32")
+    assert vnni["verdict"] == "met" and "note" not in vnni and "3.10x FP32" in vnni["how"]
+    older = next(t for t in judge_targets(_ratio_benchmarks(1.5, None)) if t["name"] == "int8_vs_fp32")
+    assert older["verdict"] == "missed" and "note" not in older  # a run without the ceiling benchmark
+    write_record(INFO, [avx2], tmp_path)
+    row = machines_table(read_records(tmp_path), ["int8_vs_fp32"])[-1]
+    assert "0.97 x (missed; CPU kernel ceiling 1.04x)" in row

@@ -10,6 +10,7 @@ import pytest
 import torch
 from torch import nn
 
+from edgemesh.runtime.cpu_features import this_cpu_int8_dot_product
 from edgemesh_export.model.network import build_model
 from edgemesh_export.model.sizes import model_config
 from edgemesh_export.train.qat import FoldedBatchNorm, QuantStemConv, RangeObserver, prepare_qat_stem
@@ -78,6 +79,9 @@ def _qdq_conv_graph(conv: nn.Sequential, calib: np.ndarray, tmp_path) -> ort.Inf
     return ort.InferenceSession(str(int8), providers=["CPUExecutionProvider"])
 
 
+@pytest.mark.skipif(this_cpu_int8_dot_product() is None,
+                    reason="this CPU has no integer dot product: onnxruntime's u8 x s8 convs saturate here, so they are "
+                           "not the quantised arithmetic the fake quantisation mimics (edgemesh/runtime/cpu_features.py)")
 def test_fake_quantised_convs_round_as_onnxruntime_qlinearconv(tmp_path):
     torch.manual_seed(0)
     float_net = nn.Sequential(nn.Conv2d(2, 8, 3, stride=2, padding=1), nn.ReLU(), nn.Conv2d(8, 16, 3, padding=1)).eval()

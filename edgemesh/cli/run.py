@@ -77,6 +77,8 @@ def run(args: argparse.Namespace) -> int:
     except (EdgemeshError, OSError) as exc:
         print(f"edgemesh run: error: {exc}", file=sys.stderr)
         return 2
+    if not pipeline.mesh.precision_warning:  # a warning is among the notes
+        print(f"edgemesh run: mesh graphs: {pipeline.mesh.precision_note}", file=sys.stderr)
     for note in pipeline.notes:
         print(f"edgemesh run: note: {note}", file=sys.stderr)
     total = len(source) if args.max_frames is None else min(len(source), args.max_frames)

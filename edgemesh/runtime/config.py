@@ -41,8 +41,10 @@ PACKAGE_PROFILES = "edgemesh.configs"
 
 @dataclass(frozen=True)
 class InferenceConfig:
-    precision: Literal["fp32", "int8"] = param(
-        "int8", "graph precision: int8 is about twice as fast on CPU, costs a little accuracy")
+    precision: Literal["auto", "fp32", "int8"] = param(
+        "auto", "graph precision. auto: int8 where the CPU has an integer dot product (x86 VNNI / AMX, ARM "
+                "dotprod: about twice as fast, a little less accurate), fp32 elsewhere (AVX2 alone: INT8 no "
+                "faster and off by saturation; edgemesh/runtime/cpu_features.py)")
     execution_providers: tuple[str, ...] = param(
         ("CPUExecutionProvider",),
         "onnxruntime providers, most preferred first; unavailable ones are skipped, CPU is always the last resort")
@@ -93,7 +95,7 @@ class DetectorConfig:
               "export's detector graphs if it lists any, else edgemesh/models/detector if it exists")
     learned: LearnedDetectorParams = param(LearnedDetectorParams, "the learned multimodal detector's thresholds")
     learned_precision: Literal["fp32", "int8"] | None = param(
-        None, "the learned detector's graph precision; null: inference.precision. Its small convolutional graphs "
+        None, "the learned detector's graph precision; null: inference.precision (auto resolved the same way). Its small convolutional graphs "
               "can run faster in FP32 than in INT8 (perf/README.md)")
     learned_intra_op_threads: int | None = param(
         None, "threads inside each of the learned detector's operators; null: inference.intra_op_threads",

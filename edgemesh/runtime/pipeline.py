@@ -143,7 +143,8 @@ class Pipeline:
         self.root_guard = RootFlipGuard(cfg.mesh.root_flip_max_turn_deg, cfg.mesh.root_flip_confirm_frames)
         self.governor = BudgetGovernor(cfg.budget, cfg.detector.detect_every_n_frames)
         self.book = TriageBook()
-        self.notes = list(self.detection.notes) + ([blas_note] if blas_note else [])
+        self.notes = list(self.detection.notes) + ([blas_note] if blas_note else []) + \
+            ([f"mesh graphs: {self.mesh.precision_note}"] if self.mesh.precision_warning else [])
         self._since_primary: int | None = None  # frames since the primary detector last ran (None: never)
         self._last_t: float | None = None
         self._governor_lock = threading.Lock()  # submit(): plan() and record() run on two threads

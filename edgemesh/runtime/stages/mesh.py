@@ -15,6 +15,7 @@ from edgemesh.body.root_bins import ROOT_OUTPUT_KEYS
 from edgemesh.errors import ManifestError
 from edgemesh.modality import MODALITIES, Modality, subset_name
 from edgemesh.runtime.config import InferenceConfig
+from edgemesh.runtime.cpu_features import resolve_precision
 from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.inputs import SkipRecord
 from edgemesh.runtime.manifest import PRECISIONS, Manifest
@@ -62,7 +63,7 @@ class MeshStage:
     """``__call__(inputs, valid, skips) -> MeshOutputs``; ``pool.sessions_created`` counts loads."""
 
     def __init__(self, manifest: Manifest, inference: InferenceConfig) -> None:
-        self.precision = inference.precision
+        self.precision, self.precision_note, self.precision_warning = resolve_precision(inference.precision)
         self.subsets = manifest.subsets(TASK, self.precision)
         if not self.subsets:
             have = sorted({f"{g.task}:{g.precision}" for g in manifest.graphs})

@@ -26,6 +26,7 @@ from edgemesh.detect.types import Detections
 from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.config import DetectorConfig, InferenceConfig
+from edgemesh.runtime.cpu_features import resolve_precision
 from edgemesh.runtime.inputs import SensorFrame
 from edgemesh.runtime.manifest import Manifest, load_manifest
 from edgemesh.runtime.stages.depth import CameraDepth
@@ -104,7 +105,7 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
                       calib.K_rgb if calib.K_ir is None else calib.K_ir,  # without an IR camera IR never arrives
                       eye if calib.T_rgb_to_ir is None else calib.T_rgb_to_ir)
     threads = config.learned_threads(inference)
-    precision = inference.precision if config.learned_precision is None else config.learned_precision
+    precision = resolve_precision(inference.precision).value if config.learned_precision is None else config.learned_precision
     pool = SpinControlledPool(manifest, dataclasses.replace(inference, intra_op_threads=threads), task="detector")
     refiner = None
     if config.box_refiner:

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from edgemesh.body import BodyModel, load_body_model
 from edgemesh.errors import BodyModelError, ManifestError
+from edgemesh.runtime.cpu_features import int8_scoring_caveat
 from edgemesh.runtime.manifest import (Manifest, check_sha256, load_manifest, read_embedded, sha256_file,
                                        verify_graph)
 from edgemesh.vision.normalise import Normalisation
@@ -95,7 +96,8 @@ def _int8_parity(manifest: Manifest, crops: dict, body: BodyModel, limits: Expor
                 f"{acc['median_mpjpe_vs_fp32_mm']:.3f} mm (export recorded "
                 f"{recorded if recorded is None else round(recorded, 3)})")
         if acc["median_mpjpe_vs_fp32_mm"] > limits.int8_max_median_mpjpe_vs_fp32_mm:
-            report.failures.append(f"{line}; expected a median <= {limits.int8_max_median_mpjpe_vs_fp32_mm} mm")
+            report.failures.append(f"{line}; expected a median <= {limits.int8_max_median_mpjpe_vs_fp32_mm} mm"
+                                   f"{int8_scoring_caveat()}")
         else:
             report.lines.append(line)
 

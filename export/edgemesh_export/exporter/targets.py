@@ -12,6 +12,7 @@ import numpy as np
 from tqdm import tqdm
 
 from edgemesh.modality import Modality, subset_name
+from edgemesh.runtime.cpu_features import int8_scoring_caveat
 from edgemesh.runtime.manifest import GraphEntry, TensorSpec, embedded_metadata, sha256_file
 from edgemesh_export.model.network import output_keys
 
@@ -126,7 +127,8 @@ def build_int8(ctx: ExportContext, subset: tuple[Modality, ...], done: dict[str,
                 "keeps the convs in float)" if opts.int8_mode in ("mixed", "static_full") else "")
         raise ExportError(f"graph {entry.name}: INT8 vs FP32 median MPJPE {accuracy['median_mpjpe_vs_fp32_mm']:.1f} "
                           f"mm on {accuracy['samples']} held-out crops; expected <= {bound} mm "
-                          f"(ExportLimits.int8_max_median_mpjpe_vs_fp32_mm): the quantised graph is broken{hint}")
+                          f"(ExportLimits.int8_max_median_mpjpe_vs_fp32_mm): the quantised graph is broken{hint}"
+                          f"{int8_scoring_caveat()}")
     accuracy["max_median_mpjpe_vs_fp32_mm"] = bound
     _judge_goal(accuracy, entry.name, limits.int8_goal_mpjpe_delta_mm)
     parity_figures = {"vs": "fp32", "inputs": "generated", **check}
