@@ -28,8 +28,8 @@ def write_record(info: dict, targets: list[dict], folder: Path = MACHINES) -> Pa
     record = {"cpu": info["cpu"], "logical_cpus": info["logical_cpus"], "int8_flags": info["int8_flags"],
               "date": info.get("date", ""), "calibration_ms": round(float(info["calibration_ms"]), 2),
               "onnxruntime": info["onnxruntime"],
-              "targets": {t["name"]: {"figure": t["figure"], "verdict": t["verdict"]} | ({"note": t["note"]} if t.get("note") else {})
-                          for t in targets}}
+              "targets": {t["name"]: {"figure": t["figure"], "verdict": t["verdict"]}
+                          | ({"note": t["note"]} if t.get("note") else {}) for t in targets}}
     path = folder / f"{machine_slug(info)}.json"
     path.write_text(json.dumps(record, indent=1) + "\n")
     return path

@@ -48,7 +48,8 @@ def judge_targets(benchmarks: list[dict]) -> list[dict[str, Any]]:
         name_o = f"test_frame_loop_overlapped[{people}]"
         speedup, one = _extra(benchmarks, name_o, "overlap_speedup"), _extra(benchmarks, name_o, "sequential_fps")
         precision = _by_name(benchmarks)[name_o].get("extra_info", {}).get("mesh_precision", "int8")
-        row(name, overlapped, f"mesh graphs {precision} (the profile's `inference.precision` on this CPU); frames / wall time with the mesh half of each frame overlapped (Pipeline.stream, "
+        row(name, overlapped, f"mesh graphs {precision} (the profile's `inference.precision` on this CPU); frames / "
+            "wall time with the mesh half of each frame overlapped (Pipeline.stream, "
             f"`inference.overlap_frames`, as `edgemesh run` runs), perf/test_perf_frame_overlap.py; one thread in "
             f"the same run {one:.1f} FPS (frames / wall, {speedup:.2f}x less); one thread as 1 / median frame "
             f"{sequential or float('nan'):.1f} FPS (perf/test_perf_frame_stages.py; a median passes over the slow frames)")

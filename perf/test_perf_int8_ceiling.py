@@ -2,8 +2,8 @@
 
 Run: pytest perf/test_perf_int8_ceiling.py -s
 
-Issue 7's INT8 target (1.8x the FP32 graph) depends on the CPU more than on the graphs: with AVX-512 VNNI
-onnxruntime's integer GEMM is several times FP32's, with AVX2 alone (``vpmaddubsw``) it can be no faster.
+Issue 7's INT8 target (1.8x the FP32 graph) depends on the CPU more than on the graphs: with VNNI or AMX
+onnxruntime's integer GEMM outruns FP32's, with AVX2 alone (``vpmaddubsw``) it can be no faster.
 Each case builds two one-node ONNX graphs in memory, ``MatMul`` on float weights and the static QDQ pattern
 of the exported graphs (``QuantizeLinear -> DequantizeLinear`` on the activation, int8 weights through
 ``DequantizeLinear``), which onnxruntime fuses into ``MatMulIntegerToFloat`` (checked in the optimised
@@ -25,7 +25,7 @@ from onnx import TensorProto, helper, numpy_helper
 from perf_helpers import is_short_mode
 from report_tables import CEILING_CASE, TOKENS_CASE
 
-CASES = {CEILING_CASE: (1024, 1024, 1024), TOKENS_CASE: (48, 192, 768)}  # the kernel's peak; an MLP matmul of the graphs
+CASES = {CEILING_CASE: (1024, 1024, 1024), TOKENS_CASE: (48, 192, 768)}  # the kernel's peak; a graph's MLP matmul
 ROUNDS = {"short": 3, "full": 30}
 X_SCALE, X_ZERO = 4.0 / 255, 128  # activations in [-2, 2) as uint8, the exporter's activation type
 

@@ -79,3 +79,10 @@ def test_int8_asked_for_without_a_dot_product_is_a_note_of_the_run(monkeypatch):
     assert forced.mesh.precision == "int8"
     assert any(n.startswith("mesh graphs: int8 as configured, but") for n in forced.notes)
     assert any(n.startswith("mesh graphs: int8 as configured, but") for n in forced.finish().notes)
+
+
+def test_int8_failures_scored_on_a_cpu_without_a_dot_product_say_so():
+    from edgemesh.runtime.cpu_features import int8_scoring_caveat
+
+    assert int8_scoring_caveat("avx512_vnni") == ""
+    assert "no integer dot-product instruction" in int8_scoring_caveat(None)

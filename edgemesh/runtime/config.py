@@ -95,8 +95,8 @@ class DetectorConfig:
               "export's detector graphs if it lists any, else edgemesh/models/detector if it exists")
     learned: LearnedDetectorParams = param(LearnedDetectorParams, "the learned multimodal detector's thresholds")
     learned_precision: Literal["fp32", "int8"] | None = param(
-        None, "the learned detector's graph precision; null: inference.precision (auto resolved the same way). Its small convolutional graphs "
-              "can run faster in FP32 than in INT8 (perf/README.md)")
+        None, "the learned detector's graph precision; null: inference.precision (auto resolved the same way). "
+              "Its small convolutional graphs can run faster in FP32 than in INT8 (perf/README.md)")
     learned_intra_op_threads: int | None = param(
         None, "threads inside each of the learned detector's operators; null: inference.intra_op_threads",
         lo=1, hi=256)

@@ -5,8 +5,8 @@ multiplies 8-bit integers into 32-bit sums in one instruction: VNNI (AVX-512 or 
 product extension (``asimddp``, also ``i8mm``) on ARM, as on a Jetson Orin. With AVX2 alone the x86 kernels
 pair ``vpmaddubsw`` products into saturating 16-bit sums: on the 2-core AMD EPYC without AVX-512 of session 19
 a matmul of any size ran at FP32's speed (1.04x at 1024^3, ``perf/test_perf_int8_ceiling.py``), 0.2-0.3 % of
-its outputs were off the quantised product, and the committed mesh graphs moved 5-31 mm (median per subset)
-from FP32 instead of 1-3 mm. ``inference.precision: auto`` therefore runs INT8 only where such an
+its outputs were off the quantised product, and the committed mesh graphs moved 3-8 mm (median per subset,
+held-out crops) from FP32 instead of about 1 mm on a VNNI CPU. ``inference.precision: auto`` therefore runs INT8 only where such an
 instruction is present.
 """
 

@@ -105,7 +105,7 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
                       calib.K_rgb if calib.K_ir is None else calib.K_ir,  # without an IR camera IR never arrives
                       eye if calib.T_rgb_to_ir is None else calib.T_rgb_to_ir)
     threads = config.learned_threads(inference)
-    precision = resolve_precision(inference.precision).value if config.learned_precision is None else config.learned_precision
+    precision = config.learned_precision or resolve_precision(inference.precision).value
     pool = SpinControlledPool(manifest, dataclasses.replace(inference, intra_op_threads=threads), task="detector")
     refiner = None
     if config.box_refiner:
