@@ -28,3 +28,26 @@ def test_a_grid_the_network_cannot_take_is_refused_before_rendering(tmp_path, ca
     err = capsys.readouterr().err
     assert "--input-hw" in err and "multiples of 16" in err and "(100, 128)" in err
     assert not out.exists()
+
+
+def test_full_res_splits_make_twins_of_the_same_scenes_at_two_grids(tmp_path):
+    from edgemesh.detect.learned_input import InputGrid
+    from edgemesh_export.detector.dataset import load_split
+    from edgemesh_export.detector.refiner_eval import same_scenes
+
+    args = ["--frames", "2", "--val-fraction", "1.0", "--test-fraction", "0", "--workers", "1", "--seed", "3",
+            "--full-res-splits", "val", "--baseline-splits", "none"]
+    assert main(["detector", "data", "--out", str(tmp_path / "grid"), *args]) == 0
+    assert main(["detector", "data", "--out", str(tmp_path / "full"), *args, "--input-hw", "480", "640"]) == 0
+    grid, full = load_split(tmp_path / "grid", "val"), load_split(tmp_path / "full", "val")
+    assert read_meta(tmp_path / "grid")["full_res_splits"] == ["val"] and read_meta(tmp_path / "grid")["baseline_splits"] == []
+    assert same_scenes(full, grid, InputGrid.fit((480, 640), (240, 320))) and grid["gt_valid"].any()
+    assert "lidar_cluster_box" not in grid
+
+
+def test_a_split_list_names_only_train_val_test(tmp_path, capsys):
+    import pytest
+
+    with pytest.raises(SystemExit):
+        main(["detector", "data", "--out", str(tmp_path / "x"), "--frames", "2", "--full-res-splits", "tset"])
+    assert "train, val, test" in capsys.readouterr().err

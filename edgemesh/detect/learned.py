@@ -12,7 +12,8 @@ contract (ImageNet mean/std, ``pad_value`` = the spec's ``rgb_pad``).
 The manifest's ``detector`` block (the input spec) is embedded in each graph's metadata under
 ``edgemesh.detector`` too; a graph whose copy differs is refused. Given a ``BoxRefiner``
 (``edgemesh.detect.box_refine``), the kept boxes are looked at again at the camera's full resolution
-and corrected before a second NMS.
+and corrected before a second NMS. Given ``ZoomWindows`` (``edgemesh.detect.zoom``), a second export's peaks
+on windows of the horizon band at full resolution join the main graph's (far people at twice the pixels).
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from edgemesh.detect.box_vote import vote_boxes
 from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_on_grid,
                                            network_inputs, rgb_on_grid)
 from edgemesh.detect.types import Detections, nms
+from edgemesh.detect.zoom import ZoomWindows, merge_zoom_peaks
 from edgemesh.errors import InputError, ManifestError
 from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.graphs import GraphPool
@@ -122,9 +124,11 @@ class LearnedDetector:
 
     def __init__(self, pool: GraphPool, spec: DetectorInputSpec, rig: DetectorRig,
                  params: LearnedDetectorParams | None = None, precision: str = "int8",
-                 normalisation: Normalisation | None = None, refiner: BoxRefiner | None = None) -> None:
-        """``refiner``: looks at each kept box again at full resolution (``edgemesh.detect.box_refine``)."""
-        self.pool, self.spec, self.rig, self.refiner = pool, spec, rig, refiner
+                 normalisation: Normalisation | None = None, refiner: BoxRefiner | None = None,
+                 zoom: ZoomWindows | None = None) -> None:
+        """``refiner``: looks at each kept box again at full resolution (``edgemesh.detect.box_refine``);
+        ``zoom``: adds far people found on full-resolution windows (``edgemesh.detect.zoom``)."""
+        self.pool, self.spec, self.rig, self.refiner, self.zoom = pool, spec, rig, refiner, zoom
         self.params, self.precision = params or LearnedDetectorParams(), precision
         self.norm = normalisation or Normalisation.from_dict(pool.manifest.normalisation)
         self.grid = InputGrid.fit(rig.rgb_hw, spec.input_hw)
@@ -202,19 +206,34 @@ class LearnedDetector:
                  ir: np.ndarray | None = None, lidar_depth_m: np.ndarray | None = None) -> Detections:
         """``lidar_depth_m``: the LiDAR's sparse depth image in the RGB camera, if already made (the refiner
         reads it instead of projecting ``points`` again)."""
-        subset, det = self.candidates(rgb, points, ir)
+        subset, det = self.candidates(rgb, points, ir, lidar_depth_m)
         if self.refiner is None or len(det.score) == 0:
             return det
         return self.refine(det, subset, rgb, points, ir, lidar_depth_m)
 
     def candidates(self, rgb: np.ndarray | None = None, points: np.ndarray | None = None,
-                   ir: np.ndarray | None = None) -> tuple[tuple[Modality, ...], Detections]:
+                   ir: np.ndarray | None = None, lidar_depth_m: np.ndarray | None = None
+                   ) -> tuple[tuple[Modality, ...], Detections]:
         """The subset present and the boxes kept for the refiner (or reported without one): above
-        ``score_threshold``, or ``rescore_min_score`` when ``rescores``."""
+        ``score_threshold``, or ``rescore_min_score`` when ``rescores``; the zoom windows' peaks among them
+        where ``zoom`` is set."""
         subset, feed = self.preprocess(rgb, points, ir)
+        boxes, scores = self.inference(subset, feed)
+        if self.zoom is not None and self.zoom.covers(subset):
+            boxes, scores = self.with_zoom(subset, boxes, scores, rgb, points, ir, lidar_depth_m)
         p = self.params
-        return subset, self.postprocess(*self.inference(subset, feed), subset,
+        return subset, self.postprocess(boxes, scores, subset,
                                         min(p.score_threshold, p.rescore_min_score) if self.rescores else None)
+
+    def with_zoom(self, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray, rgb: np.ndarray | None,
+                  points: np.ndarray | None, ir: np.ndarray | None, lidar_depth_m: np.ndarray | None = None
+                  ) -> tuple[np.ndarray, np.ndarray]:
+        """Grid peaks (K, 4), (K,) plus the zoom windows' short ones (grid px), their scores scaled."""
+        rig = self.rig
+        grids = full_res_grids(rgb, points, ir, rig.rgb_K, rig.rgb_hw, rig.T_lidar_to_cam, rig.ir_K, rig.T_rgb_to_ir,
+                               self.spec, self.zoom.roi, lidar_depth_m)
+        return merge_zoom_peaks(boxes, scores, *self.zoom.peaks(subset, grids), self.grid.boxes_to_grid,
+                                self.zoom.params)
 
     @property
     def rescores(self) -> bool:

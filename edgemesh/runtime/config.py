@@ -25,6 +25,7 @@ from edgemesh.detect.ir_warm import IrWarmParams
 from edgemesh.detect.learned import LearnedDetectorParams
 from edgemesh.detect.lidar_cluster import LidarClusterParams
 from edgemesh.detect.onnx_detector import OnnxDetectorParams
+from edgemesh.detect.zoom import ZoomParams
 from edgemesh.errors import ConfigError
 from edgemesh.runtime.budget import BudgetParams
 from edgemesh.runtime.schema import from_mapping, param, to_mapping
@@ -106,6 +107,7 @@ class DetectorConfig:
                "pass (learned.refine_passes)")
     box_refiner_dir: str | None = param(
         None, "export folder of the box refiner (`edgemesh detector refiner-export`); null: edgemesh/models/box_refiner")
+    zoom: ZoomParams = param(ZoomParams, "the learned detector's zoom windows: far people at full resolution")
     lidar_cluster: LidarClusterParams = param(LidarClusterParams, "LiDAR ground removal, clustering and person gates")
     ir_warm: IrWarmParams = param(IrWarmParams, "IR warm-region segmentation")
     hog: HogParams = param(HogParams, "OpenCV HOG people detector (OpenCV 4.x only)")

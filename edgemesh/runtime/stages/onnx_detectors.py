@@ -23,6 +23,7 @@ from edgemesh.detect.box_refine import BoxRefiner
 from edgemesh.detect.learned import DetectorRig, LearnedDetector, detector_spec
 from edgemesh.detect.onnx_detector import OnnxDetector
 from edgemesh.detect.types import Detections
+from edgemesh.detect.zoom import ZoomWindows
 from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.config import DetectorConfig, InferenceConfig
@@ -34,6 +35,7 @@ from edgemesh.runtime.session import create_session
 
 
 DEFAULT_REFINER_DIR = Path(__file__).resolve().parents[2] / "models" / "box_refiner"
+DEFAULT_ZOOM_DIR = Path(__file__).resolve().parents[2] / "models" / "detector_zoom"
 
 
 def image_uint8(image: np.ndarray) -> np.ndarray:
@@ -84,6 +86,15 @@ class LearnedOnFrame:
                              ir=None if ir is None else image_uint8(ir), lidar_depth_m=depth)
 
 
+def detector_rig(calib: Calibration) -> DetectorRig:
+    """The learned detector's rig from a calibration with an RGB camera (identity where a sensor is absent)."""
+    w, h = calib.rgb_size
+    eye = np.eye(4)
+    return DetectorRig(calib.K_rgb, (h, w), eye if calib.T_lidar_to_cam is None else calib.T_lidar_to_cam,
+                       calib.K_rgb if calib.K_ir is None else calib.K_ir,  # without an IR camera IR never arrives
+                       eye if calib.T_rgb_to_ir is None else calib.T_rgb_to_ir)
+
+
 def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: InferenceConfig,
                         manifest: Manifest | None) -> tuple[GenericOnFrame | LearnedOnFrame | None, str | None]:
     """(adapter, None) or (None, the reason it is unavailable)."""
@@ -99,11 +110,7 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
                       "no RGB camera")
     from edgemesh.runtime.stages.mesh import SpinControlledPool
 
-    w, h = calib.rgb_size
-    eye = np.eye(4)
-    rig = DetectorRig(calib.K_rgb, (h, w), eye if calib.T_lidar_to_cam is None else calib.T_lidar_to_cam,
-                      calib.K_rgb if calib.K_ir is None else calib.K_ir,  # without an IR camera IR never arrives
-                      eye if calib.T_rgb_to_ir is None else calib.T_rgb_to_ir)
+    rig = detector_rig(calib)
     threads = config.learned_threads(inference)
     precision = config.learned_precision or resolve_precision(inference.precision).value
     pool = SpinControlledPool(manifest, dataclasses.replace(inference, intra_op_threads=threads), task="detector")
@@ -113,7 +120,18 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
         # spin-controlled like the detector's own pool: busy-waiting workers would slow the frame loop 1.2-2x
         refiner = BoxRefiner(SpinControlledPool(load_manifest(root), dataclasses.replace(inference, intra_op_threads=threads),
                                                 task=REFINER_TASK, precisions=(REFINER_PRECISION,)))
-    detector = LearnedDetector(pool, detector_spec(manifest), rig, config.learned, precision, refiner=refiner)
+    zoom = None
+    if config.zoom.enabled:
+        root = DEFAULT_ZOOM_DIR if config.zoom.models_dir is None else Path(config.zoom.models_dir).expanduser()
+        zoom_manifest = load_manifest(root)
+        zoom_pool = SpinControlledPool(zoom_manifest, dataclasses.replace(inference, intra_op_threads=threads),
+                                       task="detector")
+        # the main detector's precision where the zoom export has it (an FP32-only export runs FP32)
+        zoom_precision = precision if zoom_manifest.subsets("detector", precision) else "fp32"
+        zoom = ZoomWindows(LearnedDetector(zoom_pool, detector_spec(zoom_manifest), rig, config.learned,
+                                           zoom_precision), config.zoom)
+    detector = LearnedDetector(pool, detector_spec(manifest), rig, config.learned, precision, refiner=refiner,
+                               zoom=zoom)
     if not detector.subsets():
         return None, f"the detector export {manifest.root} has no {precision} graphs"
     return LearnedOnFrame(detector), None

@@ -50,6 +50,13 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     data.add_argument("--input-hw", type=_positive, nargs=2, default=None, metavar=("H", "W"),
                       help="the detector's input grid (default 240 320); a model trained or scored on these frames "
                            "must have the same model.input_hw")
+    data.add_argument("--full-res-splits", type=_splits, default=("test",), metavar="SPLITS",
+                      help="splits whose RGB is rendered at the camera's resolution and resized onto the grid by the "
+                           "runtime's code, comma-separated or 'none' (default test; the others render on the grid "
+                           "directly, 4x fewer rays); two folders of the same splits and seed at two --input-hw hold "
+                           "the same people and boxes only where both render those splits at full resolution")
+    data.add_argument("--baseline-splits", type=_splits, default=("test",), metavar="SPLITS",
+                      help="splits on which the cheap detectors and HOG run, comma-separated or 'none' (default test)")
     data.set_defaults(func=run_data)
 
     train = modes.add_parser("train", help="train from a YAML config (resumable)")
@@ -98,6 +105,14 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                     help="mix the refiner's quality into each refined box's score, score^(1-w) x quality^w "
                          "(detector.learned.refiner_score_weight; needs a refiner with the quality read-out; "
                          "default: the runtime's, 0)")
+    ev.add_argument("--zoom", type=Path, default=None,
+                    help="zoom detector export folder (edgemesh/models/detector_zoom): add its far people found on "
+                         "full-resolution windows of the horizon band (detector.zoom); needs --full-res-data")
+    ev.add_argument("--zoom-score-factor", type=float, default=None,
+                    help="zoom peaks' scores times this (detector.zoom.score_factor; default: the runtime's)")
+    ev.add_argument("--zoom-max-grid-height", type=float, default=None,
+                    help="zoom peaks kept where their box is shorter on the main grid (detector.zoom."
+                         "max_grid_height_px; default: the runtime's)")
     ev.set_defaults(func=run_eval)
 
     rt = modes.add_parser("refiner-train", help="train the box refiner on full-resolution frames (YAML config)")
@@ -122,6 +137,15 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     return parser
 
 
+def _splits(text: str) -> tuple[str, ...]:
+    """'train,val' -> ('train', 'val'); 'none' -> ()."""
+    names = () if text.strip() == "none" else tuple(t.strip() for t in text.split(",") if t.strip())
+    bad = [n for n in names if n not in ("train", "val", "test")]
+    if bad:
+        raise argparse.ArgumentTypeError(f"expected a comma list of train, val, test (or 'none'), got {text!r}")
+    return names
+
+
 def run_data(args: argparse.Namespace) -> int:
     from edgemesh.errors import ConfigError
     from edgemesh.detect.learned_input import DetectorInputSpec
@@ -137,7 +161,8 @@ def run_data(args: argparse.Namespace) -> int:
             return 2
         spec = dataclasses.replace(spec, input_hw=tuple(args.input_hw))
     config = DetectorDataConfig(frames=args.frames, seed=args.seed, workers=args.workers, shard_size=args.shard_size,
-                                val_fraction=args.val_fraction, test_fraction=args.test_fraction, spec=spec)
+                                val_fraction=args.val_fraction, test_fraction=args.test_fraction, spec=spec,
+                                full_res_splits=args.full_res_splits, baseline_splits=args.baseline_splits)
     meta = write_detector_data(args.out, config, _command())
     print(f"detector frames: {args.out} {meta['counts']} in {meta['generation_seconds']['total']:.0f} s")
     return 0
@@ -182,6 +207,7 @@ def run_export(args: argparse.Namespace) -> int:
 
 def run_eval(args: argparse.Namespace) -> int:
     from edgemesh.detect.learned import LearnedDetectorParams
+    from edgemesh.detect.zoom import ZoomParams
     from edgemesh_export.detector.evaluate import evaluate_export
     from edgemesh_export.detector.metrics import EvalConfig
     from edgemesh_export.detector.report import write_report
@@ -205,11 +231,16 @@ def run_eval(args: argparse.Namespace) -> int:
         if not 0.0 <= args.refiner_score_weight <= 1.0:
             raise SystemExit(f"--refiner-score-weight: expected a weight in [0, 1], got {args.refiner_score_weight}")
         params = dataclasses.replace(params, refiner_score_weight=args.refiner_score_weight)
-    if (args.refiner is None) != (args.full_res_data is None):
-        raise SystemExit("--refiner and --full-res-data: expected both or neither")
+    if (args.refiner is None and args.zoom is None) != (args.full_res_data is None):
+        raise SystemExit("--full-res-data: expected with --refiner or --zoom, and neither without it")
+    zoom = ZoomParams(enabled=True)
+    if args.zoom_score_factor is not None:
+        zoom = dataclasses.replace(zoom, score_factor=args.zoom_score_factor)
+    if args.zoom_max_grid_height is not None:
+        zoom = dataclasses.replace(zoom, max_grid_height_px=args.zoom_max_grid_height)
     results = evaluate_export(args.model, args.data, args.split, args.precision, params=params,
                               cfg=EvalConfig(iou_threshold=args.match_iou), refiner_dir=args.refiner,
-                              full_res_dir=args.full_res_data)
+                              full_res_dir=args.full_res_data, zoom_dir=args.zoom, zoom_params=zoom)
     results["command"] = _command()
     json_path, md_path = write_report(results, args.out)
     print(f"detector metrics: {json_path} {md_path}")

@@ -18,7 +18,8 @@ import numpy as np
 
 from edgemesh.detect.hog import hog_available
 from edgemesh.detect.learned import BOXES, HEAD_MAPS, SCORES, TASK, LearnedDetectorParams, detector_spec, voted_peaks
-from edgemesh.detect.learned_input import DetectorInputSpec, network_inputs
+from edgemesh.detect.learned_input import DetectorInputSpec, InputGrid, network_inputs
+from edgemesh.detect.zoom import ZoomParams
 from edgemesh.detect.types import nms
 from edgemesh.modality import all_subsets, subset_name
 from edgemesh.runtime.graphs import GraphPool
@@ -28,7 +29,8 @@ from edgemesh.vision.normalise import Normalisation
 from .data import POSTURE_GROUPS
 from .dataset import load_split, read_meta
 from .metrics import EvalConfig, score_frames
-from .refiner_eval import REFINE_MIN_SCORE, FrameRefiner
+from .refiner_eval import REFINE_MIN_SCORE, FrameRefiner, full_res_frames
+from .zoom_eval import FrameZoom
 
 DISTANCE_BANDS_M = ((0.0, 10.0), (10.0, 18.0), (18.0, 40.0))  # near, mid, far (the world draws 2-25 m)
 BASELINE_THRESHOLD = 0.0  # the cheap detectors keep every box they gate in: no score threshold at runtime
@@ -73,13 +75,15 @@ def frame_peaks(pool: GraphPool, subset, precision: str, data: dict[str, np.ndar
 
 
 def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str, np.ndarray], spec: DetectorInputSpec,
-                        norm: Normalisation, params: LearnedDetectorParams, refine: FrameRefiner | None = None
-                        ) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Every frame's boxes and scores after the runtime's NMS (box voting too where ``params`` asks, and the
-    box refiner where ``refine`` is given)."""
+                        norm: Normalisation, params: LearnedDetectorParams, refine: FrameRefiner | None = None,
+                        zoom: FrameZoom | None = None) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Every frame's boxes and scores after the runtime's NMS (box voting too where ``params`` asks, the zoom
+    windows' peaks where ``zoom`` is given, and the box refiner where ``refine`` is)."""
     preds = []
     for i in range(len(data["rgb"])):
         b, s = frame_peaks(pool, subset, precision, data, i, spec, norm, params)
+        if zoom is not None:
+            b, s = zoom(i, subset, b, s)
         if refine is not None:
             preds.append(refine(i, subset, b, s, params.nms_iou_threshold))
             continue
@@ -112,9 +116,12 @@ def ir_truth(data: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
 
 def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "test", precision: str = "int8",
                     params: LearnedDetectorParams = LearnedDetectorParams(), cfg: EvalConfig = EvalConfig(),
-                    refiner_dir: str | Path | None = None, full_res_dir: str | Path | None = None) -> dict[str, Any]:
+                    refiner_dir: str | Path | None = None, full_res_dir: str | Path | None = None,
+                    zoom_dir: str | Path | None = None, zoom_params: ZoomParams = ZoomParams(enabled=True)
+                    ) -> dict[str, Any]:
     """The report of every subset's graphs on ``split``; with ``refiner_dir`` and ``full_res_dir`` (the same
-    frames at the camera's resolution) the box refiner corrects the boxes first."""
+    frames at the camera's resolution) the box refiner corrects the boxes first; with ``zoom_dir`` and
+    ``full_res_dir`` the zoom windows add their far people before that."""
     manifest = load_manifest(model_dir)
     spec = detector_spec(manifest)
     meta = read_meta(data_dir)
@@ -123,15 +130,22 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
     data = load_split(data_dir, split)
     pool = GraphPool(manifest, intra_op_threads=2, task=TASK)
     norm = Normalisation.from_dict(manifest.normalisation)
-    if (refiner_dir is None) != (full_res_dir is None):
-        raise ValueError("box refiner: expected both refiner_dir and full_res_dir, or neither")
+    if (refiner_dir is None and zoom_dir is None) != (full_res_dir is None):
+        raise ValueError("box refiner and zoom windows: expected full_res_dir with refiner_dir or zoom_dir, and "
+                         "neither without")
     refine = None if refiner_dir is None else FrameRefiner(refiner_dir, full_res_dir, split, spec, data,
                                                               passes=params.refine_passes,
                                                               score_weight=params.refiner_score_weight)
+    zoom = None
+    if zoom_dir is not None:
+        full_meta = read_meta(full_res_dir)
+        full = refine.data if refine is not None else full_res_frames(full_res_dir, split, spec, data)
+        zoom = FrameZoom(zoom_dir, full, full_meta, InputGrid.fit(tuple(full_meta["spec"]["input_hw"]), spec.input_hw),
+                         params, zoom_params)
     learned = {}
     for subset in all_subsets():
         if subset in manifest.subsets(TASK, precision):
-            preds = learned_predictions(pool, subset, precision, data, spec, norm, params, refine)
+            preds = learned_predictions(pool, subset, precision, data, spec, norm, params, refine, zoom)
             learned[subset_name(subset)] = table(preds, data, meta, cfg, params.score_threshold)
     baselines: dict[str, Any] = {}
     if "lidar_cluster_box" in data:
@@ -157,6 +171,8 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
         "box_refiner": None if refiner_dir is None else {"model_dir": str(refiner_dir), "full_res_data": str(full_res_dir),
                                                          "min_score": REFINE_MIN_SCORE,
                                                          "score_weight": params.refiner_score_weight},
+        "zoom": None if zoom_dir is None else {"model_dir": str(zoom_dir), "full_res_data": str(full_res_dir),
+                                               **{k: v for k, v in vars(zoom_params).items() if k != "models_dir"}},
         "baseline_threshold": BASELINE_THRESHOLD, "eval_config": cfg.__dict__.copy(),
         "learned": learned, "baselines": baselines, "hog": hog, "goals": goals,
         "latency_ms": {g.name: g.extra.get("latency_ms", {}) for g in manifest.graphs},

@@ -34,6 +34,18 @@ def same_scenes(full: dict[str, np.ndarray], grid_truth: dict[str, np.ndarray], 
         grid.boxes_to_grid(full["gt_box"][full["gt_valid"]]), grid_truth["gt_box"][grid_truth["gt_valid"]], atol=0.01)
 
 
+def full_res_frames(full_res_dir: str | Path, split: str, grid_spec: DetectorInputSpec,
+                    grid_truth: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """The full-resolution twins of the scored grid frames (sensor grids and truth by key), checked to hold
+    the same people with the same boxes."""
+    data = load_split(full_res_dir, split, FULL_RES_KEYS)
+    grid = InputGrid.fit(tuple(read_meta(full_res_dir)["spec"]["input_hw"]), grid_spec.input_hw)
+    if not same_scenes(data, grid_truth, grid):
+        raise ValueError(f"{full_res_dir}: its {split} frames are not the scored frames at full resolution "
+                         "(their people or boxes differ); render the same split with `--input-hw`")
+    return data
+
+
 class FrameRefiner:
     """Refines grid-pixel predictions of the frames of ``split`` with their full-resolution twins."""
 
@@ -46,13 +58,8 @@ class FrameRefiner:
             raise ValueError(f"{refiner_dir}: a refiner score weight needs graphs with the quality read-out; "
                              "these give deltas only")
         self.score_weight = score_weight  # as LearnedDetectorParams.refiner_score_weight
-        meta = read_meta(full_res_dir)
-        image_hw = tuple(meta["spec"]["input_hw"])
-        self.data = load_split(full_res_dir, split, FULL_RES_KEYS)
-        self.grid = InputGrid.fit(image_hw, grid_spec.input_hw)
-        if not same_scenes(self.data, grid_truth, self.grid):
-            raise ValueError(f"{full_res_dir}: its {split} frames are not the scored frames at full resolution "
-                             "(their people or boxes differ); render the same split with `--input-hw`")
+        self.data = full_res_frames(full_res_dir, split, grid_spec, grid_truth)
+        self.grid = InputGrid.fit(tuple(read_meta(full_res_dir)["spec"]["input_hw"]), grid_spec.input_hw)
 
     def __call__(self, i: int, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray,
                  nms_iou: float) -> tuple[np.ndarray, np.ndarray]:

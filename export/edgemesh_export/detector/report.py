@@ -28,6 +28,21 @@ def _rows(results: dict, group: str) -> list[str]:
     return lines
 
 
+def _stages(r: dict) -> list[str]:
+    """Lines naming the box refiner and the zoom windows where the run used them."""
+    out = []
+    if r.get("zoom"):
+        z = r["zoom"]
+        out.append(f"Zoom windows: {z['model_dir']} on {z['full_res_data']}, {z['windows']} windows from "
+                   f"{z['band_top']:g} of the image height, peaks under {z['max_grid_height_px']:g} grid px kept, "
+                   f"scores x{z['score_factor']:g}.")
+    if r.get("box_refiner"):
+        b = r["box_refiner"]
+        out.append(f"Box refiner: {b['model_dir']} on {b['full_res_data']}, peaks scoring >= {b['min_score']} "
+                   f"refined, refiner score weight {b['score_weight']}.")
+    return out
+
+
 def markdown(results: dict) -> str:
     r = results
     iou = r["eval_config"]["iou_threshold"]
@@ -39,6 +54,7 @@ def markdown(results: dict) -> str:
            f"Operating threshold {r['operating_threshold']} (LearnedDetectorParams.score_threshold), NMS IoU "
            f"{r['nms_iou_threshold']}, box voting radius {r.get('box_vote_radius', 0)} cells; the cheap detectors keep "
            f"every box (threshold {r['baseline_threshold']}).",
+           *_stages(r),
            f"People counted: {r['eval_config']}; everyone else in the frame is an ignore region.",
            f"HOG: {r['hog']}.", "", "## Everyone", "", *_rows(r, "all")]
     for g in POSTURE_GROUPS:
