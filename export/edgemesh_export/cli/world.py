@@ -33,6 +33,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     parser.add_argument("--beams", type=positive_int, default=128)
     parser.add_argument("--azimuth-steps", type=positive_int, default=1024)
     parser.add_argument("--missing-prob", type=float, default=0.0, help="random per-sensor frame drops")
+    parser.add_argument("--distance-range", type=float, nargs=2, default=(5.0, 14.0), metavar=("NEAR", "FAR"),
+                        help="casualty centres from the sensor head, metres (default 5 14)")
     parser.set_defaults(func=run_recording)
     modes = parser.add_subparsers(dest="world_mode", metavar="MODE")
 
@@ -63,12 +65,18 @@ def run_recording(args: argparse.Namespace) -> int:
     if args.out is None:
         print("edgemesh world: error: --out DIR is required (or use a mode: samples, demo, sheets)", file=sys.stderr)
         return 2
+    near, far = args.distance_range
+    if not 0.0 < near < far:
+        print(f"edgemesh world: error: --distance-range: expected 0 < NEAR < FAR metres, got {near:g} {far:g}",
+              file=sys.stderr)
+        return 2
     from edgemesh.body import load_body_model
     from edgemesh_export.world.recording import RecordingConfig, write_recording
 
     config = RecordingConfig(
         frames=args.frames, rate_hz=args.rate_hz, people=args.people, seed=args.seed, night=args.night,
         beams=args.beams, azimuth_steps=args.azimuth_steps, missing_prob=args.missing_prob,
+        distance_range_m=tuple(args.distance_range),
     )
     out = write_recording(args.out, load_body_model(), config)
     print(f"recording: {out} ({args.frames} frames)")
