@@ -48,6 +48,7 @@ def test_windows_spread_across_the_band_and_vanish_on_small_images():
     assert window_origins((480, 640), (240, 320), dataclasses.replace(p, band_top=0.9)) == [(0, 240), (160, 240), (320, 240)]
     assert window_origins((720, 1280), (240, 320), dataclasses.replace(p, windows=2)) == [(0, 90), (960, 90)]
     assert window_origins((200, 640), (240, 320), p) == [] and window_origins((480, 300), (240, 320), p) == []
+    assert window_origins((480, 640), (240, 640), p) == [(0, 60)]  # a graph as wide as the image runs once
 
 
 def test_zoom_peaks_are_each_windows_graph_peaks_moved_into_the_image(far_frame):

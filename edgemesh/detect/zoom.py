@@ -46,7 +46,8 @@ class ZoomParams:
 
 
 def window_origins(image_hw: tuple[int, int], window_hw: tuple[int, int], params: ZoomParams) -> list[tuple[int, int]]:
-    """Top-left image pixels (x0, y0) of the windows; none where the image is smaller than a window."""
+    """Top-left image pixels (x0, y0) of the windows, left to right, none twice; none where the image is smaller
+    than a window."""
     h, w = int(image_hw[0]), int(image_hw[1])
     wh, ww = int(window_hw[0]), int(window_hw[1])
     if h < wh or w < ww:
@@ -54,7 +55,7 @@ def window_origins(image_hw: tuple[int, int], window_hw: tuple[int, int], params
     y0 = min(int(round(params.band_top * h)), h - wh)
     if params.windows == 1:
         return [((w - ww) // 2, y0)]
-    xs = np.linspace(0, w - ww, params.windows).round().astype(int)
+    xs = np.unique(np.linspace(0, w - ww, params.windows).round().astype(int))  # a window as wide as the image: one
     return [(int(x), y0) for x in xs]
 
 
