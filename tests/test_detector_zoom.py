@@ -182,3 +182,36 @@ def test_training_windows_are_the_runtimes_windows_with_their_people(twin_frames
         seen += int(inside.sum())
     assert seen > 0  # someone lay wholly inside a window
     assert len(DetectorFrames(tmp_path, "train", 4, augment=False)) == 6  # the trainer reads them
+
+
+def test_the_zoom_checkpoint_exports_at_the_bands_width_and_runs_once(twin_frames, tmp_path, far_frame):
+    import torch
+
+    from edgemesh_export.detector.export import DetectorExportOptions, export_detector
+    from edgemesh_export.detector.train import load_detector
+    from edgemesh_export.detector.zoom_windows import write_zoom_windows
+    from edgemesh_export.exporter.errors import ExportError
+
+    _, full = twin_frames
+    ckpt = DEFAULT_MODEL_DIR.parents[2] / "export" / "checkpoints" / "detector_zoom" / "ckpt.pt"
+    write_zoom_windows(full, "test", tmp_path / "wide", "val", window_hw=(240, 640))
+    opts = DetectorExportOptions(checkpoint=ckpt, out_dir=tmp_path / "onnx", int8=False, calibration_dir=tmp_path / "wide",
+                                 calibration_frames=2, subsets="rgb+lidar", measure_latency=False, input_hw=(240, 640))
+    out = export_detector(opts)
+    manifest = load_manifest(out)
+    assert detector_spec(manifest).input_hw == (240, 640) and manifest.raw["model"]["config"]["input_hw"] == [240, 640]
+    rendered, rig = far_frame
+    zoom = ZoomWindows(_detector(out, rig), ZoomParams(enabled=True))
+    assert zoom.origins == [(0, 60)] and zoom.roi == (0, 60, 640, 300)  # the whole band in one pass
+    grids = full_res_grids(rendered.rgb.image, rendered.lidar.points, None, rig.rgb_K, rig.rgb_hw, rig.T_lidar_to_cam,
+                           rig.ir_K, rig.T_rgb_to_ir, zoom.detector.spec, roi=zoom.roi)
+    feed = network_inputs(grids.rgb, grids.lidar_depth_m.astype(np.float32), None, zoom.detector.spec, zoom.detector.norm)
+    model, _ = load_detector(ckpt)
+    with torch.no_grad():  # the same weights in torch at the wider input: the raw head maps the graph gives
+        raw = model.head(model.features({k: torch.from_numpy(v) for k, v in feed.items()}, torch.ones(1, 2),
+                                        ("rgb", "lidar")))
+    maps = zoom.detector.pool.run(RGB_LIDAR, "fp32", feed)["head_maps"]
+    assert maps.shape == (1, 5, 60, 160)
+    np.testing.assert_allclose(raw.numpy(), maps, atol=2e-3)
+    with pytest.raises(ExportError, match=r"\(240, 640\)"):  # check frames of another size are refused
+        export_detector(dataclasses.replace(opts, out_dir=tmp_path / "bad", calibration_dir=full, calibration_split="test"))

@@ -58,6 +58,9 @@ class DetectorExportOptions:
     calibration_split: str = "val"
     calibration_frames: int = 64
     subsets: str = "all"  # "all" or a comma list of subset names
+    # Trace the graphs at this input (H, W) instead of the checkpoint's: the network is fully convolutional,
+    # so the same weights see a wider or taller grid at the same scale (e.g. the zoom detector's whole band).
+    input_hw: tuple[int, int] | None = None
     activations: str = "u8"  # INT8 activation type: u8 or s8
     measure_latency: bool = True
     share_weights: bool = True  # one deduplicated weights.bin for all graphs (7 subsets x 2 precisions share most)
@@ -181,11 +184,27 @@ def _latency(built: dict[str, GraphEntry], out_dir: Path, subset: tuple[str, ...
                                                                           "cpu": cpu_name()}})
 
 
+def regridded(model: CenterNetDetector, ckpt: dict[str, Any], input_hw: tuple[int, int]
+              ) -> tuple[CenterNetDetector, dict[str, Any]]:
+    """The same weights in a network traced at ``input_hw``, and the checkpoint facts that say so."""
+    cfg = dataclasses.replace(model.cfg, input_hw=tuple(int(v) for v in input_hw))  # checks multiples of 16
+    wide = CenterNetDetector(cfg)
+    wide.load_state_dict(model.state_dict())
+    hw = list(cfg.input_hw)
+    return wide.eval(), {**ckpt, "model_config": {**ckpt["model_config"], "input_hw": hw},
+                         "input_spec": {**ckpt["input_spec"], "input_hw": hw}}
+
+
 def export_detector(opts: DetectorExportOptions, command: str = "") -> Path:
     """Export ``opts.checkpoint`` into ``opts.out_dir`` (replaced atomically); returns it."""
     model, ckpt = load_detector(opts.checkpoint)
+    if opts.input_hw is not None:
+        model, ckpt = regridded(model, ckpt, opts.input_hw)
     data_dir = opts.calibration_dir or Path(ckpt["data"]["dir"])
     check = DetectorFrames(data_dir, opts.calibration_split, model.cfg.output_stride, augment=False)
+    if tuple(check.spec.input_hw) != tuple(model.cfg.input_hw):
+        raise ExportError(f"{data_dir}: its frames are {tuple(check.spec.input_hw)}, the graphs take "
+                          f"{tuple(model.cfg.input_hw)}; check and calibrate with frames of the graphs' size")
     facts = {"crop": {}, "normalisation": ckpt["normalisation"], "body_model": {}, "opset": OPSET,
              "source_checkpoint": {"file": str(opts.checkpoint), "sha256": sha256_file(opts.checkpoint)},
              "weights": None}  # filled by pack_shared_weights

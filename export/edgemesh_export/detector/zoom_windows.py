@@ -49,27 +49,28 @@ def cut_window(frame: dict[str, np.ndarray], x0: int, y0: int, window_hw: tuple[
 
 
 def write_zoom_windows(full_dir: str | Path, split: str, out_dir: str | Path, out_split: str,
-                       params: ZoomParams = ZoomParams()) -> int:
-    """Cut every frame's windows into ``out_dir/out_split``; returns the number of windows written."""
+                       params: ZoomParams = ZoomParams(), window_hw: tuple[int, int] = WINDOW_HW) -> int:
+    """Cut every frame's windows (``window_hw`` each) into ``out_dir/out_split``; returns how many."""
     meta = read_meta(full_dir)
     image_hw = tuple(meta["spec"]["input_hw"])
-    origins = window_origins(image_hw, WINDOW_HW, params)
+    window_hw = tuple(int(v) for v in window_hw)
+    origins = window_origins(image_hw, window_hw, params)
     if not origins:
-        raise ValueError(f"{full_dir}: expected frames at least {WINDOW_HW} (made with --input-hw at the camera's "
+        raise ValueError(f"{full_dir}: expected frames at least {window_hw} (made with --input-hw at the camera's "
                          f"size), got {image_hw}")
     data = load_split(full_dir, split)
     out = Path(out_dir) / out_split
     out.mkdir(parents=True, exist_ok=True)
     for old in out.glob("shard_*.npz"):
         old.unlink()
-    windows = [cut_window({k: v[i] for k, v in data.items()}, x0, y0)
+    windows = [cut_window({k: v[i] for k, v in data.items()}, x0, y0, window_hw)
                for i in tqdm(range(len(data["rgb"])), desc=f"zoom windows {split}") for x0, y0 in origins]
     for s in range(0, len(windows), SHARD_SIZE):
         part = windows[s:s + SHARD_SIZE]
         np.savez_compressed(out / f"shard_{s // SHARD_SIZE:04d}.npz", **{k: np.stack([f[k] for f in part]) for k in part[0]})
     meta_path = Path(out_dir) / "meta.yaml"
     new = yaml.safe_load(meta_path.read_text()) if meta_path.is_file() else dict(meta)
-    new["spec"] = {**meta["spec"], "input_hw": list(WINDOW_HW)}
+    new["spec"] = {**meta["spec"], "input_hw": list(window_hw)}
     new["counts"] = {**new.get("counts", {}), out_split: len(windows)}
     new["zoom_windows"] = {**new.get("zoom_windows", {}), out_split: {
         "source": str(full_dir), "split": split, "origins": [list(o) for o in origins],
@@ -84,8 +85,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("split")
     ap.add_argument("out_dir", type=Path)
     ap.add_argument("out_split")
+    ap.add_argument("--window-hw", type=int, nargs=2, default=WINDOW_HW, metavar=("H", "W"),
+                    help="window size in image pixels (default 240 320: the zoom graphs' input)")
     args = ap.parse_args(argv)
-    n = write_zoom_windows(args.full_dir, args.split, args.out_dir, args.out_split)
+    n = write_zoom_windows(args.full_dir, args.split, args.out_dir, args.out_split, window_hw=tuple(args.window_hw))
     print(f"zoom windows: {n} in {args.out_dir / args.out_split}")
     return 0
 
