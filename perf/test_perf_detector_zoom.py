@@ -3,7 +3,7 @@
 Run: pytest perf/test_perf_detector_zoom.py -s   (prints the figures; pytest-benchmark's table follows)
 
 Timed: ``LearnedDetector.with_zoom`` as ``candidates`` runs it on a four-person night frame, every sensor present,
-given the depth stage's LiDAR image of the RGB camera (the band's IR warp, three windows through the zoom export's
+given the depth stage's LiDAR image of the RGB camera (the band's IR warp, its windows through the zoom export's
 FP32 graph with box voting, the merge), the runtime config's threads. Printed beside it: the detector's own
 ``candidates`` without the zoom, in the same process, and the ratio. Held to ``budget.stages.detect_zoom_ms``.
 """

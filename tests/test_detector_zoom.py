@@ -60,18 +60,19 @@ def test_zoom_peaks_are_each_windows_graph_peaks_moved_into_the_image(far_frame)
     whole = full_res_grids(*sensors)  # the whole image at scale 1, cut here window by window
     pool, block = zoom.detector.pool, zoom.detector.pool.manifest.raw["detector"]
     want_b, want_s = [], []
+    wh, ww = zoom.window_hw
     for x0, y0 in zoom.origins:
-        feed = network_inputs(whole.rgb[y0:y0 + 240, x0:x0 + 320], whole.lidar_depth_m[y0:y0 + 240, x0:x0 + 320],
+        feed = network_inputs(whole.rgb[y0:y0 + wh, x0:x0 + ww], whole.lidar_depth_m[y0:y0 + wh, x0:x0 + ww],
                               None, zoom.detector.spec, zoom.detector.norm)
         b, s = voted_peaks(pool.run(RGB_LIDAR, "fp32", feed)["head_maps"], block, 32, PARAMS)
         c = (b[:, :2] + b[:, 2:]) / 2
-        inside = (c[:, 0] >= 0) & (c[:, 0] < 320) & (c[:, 1] >= 0) & (c[:, 1] < 240)
+        inside = (c[:, 0] >= 0) & (c[:, 0] < ww) & (c[:, 1] >= 0) & (c[:, 1] < wh)
         want_b.append(b[inside] + [x0, y0, x0, y0])
         want_s.append(s[inside])
     np.testing.assert_allclose(boxes, np.concatenate(want_b), atol=1e-3)
     np.testing.assert_allclose(scores, np.concatenate(want_s), atol=1e-5)
     centre_y = (boxes[:, 1] + boxes[:, 3]) / 2
-    assert ((centre_y >= 60) & (centre_y < 300)).all() and len(boxes) > 32  # more than one window's worth
+    assert ((centre_y >= 60) & (centre_y < 300)).all() and len(boxes) >= 16
 
 
 def test_the_zoom_windows_find_the_far_casualty_and_keep_the_near_one(far_frame):
@@ -116,7 +117,8 @@ def test_a_runtime_config_turns_the_zoom_on_and_the_pipeline_runs_it():
     calib = Calibration.load(demo / "calibration.yaml")
     adapter, why = build_onnx_detector(DetectorConfig(zoom=ZoomParams(enabled=True)), calib,
                                        InferenceConfig(intra_op_threads=1), load_manifest(DEFAULT_MODEL_DIR))
-    assert why is None and adapter.detector.zoom.origins == [(0, 60), (160, 60), (320, 60)]
+    zoom = adapter.detector.zoom  # the committed export's windows: three 320 wide, or the whole band at 640
+    assert why is None and zoom.origins == {320: [(0, 60), (160, 60), (320, 60)], 640: [(0, 60)]}[zoom.window_hw[1]]
     assert adapter.detector.zoom.detector.pool._options().get_session_config_entry(
         "session.intra_op.allow_spinning") == "0"
     config = load_runtime_config("cpu-2core")

@@ -30,7 +30,7 @@ from edgemesh.runtime.schema import param
 class ZoomParams:
     enabled: bool = param(
         False, "run the zoom detector on windows of the horizon band at full resolution and add its far people: "
-               "+2 to +5 AP50 points on far and lying people, one more detector pass per window "
+               "+2 to +4 AP50 points on far and lying people, one wider detector pass (15 ms on a 2-core AVX2 EPYC) "
                "(edgemesh/models/detector_zoom/README.md)")
     models_dir: str | None = param(None, "export folder of the zoom detector; null: edgemesh/models/detector_zoom")
     band_top: float = param(

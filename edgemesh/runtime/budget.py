@@ -41,8 +41,8 @@ class StageBudgets:
               "four-person frame: 15.8 ms measured on the 2-core EPYC (perf/test_perf_box_refiner.py)",
         lo=0.0, lo_open=True)
     detect_zoom_ms: float = param(
-        15.0, "what the learned detector's zoom windows add to a detection frame (detector.zoom: three windows, "
-              "every sensor; perf/test_perf_detector_zoom.py)", lo=0.0, lo_open=True)
+        15.0, "what the learned detector's zoom windows add to a detection frame (detector.zoom: the band in one "
+              "pass, every sensor; perf/test_perf_detector_zoom.py)", lo=0.0, lo_open=True)
     crop_ms_per_person: float = param(2.0, "crops and normalisation of every modality", lo=0.0, lo_open=True)
     mesh_ms_per_person: float = param(10.0, "the mesh graph at the profile's precision", lo=0.0, lo_open=True)
     decode_ms_per_person: float = param(0.5, "SMPL decoding, joints only", lo=0.0, lo_open=True)

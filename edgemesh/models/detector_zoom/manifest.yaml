@@ -17,7 +17,7 @@ normalisation:
 body_model: {}
 opset: 17
 source_checkpoint:
-  file: runs/detector_zoom/ckpt.pt
+  file: export/checkpoints/detector_zoom/ckpt.pt
   sha256: 9d104183364d3c01fc0201ed97e8567c1415dda27264389a32577d52db617c32
 weights:
   files:
@@ -26,9 +26,9 @@ weights:
     bytes: 709184
 detector:
   input_spec:
-    input_hw:
+    input_hw: &id001
     - 240
-    - 320
+    - 640
     lidar_log_ref_m: 8.0
     lidar_log_scale: 2.0794415416798357
     ir_plane_depth_m: 6.0
@@ -44,9 +44,7 @@ detector:
       offset x, y in cells (for box voting, edgemesh.detect.box_vote)'
 model:
   config:
-    input_hw:
-    - 240
-    - 320
+    input_hw: *id001
     stem_channels:
     - 16
     - 24
@@ -75,13 +73,14 @@ model:
       test: 0
     seed: 6
 check_inputs:
-  data: data/zoom_windows
+  data: data/zoom_windows_wide
   split: val
   frames: 64
 created_by:
   tool: edgemesh detector export
-  command: edgemesh detector export runs/detector_zoom/ckpt.pt --out runs/zoom_model
-    --calibration data/zoom_windows --calibration-split val --calibration-frames 64
+  command: edgemesh detector export export/checkpoints/detector_zoom/ckpt.pt --out
+    runs/zoom_wide --calibration data/zoom_windows_wide --calibration-split val --calibration-frames
+    64 --input-hw 240 640
   torch: 2.13.0+cpu
   onnx: 1.24.0
   onnxruntime: 1.32.0
@@ -98,23 +97,23 @@ graphs:
     - 1
     - 3
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: c6671c1cd3492ca38906e073155ba7022bbd180c7a4db229019abe7d3eae1c43
+  sha256: 90fabd8e6e520d4eb2903ecbae51f14c99a5a6e36920866671a00a6e46ffa1ff
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 6.103515625e-05
-    max_abs_scores: 2.1606683731079102e-07
-    peaks_compared: 309
-    peaks_skipped_near_ties: 11
+    max_abs_boxes_px: 7.62939453125e-05
+    max_abs_scores: 2.086162567138672e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 5.104
-    batch_1_min: 2.253
+    batch_1: 9.462
+    batch_1_min: 5.042
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb-int8
@@ -128,22 +127,22 @@ graphs:
     - 1
     - 3
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: 27e074d0910f4e1f817f577f2c3b601096a3a9a9e8e22b2694e7f4d93330d93b
+  sha256: ed14734cb6b97cb85725d154b9e1861a8d03d2036eab88d243e46f437878135c
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 26
-    recall_of_fp32: 0.8461538461538461
-    mean_iou: 0.8447159217803784
-    max_score_gap: 0.08777227997779846
-    extra_int8_boxes: 4
+    fp32_boxes: 63
+    recall_of_fp32: 0.9365079365079365
+    mean_iou: 0.8417371562809852
+    max_score_gap: 0.1524469256401062
+    extra_int8_boxes: 16
   quantisation:
     op_types:
     - Conv
@@ -156,8 +155,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 7.201
-    batch_1_min: 3.023
+    batch_1: 15.126
+    batch_1_min: 8.691
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar-fp32
@@ -171,23 +170,23 @@ graphs:
     - 1
     - 2
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: 7c4878816deb6a9b97987317c37b1148ea5f4d4068e24ec8adffe7b17b2edf59
+  sha256: b6aed851f9516c1f31ac8bd78c76187075dc056bce03bdca2a2456068f71cff5
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.000213623046875
-    max_abs_scores: 5.364418029785156e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 0.0001220703125
+    max_abs_scores: 5.662441253662109e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 6.825
-    batch_1_min: 2.301
+    batch_1: 10.677
+    batch_1_min: 6.61
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar-int8
@@ -201,22 +200,22 @@ graphs:
     - 1
     - 2
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: cf4c3cd147ffd74918d5e360eacc2efdcdc4c6a4367d477a73eb15c6233b6387
+  sha256: 12c7571e60751cadb80cc023b43c5050fe1c5573055cc9a2c5ca52ca91533577
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 28
+    fp32_boxes: 68
     recall_of_fp32: 1.0
-    mean_iou: 0.8463703740197234
-    max_score_gap: 0.11030709743499756
-    extra_int8_boxes: 6
+    mean_iou: 0.7673456040251283
+    max_score_gap: 0.17517054080963135
+    extra_int8_boxes: 15
   quantisation:
     op_types:
     - Conv
@@ -229,8 +228,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 8.953
-    batch_1_min: 2.965
+    batch_1: 16.587
+    batch_1_min: 8.797
     threads: 2
     cpu: AMD EPYC
 - name: detector-ir-fp32
@@ -244,23 +243,23 @@ graphs:
     - 1
     - 1
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: c7db68bcbff111afd7dcfbfe2e54922273a52fbe0cb8ddb522ffacf02f129e52
+  sha256: 0c697269488a7952b6ff492ab68a323c83025ba0a9288ef5cce2fbbcc0662d7f
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 8.7738037109375e-05
-    max_abs_scores: 2.5331974029541016e-07
-    peaks_compared: 309
-    peaks_skipped_near_ties: 11
+    max_abs_boxes_px: 0.0001220703125
+    max_abs_scores: 4.76837158203125e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 7.575
-    batch_1_min: 2.669
+    batch_1: 12.958
+    batch_1_min: 4.899
     threads: 2
     cpu: AMD EPYC
 - name: detector-ir-int8
@@ -274,22 +273,22 @@ graphs:
     - 1
     - 1
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: d7559c5d6cb59a14fa258368c05ca9bb926cc58ca381b0d05a89bfa4838a08b9
+  sha256: e2340be249624670a21b24b1737360d09bfe5a34e0668a0778d6bc1fc28975dc
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 25
-    recall_of_fp32: 0.92
-    mean_iou: 0.8686076184370408
-    max_score_gap: 0.06996601819992065
-    extra_int8_boxes: 7
+    fp32_boxes: 51
+    recall_of_fp32: 0.9411764705882353
+    mean_iou: 0.8887534224693404
+    max_score_gap: 0.18671762943267822
+    extra_int8_boxes: 11
   quantisation:
     op_types:
     - Conv
@@ -302,8 +301,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 8.97
-    batch_1_min: 5.796
+    batch_1: 14.757
+    batch_1_min: 7.899
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar-fp32
@@ -317,30 +316,30 @@ graphs:
     - 1
     - 3
     - 240
-    - 320
+    - 640
     dtype: float32
   - name: lidar
     shape:
     - 1
     - 2
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: 913d4455dc704082d208f8cff6f9ee5ad797073e9c534a8086c5c4380da21d62
+  sha256: f1a8c5f17ffc3f92249dc3981fd60f95a3b48b800403b1298058f00539b22f32
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001373291015625
-    max_abs_scores: 4.470348358154297e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 0.0001220703125
+    max_abs_scores: 5.960464477539062e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 8.806
-    batch_1_min: 3.155
+    batch_1: 15.536
+    batch_1_min: 7.686
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar-int8
@@ -354,29 +353,29 @@ graphs:
     - 1
     - 3
     - 240
-    - 320
+    - 640
     dtype: float32
   - name: lidar
     shape:
     - 1
     - 2
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: 262e089a948854559ae4a47960f294ae3d2fc39fc33e872ed8cf93792c6ff406
+  sha256: 67a92298cd0f4bb4a2217e8b82277cf02a41336741f8f29507308fe0840c8c0d
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 28
+    fp32_boxes: 68
     recall_of_fp32: 1.0
-    mean_iou: 0.8730637985764326
-    max_score_gap: 0.08232539892196655
-    extra_int8_boxes: 2
+    mean_iou: 0.7624931940033098
+    max_score_gap: 0.2024092674255371
+    extra_int8_boxes: 25
   quantisation:
     op_types:
     - Conv
@@ -389,8 +388,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 11.059
-    batch_1_min: 5.286
+    batch_1: 23.696
+    batch_1_min: 11.654
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+ir-fp32
@@ -404,30 +403,30 @@ graphs:
     - 1
     - 3
     - 240
-    - 320
+    - 640
     dtype: float32
   - name: ir
     shape:
     - 1
     - 1
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: 465fb31023bd89431fd9112d64527cd78dc37dd792c8ae9722a23ef433979c7d
+  sha256: b6d088fd3ff65c44958d7ea670bfa67bef70b0d26c7184c1d0aec799b0e96889
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 7.62939453125e-05
-    max_abs_scores: 2.086162567138672e-07
+    max_abs_boxes_px: 0.0001220703125
+    max_abs_scores: 2.384185791015625e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 10.236
-    batch_1_min: 4.981
+    batch_1: 16.064
+    batch_1_min: 10.214
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+ir-int8
@@ -441,29 +440,29 @@ graphs:
     - 1
     - 3
     - 240
-    - 320
+    - 640
     dtype: float32
   - name: ir
     shape:
     - 1
     - 1
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: 79e28a416293f2cf64a43ec4f3497fbb1a9ae334d7c1aed3bffe1004f42c5ee5
+  sha256: 202df512341c2fa5ef57ba98f684fbc3b5ae6d15f95f5ea531ace593ef6fc3ff
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 26
-    recall_of_fp32: 0.9230769230769231
-    mean_iou: 0.8552504935502278
-    max_score_gap: 0.12249892950057983
-    extra_int8_boxes: 4
+    fp32_boxes: 68
+    recall_of_fp32: 0.9705882352941176
+    mean_iou: 0.824849734112058
+    max_score_gap: 0.24585744738578796
+    extra_int8_boxes: 10
   quantisation:
     op_types:
     - Conv
@@ -476,8 +475,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 15.265
-    batch_1_min: 8.519
+    batch_1: 24.245
+    batch_1_min: 12.543
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar+ir-fp32
@@ -491,30 +490,30 @@ graphs:
     - 1
     - 2
     - 240
-    - 320
+    - 640
     dtype: float32
   - name: ir
     shape:
     - 1
     - 1
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: 3e5b5624a81f79796ae9f04fc6a53092b5a69e50ac37eebbb5d9c4af3948b5b1
+  sha256: cc9182ccfa588f27f1ad27bdd5cdc195d9a4fa585fc84992765a2756b8b688f1
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.000152587890625
-    max_abs_scores: 2.980232238769531e-07
+    max_abs_boxes_px: 0.0001373291015625
+    max_abs_scores: 5.364418029785156e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 7.861
-    batch_1_min: 3.612
+    batch_1: 14.064
+    batch_1_min: 7.298
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar+ir-int8
@@ -528,29 +527,29 @@ graphs:
     - 1
     - 2
     - 240
-    - 320
+    - 640
     dtype: float32
   - name: ir
     shape:
     - 1
     - 1
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: 44e0a09df2276f81fbb14fe24b16867583a4531a61c3f3a20f8ae700f4715eae
+  sha256: 4dd030106a34e9c58cb7f8e4ad4e91239e2d92a4451471f555bd62be9c99f522
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 26
-    recall_of_fp32: 0.9615384615384616
-    mean_iou: 0.8983071415140532
-    max_score_gap: 0.08675336837768555
-    extra_int8_boxes: 4
+    fp32_boxes: 66
+    recall_of_fp32: 0.9696969696969697
+    mean_iou: 0.8102973931932851
+    max_score_gap: 0.1789957582950592
+    extra_int8_boxes: 14
   quantisation:
     op_types:
     - Conv
@@ -563,8 +562,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 10.612
-    batch_1_min: 6.179
+    batch_1: 16.324
+    batch_1_min: 10.167
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar+ir-fp32
@@ -578,37 +577,37 @@ graphs:
     - 1
     - 3
     - 240
-    - 320
+    - 640
     dtype: float32
   - name: lidar
     shape:
     - 1
     - 2
     - 240
-    - 320
+    - 640
     dtype: float32
   - name: ir
     shape:
     - 1
     - 1
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: 626ae5165868c3ba8f738f2f2f4adcebea5c2786b13019595e055bd7a2844da0
+  sha256: e9871a11c05b387f1e70db59c016334f7390dddda4551119355fe038217e2b49
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001373291015625
-    max_abs_scores: 2.980232238769531e-07
+    max_abs_boxes_px: 0.0001220703125
+    max_abs_scores: 3.5762786865234375e-07
     peaks_compared: 309
     peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 9.899
-    batch_1_min: 5.993
+    batch_1: 17.499
+    batch_1_min: 9.545
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar+ir-int8
@@ -622,36 +621,36 @@ graphs:
     - 1
     - 3
     - 240
-    - 320
+    - 640
     dtype: float32
   - name: lidar
     shape:
     - 1
     - 2
     - 240
-    - 320
+    - 640
     dtype: float32
   - name: ir
     shape:
     - 1
     - 1
     - 240
-    - 320
+    - 640
     dtype: float32
   outputs:
   - boxes
   - scores
   - head_maps
-  sha256: 1cd30c45479d25702e3ebf4e2cb91d4ca0b89fe403656aee446d7a3bb698c6cc
+  sha256: 24d746b4b7c563a8da50eaed430fd5afe360d252b3a68d5249ec7de05975bed4
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 27
-    recall_of_fp32: 1.0
-    mean_iou: 0.8931985048598617
-    max_score_gap: 0.06332355737686157
-    extra_int8_boxes: 1
+    fp32_boxes: 72
+    recall_of_fp32: 0.9583333333333334
+    mean_iou: 0.7907039298311929
+    max_score_gap: 0.2203262746334076
+    extra_int8_boxes: 10
   quantisation:
     op_types:
     - Conv
@@ -664,7 +663,7 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 18.622
-    batch_1_min: 8.903
+    batch_1: 24.696
+    batch_1_min: 15.008
     threads: 2
     cpu: AMD EPYC
