@@ -42,10 +42,9 @@ def int8_dot_product(cpuinfo: str | None = None, machine: str | None = None) -> 
         cpuinfo = CPUINFO.read_text() if CPUINFO.is_file() else ""
     flags = cpu_flags(cpuinfo)
     if machine in ("aarch64", "arm64"):
-        found = [f for f in ARM_INT8_DOT if f in flags]
-        return found[0] if found else ("asimddp" if not cpuinfo and platform.system() == "Darwin" else None)
-    found = [f for f in X86_INT8_DOT if f in flags]
-    return found[0] if found else None
+        found = next((f for f in ARM_INT8_DOT if f in flags), None)
+        return found or ("asimddp" if not cpuinfo and platform.system() == "Darwin" else None)
+    return next((f for f in X86_INT8_DOT if f in flags), None)
 
 
 @functools.lru_cache(maxsize=1)

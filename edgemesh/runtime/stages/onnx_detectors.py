@@ -113,19 +113,19 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
     rig = detector_rig(calib)
     threads = config.learned_threads(inference)
     precision = config.learned_precision or resolve_precision(inference.precision).value
-    pool = SpinControlledPool(manifest, dataclasses.replace(inference, intra_op_threads=threads), task="detector")
+    learned = dataclasses.replace(inference, intra_op_threads=threads)  # the detector's, its refiner's and zoom's
+    pool = SpinControlledPool(manifest, learned, task="detector")
     refiner = None
     if config.box_refiner:
         root = DEFAULT_REFINER_DIR if config.box_refiner_dir is None else Path(config.box_refiner_dir).expanduser()
         # spin-controlled like the detector's own pool: busy-waiting workers would slow the frame loop 1.2-2x
-        refiner = BoxRefiner(SpinControlledPool(load_manifest(root), dataclasses.replace(inference, intra_op_threads=threads),
-                                                task=REFINER_TASK, precisions=(REFINER_PRECISION,)))
+        refiner = BoxRefiner(SpinControlledPool(load_manifest(root), learned, task=REFINER_TASK,
+                                                precisions=(REFINER_PRECISION,)))
     zoom = None
     if config.zoom.enabled:
         root = DEFAULT_ZOOM_DIR if config.zoom.models_dir is None else Path(config.zoom.models_dir).expanduser()
         zoom_manifest = load_manifest(root)
-        zoom_pool = SpinControlledPool(zoom_manifest, dataclasses.replace(inference, intra_op_threads=threads),
-                                       task="detector")
+        zoom_pool = SpinControlledPool(zoom_manifest, learned, task="detector")
         # the main detector's precision where the zoom export has it (an FP32-only export runs FP32)
         zoom_precision = precision if zoom_manifest.subsets("detector", precision) else "fp32"
         zoom = ZoomWindows(LearnedDetector(zoom_pool, detector_spec(zoom_manifest), rig, config.learned,

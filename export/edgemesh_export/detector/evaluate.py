@@ -18,7 +18,7 @@ import numpy as np
 
 from edgemesh.detect.hog import hog_available
 from edgemesh.detect.learned import BOXES, HEAD_MAPS, SCORES, TASK, LearnedDetectorParams, detector_spec, voted_peaks
-from edgemesh.detect.learned_input import DetectorInputSpec, InputGrid, network_inputs
+from edgemesh.detect.learned_input import DetectorInputSpec, network_inputs
 from edgemesh.detect.zoom import ZoomParams
 from edgemesh.detect.types import nms
 from edgemesh.modality import all_subsets, subset_name
@@ -138,10 +138,8 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
                                                               score_weight=params.refiner_score_weight)
     zoom = None
     if zoom_dir is not None:
-        full_meta = read_meta(full_res_dir)
-        full = refine.data if refine is not None else full_res_frames(full_res_dir, split, spec, data)
-        zoom = FrameZoom(zoom_dir, full, full_meta, InputGrid.fit(tuple(full_meta["spec"]["input_hw"]), spec.input_hw),
-                         params, zoom_params)
+        full, grid = (refine.data, refine.grid) if refine is not None else full_res_frames(full_res_dir, split, spec, data)
+        zoom = FrameZoom(zoom_dir, full, read_meta(full_res_dir), grid, params, zoom_params)
     learned = {}
     for subset in all_subsets():
         if subset in manifest.subsets(TASK, precision):

@@ -35,15 +35,23 @@ def same_scenes(full: dict[str, np.ndarray], grid_truth: dict[str, np.ndarray], 
 
 
 def full_res_frames(full_res_dir: str | Path, split: str, grid_spec: DetectorInputSpec,
-                    grid_truth: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+                    grid_truth: dict[str, np.ndarray]) -> tuple[dict[str, np.ndarray], InputGrid]:
     """The full-resolution twins of the scored grid frames (sensor grids and truth by key), checked to hold
-    the same people with the same boxes."""
+    the same people with the same boxes, and how their images lie on the grid."""
     data = load_split(full_res_dir, split, FULL_RES_KEYS)
     grid = InputGrid.fit(tuple(read_meta(full_res_dir)["spec"]["input_hw"]), grid_spec.input_hw)
     if not same_scenes(data, grid_truth, grid):
         raise ValueError(f"{full_res_dir}: its {split} frames are not the scored frames at full resolution "
                          "(their people or boxes differ); render the same split with `--input-hw`")
-    return data
+    return data, grid
+
+
+def frame_grids(data: dict[str, np.ndarray], i: int, subset: tuple[Modality, ...]) -> FullResGrids:
+    """Frame ``i``'s full-resolution sensor grids, those of ``subset`` only."""
+    names = {m.value for m in subset}
+    return FullResGrids(data["rgb"][i] if "rgb" in names else None,
+                        data["lidar_depth_m"][i] if "lidar" in names else None,
+                        data["ir"][i] if "ir" in names else None)
 
 
 class FrameRefiner:
@@ -58,16 +66,12 @@ class FrameRefiner:
             raise ValueError(f"{refiner_dir}: a refiner score weight needs graphs with the quality read-out; "
                              "these give deltas only")
         self.score_weight = score_weight  # as LearnedDetectorParams.refiner_score_weight
-        self.data = full_res_frames(full_res_dir, split, grid_spec, grid_truth)
-        self.grid = InputGrid.fit(tuple(read_meta(full_res_dir)["spec"]["input_hw"]), grid_spec.input_hw)
+        self.data, self.grid = full_res_frames(full_res_dir, split, grid_spec, grid_truth)
 
     def __call__(self, i: int, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray,
                  nms_iou: float) -> tuple[np.ndarray, np.ndarray]:
         """Frame ``i``'s grid boxes (K, 4) and scores (K,) -> refined, after NMS."""
-        names = {m.value for m in subset}
-        a = self.data
-        grids = FullResGrids(a["rgb"][i] if "rgb" in names else None,
-                             a["lidar_depth_m"][i] if "lidar" in names else None, a["ir"][i] if "ir" in names else None)
+        grids = frame_grids(self.data, i, subset)
         pick = scores >= REFINE_MIN_SCORE
         out, scores = boxes.copy(), scores.copy()
         if pick.any():

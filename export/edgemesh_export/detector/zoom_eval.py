@@ -12,7 +12,6 @@ from pathlib import Path
 
 import numpy as np
 
-from edgemesh.detect.box_refine_input import FullResGrids
 from edgemesh.detect.learned import TASK, LearnedDetector, LearnedDetectorParams, detector_spec
 from edgemesh.detect.learned_input import InputGrid
 from edgemesh.detect.zoom import ZoomParams, ZoomWindows, merge_zoom_peaks
@@ -21,6 +20,8 @@ from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import load_manifest
 from edgemesh.runtime.stages.onnx_detectors import detector_rig
+
+from .refiner_eval import frame_grids
 
 
 class FrameZoom:
@@ -41,7 +42,5 @@ class FrameZoom:
         lacks ``subset``)."""
         if not self.zoom.covers(subset):
             return boxes, scores
-        a, names = self.full, {m.value for m in subset}
-        grids = FullResGrids(a["rgb"][i] if "rgb" in names else None,
-                             a["lidar_depth_m"][i] if "lidar" in names else None, a["ir"][i] if "ir" in names else None)
-        return merge_zoom_peaks(boxes, scores, *self.zoom.peaks(subset, grids), self.grid.boxes_to_grid, self.params)
+        return merge_zoom_peaks(boxes, scores, *self.zoom.peaks(subset, frame_grids(self.full, i, subset)),
+                                self.grid.boxes_to_grid, self.params)
