@@ -14,7 +14,7 @@ from edgemesh.detect.box_refine_input import full_res_grids
 from edgemesh.detect.learned import LearnedDetector, LearnedDetectorParams, detector_spec, voted_peaks
 from edgemesh.detect.learned_input import network_inputs
 from edgemesh.detect.types import iou_matrix
-from edgemesh.detect.zoom import ZoomParams, ZoomWindows, band_roi, window_origins
+from edgemesh.detect.zoom import ZoomParams, ZoomWindows, band_roi, fuse_partners, merge_zoom_peaks, window_origins
 from edgemesh.modality import Modality
 from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import load_manifest
@@ -95,12 +95,54 @@ def test_the_zoom_windows_find_the_far_casualty_and_keep_the_near_one(far_frame)
     assert len(both.score) >= len(main.score)
 
 
-def test_zero_score_factor_changes_nothing_above_the_threshold(far_frame):
+def _same(a, b) -> None:
+    np.testing.assert_allclose(a, b, rtol=1e-6, atol=1e-5)
+
+
+MAIN_B = np.array([[10, 10, 20, 50], [100, 20, 110, 60], [11, 11, 21, 51]], np.float32)  # the third: a duplicate
+MAIN_S = np.array([0.6, 0.3, 0.2], np.float32)
+ZOOM_B = np.array([[12, 10, 22, 50], [200, 30, 240, 40], [300, 10, 320, 80], [13, 10, 23, 50]], np.float32)
+ZOOM_S = np.array([0.9, 0.5, 0.7, 0.4], np.float32)  # on the first main peak (twice), a short one, a tall one
+
+
+def test_fusing_averages_the_boxes_both_graphs_put_on_a_person_and_adds_the_rest():
+    identity = lambda b: b  # noqa: E731 (zoom boxes already in grid px)
+    boxes, scores = merge_zoom_peaks(MAIN_B, MAIN_S, ZOOM_B, ZOOM_S, identity, ZoomParams(enabled=True))
+    # the duplicates of each side go (NMS), the first main peak fuses with the better zoom peak on it
+    _same(boxes[0], (0.6 * MAIN_B[0] + 0.9 * ZOOM_B[0]) / 1.5)
+    _same(scores[:2], [0.75, 0.3])
+    _same(boxes[1], MAIN_B[1])
+    f = ZoomParams().score_factor
+    _same(scores[2:], [0.7 * f, 0.5 * f])  # the zoom peaks on nobody the main graph found, scaled
+    _same(boxes[2:], ZOOM_B[[2, 1]])
+    capped = merge_zoom_peaks(MAIN_B, MAIN_S, ZOOM_B, ZOOM_S, identity, ZoomParams(enabled=True, max_grid_height_px=14))
+    _same(capped[0], boxes[[0, 1, 3]])  # the tall unfused zoom peak left out, the fusion kept
+    none = merge_zoom_peaks(MAIN_B, MAIN_S, ZOOM_B[:0], ZOOM_S[:0], identity, ZoomParams(enabled=True))
+    _same(none[0], MAIN_B[:2])
+    _same(none[1], MAIN_S[:2])
+
+
+def test_adding_keeps_every_peak_of_both_and_scales_the_short_zoom_ones():
+    params = ZoomParams(enabled=True, merge="add", max_grid_height_px=14)
+    boxes, scores = merge_zoom_peaks(MAIN_B, MAIN_S, ZOOM_B, ZOOM_S, lambda b: b, params)
+    _same(boxes, np.concatenate([MAIN_B, ZOOM_B[[1]]]))
+    _same(scores, np.concatenate([MAIN_S, [0.5 * params.score_factor]]))
+
+
+def test_fuse_partners_take_each_main_peak_once_best_zoom_score_first():
+    zoom = np.array([[0, 0, 10, 10], [1, 0, 11, 10], [50, 50, 60, 60]], np.float32)
+    main = np.array([[0, 0, 10, 10], [49, 49, 61, 61]], np.float32)
+    assert fuse_partners(zoom, np.array([0.2, 0.9, 0.5]), main, 0.5).tolist() == [-1, 0, 1]
+    assert fuse_partners(zoom, np.array([0.2, 0.9, 0.5]), main, 0.9).tolist() == [0, -1, -1]  # only exact overlaps
+    assert fuse_partners(zoom, np.zeros(3), main[:0], 0.5).tolist() == [-1, -1, -1]
+
+
+def test_zero_score_factor_changes_nothing_above_the_threshold_when_adding(far_frame):
     rendered, rig = far_frame
     sensors = {"rgb": rendered.rgb.image, "points": rendered.lidar.points, "ir": rendered.ir.image}
     plain = _detector(DEFAULT_MODEL_DIR, rig)
     silent = _detector(DEFAULT_MODEL_DIR, rig)
-    silent.zoom = ZoomWindows(_detector(ZOOM_DIR, rig), ZoomParams(enabled=True, score_factor=0.0))
+    silent.zoom = ZoomWindows(_detector(ZOOM_DIR, rig), ZoomParams(enabled=True, merge="add", score_factor=0.0))
     a, b = plain(**sensors), silent(**sensors)
     np.testing.assert_allclose(a.box_xyxy, b.box_xyxy, atol=1e-4)
     np.testing.assert_allclose(a.score, b.score, atol=1e-6)
@@ -153,11 +195,13 @@ def test_the_eval_adds_the_zoom_peaks_and_names_them(twin_frames):
     plain = evaluate_export(DEFAULT_MODEL_DIR, grid, **run)
     zoomed = evaluate_export(DEFAULT_MODEL_DIR, grid, **run, full_res_dir=full, zoom_dir=ZOOM_DIR)
     none_kept = evaluate_export(DEFAULT_MODEL_DIR, grid, **run, full_res_dir=full, zoom_dir=ZOOM_DIR,
-                                zoom_params=ZoomParams(enabled=True, max_grid_height_px=0.0))
+                                zoom_params=ZoomParams(enabled=True, merge="add", max_grid_height_px=0.0))
     same = lambda a, b: json.dumps(a, sort_keys=True) == json.dumps(b, sort_keys=True)  # noqa: E731 (NaN cells)
     assert same(none_kept["learned"], plain["learned"])  # no zoom peak is shorter than 0 px: the frames' own peaks
     assert zoomed["zoom"]["score_factor"] == ZoomParams().score_factor and plain["zoom"] is None
+    assert zoomed["zoom"]["merge"] == "fuse" and none_kept["zoom"]["merge"] == "add"
     assert "Zoom windows: " in markdown(zoomed) and "Zoom windows" not in markdown(plain)
+    assert "fused with the main peaks" in markdown(zoomed) and "peaks under 0 grid px added" in markdown(none_kept)
     boxes = lambda r, s: r["learned"][s]["all"]["all"]["hits"] + r["learned"][s]["all"]["all"]["false_alarms"]  # noqa: E731
     assert boxes(zoomed, "rgb+lidar") > boxes(plain, "rgb+lidar")  # the zoom export's subsets gain boxes
     with pytest.raises(ValueError, match="full_res_dir"):

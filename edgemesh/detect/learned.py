@@ -228,12 +228,12 @@ class LearnedDetector:
     def with_zoom(self, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray, rgb: np.ndarray | None,
                   points: np.ndarray | None, ir: np.ndarray | None, lidar_depth_m: np.ndarray | None = None
                   ) -> tuple[np.ndarray, np.ndarray]:
-        """Grid peaks (K, 4), (K,) plus the zoom windows' short ones (grid px), their scores scaled."""
+        """Grid peaks (K, 4), (K,) joined by the zoom windows' (grid px; ``edgemesh.detect.zoom.merge_zoom_peaks``)."""
         rig = self.rig
         grids = full_res_grids(rgb, points, ir, rig.rgb_K, rig.rgb_hw, rig.T_lidar_to_cam, rig.ir_K, rig.T_rgb_to_ir,
                                self.spec, self.zoom.roi, lidar_depth_m)
         return merge_zoom_peaks(boxes, scores, *self.zoom.peaks(subset, grids), self.grid.boxes_to_grid,
-                                self.zoom.params)
+                                self.zoom.params, self.params.nms_iou_threshold)
 
     @property
     def rescores(self) -> bool:

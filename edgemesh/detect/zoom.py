@@ -6,8 +6,12 @@ a band of the image around the horizon. A second detector export, trained on win
 band at the camera's own resolution (``edgemesh/models/detector_zoom``), runs on a few such windows:
 each is the zoom graph's input size in image pixels (240 x 320: at a 640 x 480 camera twice the main
 grid's pixels per metre), the windows spread evenly across the band. Its voted peaks whose centre lies
-in their window and whose box is shorter than ``max_grid_height_px`` on the main grid join the main
-graph's peaks, their scores times ``score_factor``, before the runtime's NMS and the box refiner.
+in their window join the main graph's peaks before the runtime's NMS and the box refiner: with
+``merge: fuse`` (the default since session 21) a zoom peak that overlaps a main peak merges with it, the
+box their score-weighted mean and the score the mean of the two (weighted box fusion, Solovyev et al.
+2021, for two detectors), and the others are added with their scores times ``score_factor``; with
+``merge: add`` (session 20) every zoom peak shorter than ``max_grid_height_px`` on the main grid is added,
+its score scaled.
 
 The windows' sensor data is drawn by ``full_res_grids`` (the detector's own code at scale 1) on the
 band's rectangle only; a camera smaller than a window in either side has no zoom windows.
@@ -16,11 +20,13 @@ band's rectangle only; a camera smaller than a window in either side has no zoom
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
 from edgemesh.detect.box_refine_input import FullResGrids
 from edgemesh.detect.learned_input import network_inputs
+from edgemesh.detect.types import iou_matrix, nms
 from edgemesh.errors import InputError
 from edgemesh.modality import Modality
 from edgemesh.runtime.schema import param
@@ -37,11 +43,18 @@ class ZoomParams:
         0.125, "top of the windows as a fraction of the image height (60 px of 480: the world's far people lie "
                "in rows 71-277)", lo=0.0, hi=1.0)
     windows: int = param(3, "windows across the band, evenly spaced from the left edge to the right", lo=1, hi=8)
-    max_grid_height_px: float = param(
-        14.0, "a zoom peak is kept where its box is shorter than this on the main grid: taller people the main "
-              "graph sees well", lo=0.0)
+    merge: Literal["fuse", "add"] = param(
+        "fuse", "how zoom peaks join the main graph's: fuse (a zoom peak on a main peak merges with it, boxes "
+                "averaged by score, the score the two's mean; the rest are added) or add (every kept zoom peak is "
+                "added, session 20): fuse raised RGB+LiDAR night standing AP50 0.868 -> 0.907 on the held-out frames")
+    fuse_iou: float = param(
+        0.5, "with merge: fuse, a zoom peak and a main peak overlapping by at least this IoU are one person",
+        lo=0.0, hi=1.0, lo_open=True)
+    max_grid_height_px: float | None = param(
+        None, "zoom peaks that fuse with no main peak are added where their box is shorter than this on the main "
+              "grid (14: only far people, session 20's setting); null: every one", lo=0.0)
     score_factor: float = param(
-        0.8, "zoom peaks' scores are multiplied by this: lower keeps their false alarms below the operating "
+        0.8, "added zoom peaks' scores are multiplied by this: lower keeps their false alarms below the operating "
              "threshold, higher ranks their people sooner", lo=0.0, hi=1.0)
 
 
@@ -67,13 +80,57 @@ def band_roi(origins: list[tuple[int, int]], window_hw: tuple[int, int]) -> tupl
 
 
 def merge_zoom_peaks(boxes: np.ndarray, scores: np.ndarray, zoom_boxes: np.ndarray, zoom_scores: np.ndarray,
-                     to_grid, params: ZoomParams) -> tuple[np.ndarray, np.ndarray]:
-    """Main-grid peaks (K, 4), (K,) plus the zoom peaks (image px; ``to_grid`` maps boxes onto the main grid)
-    shorter there than ``max_grid_height_px``, their scores times ``score_factor``."""
-    zb = to_grid(zoom_boxes)
-    short = (zb[:, 3] - zb[:, 1]) < params.max_grid_height_px
-    return (np.concatenate([boxes, zb[short]]).astype(np.float32),
-            np.concatenate([scores, zoom_scores[short] * params.score_factor]).astype(np.float32))
+                     to_grid, params: ZoomParams, nms_iou_threshold: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
+    """Main-grid peaks (K, 4), (K,) joined by the zoom peaks (image px; ``to_grid`` maps boxes onto the main
+    grid) as ``params.merge`` says. With ``fuse`` each side's peaks go through NMS (``nms_iou_threshold``)
+    first, so that a person is one peak a side."""
+    zb, zs = np.asarray(to_grid(zoom_boxes), np.float32).reshape(-1, 4), np.asarray(zoom_scores, np.float32)
+    if params.merge == "add":
+        short = _short(zb, params)
+        return (np.concatenate([boxes, zb[short]]).astype(np.float32),
+                np.concatenate([scores, zs[short] * params.score_factor]).astype(np.float32))
+    b, s = _distinct(boxes, scores, nms_iou_threshold)
+    zb, zs = _distinct(zb, zs, nms_iou_threshold)
+    partner = fuse_partners(zb, zs, b, params.fuse_iou)
+    q = np.flatnonzero(partner >= 0)
+    j = partner[q]
+    w_main, w_zoom = s[j, None], zs[q, None]
+    b[j] = (w_main * b[j] + w_zoom * zb[q]) / np.maximum(w_main + w_zoom, 1e-6)
+    s[j] = (s[j] + zs[q]) / 2.0
+    added = (partner < 0) & _short(zb, params)
+    return (np.concatenate([b, zb[added]]).astype(np.float32),
+            np.concatenate([s, zs[added] * params.score_factor]).astype(np.float32))
+
+
+def fuse_partners(zoom_boxes: np.ndarray, zoom_scores: np.ndarray, boxes: np.ndarray, min_iou: float) -> np.ndarray:
+    """For each zoom peak (Z,) the index of the main peak it fuses with, or -1: greedily, best zoom score first,
+    each main peak taken once, the free main peak of highest IoU if at least ``min_iou``."""
+    partner = np.full(len(zoom_boxes), -1, np.int64)
+    if not len(zoom_boxes) or not len(boxes):
+        return partner
+    iou = iou_matrix(zoom_boxes, boxes)
+    free = np.ones(len(boxes), bool)
+    for q in np.argsort(-zoom_scores, kind="stable"):
+        cand = np.where(free, iou[q], -1.0)
+        j = int(np.argmax(cand))
+        if cand[j] >= min_iou:
+            partner[q], free[j] = j, False
+    return partner
+
+
+def _distinct(boxes: np.ndarray, scores: np.ndarray, iou_threshold: float) -> tuple[np.ndarray, np.ndarray]:
+    """The finite peaks NMS keeps, as float32 copies."""
+    boxes, scores = np.asarray(boxes, np.float32).reshape(-1, 4), np.asarray(scores, np.float32)
+    finite = np.isfinite(boxes).all(axis=1) & np.isfinite(scores)
+    boxes, scores = boxes[finite], scores[finite]
+    keep = nms(boxes, scores, 0.0, iou_threshold)
+    return boxes[keep].copy(), scores[keep].copy()
+
+
+def _short(grid_boxes: np.ndarray, params: ZoomParams) -> np.ndarray:
+    if params.max_grid_height_px is None:
+        return np.ones(len(grid_boxes), bool)
+    return (grid_boxes[:, 3] - grid_boxes[:, 1]) < params.max_grid_height_px
 
 
 class ZoomWindows:

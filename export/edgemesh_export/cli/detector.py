@@ -112,10 +112,15 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                     help="zoom detector export folder (edgemesh/models/detector_zoom): add its far people found on "
                          "full-resolution windows of the horizon band (detector.zoom); needs --full-res-data")
     ev.add_argument("--zoom-score-factor", type=float, default=None,
-                    help="zoom peaks' scores times this (detector.zoom.score_factor; default: the runtime's)")
+                    help="added zoom peaks' scores times this (detector.zoom.score_factor; default: the runtime's)")
     ev.add_argument("--zoom-max-grid-height", type=float, default=None,
-                    help="zoom peaks kept where their box is shorter on the main grid (detector.zoom."
-                         "max_grid_height_px; default: the runtime's)")
+                    help="added zoom peaks kept where their box is shorter on the main grid (detector.zoom."
+                         "max_grid_height_px; default: the runtime's, none)")
+    ev.add_argument("--zoom-merge", choices=("fuse", "add"), default=None,
+                    help="how zoom peaks join the main graph's (detector.zoom.merge; default: the runtime's, fuse)")
+    ev.add_argument("--zoom-fuse-iou", type=float, default=None,
+                    help="with fuse: the IoU at which a zoom peak and a main peak are one person "
+                         "(detector.zoom.fuse_iou; default: the runtime's)")
     ev.set_defaults(func=run_eval)
 
     rt = modes.add_parser("refiner-train", help="train the box refiner on full-resolution frames (YAML config)")
@@ -242,6 +247,12 @@ def run_eval(args: argparse.Namespace) -> int:
         zoom = dataclasses.replace(zoom, score_factor=args.zoom_score_factor)
     if args.zoom_max_grid_height is not None:
         zoom = dataclasses.replace(zoom, max_grid_height_px=args.zoom_max_grid_height)
+    if args.zoom_merge is not None:
+        zoom = dataclasses.replace(zoom, merge=args.zoom_merge)
+    if args.zoom_fuse_iou is not None:
+        if not 0.0 < args.zoom_fuse_iou <= 1.0:
+            raise SystemExit(f"--zoom-fuse-iou: expected a value in (0, 1], got {args.zoom_fuse_iou}")
+        zoom = dataclasses.replace(zoom, fuse_iou=args.zoom_fuse_iou)
     results = evaluate_export(args.model, args.data, args.split, args.precision, params=params,
                               cfg=EvalConfig(iou_threshold=args.match_iou), refiner_dir=args.refiner,
                               full_res_dir=args.full_res_data, zoom_dir=args.zoom, zoom_params=zoom)

@@ -33,9 +33,13 @@ def _stages(r: dict) -> list[str]:
     out = []
     if r.get("zoom"):
         z = r["zoom"]
+        cap = z.get("max_grid_height_px")
+        kept = "every peak" if cap is None else f"peaks under {cap:g} grid px"
+        how = (f"fused with the main peaks they overlap by IoU >= {z['fuse_iou']:g} (boxes averaged by score, "
+               f"scores the two's mean), the others added ({kept})" if z.get("merge", "add") == "fuse"
+               else f"{kept} added")
         out.append(f"Zoom windows: {z['model_dir']} on {z['full_res_data']}, {z['windows']} windows from "
-                   f"{z['band_top']:g} of the image height, peaks under {z['max_grid_height_px']:g} grid px kept, "
-                   f"scores x{z['score_factor']:g}.")
+                   f"{z['band_top']:g} of the image height, {how}, scores x{z['score_factor']:g}.")
     if r.get("box_refiner"):
         b = r["box_refiner"]
         out.append(f"Box refiner: {b['model_dir']} on {b['full_res_data']}, peaks scoring >= {b['min_score']} "

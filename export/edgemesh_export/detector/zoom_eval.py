@@ -2,8 +2,8 @@
 
 The main graph runs on the grid frames as always; the zoom export runs on windows of each frame's
 full-resolution twin (the same test split rendered with ``--input-hw`` at the camera's size) exactly as
-the runtime's ``LearnedDetector.with_zoom`` runs it (``edgemesh.detect.zoom``), and its short peaks join
-the frame's before the box refiner (if any) and NMS.
+the runtime's ``LearnedDetector.with_zoom`` runs it (``edgemesh.detect.zoom``), and its peaks join the
+frame's (``ZoomParams.merge``) before the box refiner (if any) and NMS.
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ class FrameZoom:
         rig = detector_rig(Calibration.from_dict(full_res_meta["rig"], "the full-resolution frames' rig"))
         pool = GraphPool(manifest, intra_op_threads=intra_op_threads, task=TASK)
         self.zoom = ZoomWindows(LearnedDetector(pool, detector_spec(manifest), rig, learned, "fp32"), params)
-        self.full, self.grid, self.params = full, grid, params
+        self.full, self.grid, self.params, self.nms_iou = full, grid, params, learned.nms_iou_threshold
 
     def __call__(self, i: int, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray
                  ) -> tuple[np.ndarray, np.ndarray]:
@@ -43,4 +43,4 @@ class FrameZoom:
         if not self.zoom.covers(subset):
             return boxes, scores
         return merge_zoom_peaks(boxes, scores, *self.zoom.peaks(subset, frame_grids(self.full, i, subset)),
-                                self.grid.boxes_to_grid, self.params)
+                                self.grid.boxes_to_grid, self.params, self.nms_iou)
