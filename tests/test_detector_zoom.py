@@ -53,7 +53,7 @@ def test_windows_spread_across_the_band_and_vanish_on_small_images():
 
 def test_zoom_peaks_are_each_windows_graph_peaks_moved_into_the_image(far_frame):
     rendered, rig = far_frame
-    zoom = ZoomWindows(_detector(ZOOM_DIR, rig), ZoomParams(enabled=True))
+    zoom = ZoomWindows(_detector(ZOOM_DIR, rig), ZoomParams(enabled=True, edge_margin_px=None))  # cut boxes too
     sensors = (rendered.rgb.image, rendered.lidar.points, rendered.ir.image, rig.rgb_K, rig.rgb_hw, rig.T_lidar_to_cam,
                rig.ir_K, rig.T_rgb_to_ir, zoom.detector.spec)
     boxes, scores = zoom.peaks(RGB_LIDAR, full_res_grids(*sensors, roi=zoom.roi))
@@ -73,6 +73,21 @@ def test_zoom_peaks_are_each_windows_graph_peaks_moved_into_the_image(far_frame)
     np.testing.assert_allclose(scores, np.concatenate(want_s), atol=1e-5)
     centre_y = (boxes[:, 1] + boxes[:, 3]) / 2
     assert ((centre_y >= 60) & (centre_y < 300)).all() and len(boxes) >= 16
+
+
+def test_boxes_the_band_cuts_are_left_to_the_main_graph(far_frame):
+    _, rig = far_frame
+    zoom = ZoomWindows(_detector(ZOOM_DIR, rig), ZoomParams(enabled=True))
+    wh, ww = zoom.window_hw
+    boxes = np.array([[10, 20, 30, 60],  # well inside the window
+                      [10, -0.5, 30, 40], [10, 200, 30, wh - 1.0],  # cut by the band's top, by its bottom
+                      [-0.5, 20, 30, 60], [ww - 20, 20, ww - 0.5, 60]], np.float32)  # at the image's left / right
+    x0, y0 = zoom.origins[0]
+    assert y0 > 0 and y0 + wh < rig.rgb_hw[0]
+    inner = ww < rig.rgb_hw[1]  # a window narrower than the image has an edge inside it on the right
+    assert zoom._whole(boxes, x0, y0).tolist() == [True, False, False, True, not inner]
+    loose = ZoomWindows(zoom.detector, ZoomParams(enabled=True, edge_margin_px=None))
+    assert loose._whole(boxes, x0, y0).all()
 
 
 def test_the_zoom_windows_find_the_far_casualty_and_keep_the_near_one(far_frame):

@@ -53,6 +53,10 @@ class ZoomParams:
     max_grid_height_px: float | None = param(
         None, "zoom peaks that fuse with no main peak are added where their box is shorter than this on the main "
               "grid (14: only far people, session 20's setting); null: every one", lo=0.0)
+    edge_margin_px: float | None = param(
+        2.0, "zoom peaks whose box comes within this many image px of a window edge inside the image are dropped: "
+             "the band cuts that person, whom the main graph sees whole (a cut box fused with the main one shrinks "
+             "it); null keeps them", lo=0.0)
     score_factor: float = param(
         0.8, "added zoom peaks' scores are multiplied by this: lower keeps their false alarms below the operating "
              "threshold, higher ranks their people sooner", lo=0.0, hi=1.0)
@@ -146,6 +150,18 @@ class ZoomWindows:
         self.roi = band_roi(self.origins, self.window_hw) if self.origins else None
         self._subsets = set(detector.subsets())
 
+    def _whole(self, b: np.ndarray, x0: int, y0: int) -> np.ndarray:
+        """(K,) whether each window box (window px) stays ``edge_margin_px`` clear of the window's edges that lie
+        inside the image (a person the window cuts has a cut box)."""
+        m = self.params.edge_margin_px
+        keep = np.ones(len(b), bool)
+        if m is None:
+            return keep
+        (wh, ww), (h, w) = self.window_hw, self.detector.rig.rgb_hw
+        lo_x, hi_x = (-np.inf if x0 == 0 else m - 0.5), (np.inf if x0 + ww >= w else ww - 0.5 - m)
+        lo_y, hi_y = (-np.inf if y0 == 0 else m - 0.5), (np.inf if y0 + wh >= h else wh - 0.5 - m)
+        return keep & (b[:, 0] >= lo_x) & (b[:, 2] <= hi_x) & (b[:, 1] >= lo_y) & (b[:, 3] <= hi_y)
+
     def covers(self, subset: tuple[Modality, ...]) -> bool:
         """Whether there are windows and the zoom export has ``subset``'s graph."""
         return bool(self.origins) and subset in self._subsets
@@ -169,7 +185,7 @@ class ZoomWindows:
                                   self.detector.spec, self.detector.norm)
             b, s = self.detector.inference(subset, feed)
             cx, cy = (b[:, 0] + b[:, 2]) / 2, (b[:, 1] + b[:, 3]) / 2
-            inside = (cx >= 0) & (cx < ww) & (cy >= 0) & (cy < wh) & np.isfinite(s)
+            inside = (cx >= 0) & (cx < ww) & (cy >= 0) & (cy < wh) & np.isfinite(s) & self._whole(b, x0, y0)
             boxes.append(b[inside] + np.array([x0, y0, x0, y0], np.float32))
             scores.append(s[inside])
         if not boxes:
