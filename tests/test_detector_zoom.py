@@ -125,7 +125,10 @@ def test_fusing_averages_the_boxes_both_graphs_put_on_a_person_and_adds_the_rest
     boxes, scores = merge_zoom_peaks(MAIN_B, MAIN_S, ZOOM_B, ZOOM_S, identity, ZoomParams(enabled=True))
     # the duplicates of each side go (NMS), the first main peak fuses with the better zoom peak on it
     _same(boxes[0], (0.6 * MAIN_B[0] + 0.9 * ZOOM_B[0]) / 1.5)
-    _same(scores[:2], [0.75, 0.3])
+    _same(scores[:2], [0.6, 0.3])  # the main graph's scores
+    mean = merge_zoom_peaks(MAIN_B, MAIN_S, ZOOM_B, ZOOM_S, identity, ZoomParams(enabled=True, fused_score="mean"))
+    _same(mean[0], boxes)
+    _same(mean[1][:2], [0.75, 0.3])  # the fused peak scores the mean of the two
     _same(boxes[1], MAIN_B[1])
     f = ZoomParams().score_factor
     _same(scores[2:], [0.7 * f, 0.5 * f])  # the zoom peaks on nobody the main graph found, scaled

@@ -8,8 +8,9 @@ each is the zoom graph's input size in image pixels (240 x 320: at a 640 x 480 c
 grid's pixels per metre), the windows spread evenly across the band. Its voted peaks whose centre lies
 in their window join the main graph's peaks before the runtime's NMS and the box refiner: with
 ``merge: fuse`` (the default since session 21) a zoom peak that overlaps a main peak merges with it, the
-box their score-weighted mean and the score the mean of the two (weighted box fusion, Solovyev et al.
-2021, for two detectors), and the others are added with their scores times ``score_factor``; with
+box their score-weighted mean (weighted box fusion, Solovyev et al. 2021, for two detectors) and the score
+the main peak's (``fused_score: main``) or the two's mean, and the others are added with their scores
+times ``score_factor``; with
 ``merge: add`` (session 20) every zoom peak shorter than ``max_grid_height_px`` on the main grid is added,
 its score scaled.
 
@@ -35,9 +36,10 @@ from edgemesh.runtime.schema import param
 @dataclass(frozen=True)
 class ZoomParams:
     enabled: bool = param(
-        False, "run the zoom detector on windows of the horizon band at full resolution and add its far people: "
-               "+2 to +4 AP50 points on far and lying people, one wider detector pass (15 ms on a 2-core AVX2 EPYC) "
-               "(edgemesh/models/detector_zoom/README.md)")
+        False, "run the zoom detector on the horizon band at full resolution and fuse its peaks with the main "
+               "graph's: +1.4 to +7 AP50 points in every posture and subset on the held-out frames (RGB+LiDAR at night: "
+               "standing 0.868 -> 0.905, lying 0.645 -> 0.714), one wider detector pass (12-15 ms on a 2-core AVX2 "
+               "EPYC); off because the triage score does not rise yet (edgemesh/models/detector_zoom/README.md)")
     models_dir: str | None = param(None, "export folder of the zoom detector; null: edgemesh/models/detector_zoom")
     band_top: float = param(
         0.125, "top of the windows as a fraction of the image height (60 px of 480: the world's far people lie "
@@ -45,11 +47,16 @@ class ZoomParams:
     windows: int = param(3, "windows across the band, evenly spaced from the left edge to the right", lo=1, hi=8)
     merge: Literal["fuse", "add"] = param(
         "fuse", "how zoom peaks join the main graph's: fuse (a zoom peak on a main peak merges with it, boxes "
-                "averaged by score, the score the two's mean; the rest are added) or add (every kept zoom peak is "
-                "added, session 20): fuse raised RGB+LiDAR night standing AP50 0.868 -> 0.907 on the held-out frames")
+                "averaged by score, the score as fused_score says; the rest are added) or add (every kept zoom peak "
+                "is added, session 20): fuse raised RGB+LiDAR night standing AP50 0.868 -> 0.905 on the held-out "
+                "frames")
     fuse_iou: float = param(
         0.5, "with merge: fuse, a zoom peak and a main peak overlapping by at least this IoU are one person",
         lo=0.0, hi=1.0, lo_open=True)
+    fused_score: Literal["mean", "main"] = param(
+        "main", "a fused peak's score: main (the main graph's, never lowered by a weak zoom peak) or mean (of the "
+                "two graphs': +0.5-1.5 AP50 points on the held-out frames, but on recordings a weak zoom peak dragged "
+                "casualties the main graph alone keeps under the threshold); the box is fused either way")
     max_grid_height_px: float | None = param(
         None, "zoom peaks that fuse with no main peak are added where their box is shorter than this on the main "
               "grid (14: only far people, session 20's setting); null: every one", lo=0.0)
@@ -100,7 +107,8 @@ def merge_zoom_peaks(boxes: np.ndarray, scores: np.ndarray, zoom_boxes: np.ndarr
     j = partner[q]
     w_main, w_zoom = s[j, None], zs[q, None]
     b[j] = (w_main * b[j] + w_zoom * zb[q]) / np.maximum(w_main + w_zoom, 1e-6)
-    s[j] = (s[j] + zs[q]) / 2.0
+    if params.fused_score == "mean":
+        s[j] = (s[j] + zs[q]) / 2.0
     added = (partner < 0) & _short(zb, params)
     return (np.concatenate([b, zb[added]]).astype(np.float32),
             np.concatenate([s, zs[added] * params.score_factor]).astype(np.float32))

@@ -35,9 +35,9 @@ def _stages(r: dict) -> list[str]:
         z = r["zoom"]
         cap = z.get("max_grid_height_px")
         kept = "every peak" if cap is None else f"peaks under {cap:g} grid px"
+        score = "scores the two's mean" if z.get("fused_score") == "mean" else "the main peak's score"
         how = (f"fused with the main peaks they overlap by IoU >= {z['fuse_iou']:g} (boxes averaged by score, "
-               f"scores the two's mean), the others added ({kept})" if z.get("merge", "add") == "fuse"
-               else f"{kept} added")
+               f"{score}), the others added ({kept})" if z.get("merge", "add") == "fuse" else f"{kept} added")
         out.append(f"Zoom windows: {z['model_dir']} on {z['full_res_data']}, {z['windows']} windows from "
                    f"{z['band_top']:g} of the image height, {how}, scores x{z['score_factor']:g}.")
     if r.get("box_refiner"):
