@@ -6,7 +6,7 @@ a band of the image around the horizon. A second detector export, trained on win
 band at the camera's own resolution (``edgemesh/models/detector_zoom``), runs on a few such windows:
 each is the zoom graph's input size in image pixels (240 x 320: at a 640 x 480 camera twice the main
 grid's pixels per metre), the windows spread evenly across the band. Its voted peaks whose centre lies
-in their window join the main graph's peaks before the runtime's NMS and the box refiner: with
+in their window, and whose box the window does not cut (``edge_margin_px``), join the main graph's peaks before the runtime's NMS and the box refiner: with
 ``merge: fuse`` (the default since session 21) a zoom peak that overlaps a main peak merges with it, the
 box their score-weighted mean (weighted box fusion, Solovyev et al. 2021, for two detectors) and the score
 the main peak's (``fused_score: main``) or the two's mean, and the others are added with their scores
