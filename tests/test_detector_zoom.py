@@ -279,3 +279,16 @@ def test_the_zoom_checkpoint_exports_at_the_bands_width_and_runs_once(twin_frame
     np.testing.assert_allclose(raw.numpy(), maps, atol=2e-3)
     with pytest.raises(ExportError, match=r"\(240, 640\)"):  # check frames of another size are refused
         export_detector(dataclasses.replace(opts, out_dir=tmp_path / "bad", calibration_dir=full, calibration_split="test"))
+
+
+@pytest.mark.parametrize("flag, value, named", [("--zoom-fuse-iou", "0", "detector.zoom.fuse_iou"),
+                                                ("--zoom-score-factor", "2", "detector.zoom.score_factor")])
+def test_the_eval_refuses_zoom_settings_the_runtime_config_refuses(tmp_path, flag, value, named):
+    from edgemesh.cli.main import main
+
+    with pytest.raises(SystemExit) as e:  # before any frame is read: the folders need not exist
+        main(["detector", "eval", "--model", str(DEFAULT_MODEL_DIR), "--data", str(tmp_path / "grid"),
+              "--out", str(tmp_path / "out"), "--zoom", str(ZOOM_DIR), "--full-res-data", str(tmp_path / "full"),
+              flag, value])
+    assert named in str(e.value) and value in str(e.value)
+    assert not (tmp_path / "out").exists()

@@ -206,6 +206,8 @@ class LearnedDetector:
                  ir: np.ndarray | None = None, lidar_depth_m: np.ndarray | None = None) -> Detections:
         """``lidar_depth_m``: the LiDAR's sparse depth image in the RGB camera, if already made (the refiner
         reads it instead of projecting ``points`` again)."""
+        if self.zoom is not None or (self.refiner is not None and self.params.refine_passes > 1):
+            lidar_depth_m = self.full_res_depth(points, lidar_depth_m)  # once for the zoom band and every pass
         subset, det = self.candidates(rgb, points, ir, lidar_depth_m)
         if self.refiner is None or len(det.score) == 0:
             return det
@@ -235,6 +237,15 @@ class LearnedDetector:
         return merge_zoom_peaks(boxes, scores, *self.zoom.peaks(subset, grids), self.grid.boxes_to_grid,
                                 self.zoom.params, self.params.nms_iou_threshold)
 
+    def full_res_depth(self, points: np.ndarray | None, lidar_depth_m: np.ndarray | None) -> np.ndarray | None:
+        """The LiDAR's depth image at the camera's resolution: ``lidar_depth_m`` if made already, else projected
+        from ``points`` (None without them). Made once, it serves every full-resolution rectangle of a frame
+        (the projection's cost is per point, not per pixel of the rectangle)."""
+        if lidar_depth_m is not None or points is None:
+            return lidar_depth_m
+        rig = self.rig
+        return lidar_on_grid(points, rig.T_lidar_to_cam, rig.rgb_K, InputGrid.fit(rig.rgb_hw, rig.rgb_hw))
+
     @property
     def rescores(self) -> bool:
         """Whether refined boxes take the refiner's quality into their score (``refiner_score_weight``)."""
@@ -247,9 +258,8 @@ class LearnedDetector:
         score mixes in the last pass's quality and ``score_threshold`` applies to the mixed score."""
         rig = self.rig
         h, w = rig.rgb_hw
-        if lidar_depth_m is None and points is not None and self.params.refine_passes > 1:
-            # once for every pass (the projection's cost is per point, not per pixel of the rectangle)
-            lidar_depth_m = lidar_on_grid(points, rig.T_lidar_to_cam, rig.rgb_K, InputGrid.fit(rig.rgb_hw, rig.rgb_hw))
+        if self.params.refine_passes > 1:
+            lidar_depth_m = self.full_res_depth(points, lidar_depth_m)
         boxes = det.box_xyxy
         for _ in range(self.params.refine_passes):
             windows = refine_windows(boxes, self.refiner.spec)

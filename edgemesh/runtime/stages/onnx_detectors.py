@@ -20,7 +20,7 @@ import numpy as np
 from edgemesh.detect.box_refine import PRECISION as REFINER_PRECISION
 from edgemesh.detect.box_refine import TASK as REFINER_TASK
 from edgemesh.detect.box_refine import BoxRefiner
-from edgemesh.detect.learned import DetectorRig, LearnedDetector, detector_spec
+from edgemesh.detect.learned import TASK, DetectorRig, LearnedDetector, detector_spec
 from edgemesh.detect.onnx_detector import OnnxDetector
 from edgemesh.detect.types import Detections
 from edgemesh.detect.zoom import ZoomWindows
@@ -114,7 +114,7 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
     threads = config.learned_threads(inference)
     precision = config.learned_precision or resolve_precision(inference.precision).value
     learned = dataclasses.replace(inference, intra_op_threads=threads)  # the detector's, its refiner's and zoom's
-    pool = SpinControlledPool(manifest, learned, task="detector")
+    pool = SpinControlledPool(manifest, learned, task=TASK)
     refiner = None
     if config.box_refiner:
         root = DEFAULT_REFINER_DIR if config.box_refiner_dir is None else Path(config.box_refiner_dir).expanduser()
@@ -125,9 +125,9 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
     if config.zoom.enabled:
         root = DEFAULT_ZOOM_DIR if config.zoom.models_dir is None else Path(config.zoom.models_dir).expanduser()
         zoom_manifest = load_manifest(root)
-        zoom_pool = SpinControlledPool(zoom_manifest, learned, task="detector")
+        zoom_pool = SpinControlledPool(zoom_manifest, learned, task=TASK)
         # the main detector's precision where the zoom export has it (an FP32-only export runs FP32)
-        zoom_precision = precision if zoom_manifest.subsets("detector", precision) else "fp32"
+        zoom_precision = precision if zoom_manifest.subsets(TASK, precision) else "fp32"
         zoom = ZoomWindows(LearnedDetector(zoom_pool, detector_spec(zoom_manifest), rig, config.learned,
                                            zoom_precision), config.zoom)
     detector = LearnedDetector(pool, detector_spec(manifest), rig, config.learned, precision, refiner=refiner,

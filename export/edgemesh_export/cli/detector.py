@@ -217,6 +217,8 @@ def run_export(args: argparse.Namespace) -> int:
 def run_eval(args: argparse.Namespace) -> int:
     from edgemesh.detect.learned import LearnedDetectorParams
     from edgemesh.detect.zoom import ZoomParams
+    from edgemesh.errors import ConfigError
+    from edgemesh.runtime.schema import from_mapping
     from edgemesh_export.detector.evaluate import evaluate_export
     from edgemesh_export.detector.metrics import EvalConfig
     from edgemesh_export.detector.report import write_report
@@ -242,17 +244,13 @@ def run_eval(args: argparse.Namespace) -> int:
         params = dataclasses.replace(params, refiner_score_weight=args.refiner_score_weight)
     if (args.refiner is None and args.zoom is None) != (args.full_res_data is None):
         raise SystemExit("--full-res-data: expected with --refiner or --zoom, and neither without it")
-    zoom = ZoomParams(enabled=True)
-    if args.zoom_score_factor is not None:
-        zoom = dataclasses.replace(zoom, score_factor=args.zoom_score_factor)
-    if args.zoom_max_grid_height is not None:
-        zoom = dataclasses.replace(zoom, max_grid_height_px=args.zoom_max_grid_height)
-    if args.zoom_merge is not None:
-        zoom = dataclasses.replace(zoom, merge=args.zoom_merge)
-    if args.zoom_fuse_iou is not None:
-        if not 0.0 < args.zoom_fuse_iou <= 1.0:
-            raise SystemExit(f"--zoom-fuse-iou: expected a value in (0, 1], got {args.zoom_fuse_iou}")
-        zoom = dataclasses.replace(zoom, fuse_iou=args.zoom_fuse_iou)
+    given = {"score_factor": args.zoom_score_factor, "max_grid_height_px": args.zoom_max_grid_height,
+             "merge": args.zoom_merge, "fuse_iou": args.zoom_fuse_iou}
+    try:  # the runtime config's own checks (types, bounds), as detector.zoom in a profile
+        zoom = from_mapping(ZoomParams, {"enabled": True, **{k: v for k, v in given.items() if v is not None}},
+                            "detector.zoom")
+    except ConfigError as e:
+        raise SystemExit(f"--zoom-*: {e}") from None
     results = evaluate_export(args.model, args.data, args.split, args.precision, params=params,
                               cfg=EvalConfig(iou_threshold=args.match_iou), refiner_dir=args.refiner,
                               full_res_dir=args.full_res_data, zoom_dir=args.zoom, zoom_params=zoom)
