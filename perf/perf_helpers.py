@@ -14,6 +14,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import os
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -114,6 +115,21 @@ def record_and_check(benchmark, label: str, budget: Budget, value: float | None 
     assert value <= budget.limit, (f"{label}: expected <= {budget.limit:.4g} {unit} "
                                    f"({budget.source} {budget.how}), got {value:.2f} {unit}")
     return value
+
+
+def median_ms_without(obj: Any, attr: str, call, rounds: int = 20) -> float:
+    """Median wall time (ms) of ``call()`` over ``rounds`` with ``obj.attr`` set to None (a stage taken out for
+    comparison, e.g. a detector's refiner or zoom windows), restored afterwards."""
+    kept, times = getattr(obj, attr), []
+    setattr(obj, attr, None)
+    try:
+        for _ in range(rounds):
+            t0 = time.perf_counter()
+            call()
+            times.append(time.perf_counter() - t0)
+    finally:
+        setattr(obj, attr, kept)
+    return float(np.median(times)) * 1e3
 
 
 def sweep_128_beams(rng: np.random.Generator, beams: int = 128, azimuth_steps: int = 1024) -> np.ndarray:

@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 from edgemesh.runtime.config import load_runtime_config
-from perf_helpers import perf_config, record_and_check, rendered_scene, stage_budget
+from perf_helpers import median_ms_without, perf_config, record_and_check, rendered_scene, stage_budget
 
 REPO = Path(__file__).resolve().parents[1]
 REFINER_DIR = REPO / "edgemesh" / "models" / "box_refiner"
@@ -63,17 +63,10 @@ def test_refiner_cost_beside_the_detector(benchmark, frame):
         t0 = time.perf_counter()
         det.refine(*refine[:-1])
         own.append(time.perf_counter() - t0)
-    plain = []
-    for _ in range(20):
-        det.refiner = None
-        t0 = time.perf_counter()
-        det(**sensors)
-        plain.append(time.perf_counter() - t0)
-    det.refiner = refiner
+    plain_ms = median_ms_without(det, "refiner", lambda: det(**sensors))
     if benchmark.stats is None:
         return
     median_ms = benchmark.stats.stats.median * 1e3
-    plain_ms = float(np.median(plain)) * 1e3
     own_ms = float(np.median(own)) * 1e3
     print(f"\nbox refiner on {len(found)} boxes, given the depth stage's image: median {median_ms:.2f} ms (min "
           f"{benchmark.stats.stats.min * 1e3:.2f}; projecting the LiDAR itself {own_ms:.2f}); the detector call alone "

@@ -10,14 +10,12 @@ FP32 graph with box voting, the merge), the runtime config's threads. Printed be
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from edgemesh.runtime.config import load_runtime_config
-from perf_helpers import perf_config, record_and_check, rendered_scene, stage_budget
+from perf_helpers import median_ms_without, perf_config, record_and_check, rendered_scene, stage_budget
 
 REPO = Path(__file__).resolve().parents[1]
 ZOOM_DIR = REPO / "edgemesh" / "models" / "detector_zoom"
@@ -52,17 +50,10 @@ def test_zoom_cost_beside_the_detector(benchmark):
     merged = det.with_zoom(*args)
     assert len(merged[1]) > len(scores)  # the windows added peaks
     benchmark.pedantic(det.with_zoom, args, rounds=30, warmup_rounds=3)
-    plain = []
-    for _ in range(20):
-        det.zoom = None
-        t0 = time.perf_counter()
-        det.candidates(**sensors)
-        plain.append(time.perf_counter() - t0)
-    det.zoom = zoom
+    plain_ms = median_ms_without(det, "zoom", lambda: det.candidates(**sensors))
     if benchmark.stats is None:
         return
     median_ms = benchmark.stats.stats.median * 1e3
-    plain_ms = float(np.median(plain)) * 1e3
     print(f"\nzoom windows ({len(zoom.origins)} of {zoom.window_hw[1]}x{zoom.window_hw[0]}): median {median_ms:.2f} ms "
           f"(min {benchmark.stats.stats.min * 1e3:.2f}); the detector's candidates alone {plain_ms:.2f} ms "
           f"({median_ms / plain_ms:.2f}x), {threads} threads")
