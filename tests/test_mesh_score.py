@@ -21,13 +21,15 @@ def demo_truth():
     return RecordingSource(DEMO_DIR).ground_truth(0)["people"]
 
 
-def _as_reported(gt: dict, track_id: int, root_turn_deg: float = 0.0, box_shift_px: float = 0.0) -> PersonResult:
-    """A PersonResult carrying the ground truth's own mesh, its root turned about the world's up by ``root_turn_deg``."""
+def _as_reported(gt: dict, track_id: int, root_turn_deg: float = 0.0, box_shift_px: float = 0.0,
+                 moved_m=(0.0, 0.0, 0.0)) -> PersonResult:
+    """A PersonResult carrying the ground truth's own mesh, its root turned about the world's up by ``root_turn_deg``
+    and the whole body moved by ``moved_m`` (camera frame)."""
     up = true_up_in_camera(gt)
     R = axis_angle_to_matrix(np.asarray(gt["pose_aa"], np.float64).reshape(24, 3))
     turn = axis_angle_to_matrix(up * np.radians(root_turn_deg))
     joints = np.asarray(gt["joints_cam"], np.float64)
-    joints = (joints - joints[0]) @ turn.T + joints[0]
+    joints = (joints - joints[0]) @ turn.T + joints[0] + np.asarray(moved_m)
     R[0] = turn @ R[0]
     box = np.asarray(gt["rgb"]["box_xyxy"]) + box_shift_px
     return PersonResult(track_id, {}, box, (), {}, pose_rotmat=R, betas=np.asarray(gt["betas"]),
@@ -45,6 +47,10 @@ def test_the_truth_scores_zero_and_a_swapped_lying_body_180(demo_truth):
     turned = person_errors(_as_reported(lying, 3, 40.0), lying)
     assert turned["axis_ground_deg"] == pytest.approx(40.0, abs=0.1)
     assert np.isnan(person_errors(_as_reported(walker, 4, 40.0), walker)["axis_ground_deg"])  # upright: no direction
+    assert exact["pelvis_error_m"] < 1e-6 and turned["pelvis_error_m"] < 1e-6  # turned about the pelvis: in place
+    far = person_errors(_as_reported(lying, 3, moved_m=(0.3, 0.0, 1.2)), lying)
+    assert far["pelvis_error_m"] == pytest.approx(np.hypot(0.3, 1.2)) and far["depth_error_m"] == pytest.approx(1.2)
+    assert far["mpjpe_mm"] < 1e-3  # pelvis-centred: placement does not count there
     up = true_up_in_camera(lying)
     assert np.isnan(ground_direction_deg(up, np.array([1.0, 0.0, 0.0]), up))  # a vertical axis has no direction
 
@@ -58,6 +64,9 @@ def test_people_match_one_to_one_by_box_and_summaries_count_them(demo_truth):
     rows = [person_errors(p, g) for p, g in pairs]
     summary = summarise(rows)
     assert summary["all"]["n"] == 2 and summary["lying"]["flat_n"] == 1 and summary["upright"]["flat_n"] == 0
+    lying_row = next(r for r in rows if r["group"] == "lying")
+    misplaced = summarise([person_errors(_as_reported(walker, 8, moved_m=(0.0, 0.0, -1.0)), walker), lying_row])
+    assert misplaced["all"]["misplaced_share"] == 0.5 and misplaced["upright"]["depth_error_median_m"] == pytest.approx(-1.0)
     assert summary["lying"]["axis_ground_median_deg"] == pytest.approx(30.0, abs=0.1)
     assert summary["lying"]["axis_flipped_share"] == 0.0
     assert summary["all"]["people_n"] == 2

@@ -11,7 +11,10 @@ the true RGB box (Hungarian on IoU, at least ``MIN_IOU``). Per matched person:
   pelvis to head) against the truth's, 0-180 (180: head and feet swapped); the ground's normal in
   the camera frame comes from the truth (its world root against its camera root). Only where
   the true long axis lies within ``FLAT_AXIS_DEG`` of the ground (a lying body: upright ones have
-  no direction over the ground).
+  no direction over the ground);
+- ``pelvis_error_m``: the distance of the reported pelvis from the true one (camera frame, metres: where
+  the runtime placed the body, its box depth and translation) and ``depth_error_m``, that error along
+  the camera's optical axis (positive: placed too far).
 
 ``summarise`` gives per posture group (upright, sitting, lying) the count, median and mean of each,
 and the share of flat bodies whose direction over the ground is more than 90 deg off.
@@ -32,6 +35,7 @@ FLAT_AXIS_DEG = 30.0  # a true long axis this close to the ground has a directio
 POSTURE_GROUPS = {"upright": ("standing", "walking", "arms_raised"), "sitting": ("sitting", "kneeling"),
                   "lying": ("lying_supine", "lying_prone", "lying_side")}
 UP_WORLD = np.array([0.0, 0.0, 1.0])
+MISPLACED_M = 0.8  # a pelvis farther than this from the truth counts as misplaced in ``summarise``
 
 
 def posture_group(posture: str) -> str:
@@ -67,7 +71,9 @@ def person_errors(person: Any, gt: dict) -> dict[str, Any]:
     return {"gt_id": int(gt["id"]), "track_id": int(person.track_id), "posture": gt["posture"],
             "group": posture_group(gt["posture"]), "mpjpe_mm": mpjpe,
             "root_deg": float(np.degrees(geodesic_angle(R_pred, R_true))),
+            "pelvis_error_m": float(np.linalg.norm(pred[0] - true[0])), "depth_error_m": float(pred[0, 2] - true[0, 2]),
             "axis_ground_deg": ground_direction_deg(R_pred[:, 1], R_true[:, 1], up) if flat else float("nan"),
+            "depth_source": getattr(person, "depth_source", None),
             "root_held": bool(getattr(person, "root_held", False)),
             "root_from_lidar": bool(getattr(person, "root_from_lidar", False))}
 
@@ -97,7 +103,8 @@ def score_frames(results: Sequence[Any], truth_frames: Sequence[dict], min_iou: 
 def summarise(rows: Sequence[dict]) -> dict[str, dict[str, float]]:
     """Per posture group and ``all``: ``n``, median / mean MPJPE and root angle; per person (a recording's
     ground-truth id: ``people_n``) the median and mean of each one's median MPJPE; for the flat bodies the
-    median ground-direction error and the share of it over 90 deg (``axis_flipped_share``)."""
+    median ground-direction error and the share of it over 90 deg (``axis_flipped_share``); the median
+    pelvis and signed depth errors and the share of people-frames misplaced by over ``MISPLACED_M``."""
     groups = {g: [r for r in rows if r["group"] == g] for g in (*POSTURE_GROUPS, "other")}
     out = {}
     for name, members in {**groups, "all": list(rows)}.items():
@@ -107,6 +114,8 @@ def summarise(rows: Sequence[dict]) -> dict[str, dict[str, float]]:
         root = np.array([r["root_deg"] for r in members])
         axis = np.array([r["axis_ground_deg"] for r in members])
         axis = axis[np.isfinite(axis)]
+        placed = np.array([r["pelvis_error_m"] for r in members])
+        depth_error = np.array([r["depth_error_m"] for r in members])
         people: dict[tuple, list[float]] = {}
         for r in members:  # one casualty: its recording's ground-truth id (rows of several recordings)
             people.setdefault((r.get("recording"), r["gt_id"]), []).append(r["mpjpe_mm"])
@@ -118,18 +127,22 @@ def summarise(rows: Sequence[dict]) -> dict[str, dict[str, float]]:
                      "flat_n": int(axis.size),
                      "axis_ground_median_deg": float(np.median(axis)) if axis.size else float("nan"),
                      "axis_flipped_share": float((axis > 90.0).mean()) if axis.size else float("nan"),
-                     "root_from_lidar_share": float(np.mean([r["root_from_lidar"] for r in members]))}
+                     "root_from_lidar_share": float(np.mean([r["root_from_lidar"] for r in members])),
+                     "pelvis_error_median_m": float(np.median(placed)), "depth_error_median_m": float(np.median(depth_error)),
+                     "misplaced_share": float((placed > MISPLACED_M).mean())}
     return out
 
 
 def summary_table(summary: dict[str, dict[str, float]]) -> str:
     """``summarise``'s dict as a markdown table."""
     lines = ["| postures | people-frames | MPJPE median / mean (mm) | people | per person median / mean (mm) | "
-             "root median / mean (deg) | flat bodies | ground direction median (deg) | > 90 deg | root from LiDAR |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "root median / mean (deg) | flat bodies | ground direction median (deg) | > 90 deg | root from LiDAR | "
+             f"pelvis error median (m) | depth error median (m) | pelvis > {MISPLACED_M} m |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, s in summary.items():
         flat = (f"{s['axis_ground_median_deg']:.1f} | {s['axis_flipped_share']:.2f}" if s["flat_n"] else "- | -")
         lines.append(f"| {name} | {s['n']} | {s['mpjpe_median_mm']:.1f} / {s['mpjpe_mean_mm']:.1f} | {s['people_n']} | "
                      f"{s['person_mpjpe_median_mm']:.1f} / {s['person_mpjpe_mean_mm']:.1f} | {s['root_median_deg']:.1f} / {s['root_mean_deg']:.1f} | {s['flat_n']} | {flat} | "
-                     f"{s['root_from_lidar_share']:.2f} |")
+                     f"{s['root_from_lidar_share']:.2f} | {s['pelvis_error_median_m']:.2f} | {s['depth_error_median_m']:+.2f} | "
+                     f"{s['misplaced_share']:.2f} |")
     return "\n".join(lines) + "\n"

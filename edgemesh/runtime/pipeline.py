@@ -132,7 +132,8 @@ class Pipeline:
                                         cfg.inference, self._detector_manifest())
         self.box_space = self.detection.box_space
         spec = CropSpec.from_manifest(self.manifest)
-        self.crops = CropStage(spec, self.calib, cfg.mesh, self.box_space, cfg.detector.ir_warm.depth_guess_m)
+        self.crops = CropStage(spec, self.calib, cfg.mesh, self.box_space, cfg.detector.ir_warm.depth_guess_m,
+                               cfg.detector.lidar_cluster)
         self.decoder = Decoder(self.body, spec.focal_px, spec.crop_hw, cfg.mesh, return_vertices)
         self.tracker = Tracker(cfg.tracker)
         self.alertness = AlertnessBook(cfg.alertness)
@@ -365,8 +366,8 @@ class Pipeline:
                                trusted=carried, box_long_px=longest_side(box),
                                fx_px=None if view is None else float(view.K[0, 0]))
         self.depth_memory.store(ids, box, measured, decoded.lidar_refined & ~carried, t, found_by)
-        source = np.where(decoded.lidar_refined, np.where(carried, "carried", "lidar"),
-                          np.where(decoded.size_placed, "size", "image"))
+        measured_by = np.where(carried, "carried", np.where(crops.ground_contact[ran], "ground", "lidar"))
+        source = np.where(decoded.lidar_refined, measured_by, np.where(decoded.size_placed, "size", "image"))
         return decoded, source
 
     @staticmethod

@@ -21,7 +21,7 @@ from edgemesh.runtime.budget import BudgetAction
 from edgemesh.runtime.inputs import SkipRecord
 
 MESH_FIELDS = {"pose_rotmat": (24, 3, 3), "betas": (10,), "cam_t": (3,), "joints_cam": (24, 3)}
-DEPTH_SOURCES = ("lidar", "carried", "size", "image")
+DEPTH_SOURCES = ("lidar", "ground", "carried", "size", "image")
 
 
 def _array(name: str, value: Any, shape: tuple[int, ...] | None) -> np.ndarray:
@@ -55,7 +55,9 @@ class PersonResult:
       in the RGB camera frame (m), ``joints_cam`` (24,3) (m); ``vertices_cam`` (V,3) on request.
     - ``alertness``: the motor alertness result's ``to_dict()`` (or an object that has one).
     - ``depth_source``: with the mesh, where ``cam_t``'s depth came from: ``lidar`` (this frame's
-      returns), ``carried`` (the track's last LiDAR depth, scaled by its box size: a LiDAR gap),
+      returns), ``ground`` (no returns on the person: where its box's bottom meets the ground the
+      LiDAR sees beside it, ``edgemesh.runtime.stages.ground_contact``), ``carried`` (the track's last
+      LiDAR depth, scaled by its box size: a LiDAR gap),
       ``size`` (no LiDAR, and the image estimate was implausible: the depth at which the body's
       size spans its box) or ``image`` (the graph's weak-perspective camera alone).
     - ``occluded``: a nearer person's box covers this one's (``alertness.occluded_fraction``): the

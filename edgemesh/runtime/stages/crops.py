@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from edgemesh.detect.camera import CameraView
+from edgemesh.detect.lidar_cluster import LidarClusterParams
 from edgemesh.errors import ManifestError
 from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
@@ -27,6 +28,7 @@ from edgemesh.runtime.inputs import SensorFrame
 from edgemesh.runtime.manifest import Manifest
 from edgemesh.runtime.stages.depth import IDENTITY, CameraDepth, person_box_depths
 from edgemesh.runtime.stages.detection import boxes_to_ir
+from edgemesh.runtime.stages.ground_contact import ground_contact_depths, heights_above_ground
 from edgemesh.runtime.stages.onnx_detectors import image_uint8
 from edgemesh.runtime.stages.params import MeshParams
 from edgemesh.vision.crop import crop_box_from_xyxy, crop_images, crop_intrinsics
@@ -75,7 +77,9 @@ class People:
 class PersonCrops:
     """Crops of P people: ``inputs`` name -> (P,C,H,W) float32 (zeros where invalid), ``valid``
     (P,3) bool (rgb, lidar, ir), ``crop_K`` (P,3,3) of the box-space crop, ``lidar_returns`` (P,),
-    ``person_depth_m`` (P,) LiDAR depth of the person or NaN, ``ir_box_xyxy`` (P,4) used (NaN: none)."""
+    ``person_depth_m`` (P,) LiDAR depth of the person or NaN, ``ir_box_xyxy`` (P,4) used (NaN: none),
+    ``ground_contact`` (P,) bool: that depth is where the box meets the LiDAR's ground (no returns on the
+    person: ``edgemesh.runtime.stages.ground_contact``)."""
 
     inputs: dict[str, np.ndarray]
     valid: np.ndarray
@@ -83,6 +87,7 @@ class PersonCrops:
     lidar_returns: np.ndarray
     person_depth_m: np.ndarray
     ir_box_xyxy: np.ndarray
+    ground_contact: np.ndarray
 
 
 def longest_side(box_xyxy: np.ndarray) -> np.ndarray:
@@ -95,9 +100,10 @@ class CropStage:
     """``__call__(frame, people, views, depths) -> PersonCrops``."""
 
     def __init__(self, spec: CropSpec, calib: Calibration, params: MeshParams, box_space: Modality,
-                 ir_depth_guess_m: float) -> None:
+                 ir_depth_guess_m: float, ground: LidarClusterParams | None = None) -> None:
         self.spec, self.calib, self.params, self.box_space = spec, calib, params, box_space
         self.ir_depth_guess_m = ir_depth_guess_m
+        self.ground = LidarClusterParams() if ground is None else ground
 
     def _boxes(self, box_xyxy: np.ndarray, view: CameraView) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         center, size = crop_box_from_xyxy(box_xyxy, self.spec.crop_hw, self.spec.box_scale)
@@ -113,7 +119,7 @@ class CropStage:
         if frame.rgb is not None and self.box_space is Modality.RGB:
             valid[:, 0] = big_enough
             inputs["rgb"] = normalise_rgb(crop_images(frame.rgb, center, size, (h, w)), norm)
-        returns = np.zeros(p, np.int64)
+        returns, contact = np.zeros(p, np.int64), np.full(p, np.nan)
         person_depth = people.lidar_depth_m.astype(np.float32).copy()
         lidar = depths.get(self.box_space) if frame.lidar_points is not None else None
         if lidar is not None:
@@ -124,6 +130,8 @@ class CropStage:
             valid[:, 1] = big_enough & (returns >= params.min_lidar_valid_pixels)
             core = person_box_depths(lidar.depth.depth_m, people.box_xyxy, params)
             person_depth = np.where(np.isnan(person_depth), core, person_depth)
+            contact = self._contact(lidar, views[self.box_space], people.box_xyxy, np.isnan(person_depth))
+            person_depth = np.where(np.isfinite(contact), contact, person_depth).astype(np.float32)
         ir_box = self._ir_boxes(people, person_depth, views)
         if frame.ir is not None and Modality.IR in views:
             ir_ok = longest_side(ir_box) >= params.min_box_side_px
@@ -135,7 +143,16 @@ class CropStage:
                 inputs["ir"] = normalise_ir(crops, norm) * ir_ok[:, None, None, None]
         for k, m in enumerate(MODALITIES):
             inputs[m.value] *= valid[:, k, None, None, None]
-        return PersonCrops(inputs, valid, crop_K, returns, person_depth, ir_box)
+        return PersonCrops(inputs, valid, crop_K, returns, person_depth, ir_box, np.isfinite(contact))
+
+    def _contact(self, lidar: CameraDepth, view: CameraView, box_xyxy: np.ndarray, missing: np.ndarray) -> np.ndarray:
+        """(P,) the ground-contact depth of the people ``missing`` a LiDAR depth, NaN elsewhere (or when off)."""
+        out = np.full(len(box_xyxy), np.nan)
+        if self.params.ground_contact and missing.any() and len(lidar.points_cam):
+            heights = heights_above_ground(lidar.points_cam, view, self.ground)
+            out[missing] = ground_contact_depths(lidar.points_cam, heights, view, box_xyxy[missing], self.params,
+                                                 self.ground.ground_clearance_m)
+        return out
 
     def _ir_boxes(self, people: People, depth_m: np.ndarray, views: dict[Modality, CameraView]) -> np.ndarray:
         """Each person's IR box: the detectors' where known, else the box-space box moved at its depth."""

@@ -34,18 +34,12 @@ from edgemesh.body.root_bins import head_end_given_axis, risk_matrix, root_given
 from edgemesh.body.rotations import axis_angle_to_matrix
 from edgemesh.detect.camera import CameraView
 from edgemesh.detect.lidar_cluster import LidarClusterParams
-from edgemesh.detect.lidar_segment import ground_heights
 from edgemesh.errors import ManifestError
+from edgemesh.runtime.stages.ground_contact import heights_above_ground, up_in_camera
 from edgemesh.runtime.stages.params import MeshParams
 from edgemesh.vision.lidar_projection import project_points
 
-UP_LIDAR = np.array([0.0, 0.0, 1.0])  # the LiDAR frame's z is up (edgemesh.detect.lidar_segment)
 TRIM = 0.05  # the body's length is read between these quantiles of its returns along the axis
-
-
-def up_in_camera(view: CameraView) -> np.ndarray:
-    """The ground's normal (3,) in ``view``'s frame: the LiDAR's z axis moved by its rotation."""
-    return np.asarray(view.T_lidar_to_camera, np.float64)[:3, :3] @ UP_LIDAR
 
 
 def ground_basis(up: np.ndarray) -> np.ndarray:
@@ -84,10 +78,7 @@ def body_axes(points_cam: np.ndarray, view: CameraView, box_xyxy: np.ndarray, de
     todo = np.isfinite(box_xyxy).all(axis=1)
     if not todo.any() or len(points_cam) == 0:
         return out
-    T = np.asarray(view.T_lidar_to_camera, np.float64)
-    xyz = (points_cam.astype(np.float64) - T[:3, 3]) @ T[:3, :3]  # camera -> LiDAR frame (rows)
-    height = ground_heights(xyz.T.astype(np.float32), ground.max_range_m, ground.ground_cell_m,
-                            ground.ground_window_cells, ground.ground_max_slope)
+    height = heights_above_ground(points_cam, view, ground)
     keep = height >= params.lidar_root_clearance_m
     above, above_m = points_cam[keep], height[keep]
     uv = project_points(above, np.asarray(view.K, np.float32))

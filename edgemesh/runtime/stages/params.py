@@ -50,6 +50,15 @@ class MeshParams:
              "takes the background behind thin ones more often; 1 keeps the plain median", lo=0.05, hi=1.0)
     box_cluster_gap_m: float = param(
         0.75, "depth gap that splits a box core's returns into surfaces (person, occluder, background)", lo=0.05)
+    ground_contact: bool = param(
+        True, "a person whose box core holds too few LiDAR returns (a far sitting body between two beams) takes "
+              "the depth where the ray through its box's bottom centre meets the ground the LiDAR sees beside it "
+              "(edgemesh.runtime.stages.ground_contact); off: the track's carried depth or the body's size")
+    ground_contact_window_px: float = param(
+        48.0, "the ground returns in the box's columns widened by this either side give the ground's level "
+              "there: higher steadies it, lower follows uneven ground", lo=0.0)
+    ground_contact_min_returns: int = param(
+        12, "fewest ground returns beside the box to trust their level", lo=1)
     root_flip_max_turn_deg: float = param(
         90.0, "a track's root (heading) turning more than this since its last accepted frame is held back as a "
               "flipped heading bin (edgemesh.track.root_guard): lower holds more real turns; 0 turns the guard off",
