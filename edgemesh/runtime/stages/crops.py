@@ -128,9 +128,8 @@ class CropStage:
             inputs["lidar"], _ref_m = normalise_lidar(crops, norm)
             returns = (crops > 0).reshape(p, -1).sum(axis=1)
             valid[:, 1] = big_enough & (returns >= params.min_lidar_valid_pixels)
-            core = person_box_depths(lidar.depth.depth_m, people.box_xyxy, params)
+            core, contact = self._depths(lidar, views[self.box_space], people.box_xyxy, np.isnan(person_depth))
             person_depth = np.where(np.isnan(person_depth), core, person_depth)
-            contact = self._contact(lidar, views[self.box_space], people.box_xyxy, np.isnan(person_depth))
             person_depth = np.where(np.isfinite(contact), contact, person_depth).astype(np.float32)
         ir_box = self._ir_boxes(people, person_depth, views)
         if frame.ir is not None and Modality.IR in views:
@@ -145,14 +144,18 @@ class CropStage:
             inputs[m.value] *= valid[:, k, None, None, None]
         return PersonCrops(inputs, valid, crop_K, returns, person_depth, ir_box, np.isfinite(contact))
 
-    def _contact(self, lidar: CameraDepth, view: CameraView, box_xyxy: np.ndarray, missing: np.ndarray) -> np.ndarray:
-        """(P,) the ground-contact depth of the people ``missing`` a LiDAR depth, NaN elsewhere (or when off)."""
-        out = np.full(len(box_xyxy), np.nan)
-        if self.params.ground_contact and missing.any() and len(lidar.points_cam):
+    def _depths(self, lidar: CameraDepth, view: CameraView, box_xyxy: np.ndarray,
+                missing: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(P,) each box core's LiDAR depth (``person_box_depths``) and (P,) the ground-contact depth of the
+        people ``missing`` a depth there too (``mesh.ground_contact``; NaN elsewhere, when off or without returns)."""
+        core = person_box_depths(lidar.depth.depth_m, box_xyxy, self.params).astype(np.float64)
+        contact = np.full(len(box_xyxy), np.nan)
+        still = missing & np.isnan(core)
+        if self.params.ground_contact and still.any() and len(lidar.points_cam):
             heights = heights_above_ground(lidar.points_cam, view, self.ground)
-            out[missing] = ground_contact_depths(lidar.points_cam, heights, view, box_xyxy[missing], self.params,
-                                                 self.ground.ground_clearance_m)
-        return out
+            contact[still] = ground_contact_depths(lidar.points_cam, heights, view, box_xyxy[still], self.params,
+                                                   self.ground.ground_clearance_m)
+        return core, contact
 
     def _ir_boxes(self, people: People, depth_m: np.ndarray, views: dict[Modality, CameraView]) -> np.ndarray:
         """Each person's IR box: the detectors' where known, else the box-space box moved at its depth."""

@@ -22,7 +22,10 @@ occluder cuts meets the ground behind the occluder, too far. Still, on session 2
 every casualty it placed (occluded ones included) came nearer the truth than by the size fallback,
 and a check for occluders below the box (returns above the ground just under its bottom) turned
 down more good contacts than bad ones, so there is none. It is a fallback after the box core's
-returns, never before them.
+returns, never before them. The box core itself keeps all its returns: the ground model's 0.5 m cells
+read a lying body 0.2-0.3 m tall as ground (a cell under a body has only the body's returns, and it may rise
+the slope allowance above its neighbours'), so keeping only returns above the ground in the core lost
+lying bodies to occluders in front (tried in session 22: lying MPJPE +17 mm mean on the 24 recordings).
 """
 
 from __future__ import annotations
