@@ -319,7 +319,7 @@ class Pipeline:
                     try:  # a refinement: its failure leaves the graphs' roots, never the frame
                         work.ground_axes = body_axes(lidar.points_cam, views[self.box_space], people.box_xyxy,
                                                      work.crops.person_depth_m, self.config.mesh,
-                                                     self.config.detector.lidar_cluster)
+                                                     self.config.detector.lidar_cluster, work.crops.lidar_heights_m)
                     except Exception as exc:
                         skips.append(SkipRecord(Modality.LIDAR, f"lying root directions: {type(exc).__name__}: {exc}",
                                                 dropped=False, stage="lidar_root"))

@@ -26,6 +26,7 @@ from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.inputs import SensorFrame
 from edgemesh.runtime.manifest import Manifest
+from edgemesh.runtime.stages.box_surfaces import person_surface_depths
 from edgemesh.runtime.stages.depth import IDENTITY, CameraDepth, person_box_depths
 from edgemesh.runtime.stages.detection import boxes_to_ir
 from edgemesh.runtime.stages.ground_contact import ground_contact_depths, heights_above_ground
@@ -79,7 +80,8 @@ class PersonCrops:
     (P,3) bool (rgb, lidar, ir), ``crop_K`` (P,3,3) of the box-space crop, ``lidar_returns`` (P,),
     ``person_depth_m`` (P,) LiDAR depth of the person or NaN, ``ir_box_xyxy`` (P,4) used (NaN: none),
     ``ground_contact`` (P,) bool: that depth is where the box meets the LiDAR's ground (no returns on the
-    person: ``edgemesh.runtime.stages.ground_contact``)."""
+    person: ``edgemesh.runtime.stages.ground_contact``), ``lidar_heights_m`` (M,) the box-space camera's
+    returns' heights above the ground where this stage needed them (else None)."""
 
     inputs: dict[str, np.ndarray]
     valid: np.ndarray
@@ -88,6 +90,7 @@ class PersonCrops:
     person_depth_m: np.ndarray
     ir_box_xyxy: np.ndarray
     ground_contact: np.ndarray
+    lidar_heights_m: np.ndarray | None = None
 
 
 def longest_side(box_xyxy: np.ndarray) -> np.ndarray:
@@ -119,7 +122,7 @@ class CropStage:
         if frame.rgb is not None and self.box_space is Modality.RGB:
             valid[:, 0] = big_enough
             inputs["rgb"] = normalise_rgb(crop_images(frame.rgb, center, size, (h, w)), norm)
-        returns, contact = np.zeros(p, np.int64), np.full(p, np.nan)
+        returns, contact, heights = np.zeros(p, np.int64), np.full(p, np.nan), None
         person_depth = people.lidar_depth_m.astype(np.float32).copy()
         lidar = depths.get(self.box_space) if frame.lidar_points is not None else None
         if lidar is not None:
@@ -128,7 +131,7 @@ class CropStage:
             inputs["lidar"], _ref_m = normalise_lidar(crops, norm)
             returns = (crops > 0).reshape(p, -1).sum(axis=1)
             valid[:, 1] = big_enough & (returns >= params.min_lidar_valid_pixels)
-            core, contact = self._depths(lidar, views[self.box_space], people.box_xyxy, np.isnan(person_depth))
+            core, contact, heights = self._depths(lidar, views[self.box_space], people.box_xyxy, np.isnan(person_depth))
             person_depth = np.where(np.isnan(person_depth), core, person_depth)
             person_depth = np.where(np.isfinite(contact), contact, person_depth).astype(np.float32)
         ir_box = self._ir_boxes(people, person_depth, views)
@@ -142,20 +145,28 @@ class CropStage:
                 inputs["ir"] = normalise_ir(crops, norm) * ir_ok[:, None, None, None]
         for k, m in enumerate(MODALITIES):
             inputs[m.value] *= valid[:, k, None, None, None]
-        return PersonCrops(inputs, valid, crop_K, returns, person_depth, ir_box, np.isfinite(contact))
+        return PersonCrops(inputs, valid, crop_K, returns, person_depth, ir_box, np.isfinite(contact), heights)
 
     def _depths(self, lidar: CameraDepth, view: CameraView, box_xyxy: np.ndarray,
-                missing: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(P,) each box core's LiDAR depth (``person_box_depths``) and (P,) the ground-contact depth of the
-        people ``missing`` a depth there too (``mesh.ground_contact``; NaN elsewhere, when off or without returns)."""
-        core = person_box_depths(lidar.depth.depth_m, box_xyxy, self.params).astype(np.float64)
+                missing: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """(P,) each box core's LiDAR depth (``box_surfaces.person_surface_depths``, or ``person_box_depths``
+        with ``mesh.box_surface_ring`` 0), (P,) the ground-contact depth of the people ``missing`` a depth there
+        too (``mesh.ground_contact``; NaN elsewhere, when off or without returns) and the returns' heights above
+        the ground (None when no one was ``missing`` a LiDAR cluster's depth)."""
+        params, clearance = self.params, self.ground.ground_clearance_m
         contact = np.full(len(box_xyxy), np.nan)
+        if not missing.any() or not len(lidar.points_cam):
+            return person_box_depths(lidar.depth.depth_m, box_xyxy, params).astype(np.float64), contact, None
+        heights = heights_above_ground(lidar.points_cam, view, self.ground)
+        if params.box_surface_ring > 0:
+            core = person_surface_depths(lidar.depth.depth_m, lidar.points_cam, heights, view, box_xyxy, params,
+                                         clearance)
+        else:
+            core = person_box_depths(lidar.depth.depth_m, box_xyxy, params).astype(np.float64)
         still = missing & np.isnan(core)
-        if self.params.ground_contact and still.any() and len(lidar.points_cam):
-            heights = heights_above_ground(lidar.points_cam, view, self.ground)
-            contact[still] = ground_contact_depths(lidar.points_cam, heights, view, box_xyxy[still], self.params,
-                                                   self.ground.ground_clearance_m)
-        return core, contact
+        if params.ground_contact and still.any():
+            contact[still] = ground_contact_depths(lidar.points_cam, heights, view, box_xyxy[still], params, clearance)
+        return core, contact, heights
 
     def _ir_boxes(self, people: People, depth_m: np.ndarray, views: dict[Modality, CameraView]) -> np.ndarray:
         """Each person's IR box: the detectors' where known, else the box-space box moved at its depth."""

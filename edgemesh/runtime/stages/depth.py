@@ -64,13 +64,19 @@ def core_depth(values: np.ndarray, far_share: float, gap_m: float) -> float:
     median whenever the returns split."""
     v = np.sort(np.asarray(values, np.float64))
     n = v.size
-    cuts = (np.flatnonzero(np.diff(v) > gap_m) + 1).tolist()  # clusters: [start, end) runs of the sorted returns
-    if not cuts:
+    parts = surfaces(v, gap_m)
+    if len(parts) < 2:
         return sorted_median(v)
-    bounds = [0, *cuts, n]
-    big = [(a, b) for a, b in zip(bounds[:-1], bounds[1:]) if b - a >= far_share * n]
+    big = [(a, b) for a, b in parts if b - a >= far_share * n]
     lo, hi = big[-1] if big else (0, n)
     return sorted_median(v[lo:hi])
+
+
+def surfaces(v: np.ndarray, gap_m: float) -> list[tuple[int, int]]:
+    """[start, end) runs of ascending depths (n,) n >= 1 split where they jump by more than ``gap_m``."""
+    cuts = (np.flatnonzero(np.diff(v) > gap_m) + 1).tolist()
+    bounds = [0, *cuts, v.size]
+    return list(zip(bounds[:-1], bounds[1:]))
 
 
 def sorted_median(v: np.ndarray) -> float:
@@ -86,19 +92,25 @@ def box_depths(depth_m: np.ndarray, box_xyxy: np.ndarray, core_fraction: float, 
     NaN with fewer than ``min_returns`` returns there. ``depth_m`` (H,W), 0 = no return."""
     boxes = np.asarray(box_xyxy, np.float64).reshape(-1, 4)
     out = np.full(len(boxes), np.nan, np.float32)
+    for i, values in core_returns(depth_m, boxes, core_fraction, min_returns):
+        out[i] = core_depth(values, far_share, gap_m)
+    return out
+
+
+def core_returns(depth_m: np.ndarray, boxes: np.ndarray, core_fraction: float, min_returns: int):
+    """(i, returns (n,) > 0 ascending float64) for each finite box i of boxes (N,4) whose central
+    ``core_fraction`` of the depth image (H,W) holds at least ``min_returns``."""
     h, w = depth_m.shape
     centre, half = (boxes[:, :2] + boxes[:, 2:]) / 2, (boxes[:, 2:] - boxes[:, :2]) * core_fraction / 2
-    finite = np.isfinite(boxes).all(axis=1)
     with np.errstate(invalid="ignore"):  # a NaN box's corners are garbage: it is skipped below
         lo = np.clip(np.floor(centre - half + 0.5).astype(np.int64), 0, [w, h]).tolist()
         hi = np.clip(np.floor(centre + half + 0.5).astype(np.int64) + 1, 0, [w, h]).tolist()
-    for i in np.flatnonzero(finite).tolist():
+    for i in np.flatnonzero(np.isfinite(boxes).all(axis=1)).tolist():
         (x0, y0), (x1, y1) = lo[i], hi[i]
         values = depth_m[y0:y1, x0:x1]
         values = values[values > 0]
         if values.size >= min_returns:
-            out[i] = core_depth(values, far_share, gap_m)
-    return out
+            yield i, np.sort(values.astype(np.float64))
 
 
 def person_box_depths(depth_m: np.ndarray, box_xyxy: np.ndarray, params: MeshParams) -> np.ndarray:

@@ -68,17 +68,18 @@ def principal_ground_axis(points_cam: np.ndarray, up: np.ndarray, params: MeshPa
 
 
 def body_axes(points_cam: np.ndarray, view: CameraView, box_xyxy: np.ndarray, depth_m: np.ndarray,
-              params: MeshParams, ground: LidarClusterParams) -> np.ndarray:
+              params: MeshParams, ground: LidarClusterParams, height_m: np.ndarray | None = None) -> np.ndarray:
     """(P, 3) each person's long axis over the ground in ``view``'s frame from its returns, NaN where none.
 
     ``points_cam`` (M,3) the returns inside ``view``'s image (``CameraDepth.points_cam``), ``box_xyxy``
     (P,4) the people's boxes there, ``depth_m`` (P,) their LiDAR depths (NaN: the median of the box's
-    returns above the ground stands in)."""
+    returns above the ground stands in); ``height_m`` (M,) the returns' heights above the ground when
+    already known (``heights_above_ground``; the crop stage's), else computed here."""
     out = np.full((len(box_xyxy), 3), np.nan)
     todo = np.isfinite(box_xyxy).all(axis=1)
     if not todo.any() or len(points_cam) == 0:
         return out
-    height = heights_above_ground(points_cam, view, ground)
+    height = heights_above_ground(points_cam, view, ground) if height_m is None else np.asarray(height_m)
     keep = height >= params.lidar_root_clearance_m
     above, above_m = points_cam[keep], height[keep]
     uv = project_points(above, np.asarray(view.K, np.float32))

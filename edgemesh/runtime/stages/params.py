@@ -50,6 +50,10 @@ class MeshParams:
              "takes the background behind thin ones more often; 1 keeps the plain median", lo=0.05, hi=1.0)
     box_cluster_gap_m: float = param(
         0.75, "depth gap that splits a box core's returns into surfaces (person, occluder, background)", lo=0.05)
+    box_surface_ring: float = param(
+        0.25, "a surface in a box core with as many returns above the ground in a ring this share of the box's "
+              "size wide around the box, at its depth, is an occluder's or the background's, not the person's "
+              "(edgemesh.runtime.stages.box_surfaces): 0 turns the check off", lo=0.0)
     ground_contact: bool = param(
         True, "a person whose box core holds too few LiDAR returns (a far sitting body between two beams) takes "
               "the depth where the ray through its box's bottom centre meets the ground the LiDAR sees beside it "
