@@ -19,8 +19,9 @@ the body's size in its box (``decode.size_fallback``), which places such people 
 The error grows with range squared over the camera's height: a pixel of box bottom is about
 d^2 / (h f) metres (0.2 m at 12 m for a camera 1.5 m up with f = 500 px), and a box whose bottom an
 occluder cuts meets the ground behind the occluder, too far. Still, on session 22's 24 recordings
-every casualty it placed (occluded ones included) came nearer the truth than by the size fallback,
-and a check for occluders below the box (returns above the ground just under its bottom) turned
+every casualty it placed (occluded ones included) came nearer the truth than the size fallback had
+put it (where it took over from the track's carried depth, two came out worse: 0.17 -> 0.50 m and
+1.45 -> 3.42 m median), and a check for occluders below the box (returns above the ground just under its bottom) turned
 down more good contacts than bad ones, so there is none. It is a fallback after the box core's
 returns, never before them. The box core itself keeps all its returns: the ground model's 0.5 m cells
 read a lying body 0.2-0.3 m tall as ground (a cell under a body has only the body's returns, and it may rise
