@@ -78,6 +78,21 @@ def test_a_trusted_depth_skips_the_occluder_ratio_check():
     assert (joints.mean(1) + out)[0, 2] == pytest.approx(5.1)
 
 
+def test_a_ground_contact_depth_puts_the_bodys_nearest_joint_there():
+    joints = np.zeros((2, 24, 3))
+    joints[:, :, 2] = np.linspace(-0.5, 0.3, 24)  # a sitting body's legs reach 0.5 m towards the camera
+    transl = np.array([[0.2, 0.4, 9.0], [0.2, 0.4, 9.0]])
+    params = MeshParams(lidar_surface_offset_m=0.1)
+    out, refined = refine_with_depth(transl, joints, np.array([8.0, 8.0]), params, near_side=np.array([True, False]))
+    assert refined.all()
+    placed = joints + out[:, None]
+    assert placed[0, :, 2].min() == pytest.approx(8.0)  # the contact is where the body meets the ground nearest
+    assert placed[1].mean(axis=0)[2] == pytest.approx(8.1)  # a LiDAR return: the centroid just behind it
+    ray = transl[0] + joints[0].mean(axis=0)
+    centre = placed[0].mean(axis=0)
+    assert np.cross(ray, centre) == pytest.approx(np.zeros(3), abs=1e-9)  # slid along its ray: same image position
+
+
 def test_size_depth_and_the_fallback_for_implausible_image_depths():
     joints = np.zeros((3, 24, 3))
     joints[:, :, 1] = np.linspace(-0.75, 0.75, 24)  # 1.5 m of joints: 1.7 m outline

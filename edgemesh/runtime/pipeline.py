@@ -362,11 +362,12 @@ class Pipeline:
         found_by = self._box_sources(det, people.proposal_index[ran])
         depth, carried = self.depth_memory.fill(ids, box, measured, t, found_by)
         view = views.get(self.box_space)
+        contact = crops.ground_contact[ran] & ~carried
         decoded = self.decoder(mesh.rotmat[ran], mesh.betas[ran], mesh.cam[ran], crops.crop_K[ran], depth,
                                trusted=carried, box_long_px=longest_side(box),
-                               fx_px=None if view is None else float(view.K[0, 0]))
+                               fx_px=None if view is None else float(view.K[0, 0]), near_side=contact)
         self.depth_memory.store(ids, box, measured, decoded.lidar_refined & ~carried, t, found_by)
-        measured_by = np.where(carried, "carried", np.where(crops.ground_contact[ran], "ground", "lidar"))
+        measured_by = np.where(carried, "carried", np.where(contact, "ground", "lidar"))
         source = np.where(decoded.lidar_refined, measured_by, np.where(decoded.size_placed, "size", "image"))
         return decoded, source
 

@@ -47,14 +47,21 @@ def _centres(transl: np.ndarray, joints_body: np.ndarray) -> tuple[np.ndarray, n
 
 
 def refine_with_depth(transl: np.ndarray, joints_body: np.ndarray, depth_m: np.ndarray,
-                      params: MeshParams, trusted: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+                      params: MeshParams, trusted: np.ndarray | None = None,
+                      near_side: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Slide each body (B) along the ray through its joint centroid so the centroid's depth becomes
-    ``depth_m + lidar_surface_offset_m`` (blended by ``lidar_refine_weight``); an image depth beyond
+    ``depth_m + lidar_surface_offset_m`` (blended by ``lidar_refine_weight``), or, where ``near_side`` (B,)
+    says the depth is the body's nearest point (where its box meets the ground: ``ground_contact``), so
+    that its nearest joint sits at that depth; an image depth beyond
     ``max_image_depth_m`` takes LiDAR's depth whatever the ratio, or without LiDAR is pulled in to
     ``max_image_depth_m``. transl (B,3),
     joints_body (B,24,3) without translation, depth_m (B,) NaN = none -> (transl (B,3), refined (B,) bool)."""
     centre_body, centre = _centres(transl, joints_body)
-    target = np.asarray(depth_m, np.float64) + params.lidar_surface_offset_m
+    offset = np.full(len(centre), params.lidar_surface_offset_m)
+    if near_side is not None:  # the centroid lies behind the nearest joint by their depth difference
+        behind = centre_body[:, 2] - np.asarray(joints_body, np.float64)[:, :, 2].min(axis=1)
+        offset = np.where(np.asarray(near_side, bool), behind, offset)
+    target = np.asarray(depth_m, np.float64) + offset
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = target / centre[:, 2]
     in_front = centre[:, 2] > 0
@@ -125,8 +132,8 @@ class Decoder:
 
     def __call__(self, rotmat: np.ndarray, betas: np.ndarray, cam: np.ndarray, crop_K: np.ndarray,
                  depth_m: np.ndarray, trusted: np.ndarray | None = None, box_long_px: np.ndarray | None = None,
-                 fx_px: float | None = None) -> Decoded:
-        """``trusted`` as in :func:`refine_with_depth`; with ``box_long_px`` (Q,) and the full
+                 fx_px: float | None = None, near_side: np.ndarray | None = None) -> Decoded:
+        """``trusted`` and ``near_side`` as in :func:`refine_with_depth`; with ``box_long_px`` (Q,) and the full
         camera's ``fx_px``, :func:`size_fallback` sets the no-LiDAR estimate first, and LiDAR then
         refines that (its occluder check compares against the size depth, not a weak camera's)."""
         out = lbs(self.body, betas, rotmat, return_vertices=self.return_vertices)  # body frame, no translation
@@ -136,7 +143,7 @@ class Decoder:
             # The no-LiDAR estimate first, so that LiDAR's occluder check compares against it.
             sized = size_depth(out.joints, box_long_px, fx_px)
             transl, placed = size_fallback(transl, out.joints, sized, self.params)
-        transl, refined = refine_with_depth(transl, out.joints, depth_m, self.params, trusted)
+        transl, refined = refine_with_depth(transl, out.joints, depth_m, self.params, trusted, near_side)
         placed &= ~refined
         transl = transl.astype(np.float32)
         vertices = None if out.vertices is None else out.vertices + transl[:, None]
