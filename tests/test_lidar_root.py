@@ -14,7 +14,8 @@ from edgemesh.runtime.mesh_score import ground_direction_deg, true_up_in_camera 
 from edgemesh.runtime.pipeline import Pipeline
 from edgemesh.runtime.sources import RecordingSource
 from edgemesh.runtime.stages.depth import lidar_depths
-from edgemesh.runtime.stages.lidar_root import apply_axes, body_axes, ground_basis, principal_ground_axis, up_in_camera
+from edgemesh.runtime.stages.ground_contact import up_in_camera
+from edgemesh.runtime.stages.lidar_root import apply_axes, body_axes, ground_basis, principal_ground_axis
 from edgemesh.runtime.stages.params import MeshParams
 from pipeline_fixtures import match_ground_truth
 from test_demo_triage import DEMO_DIR

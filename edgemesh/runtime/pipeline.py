@@ -50,7 +50,8 @@ from edgemesh.runtime.stages.alertness import AlertnessBook, occluded_by_nearer
 from edgemesh.runtime.stages.crops import CropSpec, CropStage, People, PersonCrops, longest_side
 from edgemesh.runtime.stages.decode import Decoded, Decoder
 from edgemesh.runtime.stages.depth import lidar_depths
-from edgemesh.runtime.stages.lidar_root import BinPosterior, apply_axes, body_axes, up_in_camera
+from edgemesh.runtime.stages.ground_contact import up_in_camera
+from edgemesh.runtime.stages.lidar_root import BinPosterior, apply_axes, body_axes
 from edgemesh.track.depth_memory import DepthMemory
 from edgemesh.track.root_guard import RootFlipGuard
 from edgemesh.runtime.stages.detection import DetectionStage, FrameDetections

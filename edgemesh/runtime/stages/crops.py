@@ -149,20 +149,20 @@ class CropStage:
 
     def _depths(self, lidar: CameraDepth, view: CameraView, box_xyxy: np.ndarray,
                 missing: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
-        """(P,) each box core's LiDAR depth (``box_surfaces.person_surface_depths``, or ``person_box_depths``
-        with ``mesh.box_surface_ring`` 0), (P,) the ground-contact depth of the people ``missing`` a depth there
-        too (``mesh.ground_contact``; NaN elsewhere, when off or without returns) and the returns' heights above
-        the ground (None when no one was ``missing`` a LiDAR cluster's depth)."""
+        """For the people ``missing`` a LiDAR cluster's depth (NaN for the others): (P,) their box core's LiDAR
+        depth (``box_surfaces.person_surface_depths``, or ``person_box_depths`` with ``mesh.box_surface_ring``
+        0) and (P,) the ground-contact depth of those without one there either (``mesh.ground_contact``);
+        and the returns' heights above the ground (None when no one was missing a depth)."""
         params, clearance = self.params, self.ground.ground_clearance_m
-        contact = np.full(len(box_xyxy), np.nan)
+        core, contact = np.full(len(box_xyxy), np.nan), np.full(len(box_xyxy), np.nan)
         if not missing.any() or not len(lidar.points_cam):
-            return person_box_depths(lidar.depth.depth_m, box_xyxy, params).astype(np.float64), contact, None
-        heights = heights_above_ground(lidar.points_cam, view, self.ground)
+            return core, contact, None
+        heights, boxes = heights_above_ground(lidar.points_cam, view, self.ground), box_xyxy[missing]
         if params.box_surface_ring > 0:
-            core = person_surface_depths(lidar.depth.depth_m, lidar.points_cam, heights, view, box_xyxy, params,
-                                         clearance)
+            core[missing] = person_surface_depths(lidar.depth.depth_m, lidar.points_cam, heights, view, boxes, params,
+                                                  clearance)
         else:
-            core = person_box_depths(lidar.depth.depth_m, box_xyxy, params).astype(np.float64)
+            core[missing] = person_box_depths(lidar.depth.depth_m, boxes, params)
         still = missing & np.isnan(core)
         if params.ground_contact and still.any():
             contact[still] = ground_contact_depths(lidar.points_cam, heights, view, box_xyxy[still], params, clearance)
