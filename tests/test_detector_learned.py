@@ -25,7 +25,7 @@ from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import load_manifest
 from edgemesh_export.detector.dataset import DetectorFrames, load_split
 from edgemesh_export.detector.evaluate import evaluate_export
-from edgemesh_export.detector.metrics import EvalConfig
+from edgemesh_export.detector.metrics import EvalConfig, counted_people
 from edgemesh_export.detector.report import write_report
 from edgemesh_export.detector.network import SubsetGraph
 from edgemesh_export.detector.parity import feeds, torch_parity
@@ -167,6 +167,36 @@ def test_a_looser_match_iou_is_labelled_and_leaves_the_ap50_goals_unjudged(artif
     _, md = write_report(loose, tmp_path)
     text = md.read_text()
     assert "Cells: AP30 (a hit overlaps its person by IoU >= 0.3)" in text and "not judged here" in text
+
+
+def test_a_stricter_visibility_gate_counts_fewer_people_and_leaves_the_goals_unjudged(artifacts, tmp_path):
+    strict = evaluate_export(artifacts["onnx"], artifacts["data"], precision="fp32",
+                             cfg=EvalConfig(min_visible_fraction=0.9))
+    default = evaluate_export(artifacts["onnx"], artifacts["data"], precision="fp32")
+    people = [r["learned"]["rgb"]["all"]["all"]["people"] for r in (default, strict)]
+    hidden = default_hidden_people(artifacts["data"])
+    assert hidden > 0 and people[1] == people[0] - hidden  # the partly hidden ones become ignore regions
+    assert all(g["met"] is None for g in strict["goals"]) and all(isinstance(g["met"], bool) for g in default["goals"])
+    _, md = write_report(strict, tmp_path)
+    assert "'min_visible_fraction': 0.9" in md.read_text() and "not judged here" in md.read_text()
+
+
+def default_hidden_people(data_dir) -> int:
+    """Test-split people the default gates count whose visible share is under 0.9."""
+    gt = load_split(data_dir, "test")
+    return sum(int((counted_people(gt, i, EvalConfig())[0] & (gt["gt_visible"][i] < 0.9)).sum())
+               for i in range(len(gt["gt_valid"])))
+
+
+@pytest.mark.parametrize("value", ["-0.1", "1.5"])
+def test_the_eval_refuses_a_visibility_gate_outside_0_1(tmp_path, value):
+    from edgemesh.cli.main import main
+
+    with pytest.raises(SystemExit) as e:  # before any frame is read: the folders need not exist
+        main(["detector", "eval", "--model", str(tmp_path / "model"), "--data", str(tmp_path / "grid"),
+              "--out", str(tmp_path / "out"), "--min-visible", value])
+    assert "--min-visible" in str(e.value) and value in str(e.value)
+    assert not (tmp_path / "out").exists()
 
 
 def test_box_voting_of_the_graph_maps_is_the_graphs_decode_at_radius_0(artifacts):

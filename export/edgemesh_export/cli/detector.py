@@ -90,6 +90,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     ev.add_argument("--match-iou", type=float, default=0.5,
                     help="overlap a box needs to count as a hit (default 0.5: AP50, issue 9's goals); lower values "
                          "show how much is lost on box precision alone")
+    ev.add_argument("--min-visible", type=float, default=None,
+                    help="visible share of a person's box below which they are an ignore region (default 0.25, "
+                         "issue 9's goals; CityPersons' 'reasonable' subset asks 0.65)")
     ev.add_argument("--box-vote-radius", type=int, default=None,
                     help="box voting window (detector.learned.box_vote_radius; default: the runtime's, 0)")
     ev.add_argument("--refiner", type=Path, default=None,
@@ -225,6 +228,11 @@ def run_eval(args: argparse.Namespace) -> int:
 
     if not 0.0 < args.match_iou <= 1.0:
         raise SystemExit(f"--match-iou: expected a value in (0, 1], got {args.match_iou}")
+    cfg = EvalConfig(iou_threshold=args.match_iou)
+    if args.min_visible is not None:
+        if not 0.0 <= args.min_visible <= 1.0:
+            raise SystemExit(f"--min-visible: expected a share in [0, 1], got {args.min_visible}")
+        cfg = dataclasses.replace(cfg, min_visible_fraction=args.min_visible)
     params = LearnedDetectorParams()
     if args.box_vote_radius is not None:
         if args.box_vote_radius < 0:
@@ -252,7 +260,7 @@ def run_eval(args: argparse.Namespace) -> int:
     except ConfigError as e:
         raise SystemExit(f"--zoom-*: {e}") from None
     results = evaluate_export(args.model, args.data, args.split, args.precision, params=params,
-                              cfg=EvalConfig(iou_threshold=args.match_iou), refiner_dir=args.refiner,
+                              cfg=cfg, refiner_dir=args.refiner,
                               full_res_dir=args.full_res_data, zoom_dir=args.zoom, zoom_params=zoom)
     results["command"] = _command()
     json_path, md_path = write_report(results, args.out)

@@ -28,7 +28,7 @@ from edgemesh.vision.normalise import Normalisation
 
 from .data import POSTURE_GROUPS
 from .dataset import load_split, read_meta
-from .metrics import EvalConfig, score_frames
+from .metrics import GOAL_CONFIG, EvalConfig, score_frames
 from .refiner_eval import REFINE_MIN_SCORE, FrameRefiner, full_res_frames
 from .zoom_eval import FrameZoom
 
@@ -157,8 +157,8 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
     goals = [{"group": g, "subset": s, "light": light, "goal_ap50": v,
               "ap50": learned.get(s, {}).get(g, {}).get(light, {}).get("ap50", float("nan")),
               } for g, s, light, v in GOALS]
-    for goal in goals:  # the goals are AP50s: at another match IoU they are not judged
-        goal["met"] = bool(goal["ap50"] >= goal["goal_ap50"]) if cfg.iou_threshold == 0.5 else None
+    for goal in goals:  # the goals are AP50s of the default gates: under others they are not judged
+        goal["met"] = bool(goal["ap50"] >= goal["goal_ap50"]) if cfg == GOAL_CONFIG else None
     return {
         "split": split, "frames": int(len(data["rgb"])), "night_frames": int(data["night"].sum()),
         "precision": precision, "model_dir": str(model_dir), "data_dir": str(data_dir),

@@ -18,9 +18,12 @@ from edgemesh.detect.types import iou_matrix
 @dataclass(frozen=True)
 class EvalConfig:
     iou_threshold: float = 0.5  # AP50: a hit overlaps its person by at least this
-    min_visible_fraction: float = 0.25  # more hidden people are ignore regions (CityPersons-like "reasonable")
+    min_visible_fraction: float = 0.25  # more hidden people are ignore regions (CityPersons' "reasonable" asks 0.65)
     min_in_image_fraction: float = 0.5  # people mostly outside the image are ignore regions
     min_box_side_px: float = 6.0  # longer grid-box side (12 px at 640x480) below which people are ignored
+
+
+GOAL_CONFIG = EvalConfig()  # the gates issue 9's goals are judged under
 
 
 @dataclass

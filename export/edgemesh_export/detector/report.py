@@ -4,8 +4,11 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
+
+from .metrics import GOAL_CONFIG
 
 POSTURE_GROUPS = ("standing", "sitting", "lying")
 LIGHTS = ("all", "day", "night")
@@ -67,8 +70,9 @@ def markdown(results: dict) -> str:
     for b in bands:
         out += ["", f"## {b}", "", *_rows(r, b)]
     out += ["", "## Goals (issue 9)", ""]
-    if iou != 0.5:
-        out += [f"The goals are AP50s; this run matches at IoU {iou:g}, so they are not judged here.", ""]
+    if r["eval_config"] != asdict(GOAL_CONFIG):
+        out += [f"The goals are AP50s of the people {asdict(GOAL_CONFIG)} counts; this run matches at IoU {iou:g} "
+                f"and counts {r['eval_config']}, so they are not judged here.", ""]
     out += [f"| group | subset | light | {ap} | goal (AP50) | met |", "|---|---|---|---|---|---|"]
     out += [f"| {g['group']} | {g['subset']} | {g['light']} | {_f(g['ap50'])} | {g['goal_ap50']} | {'-' if g['met'] is None else g['met']} |"
             for g in r["goals"]]
