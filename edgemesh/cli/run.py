@@ -37,12 +37,19 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     for m in MODALITIES:
         parser.add_argument(f"--{m.value}", action="store_true", help=f"use the {m.value} sensor")
     parser.add_argument("--input", type=Path, default=None,
-                        help=f"recording folder or folder of rgb/, lidar/, ir/ files (default: the demo, {DEMO_DIR})")
+                        help=f"recording folder, folder of rgb/, lidar/, ir/ files, or ROS bag (.bag, .mcap, ROS 2 "
+                             f"bag folder; pip install 'edgemesh[bag]') (default: the demo, {DEMO_DIR})")
     parser.add_argument("--config", default="cpu-2core", help="runtime profile name or YAML path (default cpu-2core)")
     parser.add_argument("--models", type=Path, default=None,
                         help="export folder with manifest.yaml (default: edgemesh/models/default)")
     parser.add_argument("--body-model", type=Path, default=None, help="body model of the graphs (default: bundled)")
-    parser.add_argument("--calibration", type=Path, default=None, help="calibration.yaml (default: the input's)")
+    parser.add_argument("--calibration", type=Path, default=None,
+                        help="calibration.yaml (default: the input's; a ROS bag needs one)")
+    for m in MODALITIES:
+        parser.add_argument(f"--{m.value}-topic", default=None, metavar="TOPIC",
+                            help=f"ROS bag input: the {m.value} topic (default: the bag's only one of its kind)")
+    parser.add_argument("--sync-tolerance", type=float, default=0.05, metavar="S",
+                        help="ROS bag input: a sensor's message counts for a frame within this many seconds of it")
     parser.add_argument("--out", type=Path, default=Path("edgemesh-run"), help="output folder (default ./edgemesh-run)")
     parser.add_argument("--overlay", action="store_true", help="write a PNG per frame with the meshes drawn")
     parser.add_argument("--video", action="store_true", help="write overlay.mp4 (mp4v)")
@@ -70,7 +77,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"edgemesh run: error: --max-frames: expected >= 1, got {args.max_frames}", file=sys.stderr)
         return 2
     try:
-        source = open_source(args.input or DEMO_DIR, sensors, args.rate_hz, args.calibration)
+        topics = {m: getattr(args, f"{m.value}_topic") for m in MODALITIES if getattr(args, f"{m.value}_topic")}
+        source = open_source(args.input or DEMO_DIR, sensors, args.rate_hz, args.calibration, topics,
+                             args.sync_tolerance)
         calib = source.calibration if args.calibration is None else args.calibration
         pipeline = Pipeline(args.config, calib, args.models, args.body_model, sensors,
                             return_vertices=args.vertices or args.overlay or args.video)

@@ -1,9 +1,10 @@
-"""Frame sources for the runtime: a recording folder or a folder of images and point clouds.
+"""Frame sources for the runtime: a recording folder, a folder of images and point clouds, or a ROS bag.
 
 ``open_source(path, sensors)`` picks by layout: a folder with ``timestamps.jsonl`` or
-``recording.yaml`` is an edgemesh recording (``edgemesh.io.recording``), any other folder a
-``FolderSource`` (``rgb/``, ``lidar/``, ``ir/`` files matched by stem). Both carry their
-``calibration.yaml``. A recording's sensor without data in a frame (null timestamp) is simply
+``recording.yaml`` is an edgemesh recording (``edgemesh.io.recording``), a ROS 1 ``.bag`` file or a
+ROS 2 bag (``metadata.yaml`` folder, ``.mcap``, ``.db3``) a ``BagSource`` (``edgemesh.io.bag_source``;
+needs the ``bag`` extra and a calibration file), any other folder a ``FolderSource`` (``rgb/``,
+``lidar/``, ``ir/`` files matched by stem). The two folders carry their ``calibration.yaml``. A recording's sensor without data in a frame (null timestamp) is simply
 absent; a file that is missing or does not decode becomes a skip record on its frame.
 """
 
@@ -13,6 +14,7 @@ from pathlib import Path
 from typing import Iterator, Protocol, Sequence
 
 from edgemesh.errors import InputError
+from edgemesh.io.bag_source import BagSource, is_bag
 from edgemesh.io.folder_source import FolderSource
 from edgemesh.io.recording import Frame, Recording
 from edgemesh.modality import MODALITIES, Modality
@@ -69,13 +71,17 @@ def is_recording(path: Path) -> bool:
 
 
 def open_source(path: str | Path, sensors: Sequence[Modality] = MODALITIES, rate_hz: float = 10.0,
-                calibration: str | Path | None = None) -> Source:
-    """A recording or a sensor folder at ``path``, reading only ``sensors``; ``rate_hz`` and
-    ``calibration`` (default ``path/calibration.yaml``) serve a sensor folder."""
+                calibration: str | Path | None = None, topics: dict[Modality, str] | None = None,
+                sync_tolerance_s: float = 0.05) -> Source:
+    """A recording, a sensor folder or a ROS bag at ``path``, reading only ``sensors``; ``rate_hz`` and
+    ``calibration`` (default ``path/calibration.yaml``) serve a sensor folder, ``calibration`` (required),
+    ``topics`` and ``sync_tolerance_s`` a bag."""
     root = Path(path)
+    if is_bag(root):
+        return BagSource(root, sensors, calibration, topics, sync_tolerance_s)
     if not root.is_dir():
-        raise InputError(f"input {root}: expected a recording folder or a folder of rgb/, lidar/, ir/ files, "
-                         "none exists there")
+        raise InputError(f"input {root}: expected a recording folder, a folder of rgb/, lidar/, ir/ files or a ROS "
+                         "bag, none exists there")
     if is_recording(root):
         return RecordingSource(root, sensors)
     return FolderSource(root, sensors, rate_hz=rate_hz, calibration=calibration)

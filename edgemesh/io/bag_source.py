@@ -1,0 +1,202 @@
+"""A frame source over a ROS bag: ROS 1 ``.bag`` files and ROS 2 bags (``metadata.yaml`` folders, sqlite3 or MCAP).
+
+Read with ``rosbags`` (pure Python, Apache-2.0; the optional extra ``edgemesh[bag]``), imported only here.
+Each sensor is one topic (``sensor_msgs`` Image or CompressedImage for RGB and IR, PointCloud2 for the
+LiDAR, decoded by ``edgemesh.io.ros_messages``). Without topics given, each sensor takes the bag's only
+topic of its kind; image topics whose name has a thermal token (``thermal``, ``ir``, ``lwir``, ...) are IR
+candidates, the others RGB; more than one candidate is an error that lists them.
+
+Frames follow the first sensor in use of RGB, LiDAR, IR (the reference): one frame per reference message,
+at its header stamp. Every other sensor gives the message nearest that stamp within ``sync_tolerance_s``
+(a message may serve several frames, e.g. a 10 Hz LiDAR beside a 30 Hz camera); none within it is a skip
+record on the frame, as is a message that does not decode. The bag is read once, in order, holding only
+the messages a pending frame may still need; a frame waits for a late sensor at most ``max_wait_s`` of bag
+time. The rig's calibration is not read from the bag (``tf``, ``CameraInfo``): it comes from an edgemesh
+``calibration.yaml`` (docs/recording_format.md).
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterator, Sequence
+
+from edgemesh.errors import InputError
+from edgemesh.io.ros_messages import IMAGE_TYPES, POINT_CLOUD2, image_array, point_cloud_array, ros_type, stamp_s
+from edgemesh.modality import MODALITIES, Modality
+from edgemesh.runtime.calibration import Calibration
+from edgemesh.runtime.inputs import SensorFrame, SkipRecord
+
+BAG_SUFFIXES = (".bag", ".mcap", ".db3")
+THERMAL_TOKENS = ("thermal", "ir", "infrared", "lwir", "flir", "boson", "lepton")
+
+
+def is_bag(path: Path) -> bool:
+    """A ROS 1 bag file, a ROS 2 bag folder (``metadata.yaml``) or a ROS 2 storage file."""
+    return (path.is_file() and path.suffix.lower() in BAG_SUFFIXES) or (path / "metadata.yaml").is_file()
+
+
+def _reader_paths(path: Path) -> list[Path]:
+    if path.is_file() and path.suffix.lower() in (".mcap", ".db3") and (path.parent / "metadata.yaml").is_file():
+        return [path.parent]  # a storage file inside its bag folder: the folder is the bag
+    return [path]
+
+
+def _thermal(topic: str) -> bool:
+    words = [w for part in topic.lower().split("/") for w in part.replace("-", "_").split("_")]
+    return any(w in THERMAL_TOKENS for w in words)
+
+
+def pick_topics(types: dict[str, str], sensors: Sequence[Modality], given: dict[Modality, str]
+                ) -> dict[Modality, str | None]:
+    """Each sensor's topic from ``types`` (topic -> message type): ``given`` where named (checked), else the
+    only topic of its kind, else None (the sensor is absent). Several candidates raise InputError."""
+    kinds = {Modality.LIDAR: (POINT_CLOUD2,), Modality.RGB: IMAGE_TYPES, Modality.IR: IMAGE_TYPES}
+    out: dict[Modality, str | None] = {}
+    for m in sensors:
+        if m in given:
+            topic = given[m]
+            if topic not in types:
+                raise InputError(f"{m.value} topic {topic!r}: not in the bag, whose topics are "
+                                 f"{', '.join(f'{t} ({v})' for t, v in sorted(types.items()))}")
+            if ros_type(types[topic]) not in kinds[m]:
+                raise InputError(f"{m.value} topic {topic}: expected {' or '.join(kinds[m])}, got {types[topic]}")
+            out[m] = topic
+            continue
+        found = [t for t, v in sorted(types.items()) if ros_type(v) in kinds[m] and t not in given.values()
+                 and (m == Modality.LIDAR or _thermal(t) == (m == Modality.IR))]
+        if len(found) > 1:
+            raise InputError(f"{m.value}: the bag has several candidate topics ({', '.join(found)}); name one with "
+                             f"--{m.value}-topic")
+        out[m] = found[0] if found else None
+    return out
+
+
+@dataclass
+class _Pending:
+    stamp: float
+    data: object | None
+    skip: SkipRecord | None
+
+
+class BagSource:
+    """SensorFrames of a ROS bag (module docstring); ``topics`` maps each sensor in use to its topic or None."""
+
+    def __init__(self, path: str | Path, sensors: Sequence[Modality] = MODALITIES,
+                 calibration: Calibration | str | Path | None = None, topics: dict[Modality, str] | None = None,
+                 sync_tolerance_s: float = 0.05, max_wait_s: float = 1.0) -> None:
+        try:
+            from rosbags.highlevel import AnyReader
+        except ImportError:
+            raise InputError("reading ROS bags needs the rosbags package: pip install 'edgemesh[bag]'") from None
+        self._reader_cls = AnyReader
+        self.path = Path(path)
+        if calibration is None:
+            raise InputError(f"{self.path}: a bag needs a calibration (--calibration calibration.yaml, the edgemesh "
+                             "rig format): its tf and CameraInfo messages are not read")
+        if not sync_tolerance_s > 0 or not max_wait_s > 0:
+            raise InputError(f"sync_tolerance_s and max_wait_s: expected > 0, got {sync_tolerance_s}, {max_wait_s}")
+        self.calibration = calibration if isinstance(calibration, Calibration) else Calibration.load(Path(calibration))
+        self.sync_tolerance_s, self.max_wait_s = float(sync_tolerance_s), float(max_wait_s)
+        try:
+            with AnyReader(_reader_paths(self.path)) as reader:
+                types = {c.topic: c.msgtype for c in reader.connections}
+                counts = {t: sum(c.msgcount for c in reader.connections if c.topic == t) for t in types}
+                duration_s = reader.duration * 1e-9
+        except Exception as exc:  # rosbags' own errors: not a bag, unknown storage, corrupt index
+            raise InputError(f"{self.path}: not a readable ROS bag ({type(exc).__name__}: {exc})") from None
+        used = tuple(m for m in MODALITIES if m in set(sensors))
+        self.topics = pick_topics(types, used, dict(topics or {}))
+        self.types = {m: types[t] for m, t in self.topics.items() if t is not None}
+        live = [m for m in used if self.topics[m] is not None]
+        if not live:
+            raise InputError(f"{self.path}: no topic for {', '.join(m.value for m in used)} "
+                             f"(topics: {', '.join(f'{t} ({v})' for t, v in sorted(types.items())) or 'none'})")
+        self.reference = live[0]
+        self.counts = {m: counts[self.topics[m]] for m in live}
+        n = self.counts[self.reference]
+        self.rate_hz = (n - 1) / duration_s if n > 1 and duration_s > 0 else 10.0
+
+    def __len__(self) -> int:
+        return self.counts[self.reference]
+
+    def _decode(self, m: Modality, msg) -> object:
+        if m == Modality.LIDAR:
+            return point_cloud_array(msg)
+        return image_array(msg, self.types[m], colour=m == Modality.RGB)
+
+    def _frame(self, k: int, ref: _Pending, near: dict[Modality, _Pending | None]) -> SensorFrame:
+        data = {m: None for m in MODALITIES}
+        stamps: dict[Modality, float] = {}
+        skips = [ref.skip] if ref.skip else []
+        data[self.reference], stamps[self.reference] = ref.data, ref.stamp
+        for m, p in near.items():
+            if p is None:
+                skips.append(SkipRecord(m, f"no {self.topics[m]} message within {self.sync_tolerance_s:g} s of "
+                                           f"the frame's {self.topics[self.reference]} stamp {ref.stamp:.3f} s",
+                                        stage="source"))
+            elif p.skip:
+                skips.append(p.skip)
+            else:
+                data[m], stamps[m] = p.data, p.stamp
+        return SensorFrame(frame_index=k, timestamp_s=ref.stamp, rgb=data[Modality.RGB],
+                           lidar_points=data[Modality.LIDAR], ir=data[Modality.IR], sensor_timestamps_s=stamps,
+                           source_skips=tuple(skips))
+
+    def _nearest(self, buf: deque, t: float) -> _Pending | None:
+        best = min(buf, key=lambda p: abs(p.stamp - t), default=None)
+        return best if best is not None and abs(best.stamp - t) <= self.sync_tolerance_s else None
+
+    def __iter__(self) -> Iterator[SensorFrame]:
+        others = [m for m in self.counts if m != self.reference]
+        by_topic = {self.topics[m]: m for m in self.counts}
+        buffers: dict[Modality, deque] = {m: deque() for m in others}
+        last_stamp = {m: float("-inf") for m in others}
+        seen = {m: 0 for m in others}
+        pending: deque[_Pending] = deque()
+        last_ref: float | None = None
+        k = 0
+
+        def ready(p: _Pending, now_s: float | None) -> bool:
+            return all(seen[m] >= self.counts[m] or last_stamp[m] > p.stamp + self.sync_tolerance_s
+                       or (now_s is not None and now_s > p.stamp + self.sync_tolerance_s + self.max_wait_s)
+                       for m in others)
+
+        with self._reader_cls(_reader_paths(self.path)) as reader:
+            conns = [c for c in reader.connections if c.topic in by_topic]
+            for conn, t_ns, raw in reader.messages(connections=conns):
+                m = by_topic[conn.topic]
+                item = self._read(reader, conn, raw, m, t_ns * 1e-9)
+                if m == self.reference:
+                    pending.append(item)
+                    last_ref = item.stamp
+                else:
+                    buffers[m].append(item)
+                    seen[m] += 1
+                    last_stamp[m] = max(last_stamp[m], item.stamp)
+                while pending and ready(pending[0], t_ns * 1e-9):
+                    p = pending.popleft()
+                    yield self._frame(k, p, {o: self._nearest(buffers[o], p.stamp) for o in others})
+                    k += 1
+                oldest = pending[0].stamp if pending else last_ref
+                for o in others:  # only what a pending or later frame can still match
+                    while oldest is not None and buffers[o] and buffers[o][0].stamp < oldest - self.sync_tolerance_s:
+                        buffers[o].popleft()
+            while pending:
+                p = pending.popleft()
+                yield self._frame(k, p, {o: self._nearest(buffers[o], p.stamp) for o in others})
+                k += 1
+
+    def _read(self, reader, conn, raw: bytes, m: Modality, receive_s: float) -> _Pending:
+        """One message as its stamp (the header's, else the bag's receive time) and array, or a skip record."""
+        try:
+            msg = reader.deserialize(raw, conn.msgtype)
+        except Exception as exc:  # a message the bag's own type definition cannot read
+            return _Pending(receive_s, None, SkipRecord(m, f"{conn.topic}: message does not deserialise "
+                                                           f"({type(exc).__name__}: {exc})", stage="source"))
+        stamp = stamp_s(msg) or receive_s
+        try:
+            return _Pending(stamp, self._decode(m, msg), None)
+        except InputError as exc:
+            return _Pending(stamp, None, SkipRecord(m, f"{conn.topic}: {exc}", stage="source"))

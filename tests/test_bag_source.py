@@ -1,0 +1,173 @@
+"""ROS bag input: real ROS 1 and ROS 2 bags written with rosbags, read back frame by frame and run end to end."""
+
+from __future__ import annotations
+
+import json
+
+import cv2
+import numpy as np
+import pytest
+
+pytest.importorskip("rosbags")
+
+from bag_fixtures import ROS2, cloud_msg, compressed_msg, image_msg, recording_bag, write_bag  # noqa: E402
+from edgemesh.errors import InputError  # noqa: E402
+from edgemesh.io.bag_source import BagSource, pick_topics  # noqa: E402
+from edgemesh.io.ros_messages import image_array, point_cloud_array  # noqa: E402
+from edgemesh.modality import MODALITIES, Modality  # noqa: E402
+from edgemesh.runtime.sources import RecordingSource, open_source  # noqa: E402
+
+DEMO = "edgemesh/data/demo"
+CALIB = f"{DEMO}/calibration.yaml"
+IMG, PC2 = "sensor_msgs/msg/Image", "sensor_msgs/msg/PointCloud2"
+
+
+@pytest.fixture(scope="module")
+def demo():
+    return RecordingSource(DEMO)
+
+
+@pytest.mark.parametrize("ros1", [False, True], ids=["ros2-mcap", "ros1"])
+def test_bag_frames_equal_the_recording_they_were_written_from(demo, tmp_path, ros1):
+    bag = recording_bag(demo, tmp_path / ("demo.bag" if ros1 else "demo"), 4, ros1=ros1, t0=100.0, drop_ir=(2,))
+    source = open_source(bag, MODALITIES, calibration=CALIB)
+    assert isinstance(source, BagSource) and len(source) == 4
+    assert source.topics == {Modality.RGB: "/camera/image_raw", Modality.LIDAR: "/lidar/points",
+                             Modality.IR: "/thermal/image_raw"}
+    for frame, truth in zip(source, demo):
+        assert frame.timestamp_s == pytest.approx(100.0 + truth.sensor_timestamps_s[Modality.RGB])
+        np.testing.assert_array_equal(frame.rgb, truth.rgb)
+        np.testing.assert_array_equal(frame.lidar_points, truth.lidar_points)
+        assert frame.sensor_timestamps_s[Modality.LIDAR] == pytest.approx(100.0 + truth.sensor_timestamps_s[Modality.LIDAR])
+        if frame.frame_index == 2:  # no IR message near this frame: absent, with the reason
+            assert frame.ir is None and [s.sensor for s in frame.source_skips] == [Modality.IR]
+            assert "no /thermal/image_raw message within 0.05 s" in frame.source_skips[0].reason
+        else:
+            np.testing.assert_array_equal(frame.ir, truth.ir)
+            assert frame.source_skips == ()
+
+
+def test_the_sensors_asked_for_are_the_ones_read_and_the_first_leads(demo, tmp_path):
+    bag = recording_bag(demo, tmp_path / "demo", 3)
+    source = BagSource(bag, (Modality.LIDAR, Modality.IR), CALIB)
+    assert source.reference == Modality.LIDAR and Modality.RGB not in source.topics
+    frames = list(source)
+    assert all(f.rgb is None and f.lidar_points is not None and f.ir is not None for f in frames)
+    assert frames[0].timestamp_s == pytest.approx(next(iter(demo)).sensor_timestamps_s[Modality.LIDAR])  # the LiDAR leads
+
+
+def test_a_tighter_tolerance_drops_the_late_sensor_with_its_reason(demo, tmp_path):
+    bag = recording_bag(demo, tmp_path / "demo", 3, lidar_delay_s=0.04)  # about 0.03 s after the RGB
+    frames = list(BagSource(bag, MODALITIES, CALIB, sync_tolerance_s=0.02))
+    assert all(f.lidar_points is None and f.ir is not None for f in frames)
+    assert all(s.sensor == Modality.LIDAR and "within 0.02 s" in s.reason for f in frames for s in f.source_skips)
+
+
+def test_a_camera_faster_than_the_lidar_reuses_the_nearest_sweep(tmp_path):
+    pts = [np.full((5, 4), k, np.float32) for k in range(2)]
+    rgb = np.zeros((4, 6, 3), np.uint8)
+    msgs = [("/cam", IMG, 1.0 + k / 30, image_msg(ROS2, 1.0 + k / 30, rgb + k, "rgb8")) for k in range(6)]
+    msgs += [("/points", PC2, 1.0 + k / 10, cloud_msg(ROS2, 1.0 + k / 10, pts[k])) for k in range(2)]
+    frames = list(BagSource(write_bag(tmp_path / "b", msgs), (Modality.RGB, Modality.LIDAR), CALIB))
+    assert [int(f.rgb[0, 0, 0]) for f in frames] == list(range(6))
+    # camera at 0, 33, 67, 100, 133, 167 ms; sweeps at 0 and 100 ms
+    got = [None if f.lidar_points is None else int(f.lidar_points[0, 0]) for f in frames]
+    assert got == [0, 0, 1, 1, 1, None]  # 67 ms: the 100 ms sweep, 33 ms away; 167 ms: none within 50 ms
+
+
+def test_messages_in_every_supported_layout_decode(tmp_path):
+    rng = np.random.default_rng(0)
+    rgb = rng.integers(0, 256, (5, 7, 3), dtype=np.uint8)
+    ir16 = rng.integers(0, 65536, (5, 7), dtype=np.uint16)
+    assert np.array_equal(image_array(image_msg(ROS2, 1.0, rgb[:, :, ::-1], "bgr8"), IMG, colour=True), rgb)
+    assert np.array_equal(image_array(image_msg(ROS2, 1.0, ir16, "mono16"), IMG, colour=False), ir16)
+    padded = np.zeros((5, 8, 3), np.uint8)
+    padded[:, :7] = rgb  # rows padded to a wider step
+    msg = image_msg(ROS2, 1.0, padded, "rgb8")
+    msg.width = 7
+    assert np.array_equal(image_array(msg, IMG, colour=True), rgb)
+    comp = compressed_msg(ROS2, 1.0, cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+    assert np.array_equal(image_array(comp, "sensor_msgs/msg/CompressedImage", colour=True), rgb)
+    comp16 = compressed_msg(ROS2, 1.0, ir16)
+    assert np.array_equal(image_array(comp16, "sensor_msgs/msg/CompressedImage", colour=False), ir16)
+    pts = rng.normal(size=(9, 4)).astype(np.float32)
+    np.testing.assert_array_equal(point_cloud_array(cloud_msg(ROS2, 1.0, pts, pad_bytes=12)), pts)
+    no_i = point_cloud_array(cloud_msg(ROS2, 1.0, pts, with_intensity=False))
+    np.testing.assert_array_equal(no_i[:, :3], pts[:, :3])
+    assert (no_i[:, 3] == 0).all()
+
+
+def test_bad_messages_name_what_was_expected_and_what_came():
+    rgb = np.zeros((4, 6, 3), np.uint8)
+    with pytest.raises(InputError, match=r"RGB Image: expected a colour 8-bit encoding.*'mono8'"):
+        image_array(image_msg(ROS2, 1.0, rgb[:, :, 0], "mono8"), IMG, colour=True)
+    with pytest.raises(InputError, match=r"expected an encoding among .*got 'yuv422'"):
+        image_array(image_msg(ROS2, 1.0, rgb, "yuv422"), IMG, colour=True)
+    short = image_msg(ROS2, 1.0, rgb, "rgb8")
+    short.height = 9
+    with pytest.raises(InputError, match=r"expected step >= 18 and >= 162 bytes, got step 18 and 72 bytes"):
+        image_array(short, IMG, colour=True)
+    with pytest.raises(InputError, match=r"IR Image \(rgb8\): expected a single-channel thermal image"):
+        image_array(image_msg(ROS2, 1.0, np.dstack([rgb[:, :, 0], rgb[:, :, 0] + 1, rgb[:, :, 0]]), "rgb8"), IMG,
+                    colour=False)
+    cloud = cloud_msg(ROS2, 1.0, np.zeros((3, 4), np.float32))
+    cloud.fields = [f for f in cloud.fields if f.name != "z"]
+    with pytest.raises(InputError, match=r"expected fields x, y, z, got \['intensity', 'x', 'y'\]"):
+        point_cloud_array(cloud)
+
+
+def test_a_frame_whose_message_does_not_decode_is_kept_with_a_skip(tmp_path):
+    rgb = np.zeros((4, 6, 3), np.uint8)
+    bad = image_msg(ROS2, 1.1, rgb, "rgb8")
+    bad.encoding = "yuv422"
+    msgs = [("/cam", IMG, 1.0, image_msg(ROS2, 1.0, rgb, "rgb8")), ("/cam", IMG, 1.1, bad),
+            ("/cam", IMG, 1.2, image_msg(ROS2, 1.2, rgb, "rgb8"))]
+    frames = list(BagSource(write_bag(tmp_path / "b", msgs), (Modality.RGB,), CALIB))
+    assert [f.rgb is None for f in frames] == [False, True, False]
+    assert frames[1].source_skips[0].sensor == Modality.RGB and "/cam: RGB Image" in frames[1].source_skips[0].reason
+
+
+def test_topics_are_picked_by_kind_and_name_or_refused_with_the_candidates():
+    types = {"/front/image_raw": IMG, "/flir_boson/image_raw": IMG, "/ouster/points": PC2}
+    assert pick_topics(types, MODALITIES, {}) == {Modality.RGB: "/front/image_raw", Modality.LIDAR: "/ouster/points",
+                                                  Modality.IR: "/flir_boson/image_raw"}
+    two = {**types, "/rear/image_raw": IMG}
+    with pytest.raises(InputError, match=r"rgb: the bag has several candidate topics \(/front/image_raw, "
+                                         r"/rear/image_raw\); name one with --rgb-topic"):
+        pick_topics(two, MODALITIES, {})
+    assert pick_topics(two, MODALITIES, {Modality.RGB: "/rear/image_raw"})[Modality.RGB] == "/rear/image_raw"
+    with pytest.raises(InputError, match=r"lidar topic /front/image_raw: expected sensor_msgs/msg/PointCloud2, "
+                                         r"got sensor_msgs/msg/Image"):
+        pick_topics(types, MODALITIES, {Modality.LIDAR: "/front/image_raw"})
+    with pytest.raises(InputError, match=r"ir topic '/nope': not in the bag"):
+        pick_topics(types, MODALITIES, {Modality.IR: "/nope"})
+    assert pick_topics({"/ouster/points": PC2}, MODALITIES, {})[Modality.RGB] is None  # absent, not an error
+
+
+def test_a_bag_needs_a_calibration_and_a_readable_file(demo, tmp_path):
+    bag = recording_bag(demo, tmp_path / "demo", 2)
+    with pytest.raises(InputError, match=r"a bag needs a calibration \(--calibration"):
+        open_source(bag, MODALITIES)
+    junk = tmp_path / "junk.bag"
+    junk.write_bytes(b"not a bag at all")
+    with pytest.raises(InputError, match=r"junk.bag: not a readable ROS bag"):
+        open_source(junk, MODALITIES, calibration=CALIB)
+
+
+def test_edgemesh_run_on_a_bag_gives_the_recordings_results(demo, tmp_path):
+    from edgemesh.cli.main import main
+
+    FRAMES = 8
+    bag = recording_bag(demo, tmp_path / "demo", FRAMES)
+    for name, extra in (("bag", ["--input", str(bag), "--calibration", CALIB]), ("rec", ["--input", DEMO])):
+        assert main(["run", "--rgb", "--lidar", "--ir", "--max-frames", str(FRAMES), "--out", str(tmp_path / name),
+                     "--config", "cpu-2core", *extra]) == 0
+    rows = {n: [json.loads(line) for line in (tmp_path / n / "frames.jsonl").read_text().splitlines()]
+            for n in ("bag", "rec")}
+    assert len(rows["bag"]) == len(rows["rec"]) == FRAMES
+    assert sum(len(r["persons"]) for r in rows["bag"]) > 0
+    for a, b in zip(rows["bag"], rows["rec"]):
+        assert a["skipped"] == b["skipped"] and len(a["persons"]) == len(b["persons"])
+        for pa, pb in zip(a["persons"], b["persons"]):
+            np.testing.assert_allclose(pa["fused_box_xyxy"], pb["fused_box_xyxy"], atol=1e-3)
+            np.testing.assert_allclose(pa["joints_cam"], pb["joints_cam"], atol=1e-4)
