@@ -171,3 +171,13 @@ def test_edgemesh_run_on_a_bag_gives_the_recordings_results(demo, tmp_path):
         for pa, pb in zip(a["persons"], b["persons"]):
             np.testing.assert_allclose(pa["fused_box_xyxy"], pb["fused_box_xyxy"], atol=1e-3)
             np.testing.assert_allclose(pa["joints_cam"], pb["joints_cam"], atol=1e-4)
+
+
+def test_a_ros2_storage_file_opens_inside_its_folder_or_on_its_own(demo, tmp_path):
+    folder = recording_bag(demo, tmp_path / "demo", 2)
+    [mcap] = folder.glob("*.mcap")
+    bare = tmp_path / "copied.mcap"
+    bare.write_bytes(mcap.read_bytes())  # without metadata.yaml beside it
+    for path in (folder, mcap, bare):
+        frames = list(open_source(path, MODALITIES, calibration=CALIB))
+        assert len(frames) == 2 and all(f.source_skips == () for f in frames)
