@@ -10,11 +10,13 @@ import pytest
 
 pytest.importorskip("rosbags")
 
-from bag_fixtures import ROS2, cloud_msg, compressed_msg, image_msg, recording_bag, write_bag  # noqa: E402
+from bag_fixtures import ROS2, camera_info_msg, cloud_msg, compressed_msg, image_msg, recording_bag, rig_messages, write_bag  # noqa: E402,E501
 from edgemesh.errors import InputError  # noqa: E402
 from edgemesh.io.bag_source import BagSource, pick_topics  # noqa: E402
 from edgemesh.io.ros_messages import image_array, point_cloud_array  # noqa: E402
+from edgemesh.body.rotations import axis_angle_to_matrix  # noqa: E402
 from edgemesh.modality import MODALITIES, Modality  # noqa: E402
+from edgemesh.runtime.calibration import Calibration  # noqa: E402
 from edgemesh.runtime.sources import RecordingSource, open_source  # noqa: E402
 
 DEMO = "edgemesh/data/demo"
@@ -144,9 +146,9 @@ def test_topics_are_picked_by_kind_and_name_or_refused_with_the_candidates():
     assert pick_topics({"/ouster/points": PC2}, MODALITIES, {})[Modality.RGB] is None  # absent, not an error
 
 
-def test_a_bag_needs_a_calibration_and_a_readable_file(demo, tmp_path):
+def test_a_bag_without_camera_info_needs_a_calibration_and_a_junk_file_is_named(demo, tmp_path):
     bag = recording_bag(demo, tmp_path / "demo", 2)
-    with pytest.raises(InputError, match=r"a bag needs a calibration \(--calibration"):
+    with pytest.raises(InputError, match=r"no CameraInfo for the cameras in the bag .*--calibration"):
         open_source(bag, MODALITIES)
     junk = tmp_path / "junk.bag"
     junk.write_bytes(b"not a bag at all")
@@ -158,12 +160,14 @@ def test_edgemesh_run_on_a_bag_gives_the_recordings_results(demo, tmp_path):
     from edgemesh.cli.main import main
 
     FRAMES = 8
-    bag = recording_bag(demo, tmp_path / "demo", FRAMES)
-    for name, extra in (("bag", ["--input", str(bag), "--calibration", CALIB]), ("rec", ["--input", DEMO])):
+    bag = recording_bag(demo, tmp_path / "demo", FRAMES, rig=demo.calibration)  # its calibration in CameraInfo and tf
+    for name, extra in (("bag", ["--input", str(bag)]), ("rec", ["--input", DEMO])):
         assert main(["run", "--rgb", "--lidar", "--ir", "--max-frames", str(FRAMES), "--out", str(tmp_path / name),
                      "--config", "cpu-2core", *extra]) == 0
     rows = {n: [json.loads(line) for line in (tmp_path / n / "frames.jsonl").read_text().splitlines()]
             for n in ("bag", "rec")}
+    used = Calibration.load(tmp_path / "bag" / "calibration.yaml")  # what the run took from the bag, written out
+    np.testing.assert_allclose(used.T_lidar_to_cam, demo.calibration.T_lidar_to_cam, atol=1e-9)
     assert len(rows["bag"]) == len(rows["rec"]) == FRAMES
     assert sum(len(r["persons"]) for r in rows["bag"]) > 0
     for a, b in zip(rows["bag"], rows["rec"]):
@@ -181,3 +185,42 @@ def test_a_ros2_storage_file_opens_inside_its_folder_or_on_its_own(demo, tmp_pat
     for path in (folder, mcap, bare):
         frames = list(open_source(path, MODALITIES, calibration=CALIB))
         assert len(frames) == 2 and all(f.source_skips == () for f in frames)
+
+
+def test_the_calibration_comes_from_camera_info_and_tf_static(demo, tmp_path):
+    truth = demo.calibration
+    A = np.eye(4)
+    A[:3, :3] = axis_angle_to_matrix(np.array([0.1, -0.2, 1.3]))
+    A[:3, 3] = [0.3, -0.1, 0.6]  # the LiDAR somewhere on the base: only the sensors' relative poses matter
+    bag = recording_bag(demo, tmp_path / "demo", 2, t0=100.0)
+    msgs = rig_messages(truth, 100.0, base_from_lidar=A)
+    source = BagSource(write_bag(tmp_path / "rig", _messages_of(bag) + msgs), MODALITIES)
+    got = source.calibration
+    assert source.calibration_from_bag and source.notes == []
+    np.testing.assert_allclose(got.K_rgb, truth.K_rgb)
+    np.testing.assert_allclose(got.K_ir, truth.K_ir)
+    assert got.rgb_size == truth.rgb_size and got.ir_size == truth.ir_size
+    np.testing.assert_allclose(got.T_lidar_to_cam, truth.T_lidar_to_cam, atol=1e-9)
+    np.testing.assert_allclose(got.T_rgb_to_ir, truth.T_rgb_to_ir, atol=1e-9)
+
+
+def test_what_the_bag_cannot_calibrate_is_noted_and_left_out(demo, tmp_path):
+    truth = demo.calibration
+    bag = recording_bag(demo, tmp_path / "demo", 2, t0=100.0)
+    only_rgb = [camera_info_msg(100.0, truth.K_rgb, truth.rgb_size, "camera_optical", d=(0.1, 0.0, 0.0, 0.0, 0.0))]
+    msgs = _messages_of(bag) + [("/camera/camera_info", "sensor_msgs/msg/CameraInfo", 100.0, only_rgb[0])]
+    source = BagSource(write_bag(tmp_path / "rig", msgs), MODALITIES)
+    got = source.calibration
+    assert got.K_ir is None and got.T_lidar_to_cam is None and got.T_rgb_to_ir is None
+    notes = " | ".join(source.notes)
+    assert "ir: no CameraInfo for /thermal/image_raw (frame thermal_optical)" in notes
+    assert "T_lidar_to_cam: tf does not join lidar to camera_optical" in notes
+    assert "plumb_bob distortion [0.1, 0.0, 0.0, 0.0, 0.0]" in notes
+
+
+def _messages_of(bag):
+    """A written bag's messages back as write_bag's (topic, type, time, message) tuples."""
+    from rosbags.highlevel import AnyReader
+
+    with AnyReader([bag]) as reader:
+        return [(c.topic, c.msgtype, t * 1e-9, reader.deserialize(raw, c.msgtype)) for c, t, raw in reader.messages()]

@@ -11,7 +11,9 @@ from edgemesh.body.rotations import (
     axis_angle_to_matrix,
     geodesic_angle,
     matrix_to_axis_angle,
+    matrix_to_quaternion,
     matrix_to_rot6d,
+    quaternion_to_matrix,
     rot6d_to_matrix,
 )
 from edgemesh_export.body import rotations_torch
@@ -126,3 +128,15 @@ def test_geodesic_angle_against_scipy_near_zero_and_pi() -> None:
     np.testing.assert_allclose(got[:4], angles[:4], rtol=1e-6, atol=1e-15)  # arccos would give ~1e-8 here
     assert geodesic_angle(r1.astype(np.float32), r2.astype(np.float32)).dtype == np.float32
     np.testing.assert_allclose(geodesic_angle(r1.astype(np.float32), r2.astype(np.float32)), expected, atol=2e-3)
+
+
+def test_quaternion_to_matrix_matches_scipy_and_inverts_matrix_to_quaternion() -> None:
+    rng = np.random.default_rng(3)
+    q = rng.standard_normal((50, 4)) * rng.uniform(0.1, 5.0, (50, 1))  # unnormalised: normalised inside
+    ours = quaternion_to_matrix(q)
+    ref = Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_matrix()  # scipy is (x, y, z, w)
+    np.testing.assert_allclose(ours, ref, atol=1e-12)
+    np.testing.assert_allclose(quaternion_to_matrix(matrix_to_quaternion(ours)), ours, atol=1e-12)
+    assert quaternion_to_matrix(q.astype(np.float32)).dtype == np.float32
+    with pytest.raises(ValueError, match="non-zero"):
+        quaternion_to_matrix(np.zeros(4))

@@ -80,6 +80,20 @@ def matrix_to_quaternion(matrix: np.ndarray) -> np.ndarray:
     return np.where(q[..., :1] < 0, -q, q)
 
 
+def quaternion_to_matrix(quaternion: np.ndarray) -> np.ndarray:
+    """Quaternions ``(..., 4)`` as (w, x, y, z), normalised here, -> rotation matrices ``(..., 3, 3)``."""
+    q = np.asarray(quaternion)
+    _check_last(q, (4,), "quaternion")
+    norm = np.linalg.norm(q.astype(np.float64), axis=-1, keepdims=True)
+    if not (norm > 0).all():
+        raise ValueError("quaternion: expected non-zero quaternions, got a zero one")
+    w, x, y, z = np.moveaxis(q / norm, -1, 0)
+    m = np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+                  2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+                  2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1)
+    return m.reshape(q.shape[:-1] + (3, 3)).astype(_out_dtype(q))
+
+
 def matrix_to_axis_angle(matrix: np.ndarray) -> np.ndarray:
     """Rotation matrices ``(..., 3, 3)`` -> axis-angle ``(..., 3)`` with angle in [0, pi]."""
     m = np.asarray(matrix)

@@ -18,6 +18,7 @@ from collections import deque
 from pathlib import Path
 
 import cv2
+import yaml
 
 from edgemesh.errors import EdgemeshError
 from edgemesh.modality import MODALITIES, Modality
@@ -86,6 +87,11 @@ def run(args: argparse.Namespace) -> int:
     except (EdgemeshError, OSError) as exc:
         print(f"edgemesh run: error: {exc}", file=sys.stderr)
         return 2
+    for note in getattr(source, "notes", ()):
+        print(f"edgemesh run: input: {note}", file=sys.stderr)
+    if getattr(source, "calibration_from_bag", False):  # keep what was used, to check or to edit and pass back
+        _mkdir(args.out)
+        (args.out / "calibration.yaml").write_text(yaml.safe_dump(source.calibration.to_dict(), sort_keys=False))
     if not pipeline.mesh.precision_warning:  # a warning is among the notes
         print(f"edgemesh run: mesh graphs: {pipeline.mesh.precision_note}", file=sys.stderr)
     for note in pipeline.notes:

@@ -11,8 +11,9 @@ at its header stamp. Every other sensor gives the message nearest that stamp wit
 (a message may serve several frames, e.g. a 10 Hz LiDAR beside a 30 Hz camera); none within it is a skip
 record on the frame, as is a message that does not decode. The bag is read once, in order, holding only
 the messages a pending frame may still need; a frame waits for a late sensor at most ``max_wait_s`` of bag
-time. The rig's calibration is not read from the bag (``tf``, ``CameraInfo``): it comes from an edgemesh
-``calibration.yaml`` (docs/recording_format.md).
+time. The rig's calibration comes from an edgemesh ``calibration.yaml`` (docs/recording_format.md) when one
+is given, else from the bag's CameraInfo and tf messages (``edgemesh.io.bag_calibration``; ``notes`` says
+what it could not find).
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from pathlib import Path
 from typing import Iterator, Sequence
 
 from edgemesh.errors import InputError
+from edgemesh.io.bag_calibration import bag_calibration
 from edgemesh.io.ros_messages import IMAGE_TYPES, POINT_CLOUD2, image_array, point_cloud_array, ros_type, stamp_s
 from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
@@ -92,22 +94,30 @@ class BagSource:
             raise InputError("reading ROS bags needs the rosbags package: pip install 'edgemesh[bag]'") from None
         self._reader_cls = AnyReader
         self.path = Path(path)
-        if calibration is None:
-            raise InputError(f"{self.path}: a bag needs a calibration (--calibration calibration.yaml, the edgemesh "
-                             "rig format): its tf and CameraInfo messages are not read")
         if not sync_tolerance_s > 0 or not max_wait_s > 0:
             raise InputError(f"sync_tolerance_s and max_wait_s: expected > 0, got {sync_tolerance_s}, {max_wait_s}")
-        self.calibration = calibration if isinstance(calibration, Calibration) else Calibration.load(Path(calibration))
         self.sync_tolerance_s, self.max_wait_s = float(sync_tolerance_s), float(max_wait_s)
+        self.notes: list[str] = []
+        used = tuple(m for m in MODALITIES if m in set(sensors))
         try:
-            with AnyReader(_reader_paths(self.path)) as reader:
-                types = {c.topic: c.msgtype for c in reader.connections}
-                counts = {t: sum(c.msgcount for c in reader.connections if c.topic == t) for t in types}
-                duration_s = reader.duration * 1e-9
+            reader = AnyReader(_reader_paths(self.path))
+            reader.open()
         except Exception as exc:  # rosbags' own errors: not a bag, unknown storage, corrupt index
             raise InputError(f"{self.path}: not a readable ROS bag ({type(exc).__name__}: {exc})") from None
-        used = tuple(m for m in MODALITIES if m in set(sensors))
-        self.topics = pick_topics(types, used, dict(topics or {}))
+        try:
+            types = {c.topic: c.msgtype for c in reader.connections}
+            counts = {t: sum(c.msgcount for c in reader.connections if c.topic == t) for t in types}
+            duration_s = reader.duration * 1e-9
+            self.topics = pick_topics(types, used, dict(topics or {}))
+            self.calibration_from_bag = calibration is None
+            if calibration is None:
+                calibration, self.notes = bag_calibration(reader, self.topics)
+                if calibration.K_rgb is None and calibration.K_ir is None:
+                    raise InputError(f"{self.path}: no CameraInfo for the cameras in the bag ({'; '.join(self.notes)}); "
+                                     "give the rig's calibration.yaml (--calibration)")
+        finally:
+            reader.close()
+        self.calibration = calibration if isinstance(calibration, Calibration) else Calibration.load(Path(calibration))
         self.types = {m: types[t] for m, t in self.topics.items() if t is not None}
         live = [m for m in used if self.topics[m] is not None]
         if not live:
