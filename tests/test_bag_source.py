@@ -224,3 +224,14 @@ def _messages_of(bag):
 
     with AnyReader([bag]) as reader:
         return [(c.topic, c.msgtype, t * 1e-9, reader.deserialize(raw, c.msgtype)) for c, t, raw in reader.messages()]
+
+
+def test_only_the_messages_a_frame_takes_are_decoded(tmp_path):
+    rgb, ir = np.zeros((4, 6, 3), np.uint8), np.zeros((4, 6), np.uint8)
+    broken = image_msg(ROS2, 1.033, ir, "mono8", "thermal_optical")
+    broken.encoding = "yuv422"  # nearest to no RGB frame: never decoded, never reported
+    msgs = [("/cam", IMG, t, image_msg(ROS2, t, rgb, "rgb8")) for t in (1.0, 1.1)]
+    msgs += [("/thermal", IMG, t, image_msg(ROS2, t, ir + 1, "mono8", "thermal_optical")) for t in (1.0, 1.067, 1.1)]
+    msgs.append(("/thermal", IMG, 1.033, broken))
+    frames = list(BagSource(write_bag(tmp_path / "b", msgs), (Modality.RGB, Modality.IR), CALIB))
+    assert [f.source_skips for f in frames] == [(), ()] and all(f.ir is not None for f in frames)

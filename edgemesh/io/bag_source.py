@@ -77,9 +77,13 @@ def pick_topics(types: dict[str, str], sensors: Sequence[Modality], given: dict[
 
 @dataclass
 class _Pending:
+    """A message of one sensor: its stamp, the message until a frame asks for its array (decoded once, as a
+    message may serve several frames and most of a faster sensor's serve none), then the array or a skip."""
+
     stamp: float
-    data: object | None
+    msg: object | None
     skip: SkipRecord | None
+    data: object | None = None
 
 
 class BagSource:
@@ -136,9 +140,20 @@ class BagSource:
             return point_cloud_array(msg)
         return image_array(msg, self.types[m], colour=m == Modality.RGB)
 
+    def _array(self, m: Modality, p: _Pending, topic: str) -> None:
+        if p.msg is not None:
+            try:
+                p.data = self._decode(m, p.msg)
+            except InputError as exc:
+                p.skip = SkipRecord(m, f"{topic}: {exc}", stage="source")
+            p.msg = None
+
     def _frame(self, k: int, ref: _Pending, near: dict[Modality, _Pending | None]) -> SensorFrame:
         data = {m: None for m in MODALITIES}
         stamps: dict[Modality, float] = {}
+        for m, p in ((self.reference, ref), *near.items()):
+            if p is not None:
+                self._array(m, p, self.topics[m])
         skips = [ref.skip] if ref.skip else []
         data[self.reference], stamps[self.reference] = ref.data, ref.stamp
         for m, p in near.items():
@@ -199,14 +214,10 @@ class BagSource:
                 k += 1
 
     def _read(self, reader, conn, raw: bytes, m: Modality, receive_s: float) -> _Pending:
-        """One message as its stamp (the header's, else the bag's receive time) and array, or a skip record."""
+        """One message with its stamp (the header's, else the bag's receive time), or a skip record."""
         try:
             msg = reader.deserialize(raw, conn.msgtype)
         except Exception as exc:  # a message the bag's own type definition cannot read
             return _Pending(receive_s, None, SkipRecord(m, f"{conn.topic}: message does not deserialise "
                                                            f"({type(exc).__name__}: {exc})", stage="source"))
-        stamp = stamp_s(msg) or receive_s
-        try:
-            return _Pending(stamp, self._decode(m, msg), None)
-        except InputError as exc:
-            return _Pending(stamp, None, SkipRecord(m, f"{conn.topic}: {exc}", stage="source"))
+        return _Pending(stamp_s(msg) or receive_s, msg, None)
