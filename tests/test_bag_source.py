@@ -103,8 +103,8 @@ def test_bad_messages_name_what_was_expected_and_what_came():
     rgb = np.zeros((4, 6, 3), np.uint8)
     with pytest.raises(InputError, match=r"RGB Image: expected a colour 8-bit encoding.*'mono8'"):
         image_array(image_msg(ROS2, 1.0, rgb[:, :, 0], "mono8"), IMG, colour=True)
-    with pytest.raises(InputError, match=r"expected an encoding among .*got 'yuv422'"):
-        image_array(image_msg(ROS2, 1.0, rgb, "yuv422"), IMG, colour=True)
+    with pytest.raises(InputError, match=r"expected an encoding among .*got '32FC1'"):
+        image_array(image_msg(ROS2, 1.0, rgb, "32FC1"), IMG, colour=True)
     short = image_msg(ROS2, 1.0, rgb, "rgb8")
     short.height = 9
     with pytest.raises(InputError, match=r"expected step >= 18 and >= 162 bytes, got step 18 and 72 bytes"):
@@ -121,7 +121,7 @@ def test_bad_messages_name_what_was_expected_and_what_came():
 def test_a_frame_whose_message_does_not_decode_is_kept_with_a_skip(tmp_path):
     rgb = np.zeros((4, 6, 3), np.uint8)
     bad = image_msg(ROS2, 1.1, rgb, "rgb8")
-    bad.encoding = "yuv422"
+    bad.encoding = "32FC1"
     msgs = [("/cam", IMG, 1.0, image_msg(ROS2, 1.0, rgb, "rgb8")), ("/cam", IMG, 1.1, bad),
             ("/cam", IMG, 1.2, image_msg(ROS2, 1.2, rgb, "rgb8"))]
     frames = list(BagSource(write_bag(tmp_path / "b", msgs), (Modality.RGB,), CALIB))
@@ -229,9 +229,27 @@ def _messages_of(bag):
 def test_only_the_messages_a_frame_takes_are_decoded(tmp_path):
     rgb, ir = np.zeros((4, 6, 3), np.uint8), np.zeros((4, 6), np.uint8)
     broken = image_msg(ROS2, 1.033, ir, "mono8", "thermal_optical")
-    broken.encoding = "yuv422"  # nearest to no RGB frame: never decoded, never reported
+    broken.encoding = "32FC1"  # nearest to no RGB frame: never decoded, never reported
     msgs = [("/cam", IMG, t, image_msg(ROS2, t, rgb, "rgb8")) for t in (1.0, 1.1)]
     msgs += [("/thermal", IMG, t, image_msg(ROS2, t, ir + 1, "mono8", "thermal_optical")) for t in (1.0, 1.067, 1.1)]
     msgs.append(("/thermal", IMG, 1.033, broken))
     frames = list(BagSource(write_bag(tmp_path / "b", msgs), (Modality.RGB, Modality.IR), CALIB))
     assert [f.source_skips for f in frames] == [(), ()] and all(f.ir is not None for f in frames)
+
+
+def test_raw_camera_encodings_bayer_and_yuv422_become_rgb():
+    yy, xx = np.mgrid[0:16, 0:20]
+    rgb = np.dstack([xx * 10, yy * 12, 200 - xx * 5]).astype(np.uint8)  # smooth, so demosaicing is near exact
+    mosaic = np.zeros((16, 20), np.uint8)  # RGGB: R at (0,0), G at (0,1) and (1,0), B at (1,1)
+    mosaic[0::2, 0::2], mosaic[0::2, 1::2] = rgb[0::2, 0::2, 0], rgb[0::2, 1::2, 1]
+    mosaic[1::2, 0::2], mosaic[1::2, 1::2] = rgb[1::2, 0::2, 1], rgb[1::2, 1::2, 2]
+    got = image_array(image_msg(ROS2, 1.0, mosaic, "bayer_rggb8"), IMG, colour=True)
+    inner = (slice(2, -2), slice(2, -2))  # OpenCV's demosaic leaves a border
+    assert got.shape == rgb.shape and np.abs(got[inner].astype(int) - rgb[inner]).max() <= 6
+    luma = (40 + xx * 8).astype(np.uint8)  # a grey ramp: chroma 128 everywhere
+    uyvy = np.dstack([np.full_like(luma, 128), luma])  # U Y V Y: the chroma byte first in each pixel's pair
+    yuy2 = np.dstack([luma, np.full_like(luma, 128)])  # Y U Y V
+    for packed, encoding in ((uyvy, "yuv422"), (yuy2, "yuv422_yuy2")):
+        got = image_array(image_msg(ROS2, 1.0, packed, encoding), IMG, colour=True).astype(int)
+        assert np.abs(got - got[:, :, :1]).max() <= 1  # grey: the layout was read right
+        assert (np.diff(got[:, :, 0], axis=1) > 0).all()  # and the luma carried over, brighter to the right

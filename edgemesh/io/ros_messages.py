@@ -22,6 +22,12 @@ IMAGE_TYPES = (IMAGE, COMPRESSED_IMAGE)
 # encoding -> (numpy dtype, channels); sensor_msgs/image_encodings.h names
 _ENCODINGS = {"rgb8": ("u1", 3), "bgr8": ("u1", 3), "rgba8": ("u1", 4), "bgra8": ("u1", 4), "mono8": ("u1", 1),
               "8uc1": ("u1", 1), "8uc3": ("u1", 3), "mono16": ("u2", 1), "16uc1": ("u2", 1)}
+# Bayer mosaics -> OpenCV's demosaic codes (OpenCV names the pattern by the 2x2 block at (1, 1), as cv_bridge maps
+# them) and packed YUV 4:2:2 -> its conversions
+_BAYER = {"bayer_rggb8": cv2.COLOR_BayerBG2RGB, "bayer_bggr8": cv2.COLOR_BayerRG2RGB,
+          "bayer_gbrg8": cv2.COLOR_BayerGR2RGB, "bayer_grbg8": cv2.COLOR_BayerGB2RGB}
+_YUV422 = {"yuv422": cv2.COLOR_YUV2RGB_UYVY, "uyvy": cv2.COLOR_YUV2RGB_UYVY, "yuv422_yuy2": cv2.COLOR_YUV2RGB_YUY2,
+           "yuyv": cv2.COLOR_YUV2RGB_YUY2}
 # sensor_msgs/PointField datatypes
 _FIELD_TYPES = {1: "i1", 2: "u1", 3: "i2", 4: "u2", 5: "i4", 6: "u4", 7: "f4", 8: "f8"}
 
@@ -55,9 +61,25 @@ def image_array(msg, msgtype: str, colour: bool) -> np.ndarray:
     if ros_type(msgtype) != IMAGE:
         raise InputError(f"{what} topic: expected {IMAGE} or {COMPRESSED_IMAGE}, got {msgtype}")
     enc = str(msg.encoding).lower()
+    if colour and (enc in _BAYER or enc in _YUV422):
+        channels = 1 if enc in _BAYER else 2
+        img = _rows(msg, "u1", channels, what)
+        return cv2.cvtColor(img[:, :, 0] if channels == 1 else img, _BAYER[enc] if enc in _BAYER else _YUV422[enc])
     if enc not in _ENCODINGS:
-        raise InputError(f"{what} Image: expected an encoding among {sorted(_ENCODINGS)}, got {msg.encoding!r}")
+        known = sorted(_ENCODINGS) + (sorted(_BAYER) + sorted(_YUV422) if colour else [])
+        raise InputError(f"{what} Image: expected an encoding among {known}, got {msg.encoding!r}")
     dtype, channels = _ENCODINGS[enc]
+    img = _rows(msg, dtype, channels, what)
+    if colour:
+        if channels == 1 or img.dtype.itemsize > 1:
+            raise InputError(f"RGB Image: expected a colour 8-bit encoding (rgb8, bgr8, ...), got {msg.encoding!r}")
+        rgb = img[:, :, :3]
+        return np.ascontiguousarray(rgb[:, :, ::-1] if enc.startswith("bgr") else rgb)
+    return _single_channel(img, f"IR Image ({msg.encoding})")
+
+
+def _rows(msg, dtype: str, channels: int, what: str) -> np.ndarray:
+    """An Image's pixels (H, W, channels) in native byte order, row padding dropped."""
     h, w, step = int(msg.height), int(msg.width), int(msg.step)
     item = np.dtype(dtype).itemsize
     data = np.frombuffer(bytes(msg.data), dtype=np.uint8)
@@ -66,13 +88,7 @@ def image_array(msg, msgtype: str, colour: bool) -> np.ndarray:
                          f">= {h * step} bytes, got step {step} and {data.size} bytes")
     rows = data[:h * step].reshape(h, step)[:, :w * channels * item]
     img = rows.copy().view((">" if msg.is_bigendian else "<") + dtype).reshape(h, w, channels)
-    img = img.astype(dtype) if item > 1 else img  # native byte order
-    if colour:
-        if channels == 1 or item > 1:
-            raise InputError(f"RGB Image: expected a colour 8-bit encoding (rgb8, bgr8, ...), got {msg.encoding!r}")
-        rgb = img[:, :, :3]
-        return np.ascontiguousarray(rgb[:, :, ::-1] if enc.startswith("bgr") else rgb)
-    return _single_channel(img, f"IR Image ({msg.encoding})")
+    return img.astype(dtype) if item > 1 else img
 
 
 def _single_channel(img: np.ndarray, what: str) -> np.ndarray:
