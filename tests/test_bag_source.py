@@ -10,7 +10,8 @@ import pytest
 
 pytest.importorskip("rosbags")
 
-from bag_fixtures import ROS2, camera_info_msg, cloud_msg, compressed_msg, image_msg, recording_bag, rig_messages, write_bag  # noqa: E402,E501
+from bag_fixtures import (ROS2, camera_info_msg, cloud_msg, compressed_msg, image_msg, recording_bag,  # noqa: E402
+                          rig_messages, tf_msg, write_bag)
 from edgemesh.errors import InputError  # noqa: E402
 from edgemesh.io.bag_source import BagSource, pick_topics  # noqa: E402
 from edgemesh.io.ros_messages import image_array, point_cloud_array  # noqa: E402
@@ -253,3 +254,33 @@ def test_raw_camera_encodings_bayer_and_yuv422_become_rgb():
         got = image_array(image_msg(ROS2, 1.0, packed, encoding), IMG, colour=True).astype(int)
         assert np.abs(got - got[:, :, :1]).max() <= 1  # grey: the layout was read right
         assert (np.diff(got[:, :, 0], axis=1) > 0).all()  # and the luma carried over, brighter to the right
+
+
+def test_an_arm_camera_moving_on_tf_gets_each_frames_transform(demo, tmp_path):
+    truth = demo.calibration
+    A = np.eye(4)
+    A[:3, 3] = [0.2, 0.0, 0.5]  # base_link -> lidar, static
+    arm = []
+    for k in range(3):  # base_link -> camera_optical, the arm turning 5 deg a frame
+        T = A @ np.linalg.inv(truth.T_lidar_to_cam)
+        turn = np.eye(4)
+        turn[:3, :3] = axis_angle_to_matrix(np.array([0.0, 0.0, np.radians(5.0 * k)]))
+        arm.append(turn @ T)
+    rgb, pts = np.zeros((480, 640, 3), np.uint8), np.zeros((10, 4), np.float32)
+    msgs = [("/tf_static", "tf2_msgs/msg/TFMessage", 0.5, tf_msg(0.5, [("base_link", "lidar", A)])),
+            ("/camera/camera_info", "sensor_msgs/msg/CameraInfo", 0.5,
+             camera_info_msg(0.5, truth.K_rgb, truth.rgb_size, "camera_optical"))]
+    for k in range(3):
+        t = 1.0 + 0.1 * k
+        msgs += [("/tf", "tf2_msgs/msg/TFMessage", t - 0.01, tf_msg(t - 0.01, [("base_link", "camera_optical", arm[k])])),
+                 ("/camera/image_raw", IMG, t, image_msg(ROS2, t, rgb, "rgb8")),
+                 ("/lidar/points", PC2, t, cloud_msg(ROS2, t, pts))]
+    source = BagSource(write_bag(tmp_path / "arm", msgs), (Modality.RGB, Modality.LIDAR))
+    assert any("followed frame by frame" in n and "camera_optical" in n for n in source.notes)
+    np.testing.assert_allclose(source.calibration.T_lidar_to_cam, np.linalg.inv(arm[0]) @ A, atol=1e-9)
+    for _ in range(2):  # a second pass starts from the first transforms again
+        frames = list(source)
+        for k, frame in enumerate(frames):
+            np.testing.assert_allclose(frame.T_lidar_to_cam, np.linalg.inv(arm[k]) @ A, atol=1e-9)
+    static = BagSource(write_bag(tmp_path / "static", rig_messages(truth, 0.0) + msgs[2:4]), (Modality.RGB,))
+    assert all(f.T_lidar_to_cam is None for f in static)  # nothing moves: the calibration's transform stands

@@ -4,9 +4,10 @@
   id (else the one in the image topic's namespace, ``/cam/image_raw`` -> ``/cam/camera_info``): its K and
   size. The runtime's cameras are pinhole: a non-zero distortion is reported in ``notes`` (use the
   rectified image topic, or a calibration file, for a strongly distorted lens).
-- Extrinsics: the ``tf2_msgs/TFMessage`` transforms on ``/tf_static`` (and the first of each on ``/tf``,
-  noted, for a rig recorded without static transforms), composed along the tree from the LiDAR's frame id
-  (its PointCloud2 header) to the cameras'. Image frame ids are taken as optical frames (REP 103: z forward,
+- Extrinsics: the ``tf2_msgs/TFMessage`` transforms on ``/tf_static`` and ``/tf``, composed along the tree
+  from the LiDAR's frame id (its PointCloud2 header) to the cameras'. The Calibration holds the first of each
+  ``/tf`` transform; where one lies between the LiDAR and the RGB camera (an arm camera) the bag source
+  follows it frame by frame (``BagRig.path_moves``; each frame's ``T_lidar_to_cam``). Image frame ids are taken as optical frames (REP 103: z forward,
   x right, y down), as the runtime's cameras are.
 
 A camera without CameraInfo, or a frame the tree does not join, is left out of the Calibration: the
@@ -14,6 +15,8 @@ pipeline then drops that sensor with the reason, and ``notes`` says which and wh
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -25,6 +28,7 @@ from edgemesh.runtime.calibration import Calibration
 CAMERA_INFO = "sensor_msgs/msg/CameraInfo"
 TF_MESSAGE = "tf2_msgs/msg/TFMessage"
 STATIC_TOPIC, DYNAMIC_TOPIC = "/tf_static", "/tf"
+TF_SCAN = 200  # /tf messages read for each moving frame's first transform
 
 
 def _field(msg, *names):
@@ -62,6 +66,17 @@ class TransformTree:
             T = T_parent @ T
         return frame, T
 
+    def path(self, a: str, b: str) -> set[str]:
+        """The child frames whose transforms join ``a`` and ``b`` (their chains up to the first common frame)."""
+        chains = []
+        for frame in (a.lstrip("/"), b.lstrip("/")):
+            chain = [frame]
+            while chain[-1] in self.parent and len(chain) <= len(self.parent):
+                chain.append(self.parent[chain[-1]][0])
+            chains.append(chain)
+        common = next((f for f in chains[0] if f in chains[1]), None)
+        return {f for chain in chains for f in chain[:chain.index(common) if common in chain else len(chain)]}
+
     def between(self, a: str, b: str) -> np.ndarray | None:
         root_a, T_root_a = self._to_root(a)
         root_b, T_root_b = self._to_root(b)
@@ -77,8 +92,30 @@ def _first(reader, topic_conns, n: int | None = 1) -> list:
     return out
 
 
-def bag_calibration(reader, topics: dict[Modality, str | None]) -> tuple[Calibration, list[str]]:
-    """The Calibration the bag's CameraInfo and tf give the sensors' ``topics``, and notes on what is missing."""
+@dataclass
+class BagRig:
+    """What a bag says of its rig: the Calibration (at the first transforms), notes on what is missing, the
+    transform tree, each sensor's frame id, and the child frames ``/tf`` moves (not in ``/tf_static``)."""
+
+    calibration: Calibration
+    notes: list[str]
+    tree: TransformTree
+    frame_of: dict[Modality, str | None]
+    moving: set[str]
+
+    def lidar_to_cam(self) -> np.ndarray | None:
+        """The LiDAR-to-RGB-camera transform of the tree as it now stands."""
+        a, b = self.frame_of.get(Modality.RGB), self.frame_of.get(Modality.LIDAR)
+        return None if a is None or b is None else self.tree.between(a, b)
+
+    def path_moves(self) -> bool:
+        """Whether a ``/tf`` (moving) transform lies between the LiDAR and the RGB camera."""
+        a, b = self.frame_of.get(Modality.RGB), self.frame_of.get(Modality.LIDAR)
+        return a is not None and b is not None and bool(self.tree.path(a, b) & self.moving)
+
+
+def bag_calibration(reader, topics: dict[Modality, str | None]) -> BagRig:
+    """The rig the bag's CameraInfo and tf give the sensors' ``topics`` (module docstring)."""
     conns = {}
     for c in reader.connections:
         conns.setdefault(c.topic, []).append(c)
@@ -94,19 +131,16 @@ def bag_calibration(reader, topics: dict[Modality, str | None]) -> tuple[Calibra
         first = _first(reader, cs) if types[t] == CAMERA_INFO else []
         if first:
             infos[t] = first[0]
-    tree = TransformTree()
+    tree, moving = TransformTree(), set()
     for topic, static in ((DYNAMIC_TOPIC, False), (STATIC_TOPIC, True)):  # static last: it wins
         if types.get(topic) != TF_MESSAGE:
             continue
-        used = 0
-        for msg in _first(reader, conns[topic], None if static else 200):
+        for msg in _first(reader, conns[topic], None if static else TF_SCAN):
             for tf in msg.transforms:
                 child = tf.child_frame_id.lstrip("/")
                 if static or child not in tree.parent:
                     tree.add(tf.header.frame_id, child, transform_matrix(tf.transform))
-                    used += 1
-        if not static and used:
-            notes.append(f"{DYNAMIC_TOPIC}: the first transform of each frame taken as static ({used})")
+                (moving.discard if static else moving.add)(child)
     cams = {}
     for m in (Modality.RGB, Modality.IR):
         if topics.get(m) is None:
@@ -136,7 +170,11 @@ def bag_calibration(reader, topics: dict[Modality, str | None]) -> tuple[Calibra
             notes.append(f"{name}: tf does not join {b} to {a}")
         else:
             kw[name] = T
-    return Calibration(**kw, extras={"source": "ROS bag CameraInfo and tf"}), notes
+    rig = BagRig(Calibration(**kw, extras={"source": "ROS bag CameraInfo and tf"}), notes, tree, frame_of, moving)
+    if rig.path_moves():
+        notes.append(f"T_lidar_to_cam: {DYNAMIC_TOPIC} moves {', '.join(sorted(tree.path(frame_of[Modality.RGB], frame_of[Modality.LIDAR]) & moving))}: "
+                     "followed frame by frame (the latest transform received)")
+    return rig
 
 
 def _camera_info(infos: dict, image_topic: str, frame: str | None):

@@ -18,19 +18,23 @@ what it could not find).
 
 from __future__ import annotations
 
+import itertools
 from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator, Sequence
 
+import numpy as np
+
 from edgemesh.errors import InputError
-from edgemesh.io.bag_calibration import bag_calibration
+from edgemesh.io.bag_calibration import DYNAMIC_TOPIC, bag_calibration, transform_matrix
 from edgemesh.io.ros_messages import IMAGE_TYPES, POINT_CLOUD2, image_array, point_cloud_array, ros_type, stamp_s
 from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
 from edgemesh.runtime.inputs import SensorFrame, SkipRecord
 
 BAG_SUFFIXES = (".bag", ".mcap", ".db3")
+TF_HISTORY = 200  # /tf transforms kept per moving frame, to pick each frame's by stamp
 THERMAL_TOKENS = ("thermal", "ir", "infrared", "lwir", "flir", "boson", "lepton")
 
 
@@ -114,8 +118,12 @@ class BagSource:
             duration_s = reader.duration * 1e-9
             self.topics = pick_topics(types, used, dict(topics or {}))
             self.calibration_from_bag = calibration is None
+            self._rig = None  # set where /tf moves the LiDAR against the RGB camera: followed frame by frame
             if calibration is None:
-                calibration, self.notes = bag_calibration(reader, self.topics)
+                rig = bag_calibration(reader, self.topics)
+                calibration, self.notes = rig.calibration, rig.notes
+                self._rig = rig if rig.path_moves() else None
+                self._rig_start = dict(rig.tree.parent)  # each pass over the bag starts from the first transforms
                 if calibration.K_rgb is None and calibration.K_ir is None:
                     raise InputError(f"{self.path}: no CameraInfo for the cameras in the bag ({'; '.join(self.notes)}); "
                                      "give the rig's calibration.yaml (--calibration)")
@@ -148,7 +156,8 @@ class BagSource:
                 p.skip = SkipRecord(m, f"{topic}: {exc}", stage="source")
             p.msg = None
 
-    def _frame(self, k: int, ref: _Pending, near: dict[Modality, _Pending | None]) -> SensorFrame:
+    def _frame(self, k: int, ref: _Pending, near: dict[Modality, _Pending | None],
+               T_lidar_to_cam: np.ndarray | None = None) -> SensorFrame:
         data = {m: None for m in MODALITIES}
         stamps: dict[Modality, float] = {}
         for m, p in ((self.reference, ref), *near.items()):
@@ -167,7 +176,7 @@ class BagSource:
                 data[m], stamps[m] = p.data, p.stamp
         return SensorFrame(frame_index=k, timestamp_s=ref.stamp, rgb=data[Modality.RGB],
                            lidar_points=data[Modality.LIDAR], ir=data[Modality.IR], sensor_timestamps_s=stamps,
-                           source_skips=tuple(skips))
+                           source_skips=tuple(skips), T_lidar_to_cam=T_lidar_to_cam)
 
     def _nearest(self, buf: deque, t: float) -> _Pending | None:
         best = min(buf, key=lambda p: abs(p.stamp - t), default=None)
@@ -181,7 +190,12 @@ class BagSource:
         seen = {m: 0 for m in others}
         pending: deque[_Pending] = deque()
         last_ref: float | None = None
-        k = 0
+        history: dict[str, deque] = {}  # moving child frame -> its /tf transforms (stamp, parent, T)
+        count = itertools.count()
+
+        def emit(p: _Pending) -> SensorFrame:
+            T = self._lidar_to_cam_at(p.stamp, history) if self._rig is not None else None
+            return self._frame(next(count), p, {o: self._nearest(buffers[o], p.stamp) for o in others}, T)
 
         def ready(p: _Pending, now_s: float | None) -> bool:
             return all(seen[m] >= self.counts[m] or last_stamp[m] > p.stamp + self.sync_tolerance_s
@@ -189,8 +203,14 @@ class BagSource:
                        for m in others)
 
         with self._reader_cls(_reader_paths(self.path)) as reader:
-            conns = [c for c in reader.connections if c.topic in by_topic]
+            follow_tf = self._rig is not None
+            if follow_tf:
+                self._rig.tree.parent = dict(self._rig_start)
+            conns = [c for c in reader.connections if c.topic in by_topic or (follow_tf and c.topic == DYNAMIC_TOPIC)]
             for conn, t_ns, raw in reader.messages(connections=conns):
+                if conn.topic not in by_topic:  # /tf: the moving transforms, kept by stamp
+                    self._follow(reader.deserialize(raw, conn.msgtype), history, t_ns * 1e-9)
+                    continue
                 m = by_topic[conn.topic]
                 item = self._read(reader, conn, raw, m, t_ns * 1e-9)
                 if m == self.reference:
@@ -201,17 +221,27 @@ class BagSource:
                     seen[m] += 1
                     last_stamp[m] = max(last_stamp[m], item.stamp)
                 while pending and ready(pending[0], t_ns * 1e-9):
-                    p = pending.popleft()
-                    yield self._frame(k, p, {o: self._nearest(buffers[o], p.stamp) for o in others})
-                    k += 1
+                    yield emit(pending.popleft())
                 oldest = pending[0].stamp if pending else last_ref
                 for o in others:  # only what a pending or later frame can still match
                     while oldest is not None and buffers[o] and buffers[o][0].stamp < oldest - self.sync_tolerance_s:
                         buffers[o].popleft()
             while pending:
-                p = pending.popleft()
-                yield self._frame(k, p, {o: self._nearest(buffers[o], p.stamp) for o in others})
-                k += 1
+                yield emit(pending.popleft())
+
+    def _follow(self, msg, history: dict[str, deque], receive_s: float) -> None:
+        for tf in msg.transforms:
+            child = tf.child_frame_id.lstrip("/")
+            if child in self._rig.moving:
+                history.setdefault(child, deque(maxlen=TF_HISTORY)).append(
+                    (stamp_s(tf) or receive_s, tf.header.frame_id, transform_matrix(tf.transform)))
+
+    def _lidar_to_cam_at(self, t: float, history: dict[str, deque]) -> np.ndarray | None:
+        """The tree at ``t``: each moving frame's latest transform stamped at or before it (else its first)."""
+        for child, h in history.items():
+            _, parent, T = next((e for e in reversed(h) if e[0] <= t), h[0])
+            self._rig.tree.add(parent, child, T)
+        return self._rig.lidar_to_cam()
 
     def _read(self, reader, conn, raw: bytes, m: Modality, receive_s: float) -> _Pending:
         """One message with its stamp (the header's, else the bag's receive time), or a skip record."""
