@@ -32,6 +32,13 @@ _YUV422 = {"yuv422": cv2.COLOR_YUV2RGB_UYVY, "uyvy": cv2.COLOR_YUV2RGB_UYVY, "yu
 _FIELD_TYPES = {1: "i1", 2: "u1", 3: "i2", 4: "u2", 5: "i4", 6: "u4", 7: "f4", 8: "f8"}
 
 
+def _bytes(data) -> np.ndarray:
+    """A message's ``uint8[]`` field as a flat uint8 array, without a copy where it already is one."""
+    if isinstance(data, np.ndarray):
+        return np.ascontiguousarray(data.reshape(-1)).view(np.uint8)
+    return np.frombuffer(memoryview(data), dtype=np.uint8)
+
+
 def ros_type(msgtype: str) -> str:
     """``sensor_msgs/msg/Image`` for ROS 2's name and ROS 1's ``sensor_msgs/Image`` alike."""
     pkg, _, name = msgtype.rpartition("/")
@@ -51,7 +58,7 @@ def image_array(msg, msgtype: str, colour: bool) -> np.ndarray:
     """An Image or CompressedImage as RGB (``colour``) or single-channel IR."""
     what = "RGB" if colour else "IR"
     if ros_type(msgtype) == COMPRESSED_IMAGE:
-        raw = np.frombuffer(bytes(msg.data), dtype=np.uint8)
+        raw = _bytes(msg.data)
         img = cv2.imdecode(raw, cv2.IMREAD_COLOR if colour else cv2.IMREAD_UNCHANGED) if raw.size else None
         if img is None:
             raise InputError(f"{what} CompressedImage: format {msg.format!r} does not decode ({raw.size} bytes)")
@@ -82,7 +89,7 @@ def _rows(msg, dtype: str, channels: int, what: str) -> np.ndarray:
     """An Image's pixels (H, W, channels) in native byte order, row padding dropped."""
     h, w, step = int(msg.height), int(msg.width), int(msg.step)
     item = np.dtype(dtype).itemsize
-    data = np.frombuffer(bytes(msg.data), dtype=np.uint8)
+    data = _bytes(msg.data)
     if step < w * channels * item or data.size < h * step:
         raise InputError(f"{what} Image {w}x{h} {msg.encoding}: expected step >= {w * channels * item} and "
                          f">= {h * step} bytes, got step {step} and {data.size} bytes")
@@ -117,13 +124,13 @@ def point_cloud_array(msg) -> np.ndarray:
     step, count = int(msg.point_step), int(msg.width) * int(msg.height)
     dtype = np.dtype({"names": names, "formats": formats, "offsets": offsets, "itemsize": step})
     need = max(o + np.dtype(t).itemsize for o, t in zip(offsets, formats))
-    data = bytes(msg.data)
-    if step < need or len(data) < count * step:
+    data = _bytes(msg.data)
+    if step < need or data.size < count * step:
         raise InputError(f"PointCloud2: expected point_step >= {need} and {count} x {step} bytes, got point_step "
-                         f"{step} and {len(data)} bytes")
+                         f"{step} and {data.size} bytes")
     if int(msg.height) > 1 and int(msg.row_step) != int(msg.width) * step:
-        rows = np.frombuffer(data, np.uint8)[:int(msg.height) * int(msg.row_step)].reshape(int(msg.height), -1)
-        data = rows[:, :int(msg.width) * step].tobytes()  # drop row padding
+        rows = data[:int(msg.height) * int(msg.row_step)].reshape(int(msg.height), -1)
+        data = np.ascontiguousarray(rows[:, :int(msg.width) * step]).reshape(-1)  # drop row padding
     pts = np.frombuffer(data, dtype=dtype, count=count)
     out = np.zeros((count, 4), np.float32)
     for k, n in enumerate(names):
