@@ -3,24 +3,21 @@
 Run: pytest perf/test_perf_bag_source.py -s   (prints both medians, their ratio, and the budget)
 
 The bag (ROS 2, MCAP) holds the demo's first frames as rgb8 Images, PointCloud2 sweeps and mono8 IR Images
-(tests/bag_fixtures.py). Budget: a tenth of the profile's frame budget for a frame's read and decode once the
+(edgemesh.io.bag_writer). Budget: a tenth of the profile's frame budget for a frame's read and decode once the
 bag is open, the input's share of a frame; opening (the bag's metadata and message types, once a run) and the
 ratio to the folder's read (PNG decoding) are printed from the same run.
 """
 
 from __future__ import annotations
 
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 pytest.importorskip("rosbags")
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from bag_fixtures import recording_bag  # noqa: E402
+from edgemesh.io.bag_writer import recording_bag  # noqa: E402
 from edgemesh.io.bag_source import BagSource  # noqa: E402
 from perf_helpers import Budget, demo_source, perf_config, record_and_check  # noqa: E402
 

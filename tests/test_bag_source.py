@@ -10,7 +10,7 @@ import pytest
 
 pytest.importorskip("rosbags")
 
-from bag_fixtures import (ROS2, camera_info_msg, cloud_msg, compressed_msg, image_msg, recording_bag,  # noqa: E402
+from edgemesh.io.bag_writer import (ROS2, camera_info_msg, cloud_msg, compressed_msg, image_msg, recording_bag,  # noqa: E402
                           rig_messages, tf_msg, write_bag)
 from edgemesh.errors import InputError  # noqa: E402
 from edgemesh.io.bag_source import BagSource, pick_topics  # noqa: E402
@@ -161,7 +161,8 @@ def test_edgemesh_run_on_a_bag_gives_the_recordings_results(demo, tmp_path):
     from edgemesh.cli.main import main
 
     FRAMES = 8
-    bag = recording_bag(demo, tmp_path / "demo", FRAMES, rig=demo.calibration)  # its calibration in CameraInfo and tf
+    bag = tmp_path / "demo"  # the rig in CameraInfo and /tf_static: no --calibration below
+    assert main(["bag", "from-recording", DEMO, str(bag), "--frames", str(FRAMES)]) == 0
     for name, extra in (("bag", ["--input", str(bag)]), ("rec", ["--input", DEMO])):
         assert main(["run", "--rgb", "--lidar", "--ir", "--max-frames", str(FRAMES), "--out", str(tmp_path / name),
                      "--config", "cpu-2core", *extra]) == 0
@@ -284,3 +285,21 @@ def test_an_arm_camera_moving_on_tf_gets_each_frames_transform(demo, tmp_path):
             np.testing.assert_allclose(frame.T_lidar_to_cam, np.linalg.inv(arm[k]) @ A, atol=1e-9)
     static = BagSource(write_bag(tmp_path / "static", rig_messages(truth, 0.0) + msgs[2:4]), (Modality.RGB,))
     assert all(f.T_lidar_to_cam is None for f in static)  # nothing moves: the calibration's transform stands
+
+
+def test_bag_info_shows_what_edgemesh_run_will_read(demo, tmp_path, capsys):
+    from edgemesh.cli.main import main
+
+    assert main(["bag", "from-recording", DEMO, str(tmp_path / "demo"), "--frames", "3"]) == 0
+    capsys.readouterr()
+    assert main(["bag", "info", str(tmp_path / "demo")]) == 0
+    out = capsys.readouterr().out
+    assert "/camera/camera_info  sensor_msgs/msg/CameraInfo  3 messages" in out and "/tf_static" in out
+    assert "rgb: /camera/image_raw, 3 messages" in out and "frames: 3, one per rgb message" in out
+    assert "rgb K yes, ir K yes, T_lidar_to_cam yes, T_rgb_to_ir yes" in out
+    assert main(["bag", "from-recording", DEMO, str(tmp_path / "demo")]) == 2  # never over an existing bag
+    assert "exists; expected a new path" in capsys.readouterr().err
+    assert main(["bag", "from-recording", DEMO, str(tmp_path / "r1.bag"), "--frames", "2", "--ros1"]) == 0
+    assert main(["bag", "info", str(tmp_path / "r1.bag")]) == 2  # a ROS 1 bag carries no rig: named
+    assert "give the rig's calibration.yaml (--calibration)" in capsys.readouterr().err
+    assert main(["bag", "info", str(tmp_path / "r1.bag"), "--calibration", CALIB]) == 0

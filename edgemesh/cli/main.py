@@ -17,6 +17,7 @@ SUBCOMMAND_MODULES: tuple[tuple[str, bool], ...] = (
     ("edgemesh.cli.body", False),
     ("edgemesh.cli.alertness", False),
     ("edgemesh.cli.run", False),
+    ("edgemesh.cli.bag", False),
     ("edgemesh.cli.triage_score", False),
     ("edgemesh.cli.mesh_score", False),
     ("edgemesh_export.cli.world", True),

@@ -116,6 +116,7 @@ class BagSource:
             types = {c.topic: c.msgtype for c in reader.connections}
             counts = {t: sum(c.msgcount for c in reader.connections if c.topic == t) for t in types}
             duration_s = reader.duration * 1e-9
+            self.all_topics = {t: (types[t], counts[t]) for t in types}  # every topic: (type, messages)
             self.topics = pick_topics(types, used, dict(topics or {}))
             self.calibration_from_bag = calibration is None
             self._rig = None  # set where /tf moves the LiDAR against the RGB camera: followed frame by frame
