@@ -303,3 +303,17 @@ def test_bag_info_shows_what_edgemesh_run_will_read(demo, tmp_path, capsys):
     assert main(["bag", "info", str(tmp_path / "r1.bag")]) == 2  # a ROS 1 bag carries no rig: named
     assert "give the rig's calibration.yaml (--calibration)" in capsys.readouterr().err
     assert main(["bag", "info", str(tmp_path / "r1.bag"), "--calibration", CALIB]) == 0
+
+
+def test_header_stamps_on_another_clock_than_the_bag_still_sync(tmp_path):
+    """Drivers stamping with the sensor's own clock (here 1,000 s behind the recorder's): the frame waits for
+    the other sensor by the bag's clock, so nothing is left out for clock skew."""
+    rgb, pts = np.zeros((4, 6, 3), np.uint8), np.zeros((3, 4), np.float32)
+    msgs = []
+    for k in range(3):
+        stamp, received = 5.0 + 0.1 * k, 1005.0 + 0.1 * k
+        msgs += [("/cam", IMG, received, image_msg(ROS2, stamp, rgb, "rgb8")),
+                 ("/points", PC2, received + 0.03, cloud_msg(ROS2, stamp + 0.01, pts))]
+    frames = list(BagSource(write_bag(tmp_path / "b", msgs), (Modality.RGB, Modality.LIDAR), CALIB))
+    assert [f.timestamp_s for f in frames] == pytest.approx([5.0, 5.1, 5.2])
+    assert all(f.lidar_points is not None and f.source_skips == () for f in frames)

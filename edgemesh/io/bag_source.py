@@ -87,6 +87,7 @@ class _Pending:
     stamp: float
     msg: object | None
     skip: SkipRecord | None
+    received_s: float = 0.0  # the bag's receive time: how long a frame has waited is measured on this clock
     data: object | None = None
 
 
@@ -198,10 +199,9 @@ class BagSource:
             T = self._lidar_to_cam_at(p.stamp, history) if self._rig is not None else None
             return self._frame(next(count), p, {o: self._nearest(buffers[o], p.stamp) for o in others}, T)
 
-        def ready(p: _Pending, now_s: float | None) -> bool:
+        def ready(p: _Pending, now_s: float) -> bool:  # header stamps and receive times may run on other clocks
             return all(seen[m] >= self.counts[m] or last_stamp[m] > p.stamp + self.sync_tolerance_s
-                       or (now_s is not None and now_s > p.stamp + self.sync_tolerance_s + self.max_wait_s)
-                       for m in others)
+                       or now_s > p.received_s + self.sync_tolerance_s + self.max_wait_s for m in others)
 
         with self._reader_cls(_reader_paths(self.path)) as reader:
             follow_tf = self._rig is not None
@@ -249,6 +249,6 @@ class BagSource:
         try:
             msg = reader.deserialize(raw, conn.msgtype)
         except Exception as exc:  # a message the bag's own type definition cannot read
-            return _Pending(receive_s, None, SkipRecord(m, f"{conn.topic}: message does not deserialise "
-                                                           f"({type(exc).__name__}: {exc})", stage="source"))
-        return _Pending(stamp_s(msg) or receive_s, msg, None)
+            why = f"{conn.topic}: message does not deserialise ({type(exc).__name__}: {exc})"
+            return _Pending(receive_s, None, SkipRecord(m, why, stage="source"), receive_s)
+        return _Pending(stamp_s(msg) or receive_s, msg, None, receive_s)
