@@ -317,3 +317,12 @@ def test_header_stamps_on_another_clock_than_the_bag_still_sync(tmp_path):
     frames = list(BagSource(write_bag(tmp_path / "b", msgs), (Modality.RGB, Modality.LIDAR), CALIB))
     assert [f.timestamp_s for f in frames] == pytest.approx([5.0, 5.1, 5.2])
     assert all(f.lidar_points is not None and f.source_skips == () for f in frames)
+
+
+def test_a_lidar_only_run_still_takes_the_cameras_calibration_from_the_bag(demo, tmp_path):
+    bag = recording_bag(demo, tmp_path / "demo", 2, rig=demo.calibration)
+    source = BagSource(bag, (Modality.LIDAR,))
+    assert Modality.RGB not in source.topics  # not read ...
+    np.testing.assert_allclose(source.calibration.K_rgb, demo.calibration.K_rgb)  # ... but calibrated
+    np.testing.assert_allclose(source.calibration.T_lidar_to_cam, demo.calibration.T_lidar_to_cam, atol=1e-9)
+    assert all(f.rgb is None and f.lidar_points is not None for f in source)

@@ -121,8 +121,8 @@ class BagSource:
             self.topics = pick_topics(types, used, dict(topics or {}))
             self.calibration_from_bag = calibration is None
             self._rig = None  # set where /tf moves the LiDAR against the RGB camera: followed frame by frame
-            if calibration is None:
-                rig = bag_calibration(reader, self.topics)
+            if calibration is None:  # every camera the bag has: a LiDAR-only run still needs the RGB camera's K
+                rig = bag_calibration(reader, {**self._unused_topics(types, used, topics or {}), **self.topics})
                 calibration, self.notes = rig.calibration, rig.notes
                 self._rig = rig if rig.path_moves() else None
                 self._rig_start = dict(rig.tree.parent)  # each pass over the bag starts from the first transforms
@@ -141,6 +141,18 @@ class BagSource:
         self.counts = {m: counts[self.topics[m]] for m in live}
         n = self.counts[self.reference]
         self.rate_hz = (n - 1) / duration_s if n > 1 and duration_s > 0 else 10.0
+
+    @staticmethod
+    def _unused_topics(types: dict[str, str], used: tuple[Modality, ...], given: dict) -> dict[Modality, str | None]:
+        """The topics the sensors not in use would take, where that is unambiguous (for the calibration only)."""
+        out = {}
+        for m in MODALITIES:
+            if m not in used:
+                try:
+                    out.update(pick_topics(types, (m,), {k: v for k, v in given.items() if k == m}))
+                except InputError:
+                    out[m] = None
+        return out
 
     def __len__(self) -> int:
         return self.counts[self.reference]
