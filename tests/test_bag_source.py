@@ -110,7 +110,7 @@ def test_bad_messages_name_what_was_expected_and_what_came():
     short.height = 9
     with pytest.raises(InputError, match=r"expected step >= 18 and >= 162 bytes, got step 18 and 72 bytes"):
         image_array(short, IMG, colour=True)
-    with pytest.raises(InputError, match=r"IR Image \(rgb8\): expected a single-channel thermal image"):
+    with pytest.raises(InputError, match=r"IR Image \(rgb8\): expected a single-channel IR image, got 3 differing channels"):
         image_array(image_msg(ROS2, 1.0, np.dstack([rgb[:, :, 0], rgb[:, :, 0] + 1, rgb[:, :, 0]]), "rgb8"), IMG,
                     colour=False)
     cloud = cloud_msg(ROS2, 1.0, np.zeros((3, 4), np.float32))

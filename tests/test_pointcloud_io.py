@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from edgemesh.errors import InputError
-from edgemesh.io.folder_source import FolderSource
+from edgemesh.io.folder_source import FolderSource, read_ir
 from edgemesh.io.pointcloud import read_pcd, read_point_cloud, write_pcd
 from edgemesh.modality import Modality
 from edgemesh.runtime.config import InputLimits
@@ -146,3 +146,12 @@ def test_folder_source_rate_and_modality_choice(tmp_path: Path):
     assert all(f.rgb is None and f.ir is None for f in frames)
     with pytest.raises(InputError, match="expected a folder"):
         FolderSource(tmp_path / "nowhere")
+
+
+def test_a_false_colour_ir_file_is_refused_and_a_grey_one_read(tmp_path):
+    grey = np.arange(48, dtype=np.uint8).reshape(6, 8)
+    cv2.imwrite(str(tmp_path / "grey.png"), np.dstack([grey] * 3))  # saved as 3 equal channels
+    np.testing.assert_array_equal(read_ir(tmp_path / "grey.png"), grey)
+    cv2.imwrite(str(tmp_path / "palette.png"), cv2.applyColorMap(grey, cv2.COLORMAP_JET))
+    with pytest.raises(InputError, match=r"palette.png: expected a single-channel IR image, got 3 differing channels"):
+        read_ir(tmp_path / "palette.png")

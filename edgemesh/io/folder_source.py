@@ -24,6 +24,7 @@ import cv2
 import numpy as np
 
 from edgemesh.errors import InputError
+from edgemesh.io.ir_image import single_channel_ir
 from edgemesh.io.pointcloud import POINT_CLOUD_SUFFIXES, read_point_cloud
 from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.calibration import Calibration
@@ -76,12 +77,7 @@ def read_ir(path: Path) -> np.ndarray:
     img = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
     if img is None:
         raise InputError(f"{path}: unreadable image file")
-    if img.ndim == 3:
-        if not all(np.array_equal(img[:, :, 0], img[:, :, k]) for k in range(1, img.shape[2])):
-            raise InputError(f"{path}: expected a single-channel IR image, got {img.shape[2]} differing channels "
-                             "(a false-colour palette cannot be read back as temperatures)")
-        img = img[:, :, 0]
-    return img
+    return single_channel_ir(img, str(path))
 
 
 class FolderSource:

@@ -12,6 +12,7 @@ import cv2
 import numpy as np
 
 from edgemesh.errors import InputError
+from edgemesh.io.ir_image import single_channel_ir
 from edgemesh.io.pointcloud import INTENSITY_FIELDS
 
 IMAGE = "sensor_msgs/msg/Image"
@@ -64,7 +65,7 @@ def image_array(msg, msgtype: str, colour: bool) -> np.ndarray:
             raise InputError(f"{what} CompressedImage: format {msg.format!r} does not decode ({raw.size} bytes)")
         if colour:
             return cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
-        return _single_channel(img, f"{what} CompressedImage ({msg.format})")
+        return single_channel_ir(img, f"{what} CompressedImage ({msg.format})")
     if ros_type(msgtype) != IMAGE:
         raise InputError(f"{what} topic: expected {IMAGE} or {COMPRESSED_IMAGE}, got {msgtype}")
     enc = str(msg.encoding).lower()
@@ -82,7 +83,7 @@ def image_array(msg, msgtype: str, colour: bool) -> np.ndarray:
             raise InputError(f"RGB Image: expected a colour 8-bit encoding (rgb8, bgr8, ...), got {msg.encoding!r}")
         rgb = img[:, :, :3]
         return np.ascontiguousarray(rgb[:, :, ::-1] if enc.startswith("bgr") else rgb)
-    return _single_channel(img, f"IR Image ({msg.encoding})")
+    return single_channel_ir(img, f"IR Image ({msg.encoding})")
 
 
 def _rows(msg, dtype: str, channels: int, what: str) -> np.ndarray:
@@ -96,13 +97,6 @@ def _rows(msg, dtype: str, channels: int, what: str) -> np.ndarray:
     rows = data[:h * step].reshape(h, step)[:, :w * channels * item]
     img = rows.copy().view((">" if msg.is_bigendian else "<") + dtype).reshape(h, w, channels)
     return img.astype(dtype) if item > 1 else img
-
-
-def _single_channel(img: np.ndarray, what: str) -> np.ndarray:
-    if img.ndim == 3 and img.shape[2] > 1:
-        if not all(np.array_equal(img[:, :, 0], img[:, :, k]) for k in range(1, img.shape[2])):
-            raise InputError(f"{what}: expected a single-channel thermal image, got {img.shape[2]} differing channels")
-    return np.ascontiguousarray(img.reshape(img.shape[0], img.shape[1], -1)[:, :, 0])
 
 
 def point_cloud_array(msg) -> np.ndarray:
