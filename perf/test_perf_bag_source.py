@@ -10,6 +10,7 @@ ratio to the folder's read (PNG decoding) are printed from the same run.
 
 from __future__ import annotations
 
+import itertools
 import time
 
 import numpy as np
@@ -40,7 +41,7 @@ def test_bag_frame_read(benchmark, tmp_path):
     runs = []
     benchmark.pedantic(lambda: runs.append(_times_ms(bag)), rounds=3, iterations=1)
     first, per_frame = min(r[0] for r in runs), min(r[1] for r in runs)
-    folder = min(_times_ms(_first(demo, FRAMES))[1] for _ in range(3))
+    folder = min(_times_ms(itertools.islice(demo, FRAMES))[1] for _ in range(3))
     config = perf_config()
     budget = Budget(config.budget.frame_budget_ms * INPUT_SHARE,
                     f"{config.name}: budget.frame_budget_ms x {INPUT_SHARE:g} (a frame's input)")
@@ -48,14 +49,3 @@ def test_bag_frame_read(benchmark, tmp_path):
           f"{folder:.2f} ms a frame (bag / folder {per_frame / folder:.2f}x)")
     record_and_check(benchmark, "ROS 2 bag read, one demo frame (rgb, lidar, ir)", budget, value=per_frame,
                      folder_ms=folder, open_and_first_ms=first)
-
-
-class _first:
-    """The first ``n`` frames of a source."""
-
-    def __init__(self, source, n: int) -> None:
-        self.source, self.n = source, n
-
-    def __iter__(self):
-        for k in range(self.n):
-            yield self.source[k]

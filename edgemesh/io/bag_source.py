@@ -149,7 +149,7 @@ class BagSource:
         for m in MODALITIES:
             if m not in used:
                 try:
-                    out.update(pick_topics(types, (m,), {k: v for k, v in given.items() if k == m}))
+                    out.update(pick_topics(types, (m,), given))
                 except InputError:
                     out[m] = None
         return out

@@ -10,6 +10,7 @@ from-recording`` runs it; the tests build their bags with the same functions.
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 from pathlib import Path
 
@@ -66,19 +67,29 @@ def cloud_msg(store, t: float, points: np.ndarray, pad_bytes: int = 0, with_inte
         point_step=step, row_step=step * len(points), data=rows.reshape(-1), is_dense=True)
 
 
-def write_bag(path: Path, messages: list[tuple[str, str, float, object]], ros1: bool = False,
-              storage: StoragePlugin = StoragePlugin.MCAP) -> Path:
-    """``messages``: (topic, msgtype, receive time s, message), written in receive-time order."""
+@contextlib.contextmanager
+def bag_writer(path: Path, ros1: bool = False, storage: StoragePlugin = StoragePlugin.MCAP):
+    """``put(topic, msgtype, receive time s, message)`` into a new bag at ``path``, a connection per topic."""
     store = ROS1 if ros1 else ROS2
     writer = Writer1(path) if ros1 else Writer2(path, version=9, storage_plugin=storage)
     with writer:
-        conns = {}
-        for topic, msgtype, _, _ in messages:
+        conns: dict[str, object] = {}
+
+        def put(topic: str, msgtype: str, t: float, msg) -> None:
             if topic not in conns:
                 conns[topic] = writer.add_connection(topic, msgtype, typestore=store)
-        for topic, msgtype, t, msg in sorted(messages, key=lambda m: m[2]):
             raw = store.serialize_ros1(msg, msgtype) if ros1 else store.serialize_cdr(msg, msgtype)
             writer.write(conns[topic], int(round(t * 1e9)), raw)
+
+        yield put
+
+
+def write_bag(path: Path, messages: list[tuple[str, str, float, object]], ros1: bool = False,
+              storage: StoragePlugin = StoragePlugin.MCAP) -> Path:
+    """``messages``: (topic, msgtype, receive time s, message), written in receive-time order."""
+    with bag_writer(path, ros1, storage) as put:
+        for msg in sorted(messages, key=lambda m: m[2]):
+            put(*msg)
     return path
 
 
@@ -97,16 +108,7 @@ def recording_bag(source, path: Path, frames: int | None = None, ros1: bool = Fa
     if rig is not None and ros1:
         raise ValueError("rig messages (CameraInfo, /tf_static) are written to ROS 2 bags only")
     store = ROS1 if ros1 else ROS2
-    writer = Writer1(path) if ros1 else Writer2(path, version=9, storage_plugin=storage)
-    with writer:
-        conns: dict[str, object] = {}
-
-        def put(topic: str, msgtype: str, t: float, msg) -> None:
-            if topic not in conns:
-                conns[topic] = writer.add_connection(topic, msgtype, typestore=store)
-            raw = store.serialize_ros1(msg, msgtype) if ros1 else store.serialize_cdr(msg, msgtype)
-            writer.write(conns[topic], int(round(t * 1e9)), raw)
-
+    with bag_writer(path, ros1, storage) as put:
         for k, frame in enumerate(itertools.islice(source, frames)):
             t = {m: t0 + s for m, s in frame.sensor_timestamps_s.items()}
             msgs = []
