@@ -20,7 +20,7 @@ from edgemesh.detect.box_vote import vote_boxes
 from edgemesh.detect.hog import hog_available
 from edgemesh.detect.learned import LearnedDetector, LearnedDetectorParams
 from edgemesh.errors import InputError, ManifestError
-from edgemesh.modality import Modality
+from edgemesh.modality import Modality, parse_subset
 from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import load_manifest
 from edgemesh_export.detector.dataset import DetectorFrames, load_split
@@ -273,3 +273,22 @@ def test_eval_cli_takes_the_operating_threshold(artifacts, tmp_path):
     assert cell(strict)["ap50"] == cell(plain)["ap50"] and cell(strict)["hits"] <= cell(plain)["hits"]
     with pytest.raises(SystemExit, match="--score-threshold"):
         main(args + ["--out", str(tmp_path / "bad"), "--score-threshold", "1.5"])
+
+
+def test_eval_scores_only_the_subsets_asked_for_and_names_a_graph_the_export_lacks(artifacts, tmp_path):
+    import json
+
+    from edgemesh.cli.main import main
+
+    args = ["detector", "eval", "--model", str(artifacts["onnx"]), "--data", str(artifacts["data"]), "--precision",
+            "fp32"]
+    assert main(args + ["--out", str(tmp_path / "one"), "--subsets", "rgb"]) == 0
+    one = json.loads((tmp_path / "one" / "metrics.json").read_text())
+    full = evaluate_export(artifacts["onnx"], artifacts["data"], precision="fp32", progress=False)
+    assert set(one["learned"]) == {"rgb"}
+    np.testing.assert_equal(one["learned"]["rgb"], full["learned"]["rgb"])  # the same cells (NaN where nobody counts)
+    assert all(np.isnan(g["ap50"]) and g["met"] is False for g in one["goals"])  # their rgb+lidar graph: not scored
+    with pytest.raises(ValueError, match=r"expected fp32 graphs for \['lidar'\]"):  # this export has rgb, rgb+lidar+ir
+        evaluate_export(artifacts["onnx"], artifacts["data"], precision="fp32", subsets=[parse_subset("lidar")])
+    with pytest.raises(SystemExit, match="--subsets"):
+        main(args + ["--out", str(tmp_path / "bad"), "--subsets", "rgb+sonar"])

@@ -87,6 +87,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     ev.add_argument("--split", default="test")
     ev.add_argument("--precision", default="int8", choices=("fp32", "int8"))
     ev.add_argument("--out", type=Path, required=True, help="folder for metrics.json and metrics.md")
+    ev.add_argument("--subsets", default="all",
+                    help="'all' (every exported subset) or a comma list such as 'rgb+lidar,rgb+lidar+ir': score only "
+                         "these graphs (the goals of a subset left out read nan)")
     ev.add_argument("--match-iou", type=float, default=0.5,
                     help="overlap a box needs to count as a hit (default 0.5: AP50, issue 9's goals); lower values "
                          "show how much is lost on box precision alone")
@@ -221,6 +224,7 @@ def run_eval(args: argparse.Namespace) -> int:
     from edgemesh.detect.learned import LearnedDetectorParams
     from edgemesh.detect.zoom import ZoomParams
     from edgemesh.errors import ConfigError
+    from edgemesh.modality import parse_subset
     from edgemesh.runtime.schema import from_mapping
     from edgemesh_export.detector.evaluate import evaluate_export
     from edgemesh_export.detector.metrics import EvalConfig
@@ -259,9 +263,13 @@ def run_eval(args: argparse.Namespace) -> int:
                             "detector.zoom")
     except ConfigError as e:
         raise SystemExit(f"--zoom-*: {e}") from None
+    try:
+        subsets = None if args.subsets == "all" else [parse_subset(s) for s in args.subsets.split(",") if s.strip()]
+    except ValueError as e:
+        raise SystemExit(f"--subsets: {e}") from None
     results = evaluate_export(args.model, args.data, args.split, args.precision, params=params,
                               cfg=cfg, refiner_dir=args.refiner,
-                              full_res_dir=args.full_res_data, zoom_dir=args.zoom, zoom_params=zoom)
+                              full_res_dir=args.full_res_data, zoom_dir=args.zoom, zoom_params=zoom, subsets=subsets)
     results["command"] = _command()
     json_path, md_path = write_report(results, args.out)
     print(f"detector metrics: {json_path} {md_path}")

@@ -15,13 +15,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from tqdm import tqdm
 
 from edgemesh.detect.hog import hog_available
 from edgemesh.detect.learned import BOXES, HEAD_MAPS, SCORES, TASK, LearnedDetectorParams, detector_spec, voted_peaks
 from edgemesh.detect.learned_input import DetectorInputSpec, network_inputs
 from edgemesh.detect.zoom import ZoomParams
 from edgemesh.detect.types import nms
-from edgemesh.modality import all_subsets, subset_name
+from edgemesh.modality import Modality, all_subsets, subset_name
 from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import load_manifest
 from edgemesh.vision.normalise import Normalisation
@@ -76,11 +77,12 @@ def frame_peaks(pool: GraphPool, subset, precision: str, data: dict[str, np.ndar
 
 def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str, np.ndarray], spec: DetectorInputSpec,
                         norm: Normalisation, params: LearnedDetectorParams, refine: FrameRefiner | None = None,
-                        zoom: FrameZoom | None = None) -> list[tuple[np.ndarray, np.ndarray]]:
+                        zoom: FrameZoom | None = None, progress: bool = False) -> list[tuple[np.ndarray, np.ndarray]]:
     """Every frame's boxes and scores after the runtime's NMS (box voting too where ``params`` asks, the zoom
     windows' peaks where ``zoom`` is given, and the box refiner where ``refine`` is)."""
     preds = []
-    for i in range(len(data["rgb"])):
+    frames = range(len(data["rgb"]))
+    for i in tqdm(frames, desc=f"detector eval {subset_name(subset)}", unit="frame", disable=not progress):
         b, s = frame_peaks(pool, subset, precision, data, i, spec, norm, params)
         if zoom is not None:
             b, s = zoom(i, subset, b, s)
@@ -117,9 +119,9 @@ def ir_truth(data: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
 def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "test", precision: str = "int8",
                     params: LearnedDetectorParams = LearnedDetectorParams(), cfg: EvalConfig = EvalConfig(),
                     refiner_dir: str | Path | None = None, full_res_dir: str | Path | None = None,
-                    zoom_dir: str | Path | None = None, zoom_params: ZoomParams = ZoomParams(enabled=True)
-                    ) -> dict[str, Any]:
-    """The report of every subset's graphs on ``split``; with ``refiner_dir`` and ``full_res_dir`` (the same
+                    zoom_dir: str | Path | None = None, zoom_params: ZoomParams = ZoomParams(enabled=True),
+                    subsets: list[tuple[Modality, ...]] | None = None, progress: bool = True) -> dict[str, Any]:
+    """The report of every subset's graphs on ``split`` (of ``subsets`` only where given); with ``refiner_dir`` and ``full_res_dir`` (the same
     frames at the camera's resolution) the box refiner corrects the boxes first; with ``zoom_dir`` and
     ``full_res_dir`` the zoom windows add their far people before that."""
     manifest = load_manifest(model_dir)
@@ -127,6 +129,12 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
     meta = read_meta(data_dir)
     if DetectorInputSpec.from_dict(meta["spec"]) != spec:
         raise ValueError(f"{data_dir}: frames were made with input spec {meta['spec']}, the graphs expect {spec.to_dict()}")
+    exported = manifest.subsets(TASK, precision)
+    wanted = [s for s in all_subsets() if s in exported] if subsets is None else list(subsets)
+    missing = [subset_name(s) for s in wanted if s not in exported]
+    if missing:
+        raise ValueError(f"{model_dir}: expected {precision} graphs for {missing}, the manifest has "
+                         f"{[subset_name(s) for s in exported]}")
     data = load_split(data_dir, split)
     pool = GraphPool(manifest, intra_op_threads=2, task=TASK)
     norm = Normalisation.from_dict(manifest.normalisation)
@@ -141,10 +149,9 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
         full, grid = (refine.data, refine.grid) if refine is not None else full_res_frames(full_res_dir, split, spec, data)
         zoom = FrameZoom(zoom_dir, full, read_meta(full_res_dir), grid, params, zoom_params)
     learned = {}
-    for subset in all_subsets():
-        if subset in manifest.subsets(TASK, precision):
-            preds = learned_predictions(pool, subset, precision, data, spec, norm, params, refine, zoom)
-            learned[subset_name(subset)] = table(preds, data, meta, cfg, params.score_threshold)
+    for subset in wanted:
+        preds = learned_predictions(pool, subset, precision, data, spec, norm, params, refine, zoom, progress)
+        learned[subset_name(subset)] = table(preds, data, meta, cfg, params.score_threshold)
     baselines: dict[str, Any] = {}
     if "lidar_cluster_box" in data:
         baselines["lidar_cluster"] = table(_stored(data, "lidar_cluster"), data, meta, cfg, BASELINE_THRESHOLD)
