@@ -8,6 +8,10 @@ the default 640x480 camera: an exact halving, no padding). On it:
   where valid (0 elsewhere) and the validity mask. Full frames span 1-60 m, so the crop
   convention (median-relative, +-2 m) would clip most of the scene; log depth keeps near and
   far people apart at the same relative resolution.
+- LiDAR height (optional, ``lidar_height_on_grid``; a network trained with ``lidar_height``): each return's
+  height above the local ground (the LiDAR detector's ground grid, ``lidar_segment.ground_heights``) on the
+  pixel its return wins, as a third channel ``clip(height_m / LIDAR_HEIGHT_SCALE_M, -0.5, 1.5)`` (0 where no
+  return): depth alone tells a body lying on the ground from the ground behind it only by its edge.
 - IR: the thermal image warped onto the grid by the homography of a fronto-parallel plane at
   ``ir_plane_depth_m`` in front of the RGB camera, then IR-normalised, 1 channel. The two
   cameras are centimetres apart, so the parallax left is ``f_grid * baseline * |1/d - 1/d_plane|``
@@ -27,6 +31,8 @@ from typing import Any
 import cv2
 import numpy as np
 
+from edgemesh.detect.lidar_cluster import LidarClusterParams
+from edgemesh.detect.lidar_segment import ground_heights
 from edgemesh.errors import InputError, ManifestError
 from edgemesh.vision.lidar_projection import project_lidar_to_depth
 from edgemesh.vision.normalise import DEFAULT_NORMALISATION, Normalisation, normalise_ir, normalise_rgb
@@ -136,6 +142,34 @@ def lidar_on_grid(points: np.ndarray, T_lidar_to_cam: np.ndarray, rgb_K: np.ndar
     return project_lidar_to_depth(points, T_lidar_to_cam, grid.intrinsics(rgb_K), grid.input_hw).depth_m
 
 
+LIDAR_HEIGHT_SCALE_M = 2.0  # height above ground mapped to 1 in the height channel (a standing adult's)
+
+
+def lidar_height_on_grid(points: np.ndarray, T_lidar_to_cam: np.ndarray, rgb_K: np.ndarray, grid: InputGrid,
+                         ground: LidarClusterParams = LidarClusterParams()) -> np.ndarray:
+    """LiDAR points (N, 3|4), LiDAR frame with z up -> (h, w) float32 on the grid: the height above the local
+    ground of the return that ``lidar_on_grid`` puts on each pixel, 0 where none (and beyond the ground grid)."""
+    proj = project_lidar_to_depth(points, T_lidar_to_cam, grid.intrinsics(rgb_K), grid.input_hw)
+    won = proj.point_index >= 0
+    out = np.zeros(grid.input_hw, np.float32)
+    if won.any():  # the ground from every return (those beside a body too), read at the winners
+        xyz = np.ascontiguousarray(np.asarray(points, np.float32)[:, :3].T)
+        height = ground_heights(xyz, ground.max_range_m, ground.ground_cell_m, ground.ground_window_cells,
+                                ground.ground_max_slope)[proj.point_index[won]]
+        out[won] = np.where(np.isfinite(height), height, 0.0)
+    return out
+
+
+def normalise_lidar_height(height_m: np.ndarray, depth_m: np.ndarray) -> np.ndarray:
+    """Heights above ground (B, h, w) or (h, w) and the depth grid they go with -> (B, 1, h, w) float32."""
+    h = np.asarray(height_m, np.float32)
+    d = np.asarray(depth_m, np.float32)
+    if h.shape != d.shape:
+        raise InputError(f"lidar height: expected the depth grid's shape {d.shape}, got {h.shape}")
+    h, d = (h[None], d[None]) if h.ndim == 2 else (h, d)
+    return np.where(d > 0, np.clip(h / LIDAR_HEIGHT_SCALE_M, -0.5, 1.5), 0.0).astype(np.float32)[:, None]
+
+
 def ir_homography(ir_K: np.ndarray, T_rgb_to_ir: np.ndarray, rgb_K: np.ndarray, grid: InputGrid,
                   plane_depth_m: float) -> np.ndarray:
     """(3, 3) grid pixels -> IR pixels through the plane z = plane_depth_m of the RGB camera."""
@@ -171,13 +205,17 @@ def normalise_lidar_log(depth_m: np.ndarray, spec: DetectorInputSpec) -> np.ndar
 
 
 def network_inputs(rgb: np.ndarray | None, lidar_depth_m: np.ndarray | None, ir: np.ndarray | None,
-                   spec: DetectorInputSpec, norm: Normalisation = DEFAULT_NORMALISATION) -> dict[str, np.ndarray]:
-    """Grid images (B, h, w[, 3]) uint8 / float depth -> float32 tensors by modality name, absent ones left out."""
+                   spec: DetectorInputSpec, norm: Normalisation = DEFAULT_NORMALISATION,
+                   lidar_height_m: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """Grid images (B, h, w[, 3]) uint8 / float depth -> float32 tensors by modality name, absent ones left out;
+    with ``lidar_height_m`` (a network trained with the height channel) the LiDAR tensor has it third."""
     out = {}
     if rgb is not None:
         out["rgb"] = normalise_rgb(rgb, norm)
     if lidar_depth_m is not None:
         out["lidar"] = normalise_lidar_log(lidar_depth_m, spec)
+        if lidar_height_m is not None:
+            out["lidar"] = np.concatenate([out["lidar"], normalise_lidar_height(lidar_height_m, lidar_depth_m)], axis=1)
     if ir is not None:
         out["ir"] = normalise_ir(ir, norm)
     return out

@@ -57,6 +57,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                            "the same people and boxes only where both render those splits at full resolution")
     data.add_argument("--baseline-splits", type=_splits, default=("test",), metavar="SPLITS",
                       help="splits on which the cheap detectors and HOG run, comma-separated or 'none' (default test)")
+    data.add_argument("--lidar-height", action="store_true",
+                      help="also store each LiDAR return's height above the local ground on the grid "
+                           "(lidar_height_m), for a network trained with model.lidar_height")
     data.set_defaults(func=run_data)
 
     train = modes.add_parser("train", help="train from a YAML config (resumable)")
@@ -176,7 +179,8 @@ def run_data(args: argparse.Namespace) -> int:
         spec = dataclasses.replace(spec, input_hw=tuple(args.input_hw))
     config = DetectorDataConfig(frames=args.frames, seed=args.seed, workers=args.workers, shard_size=args.shard_size,
                                 val_fraction=args.val_fraction, test_fraction=args.test_fraction, spec=spec,
-                                full_res_splits=args.full_res_splits, baseline_splits=args.baseline_splits)
+                                full_res_splits=args.full_res_splits, baseline_splits=args.baseline_splits,
+                                lidar_height=args.lidar_height)
     meta = write_detector_data(args.out, config, _command())
     print(f"detector frames: {args.out} {meta['counts']} in {meta['generation_seconds']['total']:.0f} s")
     return 0

@@ -32,6 +32,9 @@ class DetectorNetConfig:
     top_k: int = 32  # peaks decoded in-graph per image (bounds the boxes handed to the runtime)
     prior_prob: float = 0.01  # initial heatmap probability (focal-loss bias init, RetinaNet)
     max_log_size: float = 5.0  # clamp of the predicted log box size (cells): exp(5) * 4 px = 594 px
+    # A third LiDAR channel, each return's height above the local ground (session 24; frames made with
+    # `edgemesh detector data --lidar-height`). Not exported yet: the runtime feeds two LiDAR channels.
+    lidar_height: bool = False
 
     def __post_init__(self) -> None:
         h, w = self.input_hw
@@ -44,6 +47,10 @@ class DetectorNetConfig:
 
     def to_dict(self) -> dict[str, Any]:
         return {k: list(v) if isinstance(v, tuple) else v for k, v in dataclasses.asdict(self).items()}
+
+    def input_channels(self, modality: str) -> int:
+        """Input channels of one modality's stem."""
+        return DETECTOR_CHANNELS[modality] + (1 if modality == "lidar" and self.lidar_height else 0)
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> DetectorNetConfig:

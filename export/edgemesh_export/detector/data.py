@@ -58,6 +58,7 @@ class DetectorDataConfig:
     full_res_splits: tuple[str, ...] = ("test",)  # RGB rendered at 640x480 and resized by the runtime code
     baseline_splits: tuple[str, ...] = ("test",)  # run the LiDAR-cluster and IR warm detectors here
     spec: DetectorInputSpec = field(default_factory=DetectorInputSpec)
+    lidar_height: bool = False  # also store lidar_height_m (height above ground per return) for the height channel
     scene: SceneConfig = field(default_factory=SceneConfig)
     progress: bool = True
 
@@ -88,7 +89,7 @@ def make_frame(job: tuple[str, int]) -> dict[str, np.ndarray]:
     rig = sample_rig_pose(rng, _WORKER["rig"], config.scene)
     scene = sample_scene(model, rng, rig, config.scene, topology=_WORKER["topology"])
     return render_detector_frame(model, scene, rig, rng, config.spec, config.max_people,
-                                 split in config.full_res_splits, split in config.baseline_splits)
+                                 split in config.full_res_splits, split in config.baseline_splits, config.lidar_height)
 
 
 def _write_split(out: Path, split: str, count: int, config: DetectorDataConfig, pool) -> None:
@@ -137,6 +138,7 @@ def write_detector_data(out_dir: str | Path, config: DetectorDataConfig = Detect
         "posture_groups": {k: list(v) for k, v in POSTURE_GROUPS.items()},
         "full_res_splits": list(config.full_res_splits),
         "baseline_splits": list(config.baseline_splits),
+        "lidar_height": config.lidar_height,
         "opencv": cv2.__version__,  # HOG, a baseline, exists only in OpenCV 4.x
         "scene": _plain(asdict(config.scene)),
         "rig": calibration_dict(default_rig(config.beams, config.azimuth_steps)),

@@ -45,10 +45,14 @@ def load_split(data_dir: str | Path, split: str, keys: tuple[str, ...] | None = 
 class DetectorFrames(torch.utils.data.Dataset):
     def __init__(self, data_dir: str | Path, split: str, stride: int, augment: bool, seed: int = 0,
                  flip_prob: float = 0.5, rgb_gain_range: tuple[float, float] = (1.0, 1.0),
-                 targets: TargetConfig = TargetConfig()) -> None:
+                 targets: TargetConfig = TargetConfig(), lidar_height: bool = False) -> None:
         meta = read_meta(data_dir)
         self.spec = DetectorInputSpec.from_dict(meta["spec"])
-        self.arrays = load_split(data_dir, split, FRAME_KEYS)
+        if lidar_height and not meta.get("lidar_height", False):
+            raise ValueError(f"{data_dir}: expected frames with lidar_height_m for a network with the LiDAR height "
+                             "channel (make them with `edgemesh detector data --lidar-height`), got frames without")
+        self.lidar_height = lidar_height
+        self.arrays = load_split(data_dir, split, FRAME_KEYS + (("lidar_height_m",) if lidar_height else ()))
         self.stride, self.augment, self.seed = stride, augment, seed
         self.flip_prob, self.rgb_gain_range, self.targets = flip_prob, rgb_gain_range, targets
         self.epoch = 0
@@ -64,10 +68,12 @@ class DetectorFrames(torch.utils.data.Dataset):
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
         a = self.arrays
         rgb, ir, depth, box = a["rgb"][i], a["ir"][i], a["lidar_depth_m"][i].astype(np.float32), a["gt_box"][i].copy()
+        height = a["lidar_height_m"][i].astype(np.float32) if self.lidar_height else None
         if self.augment:
             rng = np.random.default_rng([self.seed, self.epoch, i])
             if rng.random() < self.flip_prob:
                 rgb, ir, depth = rgb[:, ::-1], ir[:, ::-1], depth[:, ::-1]
+                height = None if height is None else height[:, ::-1]
                 w = self.spec.input_hw[1]
                 box[:, [0, 2]] = (w - 1) - box[:, [2, 0]]
             gain = rng.uniform(*self.rgb_gain_range)
@@ -75,7 +81,8 @@ class DetectorFrames(torch.utils.data.Dataset):
         t = self.targets
         pos, ign = positives(a["gt_valid"][i], box, a["gt_visible"][i], a["gt_in_image"][i],
                              t.min_visible_fraction, t.min_in_image_fraction, t.min_box_side_px)
-        x = network_inputs(np.ascontiguousarray(rgb), np.ascontiguousarray(depth), np.ascontiguousarray(ir), self.spec)
+        x = network_inputs(np.ascontiguousarray(rgb), np.ascontiguousarray(depth), np.ascontiguousarray(ir), self.spec,
+                           lidar_height_m=None if height is None else np.ascontiguousarray(height))
         sample = {k: torch.from_numpy(v[0]) for k, v in x.items()}
         sample |= {k: torch.from_numpy(v) for k, v in frame_targets(box, pos, ign, self.out_hw, self.stride, t).items()}
         sample["available"] = torch.from_numpy(a["available"][i].copy())

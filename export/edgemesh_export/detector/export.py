@@ -198,6 +198,9 @@ def regridded(model: CenterNetDetector, ckpt: dict[str, Any], input_hw: tuple[in
 def export_detector(opts: DetectorExportOptions, command: str = "") -> Path:
     """Export ``opts.checkpoint`` into ``opts.out_dir`` (replaced atomically); returns it."""
     model, ckpt = load_detector(opts.checkpoint)
+    if model.cfg.lidar_height:
+        raise ExportError(f"{opts.checkpoint}: its network takes the LiDAR height channel (model.lidar_height), which "
+                          "the runtime does not compute yet; expected a network with two LiDAR channels")
     if opts.input_hw is not None:
         model, ckpt = regridded(model, ckpt, opts.input_hw)
     data_dir = opts.calibration_dir or Path(ckpt["data"]["dir"])

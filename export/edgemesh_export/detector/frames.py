@@ -20,7 +20,8 @@ from edgemesh.body.model import BodyModel
 from edgemesh.detect.camera import CameraView
 from edgemesh.detect.hog import HogDetector, HogParams, hog_available
 from edgemesh.detect.ir_warm import IrWarmDetector, ir_box_depths, ir_boxes_to_rgb
-from edgemesh.detect.learned_input import DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_on_grid, rgb_on_grid
+from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_height_on_grid,
+                                           lidar_on_grid, rgb_on_grid)
 from edgemesh.detect.lidar_cluster import LidarClusterDetector
 from edgemesh.modality import Modality
 from edgemesh_export.world.camera_render import View, render_ir, render_rgb
@@ -98,8 +99,10 @@ def baseline_arrays(rig: Rig, points: np.ndarray, ir_image: np.ndarray, grid: In
 
 
 def render_detector_frame(model: BodyModel, scene: Scene, rig: Rig, rng: np.random.Generator,
-                          spec: DetectorInputSpec, max_people: int, full_res: bool, baselines: bool) -> dict[str, np.ndarray]:
-    """All arrays of one frame (see the module docstring); sensor images on the grid as uint8 / float16."""
+                          spec: DetectorInputSpec, max_people: int, full_res: bool, baselines: bool,
+                          lidar_height: bool = False) -> dict[str, np.ndarray]:
+    """All arrays of one frame (see the module docstring); sensor images on the grid as uint8 / float16; with
+    ``lidar_height`` also ``lidar_height_m``, each return's height above the local ground on the same grid."""
     grid = InputGrid.fit(rig.rgb.hw, spec.input_hw)
     if full_res:
         rgb_view = View(rig.rgb.K, rig.rgb.T_world_from_cam, rig.rgb.hw)
@@ -119,6 +122,8 @@ def render_detector_frame(model: BodyModel, scene: Scene, rig: Rig, rng: np.rand
         "night": np.bool_(scene.lighting.night),
         "people": np.int8(len(scene.people)),
     }
+    if lidar_height:
+        frame["lidar_height_m"] = lidar_height_on_grid(scan.points, rig.T_lidar_to_cam, rig.rgb.K, grid).astype(np.float16)
     frame |= _person_arrays(scene, rig, {"rgb": rgb_view, "ir": ir_view}, {"rgb": rgb.object_id, "ir": ir.object_id},
                             scan, grid, full_res, max_people)
     if baselines:

@@ -2,7 +2,8 @@
 CenterNet heads (centre heatmap, log box size, sub-cell offset) and in-graph peak decoding.
 
 Shapes (input grid H x W, output stride s, h = H / s, w = W / s):
-- inputs: ``rgb`` (B, 3, H, W), ``lidar`` (B, 2, H, W) (log depth, validity), ``ir`` (B, 1, H, W)
+- inputs: ``rgb`` (B, 3, H, W), ``lidar`` (B, 2, H, W) (log depth, validity; with ``lidar_height`` a third
+  channel, the height above ground), ``ir`` (B, 1, H, W)
   (warped onto the RGB grid), ``presence`` (B, 3) bool/float in canonical order (rgb, lidar, ir).
 - ``forward`` -> dict ``heatmap`` (B, 1, h, w) logits, ``size`` (B, 2, h, w) log (w, h) in cells,
   ``offset`` (B, 2, h, w) centre offset in cells.
@@ -22,7 +23,7 @@ from torch.nn import functional as F
 
 from edgemesh.modality import MODALITIES
 
-from .config import DETECTOR_CHANNELS, DetectorNetConfig
+from .config import DetectorNetConfig
 
 MODALITY_NAMES: tuple[str, ...] = tuple(m.value for m in MODALITIES)
 
@@ -71,7 +72,7 @@ class CenterNetDetector(nn.Module):
     def __init__(self, cfg: DetectorNetConfig = DetectorNetConfig()) -> None:
         super().__init__()
         self.cfg = cfg
-        self.stems = nn.ModuleDict({m: Stem(DETECTOR_CHANNELS[m], cfg.stem_channels) for m in MODALITY_NAMES})
+        self.stems = nn.ModuleDict({m: Stem(cfg.input_channels(m), cfg.stem_channels) for m in MODALITY_NAMES})
         c4 = cfg.stem_channels[1]
         c8, c16, cd = cfg.stage_channels
         self.s8 = nn.Sequential(conv_bn(c4, c8, 2), *[conv_bn(c8, c8) for _ in range(cfg.stage_blocks[0])])

@@ -53,22 +53,33 @@ def load_detector(path: str | Path) -> tuple[CenterNetDetector, dict[str, Any]]:
     return model.eval(), ckpt
 
 
+LIDAR_STEM_WEIGHT = "stems.lidar.s2.0.weight"  # the first conv of the LiDAR stem (input channels on dim 1)
+
+
 def init_weights(model: CenterNetDetector, path: str | Path, freeze_batchnorm: bool = False) -> bool:
     """Load a detector checkpoint's weights into ``model``; its network config must equal the model's, or
-    differ only by fewer ``refine_blocks`` (the added blocks start as the identity, so the grown network
-    starts with the checkpoint's outputs). One whose batch norms are folded into the convs trains only with
-    ``freeze_batchnorm``. Returns whether they are folded (a checkpoint trained from it inherits that)."""
+    differ only by fewer ``refine_blocks`` (the added blocks start as the identity) or by the LiDAR height
+    channel the model adds (its stem weights start at zero): the grown network starts with the checkpoint's
+    outputs. One whose batch norms are folded into the convs trains only with ``freeze_batchnorm``. Returns
+    whether they are folded (a checkpoint trained from it inherits that)."""
     ckpt = load_typed(path, CHECKPOINT_FORMAT, "train one with `edgemesh detector train`")
     source = DetectorNetConfig.from_dict(ckpt["model_config"])
-    grown = dataclasses.replace(source, refine_blocks=model.cfg.refine_blocks) == model.cfg and \
-        source.refine_blocks < model.cfg.refine_blocks
-    if source != model.cfg and not grown:
+    same_but_grown = dataclasses.replace(source, refine_blocks=model.cfg.refine_blocks,
+                                         lidar_height=model.cfg.lidar_height) == model.cfg
+    more_blocks = source.refine_blocks < model.cfg.refine_blocks
+    adds_height = model.cfg.lidar_height and not source.lidar_height
+    if source != model.cfg and not (same_but_grown and source.refine_blocks <= model.cfg.refine_blocks
+                                    and source.lidar_height <= model.cfg.lidar_height):
         raise ValueError(f"init_checkpoint {path}: expected network config {model.cfg.to_dict()} (or the same with "
-                         f"fewer refine_blocks), got {ckpt['model_config']}")
+                         f"fewer refine_blocks or without lidar_height), got {ckpt['model_config']}")
     if ckpt.get("batchnorm_folded", False) and not freeze_batchnorm:
         raise ValueError(f"init_checkpoint {path}: its batch norms are folded into the convs (recovered from "
                          "exported graphs); expected freeze_batchnorm: true in the training config, got false")
-    missing, unexpected = model.load_state_dict(ckpt["state_dict"], strict=not grown)
+    state = dict(ckpt["state_dict"])
+    if adds_height:  # the height channel's input weights start at zero: the same outputs as the checkpoint's
+        w = state[LIDAR_STEM_WEIGHT]
+        state[LIDAR_STEM_WEIGHT] = torch.cat([w, torch.zeros_like(w[:, :1])], dim=1)
+    missing, unexpected = model.load_state_dict(state, strict=not more_blocks)
     new_blocks = tuple(f"refine.{i}." for i in range(source.refine_blocks, model.cfg.refine_blocks))
     if unexpected or any(not k.startswith(new_blocks) for k in missing):  # only the added blocks start afresh
         raise ValueError(f"init_checkpoint {path}: weights do not fit the network: missing "
@@ -118,8 +129,11 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(cfg.threads)
     stride = cfg.model.output_stride
-    train = DetectorFrames(cfg.data_dir, "train", stride, True, cfg.seed, cfg.flip_prob, cfg.rgb_gain_range)
-    val = DetectorFrames(cfg.data_dir, "val", stride, False) if (Path(cfg.data_dir) / "val").is_dir() else None
+    height = cfg.model.lidar_height
+    train = DetectorFrames(cfg.data_dir, "train", stride, True, cfg.seed, cfg.flip_prob, cfg.rgb_gain_range,
+                           lidar_height=height)
+    val = DetectorFrames(cfg.data_dir, "val", stride, False, lidar_height=height) \
+        if (Path(cfg.data_dir) / "val").is_dir() else None
     meta = {"spec": train.spec.to_dict(), **_data_facts(cfg.data_dir)}
     model = CenterNetDetector(cfg.model)
     folded = False
