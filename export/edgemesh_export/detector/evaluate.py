@@ -121,9 +121,9 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
                     refiner_dir: str | Path | None = None, full_res_dir: str | Path | None = None,
                     zoom_dir: str | Path | None = None, zoom_params: ZoomParams = ZoomParams(enabled=True),
                     subsets: list[tuple[Modality, ...]] | None = None, progress: bool = True) -> dict[str, Any]:
-    """The report of every subset's graphs on ``split`` (of ``subsets`` only where given); with ``refiner_dir`` and ``full_res_dir`` (the same
-    frames at the camera's resolution) the box refiner corrects the boxes first; with ``zoom_dir`` and
-    ``full_res_dir`` the zoom windows add their far people before that."""
+    """The report of every exported subset's graphs on ``split`` (of ``subsets`` only, where given); with
+    ``refiner_dir`` and ``full_res_dir`` (the same frames at the camera's resolution) the box refiner corrects
+    the boxes first; with ``zoom_dir`` and ``full_res_dir`` the zoom windows add their far people before that."""
     manifest = load_manifest(model_dir)
     spec = detector_spec(manifest)
     meta = read_meta(data_dir)
