@@ -13,7 +13,7 @@ import torch
 from detector_fixtures import TINY_NET, placed_frame, tiny_data, tiny_train_config
 from edgemesh.body import load_body_model
 from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, lidar_height_on_grid, lidar_on_grid,
-                                           network_inputs, normalise_lidar_height)
+                                           lidar_projection_on_grid, network_inputs, normalise_lidar_height)
 from edgemesh.errors import InputError
 from edgemesh_export.detector.data import DetectorDataConfig, write_detector_data
 from edgemesh_export.detector.dataset import DetectorFrames, load_split
@@ -34,8 +34,10 @@ def lying_and_standing():
 
 def test_returns_on_the_ground_read_zero_and_on_people_their_height(lying_and_standing):
     rendered, rig, grid = lying_and_standing
-    height = lidar_height_on_grid(rendered.lidar.points, rig.T_lidar_to_cam, rig.rgb.K, grid)
+    projection = lidar_projection_on_grid(rendered.lidar.points, rig.T_lidar_to_cam, rig.rgb.K, grid)
+    height = lidar_height_on_grid(rendered.lidar.points, projection)
     depth = lidar_on_grid(rendered.lidar.points, rig.T_lidar_to_cam, rig.rgb.K, grid)
+    np.testing.assert_array_equal(projection.depth_m, depth)  # the runtime's depth grid, from the same projection
     assert height.shape == depth.shape == grid.input_hw and not height[depth == 0].any()
     inside = []
     for person in rendered.people:  # the returns in each person's box (on the grid)

@@ -9,7 +9,7 @@ the default 640x480 camera: an exact halving, no padding). On it:
   convention (median-relative, +-2 m) would clip most of the scene; log depth keeps near and
   far people apart at the same relative resolution.
 - LiDAR height (optional, ``lidar_height_on_grid``; a network trained with ``lidar_height``): each return's
-  height above the local ground (the LiDAR detector's ground grid, ``lidar_segment.ground_heights``) on the
+  height above the local ground (the LiDAR detector's ground grid, ``LidarClusterParams.ground_heights``) on the
   pixel its return wins, as a third channel ``clip(height_m / LIDAR_HEIGHT_SCALE_M, -0.5, 1.5)`` (0 where no
   return): depth alone tells a body lying on the ground from the ground behind it only by its edge.
 - IR: the thermal image warped onto the grid by the homography of a fronto-parallel plane at
@@ -32,9 +32,8 @@ import cv2
 import numpy as np
 
 from edgemesh.detect.lidar_cluster import LidarClusterParams
-from edgemesh.detect.lidar_segment import ground_heights
 from edgemesh.errors import InputError, ManifestError
-from edgemesh.vision.lidar_projection import project_lidar_to_depth
+from edgemesh.vision.lidar_projection import DepthProjection, project_lidar_to_depth
 from edgemesh.vision.normalise import DEFAULT_NORMALISATION, Normalisation, normalise_ir, normalise_rgb
 
 
@@ -137,25 +136,29 @@ def rgb_on_grid(rgb: np.ndarray, grid: InputGrid, pad: int) -> np.ndarray:
                               cv2.BORDER_CONSTANT, value=(pad, pad, pad))
 
 
+def lidar_projection_on_grid(points: np.ndarray, T_lidar_to_cam: np.ndarray, rgb_K: np.ndarray,
+                             grid: InputGrid) -> DepthProjection:
+    """LiDAR points (N, 3|4) projected onto the grid: sparse depth (h, w) and the point that won each pixel."""
+    return project_lidar_to_depth(points, T_lidar_to_cam, grid.intrinsics(rgb_K), grid.input_hw)
+
+
 def lidar_on_grid(points: np.ndarray, T_lidar_to_cam: np.ndarray, rgb_K: np.ndarray, grid: InputGrid) -> np.ndarray:
     """LiDAR points (N, 3|4) -> sparse depth (h, w) float32 on the grid, 0 = no return."""
-    return project_lidar_to_depth(points, T_lidar_to_cam, grid.intrinsics(rgb_K), grid.input_hw).depth_m
+    return lidar_projection_on_grid(points, T_lidar_to_cam, rgb_K, grid).depth_m
 
 
 LIDAR_HEIGHT_SCALE_M = 2.0  # height above ground mapped to 1 in the height channel (a standing adult's)
 
 
-def lidar_height_on_grid(points: np.ndarray, T_lidar_to_cam: np.ndarray, rgb_K: np.ndarray, grid: InputGrid,
+def lidar_height_on_grid(points: np.ndarray, projection: DepthProjection,
                          ground: LidarClusterParams = LidarClusterParams()) -> np.ndarray:
-    """LiDAR points (N, 3|4), LiDAR frame with z up -> (h, w) float32 on the grid: the height above the local
-    ground of the return that ``lidar_on_grid`` puts on each pixel, 0 where none (and beyond the ground grid)."""
-    proj = project_lidar_to_depth(points, T_lidar_to_cam, grid.intrinsics(rgb_K), grid.input_hw)
-    won = proj.point_index >= 0
-    out = np.zeros(grid.input_hw, np.float32)
+    """LiDAR points (N, 3|4), LiDAR frame with z up, and their ``lidar_projection_on_grid`` -> (h, w) float32: the
+    height above the local ground of the return that won each pixel, 0 where none (and beyond the ground grid)."""
+    won = projection.point_index >= 0
+    out = np.zeros(projection.depth_m.shape, np.float32)
     if won.any():  # the ground from every return (those beside a body too), read at the winners
         xyz = np.ascontiguousarray(np.asarray(points, np.float32)[:, :3].T)
-        height = ground_heights(xyz, ground.max_range_m, ground.ground_cell_m, ground.ground_window_cells,
-                                ground.ground_max_slope)[proj.point_index[won]]
+        height = ground.ground_heights(xyz)[projection.point_index[won]]
         out[won] = np.where(np.isfinite(height), height, 0.0)
     return out
 

@@ -81,6 +81,11 @@ class LidarClusterParams:
         if self.lying_min_length_m >= self.lying_max_length_m:
             raise ConfigError(f"lying_min_length_m: expected < lying_max_length_m {self.lying_max_length_m}, got {self.lying_min_length_m}")
 
+    def ground_heights(self, xyz: np.ndarray) -> np.ndarray:
+        """Heights (N,) above the local ground of LiDAR-frame points ``xyz`` (3, N) float32, on this ground grid
+        (``lidar_segment.ground_heights``; +inf beyond it)."""
+        return ground_heights(xyz, self.max_range_m, self.ground_cell_m, self.ground_window_cells, self.ground_max_slope)
+
 
 @dataclass(frozen=True)
 class ClusterShapes:
@@ -207,7 +212,7 @@ class LidarClusterDetector:
             raise InputError(f"lidar points: expected (N, 3) or (N, 4), got {pts.shape}")
         p = self.params
         xyz = np.ascontiguousarray(pts[:, :3].T, dtype=np.float32)  # (3, N): column maths is several times faster
-        height = ground_heights(xyz, p.max_range_m, p.ground_cell_m, p.ground_window_cells, p.ground_max_slope)
+        height = p.ground_heights(xyz)
         keep = np.flatnonzero((height >= p.ground_clearance_m) & (height <= p.max_height_m))
         return xyz[:, keep].T.astype(np.float64), height[keep].astype(np.float64)
 

@@ -35,7 +35,6 @@ import numpy as np
 
 from edgemesh.detect.camera import CameraView
 from edgemesh.detect.lidar_cluster import LidarClusterParams
-from edgemesh.detect.lidar_segment import ground_heights
 from edgemesh.runtime.stages.params import MeshParams
 from edgemesh.vision.lidar_projection import DEFAULT_MAX_DEPTH_M, project_points
 
@@ -51,8 +50,7 @@ def heights_above_ground(points_cam: np.ndarray, view: CameraView, ground: Lidar
     """Height (M,) above the local ground of ``view``'s camera-frame returns (M,3); +inf beyond the ground grid."""
     T = np.asarray(view.T_lidar_to_camera, np.float64)
     xyz = (np.asarray(points_cam, np.float64) - T[:3, 3]) @ T[:3, :3]  # camera -> LiDAR frame (rows)
-    return ground_heights(xyz.T.astype(np.float32), ground.max_range_m, ground.ground_cell_m,
-                          ground.ground_window_cells, ground.ground_max_slope)
+    return ground.ground_heights(xyz.T.astype(np.float32))
 
 
 def ground_contact_depths(points_cam: np.ndarray, height_m: np.ndarray, view: CameraView, box_xyxy: np.ndarray,

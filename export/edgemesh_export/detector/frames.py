@@ -21,7 +21,7 @@ from edgemesh.detect.camera import CameraView
 from edgemesh.detect.hog import HogDetector, HogParams, hog_available
 from edgemesh.detect.ir_warm import IrWarmDetector, ir_box_depths, ir_boxes_to_rgb
 from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_height_on_grid,
-                                           lidar_on_grid, rgb_on_grid)
+                                           lidar_projection_on_grid, rgb_on_grid)
 from edgemesh.detect.lidar_cluster import LidarClusterDetector
 from edgemesh.modality import Modality
 from edgemesh_export.world.camera_render import View, render_ir, render_rgb
@@ -114,16 +114,17 @@ def render_detector_frame(model: BodyModel, scene: Scene, rig: Rig, rng: np.rand
     half_fov = np.degrees(np.arctan(rig.rgb.width / 2 / rig.rgb.K[0, 0]))
     scan = scan_lidar(scene, rig.lidar, rng, sector_deg=half_fov + LIDAR_SECTOR_MARGIN_DEG)
     H = ir_homography(rig.ir.K, rig.T_rgb_to_ir, rig.rgb.K, grid, spec.ir_plane_depth_m)
+    lidar = lidar_projection_on_grid(scan.points, rig.T_lidar_to_cam, rig.rgb.K, grid)
     frame = {
         "rgb": rgb_on_grid(rgb.image, grid, spec.rgb_pad) if full_res else rgb.image,
         "ir": ir_on_grid(ir.image, H, grid, spec.ir_fill),
-        "lidar_depth_m": lidar_on_grid(scan.points, rig.T_lidar_to_cam, rig.rgb.K, grid).astype(np.float16),
+        "lidar_depth_m": lidar.depth_m.astype(np.float16),
         "available": np.ones(3, bool),
         "night": np.bool_(scene.lighting.night),
         "people": np.int8(len(scene.people)),
     }
     if lidar_height:
-        frame["lidar_height_m"] = lidar_height_on_grid(scan.points, rig.T_lidar_to_cam, rig.rgb.K, grid).astype(np.float16)
+        frame["lidar_height_m"] = lidar_height_on_grid(scan.points, lidar).astype(np.float16)
     frame |= _person_arrays(scene, rig, {"rgb": rgb_view, "ir": ir_view}, {"rgb": rgb.object_id, "ir": ir.object_id},
                             scan, grid, full_res, max_people)
     if baselines:
