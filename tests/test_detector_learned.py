@@ -11,8 +11,10 @@ import subprocess
 import sys
 
 import numpy as np
+import onnx
 import pytest
 import torch
+from onnx import numpy_helper
 
 from detector_fixtures import TINY_NET, placed_frame, rig_of, tiny_data, tiny_export, tiny_train_config
 from edgemesh.body import load_body_model
@@ -25,6 +27,7 @@ from edgemesh.runtime.graphs import GraphPool
 from edgemesh.runtime.manifest import load_manifest
 from edgemesh_export.detector.dataset import DetectorFrames, load_split
 from edgemesh_export.detector.evaluate import evaluate_export
+from edgemesh_export.detector.int8 import quantise_detector
 from edgemesh_export.detector.metrics import EvalConfig, counted_people
 from edgemesh_export.detector.report import write_report
 from edgemesh_export.detector.network import SubsetGraph
@@ -58,6 +61,28 @@ def test_checkpoint_loads_weights_only_and_manifest_lists_every_graph(artifacts)
             assert g.extra["parity"]["peaks_compared"] > 0
         else:
             assert g.extra["quantisation"]["excluded"]  # the read-out conv stays float
+
+
+def _int8_conv_weights(path) -> list[np.ndarray]:
+    model = onnx.load(str(path))  # the shared weights.bin beside it is read in
+    dequantised = {n.input[0] for n in model.graph.node if n.op_type == "DequantizeLinear"}
+    return [numpy_helper.to_array(t) for t in model.graph.initializer
+            if t.name in dequantised and t.data_type == onnx.TensorProto.INT8]
+
+
+def test_int8_weights_keep_to_7_bits_unless_the_full_range_is_asked_for(artifacts, tmp_path):
+    """x86 cores without VNNI sum U8 x S8 pairs in saturating int16: with 8-bit weights the committed RGB graph
+    found 0.77 of FP32's boxes on an AVX2 EPYC (0.97 with 7 bits), so 7 bits are the export's default."""
+    default = _int8_conv_weights(artifacts["onnx"] / "detector_rgb_int8.onnx")
+    assert default and max(int(np.abs(w).max()) for w in default) <= 64
+    check = DetectorFrames(artifacts["data"], "val", TINY_NET.output_stride, augment=False)
+    full = tmp_path / "full.onnx"
+    info = quantise_detector(artifacts["onnx"] / "detector_rgb_fp32.onnx", full, check, ("rgb",), 2, "u8",
+                             reduce_range=False)
+    assert info["weights"] == "s8_per_channel"
+    assert max(int(np.abs(w).max()) for w in _int8_conv_weights(full)) == 127
+    graphs = {g.name: g for g in load_manifest(artifacts["onnx"]).graphs}
+    assert graphs["detector-rgb-int8"].extra["quantisation"]["weights"] == "s7_per_channel"
 
 
 @pytest.mark.parametrize("subset", [("rgb",), ("rgb", "lidar", "ir")])

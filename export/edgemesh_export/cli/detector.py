@@ -79,6 +79,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     export.add_argument("--no-int8", action="store_true")
     export.add_argument("--subsets", default="all", help="'all' or a comma list such as 'rgb,rgb+lidar'")
     export.add_argument("--activations", default="u8", choices=("u8", "s8"), help="INT8 activation type")
+    export.add_argument("--full-range", action="store_true",
+                        help="8-bit INT8 weights instead of 7-bit: only for graphs that run on VNNI or ARM cores (on "
+                             "x86 without VNNI the full range saturates and loses boxes)")
     export.add_argument("--input-hw", type=_positive, nargs=2, default=None, metavar=("H", "W"),
                         help="trace the graphs at this input instead of the checkpoint's (the same weights, fully "
                              "convolutional); --calibration frames must be of that size")
@@ -218,7 +221,7 @@ def run_export(args: argparse.Namespace) -> int:
     opts = DetectorExportOptions(checkpoint=args.checkpoint, out_dir=args.out, int8=not args.no_int8,
                                  calibration_dir=args.calibration, calibration_split=args.calibration_split,
                                  calibration_frames=args.calibration_frames, subsets=args.subsets,
-                                 activations=args.activations,
+                                 activations=args.activations, reduce_range=not args.full_range,
                                  input_hw=None if args.input_hw is None else tuple(args.input_hw))
     print(f"detector export: {export_detector(opts, _command())}")
     return 0

@@ -62,6 +62,9 @@ class DetectorExportOptions:
     # so the same weights see a wider or taller grid at the same scale (e.g. the zoom detector's whole band).
     input_hw: tuple[int, int] | None = None
     activations: str = "u8"  # INT8 activation type: u8 or s8
+    # 7-bit weights: x86 cores without VNNI (AVX2, AVX-512F) multiply U8 x S8 pairs into saturating int16 sums, and
+    # the full 8-bit range lost the RGB graph a quarter of its boxes there (session 25); VNNI and ARM do not need it.
+    reduce_range: bool = True
     measure_latency: bool = True
     share_weights: bool = True  # one deduplicated weights.bin for all graphs (7 subsets x 2 precisions share most)
     score_threshold: float = 0.3  # where INT8 vs FP32 agreement is measured (the runtime's default)
@@ -160,7 +163,7 @@ def build_detector_graphs(model: CenterNetDetector, ckpt: dict[str, Any], out_di
         if opts.int8:
             int8 = _entry(subset, "int8", model.cfg.input_hw)
             info = quantise_detector(out_dir / fp32.file, out_dir / int8.file, check, subset, opts.calibration_frames,
-                                     opts.activations)
+                                     opts.activations, opts.reduce_range)
             int8 = _embed(out_dir / int8.file, int8, facts, block)
             agree = int8_agreement(open_session(out_dir / fp32.file, 1), open_session(out_dir / int8.file, 1), subset,
                                    check, opts.score_threshold)
