@@ -99,10 +99,24 @@ def test_refined_iou_reaches_the_person_and_is_zero_on_nobody(quality, augment):
     keep = torch.zeros_like(batch["deltas"])  # no move: the proposal's own IoU with its truth
     got = refined_iou(keep, batch, samples.spec).numpy()
     prop, truth = batch["proposal"].numpy(), batch["truth"].numpy()
-    want = np.array([iou_matrix(p[None], t[None])[0, 0] for p, t in zip(prop, truth)]) * batch["has_truth"].numpy()
-    # Mirrored samples' deltas take the proposal to the mirrored truth about the window's centre, which sits
-    # within a pixel of the proposal's: their IoU differs by that rounding only.
-    np.testing.assert_allclose(got, want, atol=0.05 if augment else 2e-3)  # float32 deltas
+    has = batch["has_truth"].numpy()
+    want = np.array([iou_matrix(p[None], t[None])[0, 0] for p, t in zip(prop, truth)]) * has
+    # A mirrored sample's deltas reach its truth mirrored about the window's centre (within a pixel of the
+    # proposal's centre), so its IoU is the proposal's with that mirrored box, which for a small box is a few
+    # points off the unmirrored one.
+    window = batch["window"].numpy()
+    centre = window[:, 0] + (window[:, 2] - 1) / 2
+    mirrored = truth.copy()
+    mirrored[:, 0], mirrored[:, 2] = 2 * centre - truth[:, 2], 2 * centre - truth[:, 0]
+    want_mirrored = np.array([iou_matrix(p[None], t[None])[0, 0] for p, t in zip(prop, mirrored)]) * has
+    if augment:
+        want = np.where(np.abs(got - want) <= np.abs(got - want_mirrored), want, want_mirrored)
+    # The deltas' size changes are clamped at x e (max_log_size_change): a detector box over e times too tall or
+    # wide cannot reach its truth, and its target is the nearest box it can reach (session 25's detector put one
+    # such box on these frames). The others reach it.
+    reachable = (np.abs(batch["deltas"].numpy()[:, 2:]) <= samples.spec.max_log_size_change).all(axis=1)
+    assert reachable.mean() > 0.9
+    np.testing.assert_allclose(got[reachable], want[reachable], atol=2e-3)  # float32 deltas
 
 
 def load_spec(ckpt):

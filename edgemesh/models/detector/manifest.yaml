@@ -13,15 +13,17 @@ normalisation:
   ir_std: 0.25
   lidar_depth_scale_m: 2.0
   lidar_clip: 1.0
+  lidar_fill_px: 0
 body_model: {}
 opset: 17
 source_checkpoint:
-  file: runs/detector_8k/ckpt.pt
-  sha256: 422a07780f32cae0fb2e28783cfcf322b7f23cba5e5582f3f66b101febad8f9d
+  file: export/checkpoints/detector_round2/ckpt.pt
+  sha256: 5be806795bba6fe0838c339b3252ce7727b6084267905547e702f4368c6a96e8
 weights:
-  file: weights.bin
-  sha256: 3bb23863a72c97daf5a83e46f116d31fea99acde7490abfef89d2960dde0246e
-  bytes: 709184
+  files:
+  - file: weights.bin
+    sha256: 9da8d60d0625aad1cddae45a751fd693fdc1989eff8d43bb80e4069c1d084800
+    bytes: 709184
 detector:
   input_spec:
     input_hw:
@@ -34,12 +36,12 @@ detector:
     rgb_pad: 0
   output_stride: 4
   top_k: 32
+  max_log_size: 5.0
   outputs:
     boxes: (1, K, 4) x1 y1 x2 y2 grid px
     scores: (1, K) sigmoid peak, best first
     head_maps: '(1, 5, h, w) raw head: heatmap logit, log w and log h in cells, centre
       offset x, y in cells (for box voting, edgemesh.detect.box_vote)'
-  max_log_size: 5.0
 model:
   config:
     input_hw:
@@ -58,31 +60,35 @@ model:
     - 1
     neck_channels: 32
     head_channels: 32
+    refine_blocks: 0
     output_stride: 4
     top_k: 32
     prior_prob: 0.01
     max_log_size: 5.0
-  seed: 1
-  train_command: edgemesh detector train export/configs/detector_8k.yaml --out runs/detector_8k
+    lidar_height: false
+  seed: 24
+  train_command: edgemesh detector train export/configs/detector_height_control_more.yaml
+    --out runs/detector_height_control_more
   data:
-    dir: data/detector_full
+    dir: data/height_train2
     counts:
-      train: 6960
-      val: 240
-      test: 800
-    seed: 0
+      train: 5820
+      val: 180
+      test: 0
+    seed: 26
 check_inputs:
-  data: data/detector_full
+  data: data/height_train2
   split: val
   frames: 64
 created_by:
   tool: edgemesh detector export
-  command: edgemesh detector export runs/detector_8k/ckpt.pt --out /tmp/det8k_export
-    --calibration data/detector_full --calibration-split val --calibration-frames
-    64
+  command: edgemesh detector export export/checkpoints/detector_round2/ckpt.pt --out
+    runs/s25/round2_export --calibration data/height_train2 --calibration-split val
+    --calibration-frames 64
   torch: 2.13.0+cpu
-  onnx: 1.23.2
+  onnx: 1.24.0
   onnxruntime: 1.32.0
+  onnxslim: 0.1.98
 graphs:
 - name: detector-rgb-fp32
   task: detector
@@ -101,19 +107,19 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: af5aa7e958a1e56d8502dd49a8deebee949d4b67cd7f70d919d1d56e20b96541
+  sha256: 82018b120d0464373dc3985eedffc5341056ebe0a2466167a70ec43dbc02763b
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 6.866455078125e-05
-    max_abs_scores: 3.5762786865234375e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 6.103515625e-05
+    max_abs_scores: 2.980232238769531e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 5.966
-    batch_1_min: 1.635
+    batch_1: 8.872
+    batch_1_min: 8.313
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-rgb-int8
   task: detector
   subset: rgb
@@ -131,32 +137,32 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: d12da83bf327a3db5bdf950a7a3e2c98caf47d2c2e4f0e1456b37b4fe3734a75
+  sha256: c465ee9609e1e20191a294cdc5ce2d72555a1bedad626130df2f886ead694b1c
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 76
-    recall_of_fp32: 1.0
-    mean_iou: 0.9500627247720989
-    max_score_gap: 0.038410961627960205
-    extra_int8_boxes: 2
+    fp32_boxes: 68
+    recall_of_fp32: 0.8970588235294118
+    mean_iou: 0.9396253208359234
+    max_score_gap: 0.043869465589523315
+    extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
     excluded:
-    - /model/head/head.5/Conv
-    weights: s8_per_channel
+    - /head/head.5/Conv
+    weights: s7_per_channel
     activations: u8
     format: qdq
     calibration_method: minmax
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 10.163
-    batch_1_min: 2.238
+    batch_1: 8.921
+    batch_1_min: 3.705
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-lidar-fp32
   task: detector
   subset: lidar
@@ -174,19 +180,19 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 7c4536620be2195522f728f0ead4143a006a5e0d903346ab24ae319a67dddc6d
+  sha256: b7441845d30213ac82002bb111a0a028242b820179148b2feeea5b06c3ac465b
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
     max_abs_boxes_px: 0.0001220703125
-    max_abs_scores: 4.172325134277344e-07
+    max_abs_scores: 2.980232238769531e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 6.345
-    batch_1_min: 2.169
+    batch_1: 8.558
+    batch_1_min: 4.89
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-lidar-int8
   task: detector
   subset: lidar
@@ -204,32 +210,32 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: bb47932adfaed74b1885fa1766cdb32d3019dfc9e9452b270b358ae6cac50d86
+  sha256: 9038d94e01a20389956da56883facfc1fd8af22c4617d936f3dc13f696e61357
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 77
+    fp32_boxes: 89
     recall_of_fp32: 1.0
-    mean_iou: 0.9506930545382934
-    max_score_gap: 0.03197968006134033
+    mean_iou: 0.955675681476426
+    max_score_gap: 0.0383983850479126
     extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
     excluded:
-    - /model/head/head.5/Conv
-    weights: s8_per_channel
+    - /head/head.5/Conv
+    weights: s7_per_channel
     activations: u8
     format: qdq
     calibration_method: minmax
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 6.78
-    batch_1_min: 2.153
+    batch_1: 7.714
+    batch_1_min: 3.421
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-ir-fp32
   task: detector
   subset: ir
@@ -247,19 +253,19 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: e666753178e8eb34824bf727cdd1b9a57cd2deabc0b8834862d215209cea4416
+  sha256: 49e7ca5a41925835676f8c1081f37b76a1d116fa2d1ac18dce435be4854a1951
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 7.62939453125e-05
-    max_abs_scores: 3.8743019104003906e-07
+    max_abs_boxes_px: 0.0001220703125
+    max_abs_scores: 3.5762786865234375e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 6.349
-    batch_1_min: 1.404
+    batch_1: 8.372
+    batch_1_min: 7.033
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-ir-int8
   task: detector
   subset: ir
@@ -277,32 +283,32 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: f14c8a2e8a4a93475d0871f361119da2166062ccfb716740a1bf808b829b2dcf
+  sha256: 8a16af2e06a5560de5242bf6261650268e95a001dd13ff48fbb97763f83fab25
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 70
-    recall_of_fp32: 0.9285714285714286
-    mean_iou: 0.9444576464374299
-    max_score_gap: 0.06745970249176025
+    fp32_boxes: 78
+    recall_of_fp32: 0.9615384615384616
+    mean_iou: 0.9327412325000052
+    max_score_gap: 0.058049678802490234
     extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
     excluded:
-    - /model/head/head.5/Conv
-    weights: s8_per_channel
+    - /head/head.5/Conv
+    weights: s7_per_channel
     activations: u8
     format: qdq
     calibration_method: minmax
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 6.894
-    batch_1_min: 1.963
+    batch_1: 8.827
+    batch_1_min: 3.259
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-rgb+lidar-fp32
   task: detector
   subset: rgb+lidar
@@ -327,19 +333,19 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 7c2a9cb432f2c9d112edb15068e247e303fc0907d68dbf6df4eeed9c54853f2b
+  sha256: c3639a8ccdb53a9c440ae3c50c110436a1d5976e6d89fad1ae70ed9b49c94057
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 6.103515625e-05
+    max_abs_boxes_px: 0.0001068115234375
     max_abs_scores: 3.5762786865234375e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    peaks_compared: 308
+    peaks_skipped_near_ties: 12
   latency_ms:
-    batch_1: 10.318
-    batch_1_min: 7.354
+    batch_1: 10.219
+    batch_1_min: 7.907
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-rgb+lidar-int8
   task: detector
   subset: rgb+lidar
@@ -364,32 +370,32 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: c506a0fdd3a5622103e97fe9ec4fed0d7a0c0872252921dbca614885085c5882
+  sha256: 26e00e2bd5b96cf77e4b6534b2d36ad438ed0c18098259943804aafc2815af14
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 73
-    recall_of_fp32: 0.9726027397260274
-    mean_iou: 0.9592963847351341
-    max_score_gap: 0.024219751358032227
-    extra_int8_boxes: 2
+    fp32_boxes: 91
+    recall_of_fp32: 0.989010989010989
+    mean_iou: 0.9539571244722115
+    max_score_gap: 0.04510778188705444
+    extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
     excluded:
-    - /model/head/head.5/Conv
-    weights: s8_per_channel
+    - /head/head.5/Conv
+    weights: s7_per_channel
     activations: u8
     format: qdq
     calibration_method: minmax
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 14.112
-    batch_1_min: 8.761
+    batch_1: 9.351
+    batch_1_min: 8.993
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-rgb+ir-fp32
   task: detector
   subset: rgb+ir
@@ -414,19 +420,19 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 4e86bb7aa82e1afa9d04d9164af7aaab121738ec8de850b453a2e174b86c9516
+  sha256: 3214d5f28dad2e34b613a623403106b9219727c7de0c253f1656e2f8a4fd429d
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 4.57763671875e-05
-    max_abs_scores: 2.980232238769531e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 8.392333984375e-05
+    max_abs_scores: 3.2782554626464844e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 11.606
-    batch_1_min: 7.537
+    batch_1: 10.171
+    batch_1_min: 5.731
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-rgb+ir-int8
   task: detector
   subset: rgb+ir
@@ -451,32 +457,32 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: eefa06b3ed0ade234c1b83a828bbadc2fb4ab06fccc801891f811a23ffc1741d
+  sha256: 545234c76ed038895d3aa3badb078ffa3993a8cb5bb85f7df400dd171d607e07
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 75
-    recall_of_fp32: 0.9733333333333334
-    mean_iou: 0.9462580651014498
-    max_score_gap: 0.04052707552909851
-    extra_int8_boxes: 0
+    fp32_boxes: 82
+    recall_of_fp32: 0.9878048780487805
+    mean_iou: 0.9283994002323822
+    max_score_gap: 0.06080901622772217
+    extra_int8_boxes: 2
   quantisation:
     op_types:
     - Conv
     excluded:
-    - /model/head/head.5/Conv
-    weights: s8_per_channel
+    - /head/head.5/Conv
+    weights: s7_per_channel
     activations: u8
     format: qdq
     calibration_method: minmax
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 12.928
-    batch_1_min: 7.715
+    batch_1: 10.582
+    batch_1_min: 8.561
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-lidar+ir-fp32
   task: detector
   subset: lidar+ir
@@ -501,19 +507,19 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: b4fa092a32f9de47a98f5cdf14d32f4b6e93017c6769dad16e82d37abfbc25c5
+  sha256: c7d0f189cb0004c05a48f53840d12eae12a185896f8878b099489c8a59829667
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 6.103515625e-05
+    max_abs_boxes_px: 0.0001220703125
     max_abs_scores: 2.980232238769531e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 11.799
-    batch_1_min: 3.313
+    batch_1: 9.6
+    batch_1_min: 8.323
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-lidar+ir-int8
   task: detector
   subset: lidar+ir
@@ -538,32 +544,32 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 0c48a81c02c944ed8d4cbee43d1def9d9b7bf156c3c7096d09ecc923843a319e
+  sha256: e6d9e7b4ed990d559c12a4cd84d29f8e42c0a490220cf263ebafa795caa98fe6
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 73
-    recall_of_fp32: 0.9863013698630136
-    mean_iou: 0.9573144701562204
-    max_score_gap: 0.04140359163284302
+    fp32_boxes: 88
+    recall_of_fp32: 0.9886363636363636
+    mean_iou: 0.9503323666701644
+    max_score_gap: 0.05731901526451111
     extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
     excluded:
-    - /model/head/head.5/Conv
-    weights: s8_per_channel
+    - /head/head.5/Conv
+    weights: s7_per_channel
     activations: u8
     format: qdq
     calibration_method: minmax
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 12.529
-    batch_1_min: 8.519
+    batch_1: 12.682
+    batch_1_min: 8.24
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-rgb+lidar+ir-fp32
   task: detector
   subset: rgb+lidar+ir
@@ -595,19 +601,19 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: d22de4f6e45e90592bcd3cebe2c68e23e5b15d183cbeaf4ce479fafa4b778c4c
+  sha256: 99ded72a5588e55d3baad387c6f55bb7a1badba42ffebf19279acb255f516eee
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 6.103515625e-05
-    max_abs_scores: 2.980232238769531e-07
+    max_abs_boxes_px: 6.4849853515625e-05
+    max_abs_scores: 4.172325134277344e-07
     peaks_compared: 309
     peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 12.086
-    batch_1_min: 2.708
+    batch_1: 14.324
+    batch_1_min: 9.934
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
+    cpu: AMD EPYC
 - name: detector-rgb+lidar+ir-int8
   task: detector
   subset: rgb+lidar+ir
@@ -639,32 +645,29 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 37b87feceb1922db16b90abc1fb8770e0f0fa454428539bc6f4f3b1a59e052b7
+  sha256: d5653177aa8e60be08ce1fe02f67cb73a724237c8cda07c7c610fae0aa49e275
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 77
-    recall_of_fp32: 0.961038961038961
-    mean_iou: 0.9469728973233439
-    max_score_gap: 0.04039984941482544
+    fp32_boxes: 89
+    recall_of_fp32: 1.0
+    mean_iou: 0.936439733559
+    max_score_gap: 0.03895673155784607
     extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
     excluded:
-    - /model/head/head.5/Conv
-    weights: s8_per_channel
+    - /head/head.5/Conv
+    weights: s7_per_channel
     activations: u8
     format: qdq
     calibration_method: minmax
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 14.914
-    batch_1_min: 9.529
+    batch_1: 16.076
+    batch_1_min: 9.969
     threads: 2
-    cpu: Intel(R) Xeon(R) Processor
-upgrades:
-- head_maps output added by edgemesh_export.detector.add_head_maps (weights and decode
-  unchanged)
+    cpu: AMD EPYC
