@@ -80,21 +80,22 @@ def _root_jumps(results) -> tuple[int, int]:
     return jumps, held
 
 
-def test_the_demo_walkers_heading_flips_less_with_the_guard():
+def test_the_demos_headings_flip_less_with_the_guard():
     import dataclasses
 
+    from edgemesh.modality import Modality
     from edgemesh.runtime.config import load_runtime_config
     from edgemesh.runtime.pipeline import Pipeline
     from edgemesh.runtime.results import PersonResult
     from edgemesh.runtime.sources import RecordingSource
 
-    source = RecordingSource(DEMO)
+    # RGB and LiDAR alone, as the profile runs them: the demo's tracks turn their root by more than 90 deg
+    # between frames 28 times with the guard off and 6 with it on (session 25's detector; session 4's: 41 and
+    # 4). With all three sensors the headings do not flip on the demo, nor, since session 25's detector,
+    # without the box refiner: nothing to hold there.
+    source = RecordingSource(DEMO, (Modality.RGB, Modality.LIDAR))
     frames = [source[i] for i in range(len(source))]
     on = load_runtime_config("cpu-2core")
-    # Without the box refiner (on in the profiles since session 16): with its boxes the walker's heading
-    # does not flip on the demo at all (0 frame-to-frame turns > 90 deg with the guard off), so there is
-    # nothing to hold; with the detector's own boxes it flips (2 turns off, 0 with the guard).
-    on = dataclasses.replace(on, detector=dataclasses.replace(on.detector, box_refiner=False))
     off = dataclasses.replace(on, mesh=dataclasses.replace(on.mesh, root_flip_max_turn_deg=0.0))
     runs = {}
     for name, cfg in (("on", on), ("off", off)):
