@@ -1,9 +1,10 @@
 """INT8 detector graphs: every Conv but the heatmap/size/offset read-out, statically quantised (QDQ).
 
 Weights S8 per output channel (7-bit range by default, which x86 cores without VNNI need),
-activations U8 (default) or S8 per tensor, calibrated (MinMax) on held-out frames. The last 1x1 conv stays float: its logits set the scores and the log box
-sizes, whose exp() magnifies any rounding. Decoding (sigmoid, max-pool, top-k, gathers) stays
-float; onnxruntime quantises only the op types listed.
+activations U8 (default) or S8 per tensor, calibrated (MinMax) on held-out frames. The last 1x1
+conv stays float: its logits set the scores and the log box sizes, whose exp() magnifies any
+rounding. Decoding (sigmoid, max-pool, top-k, gathers) stays float; onnxruntime quantises only
+the op types listed.
 """
 
 from __future__ import annotations
@@ -42,6 +43,7 @@ def quantise_detector(fp32_path: Path, out_path: Path, check: DetectorFrames, su
                     activation_type=ACTIVATIONS[activations], weight_type=QuantType.QInt8,
                     op_types_to_quantize=list(QUANTISED_OP_TYPES), nodes_to_exclude=excluded)
     pre.unlink()
-    return {"op_types": list(QUANTISED_OP_TYPES), "excluded": excluded, "weights": "s7_per_channel" if reduce_range else "s8_per_channel",
+    return {"op_types": list(QUANTISED_OP_TYPES), "excluded": excluded,
+            "weights": "s7_per_channel" if reduce_range else "s8_per_channel",
             "activations": activations, "format": "qdq", "calibration_method": "minmax",
             "calibration_frames": len(calib), "preprocess": mode}
