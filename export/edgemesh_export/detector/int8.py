@@ -31,8 +31,9 @@ def readout_convs(model: onnx.ModelProto) -> list[str]:
 
 
 def quantise_detector(fp32_path: Path, out_path: Path, check: DetectorFrames, subset: tuple[str, ...],
-                      frames: int, activations: str, reduce_range: bool = True) -> dict:
-    """Write the INT8 graph of ``fp32_path``; returns what was done."""
+                      frames: int, activations: str, reduce_range: bool) -> dict:
+    """Write the INT8 graph of ``fp32_path``; returns what was done. ``reduce_range``: 7-bit weights
+    (``DetectorExportOptions.reduce_range``, the export's default)."""
     pre = out_path.with_name(out_path.stem + ".pre.onnx")
     mode = preprocess(fp32_path, pre)
     excluded = readout_convs(onnx.load(str(pre)))
