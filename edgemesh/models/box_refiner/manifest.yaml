@@ -18,11 +18,11 @@ body_model: {}
 opset: 17
 source_checkpoint:
   file: ../../../export/checkpoints/box_refiner/ckpt.pt
-  sha256: c59bfbccda0d12fe1d361ed59b2be49d966905e3362608cc6ca69e1fb93d9057
+  sha256: 6bee90423e5e3d6daa174ee292813879daae0db89d1be29257705506281b181f
 weights:
   files:
   - file: weights.bin
-    sha256: 8a24e25aca3389846d9a898a4b0b33ef493098c8368ff984063b4e35abbb754f
+    sha256: 1a9d9cee8103dbab72138b099354c12c9fdc76f6c6737b44395adfce4a1088fd
     bytes: 5353216
 box_refiner:
   spec:
@@ -66,7 +66,7 @@ model:
     quality_hidden: 256
   seed: 3
   train_command: edgemesh detector refiner-train export/configs/box_refiner_quality_head.yaml
-    --out runs/box_refiner_quality_head
+    --out runs/s25/refiner_q
   data:
     dir: data/refiner_480x640
     counts:
@@ -78,27 +78,27 @@ model:
     epoch: 6
     steps: 119
     lr: 2.0005020490472196e-05
-    train_loss: 0.8372501255083484
+    train_loss: 0.8230212205598334
     val_iou50_before: 0.8
     val_iou50_all: 0.9443037974683545
     val_iou50_rgb: 0.9139240506329114
-    val_mean_iou_before: 0.6726187493132861
-    val_mean_iou_all: 0.7505536134462905
-    val_mean_iou_rgb: 0.7179861737290276
-    val_det_iou50_before: 0.8125
-    val_det_iou50_all: 0.8645833333333334
-    val_det_iou50_rgb: 0.8333333333333334
-    val_det_mean_iou_before: 0.6370215545784835
-    val_det_mean_iou_all: 0.6867728907684508
-    val_det_mean_iou_rgb: 0.6620091390077439
-    val_quality_auc: 0.9668861811718955
-    val_quality_mae: 0.14143697917461395
-    val_boxes_iou50: 0.38188073394495414
-    elapsed_s: 297.9
+    val_mean_iou_before: 0.6726187513592803
+    val_mean_iou_all: 0.7505535250523568
+    val_mean_iou_rgb: 0.7179903794165169
+    val_det_iou50_before: 0.8167539267015707
+    val_det_iou50_all: 0.8664921465968587
+    val_det_iou50_rgb: 0.8403141361256544
+    val_det_mean_iou_before: 0.6566874066641994
+    val_det_mean_iou_all: 0.7000218716784868
+    val_det_mean_iou_rgb: 0.6732882279484973
+    val_quality_auc: 0.9686910869824603
+    val_quality_mae: 0.13075998425483704
+    val_boxes_iou50: 0.40816326530612246
+    elapsed_s: 188.0
 created_by:
   tool: edgemesh detector refiner-export
   command: edgemesh detector refiner-export export/checkpoints/box_refiner/ckpt.pt
-    --out edgemesh/models/box_refiner --data data/refiner_480x640
+    --out runs/s25/refiner_final --data data/refiner_480x640
   torch: 2.13.0+cpu
   onnx: 1.24.0
   onnxruntime: 1.32.0
@@ -120,14 +120,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 20f4450371d322ebcb0b042fd94326efaf565fe6dcb2b8d0dced25b86009efba
+  sha256: 17e2368cc37ea7ec2b3af5e6327c63df3df410789a110967ba9d8625115f532b
   parity:
-    max_abs_outputs: 2.682209014892578e-07
+    max_abs_outputs: 3.2782554626464844e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 7.315
-    batch_4_min: 1.434
+    batch_4: 1.09
+    batch_4_min: 1.078
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar-fp32
@@ -146,14 +146,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: a9b3f9a912802d2e2231ddcf88632a9387f3e313d209f0793bce9fa60b66621a
+  sha256: 234d8755d77075a1ee09a2b851ffca58a707179ce818dd6e2919156a04c7d51f
   parity:
-    max_abs_outputs: 1.1920928955078125e-07
+    max_abs_outputs: 1.4901161193847656e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 5.778
-    batch_4_min: 1.207
+    batch_4: 1.078
+    batch_4_min: 1.068
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-ir-fp32
@@ -172,14 +172,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 0fa3071800c66651ed210bf5bc5fdd7b5d622b355594bcbab5b781efe9fbf5b6
+  sha256: 91f6ac621e2562c4a8ee3f2dc55302d044dec3c6dfa2f407311a63d8d37a3304
   parity:
-    max_abs_outputs: 2.086162567138672e-07
+    max_abs_outputs: 3.8743019104003906e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 6.549
-    batch_4_min: 1.055
+    batch_4: 1.065
+    batch_4_min: 1.053
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar-fp32
@@ -205,14 +205,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 87f105233e06183f8cf3e95733e63141bf13aeacdbcc02e93e44497e4cc12ba0
+  sha256: 4e2d0e22590e356b2e6fdc07eea4269623a7301a858ecd2493d29672b125fd1c
   parity:
-    max_abs_outputs: 2.980232238769531e-07
+    max_abs_outputs: 2.384185791015625e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 6.54
-    batch_4_min: 1.536
+    batch_4: 1.314
+    batch_4_min: 1.298
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+ir-fp32
@@ -238,14 +238,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 43be3a26b9976349aa9a78c49197dea0a0198e7af806c47b4dbb098249888ba7
+  sha256: 2fc09afec8adb2c64c0bf5fd6b56e36e2e4b2704e423afea903d808540c602e4
   parity:
-    max_abs_outputs: 1.7881393432617188e-07
+    max_abs_outputs: 1.1920928955078125e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 5.903
-    batch_4_min: 1.546
+    batch_4: 1.297
+    batch_4_min: 1.282
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar+ir-fp32
@@ -271,14 +271,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 4b9feddc41f88fa6447f98a50f0c9286a477c5de5a8a83751c127cc4a75c4eb5
+  sha256: a7438b46de5a3fbddb7fe9eb952c54dcd3610c3840c1ea2779028a87d72b80a9
   parity:
-    max_abs_outputs: 1.7881393432617188e-07
+    max_abs_outputs: 4.76837158203125e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 6.735
-    batch_4_min: 1.552
+    batch_4: 1.278
+    batch_4_min: 1.264
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar+ir-fp32
@@ -311,13 +311,13 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: f4745299bf01fe7ab0b5d87d0f97e2cedfa77fdef26b8c0dc04ae79832c71168
+  sha256: 37411effdfdc92069cba0fde31343aa95b9816dd0107d3f1b8a51491990a4a88
   parity:
-    max_abs_outputs: 2.384185791015625e-07
+    max_abs_outputs: 2.980232238769531e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 8.957
-    batch_4_min: 1.836
+    batch_4: 1.52
+    batch_4_min: 1.499
     threads: 2
     cpu: AMD EPYC
