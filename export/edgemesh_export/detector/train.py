@@ -66,9 +66,10 @@ def init_weights(model: CenterNetDetector, path: str | Path, freeze_batchnorm: b
     source = DetectorNetConfig.from_dict(ckpt["model_config"])
     more_blocks = source.refine_blocks < model.cfg.refine_blocks
     adds_height = model.cfg.lidar_height and not source.lidar_height
-    grows = dataclasses.replace(source, refine_blocks=model.cfg.refine_blocks, lidar_height=model.cfg.lidar_height) \
-        == model.cfg and source.refine_blocks <= model.cfg.refine_blocks and source.lidar_height <= model.cfg.lidar_height
-    if not grows:  # the same network grows (or is the same); no other change loads
+    same_but_grown = dataclasses.replace(source, refine_blocks=model.cfg.refine_blocks,
+                                         lidar_height=model.cfg.lidar_height) == model.cfg
+    if not (same_but_grown and source.refine_blocks <= model.cfg.refine_blocks
+            and source.lidar_height <= model.cfg.lidar_height):  # only blocks or the height channel may be added
         raise ValueError(f"init_checkpoint {path}: expected network config {model.cfg.to_dict()} (or the same with "
                          f"fewer refine_blocks or without lidar_height), got {ckpt['model_config']}")
     if ckpt.get("batchnorm_folded", False) and not freeze_batchnorm:
