@@ -229,6 +229,20 @@ def test_the_shipped_refiner_configs_load_and_the_fine_tune_starts_from_the_firs
         load_refiner_train_config(tmp_path / "bad.yaml")
 
 
+def test_the_round2_fine_tune_fits_the_committed_refiners_network():
+    """Session 26's whole-refiner fine-tune starts from the session-25 checkpoint, whose network is the one
+    committed now; a config whose model block differed would fail at its first step."""
+    from pathlib import Path
+
+    from edgemesh_export.detector.refiner_train import load_refiner_train_config
+
+    root = Path(__file__).parents[1]
+    cfg = load_refiner_train_config(root / "export" / "configs" / "box_refiner_round2.yaml")
+    committed, _ = load_refiner(root / "export" / "checkpoints" / "box_refiner" / "ckpt.pt")
+    assert cfg.model == committed.cfg and cfg.model.quality_head
+    assert not cfg.quality_only and cfg.detector_fraction > 0
+
+
 def test_the_pipelines_depth_image_gives_the_refiner_the_lidar_it_would_project():
     from detector_fixtures import placed_frame, rig_of
     from edgemesh.body import load_body_model
