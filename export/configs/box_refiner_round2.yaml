@@ -1,14 +1,13 @@
 # Session 26: the whole committed box refiner (deltas and quality read-out) fine-tuned on the boxes of the
 # detector committed in session 25 (export/checkpoints/detector_round2), as box_refiner_quality.yaml did in
 # session 18 for session 4's boxes. The proposals and detector boxes are that detector's, made by
-# refiner_proposals on the scenes of session 25's render (edgemesh/models/box_refiner/README.md, session 26).
-# It starts from the checkpoint as session 25 committed it (the file there now is this config's result):
-#   git show db7b88c:export/checkpoints/box_refiner/ckpt.pt > runs/box_refiner_session25.pt
+# refiner_proposals on the scenes of session 25's render. Tried, not adopted (triage +12 against +21:
+# edgemesh/models/box_refiner/README.md, session 26), so it starts from the committed checkpoint.
 #   python -m edgemesh_export.detector.refiner_proposals --grid-data data/refiner_240x320 --full-res-data data/refiner_480x640 --split train
 #   python -m edgemesh_export.detector.refiner_proposals --grid-data data/refiner_240x320 --full-res-data data/refiner_480x640 --split val
 #   edgemesh detector refiner-train export/configs/box_refiner_round2.yaml --out runs/box_refiner_round2   # 8 epochs, 402 s
 data_dir: data/refiner_480x640
-init_checkpoint: runs/box_refiner_session25.pt
+init_checkpoint: export/checkpoints/box_refiner/ckpt.pt
 seed: 3
 epochs: 8
 batch_size: 128
