@@ -14,7 +14,7 @@ from edgemesh.detect.box_refine import BoxRefiner
 from edgemesh.detect.box_refine_input import FullResGrids, refine_windows, refiner_crops
 from edgemesh.detect.learned import LearnedDetector, LearnedDetectorParams, mixed_score
 from edgemesh.detect.learned_input import DetectorInputSpec
-from edgemesh.detect.types import iou_matrix
+from edgemesh.detect.types import paired_iou
 from edgemesh.modality import Modality
 from edgemesh_export.detector.data import DetectorDataConfig, write_detector_data
 from edgemesh_export.detector.refiner_data import (DetectorBoxSamples, RefinerSamples, detector_boxes_path,
@@ -100,7 +100,7 @@ def test_refined_iou_reaches_the_person_and_is_zero_on_nobody(quality, augment):
     got = refined_iou(keep, batch, samples.spec).numpy()
     prop, truth = batch["proposal"].numpy(), batch["truth"].numpy()
     has = batch["has_truth"].numpy()
-    want = np.array([iou_matrix(p[None], t[None])[0, 0] for p, t in zip(prop, truth)]) * has
+    want = paired_iou(prop, truth) * has
     # A mirrored sample's deltas reach its truth mirrored about the window's centre (within a pixel of the
     # proposal's centre), so its IoU is the proposal's with that mirrored box, which for a small box is a few
     # points off the unmirrored one.
@@ -108,7 +108,7 @@ def test_refined_iou_reaches_the_person_and_is_zero_on_nobody(quality, augment):
     centre = window[:, 0] + (window[:, 2] - 1) / 2
     mirrored = truth.copy()
     mirrored[:, 0], mirrored[:, 2] = 2 * centre - truth[:, 2], 2 * centre - truth[:, 0]
-    want_mirrored = np.array([iou_matrix(p[None], t[None])[0, 0] for p, t in zip(prop, mirrored)]) * has
+    want_mirrored = paired_iou(prop, mirrored) * has
     if augment:
         want = np.where(np.abs(got - want) <= np.abs(got - want_mirrored), want, want_mirrored)
     # The deltas' size changes are clamped at x e (max_log_size_change): a detector box over e times too tall or

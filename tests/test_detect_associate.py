@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from edgemesh.detect.associate import AssociationParams, associate, suppress_duplicates
-from edgemesh.detect.types import Detections, iou_matrix
+from edgemesh.detect.types import Detections, iou_matrix, paired_iou
 from edgemesh.errors import InputError
 from edgemesh.modality import Modality
 
@@ -40,6 +40,19 @@ def test_filter_and_indexing_keep_parallel_arrays():
     assert list(d[np.array([False, True, False, True])].score) == pytest.approx([0.8, 0.1])
     iou = iou_matrix(d.box_xyxy[:1], d.box_xyxy)
     assert iou[0, 0] == pytest.approx(1.0) and iou[0, 2] == 0.0
+
+
+def test_paired_iou_is_the_diagonal_of_the_iou_matrix():
+    rng = np.random.default_rng(0)
+    corner, size = rng.uniform(0, 40, (2, 6, 2)), rng.uniform(1, 20, (2, 6, 2))
+    a, b = np.concatenate([corner, corner + size], axis=2)  # x1 y1 x2 y2
+    iou = paired_iou(a, b)
+    assert (iou > 0).any() and (iou == 0).any()  # overlapping pairs and apart ones
+    np.testing.assert_allclose(iou, np.diag(iou_matrix(a, b)), atol=1e-12)
+    assert paired_iou(a, a) == pytest.approx(np.ones(6))
+    assert paired_iou(a[:0], b[:0]).shape == (0,)
+    with pytest.raises(ValueError, match="equal shapes"):
+        paired_iou(a, b[:3])
 
 
 def test_boxes_of_one_person_across_modalities_become_one_proposal():

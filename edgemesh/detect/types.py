@@ -102,10 +102,17 @@ def nms(box_xyxy: np.ndarray, score: np.ndarray, score_threshold: float, iou_thr
     return keep[np.argsort(-np.asarray(score)[keep], kind="stable")]
 
 
-def _overlaps(a_xyxy: np.ndarray, b_xyxy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Pairwise intersection areas (A,B) and the areas (A,1), (1,B) of boxes (A,4) and (B,4)."""
-    a = np.asarray(a_xyxy, dtype=np.float64)[:, None, :]
-    b = np.asarray(b_xyxy, dtype=np.float64)[None, :, :]
+def _overlaps(a_xyxy: np.ndarray, b_xyxy: np.ndarray, paired: bool = False
+              ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Pairwise intersection areas (A,B) and the areas (A,1), (1,B) of boxes (A,4) and (B,4); ``paired``: of
+    row i of ``a`` with row i of ``b`` only, (N,) each."""
+    a = np.asarray(a_xyxy, dtype=np.float64)
+    b = np.asarray(b_xyxy, dtype=np.float64)
+    if paired:
+        if a.shape != b.shape:
+            raise ValueError(f"paired boxes: expected equal shapes, got {a.shape} and {b.shape}")
+    else:
+        a, b = a[:, None, :], b[None, :, :]
     iw = np.clip(np.minimum(a[..., 2], b[..., 2]) - np.maximum(a[..., 0], b[..., 0]), 0, None)
     ih = np.clip(np.minimum(a[..., 3], b[..., 3]) - np.maximum(a[..., 1], b[..., 1]), 0, None)
     area_a = (a[..., 2] - a[..., 0]) * (a[..., 3] - a[..., 1])
@@ -115,7 +122,15 @@ def _overlaps(a_xyxy: np.ndarray, b_xyxy: np.ndarray) -> tuple[np.ndarray, np.nd
 
 def iou_matrix(a_xyxy: np.ndarray, b_xyxy: np.ndarray) -> np.ndarray:
     """Pairwise intersection over union (A,B) of boxes (A,4) and (B,4)."""
-    inter, area_a, area_b = _overlaps(a_xyxy, b_xyxy)
+    return _iou(*_overlaps(a_xyxy, b_xyxy))
+
+
+def paired_iou(a_xyxy: np.ndarray, b_xyxy: np.ndarray) -> np.ndarray:
+    """Intersection over union (N,) of each box of ``a`` (N,4) with the box in the same row of ``b`` (N,4)."""
+    return _iou(*_overlaps(a_xyxy, b_xyxy, paired=True))
+
+
+def _iou(inter: np.ndarray, area_a: np.ndarray, area_b: np.ndarray) -> np.ndarray:
     union = area_a + area_b - inter
     return np.where(union > 0, inter / np.maximum(union, 1e-12), 0.0)
 

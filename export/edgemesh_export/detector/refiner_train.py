@@ -31,7 +31,7 @@ from tqdm import tqdm
 
 from edgemesh.detect.box_refine_input import RefinerSpec, apply_deltas
 from edgemesh.detect.learned_input import DetectorInputSpec
-from edgemesh.detect.types import iou_matrix
+from edgemesh.detect.types import paired_iou
 from edgemesh.vision.normalise import DEFAULT_NORMALISATION
 from edgemesh_export.checkpoint_io import load_typed, save_atomic
 from edgemesh_export.train.sampling import modality_dropout
@@ -112,7 +112,7 @@ def refined_iou(pred: torch.Tensor, batch: dict[str, torch.Tensor], spec: Refine
     prop, windows = batch["proposal"].numpy(), batch["window"].numpy()
     refined = apply_deltas(prop, pred.detach().numpy(), windows, spec)
     target = apply_deltas(prop, batch["deltas"].numpy(), windows, spec)
-    iou = _ious(refined, target) * batch["has_truth"].numpy()
+    iou = paired_iou(refined, target) * batch["has_truth"].numpy()
     return torch.from_numpy(iou.astype(np.float32))
 
 
@@ -161,17 +161,13 @@ def validate(model: BoxRefinerNet, val: RefinerSamples, found_only: bool = False
     for b in DataLoader(data, batch_size=256, shuffle=False):
         prop, truth = b["proposal"].numpy(), b["truth"].numpy()
         windows = b["window"].numpy()
-        rows["before"].append(_ious(prop, truth))
+        rows["before"].append(paired_iou(prop, truth))
         for name, presence in (("all", (1.0, 1.0, 1.0)), ("rgb", (1.0, 0.0, 0.0))):
             p = torch.tensor(presence).expand(len(prop), 3)
             deltas = model(_inputs(b), p).numpy()
-            rows[name].append(_ious(apply_deltas(prop, deltas, windows, val.spec), truth))
+            rows[name].append(paired_iou(apply_deltas(prop, deltas, windows, val.spec), truth))
     return {f"val_iou50_{k}": float((np.concatenate(v) >= 0.5).mean()) for k, v in rows.items()} | \
         {f"val_mean_iou_{k}": float(np.concatenate(v).mean()) for k, v in rows.items()}
-
-
-def _ious(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return np.array([iou_matrix(x[None], y[None])[0, 0] for x, y in zip(a, b)])
 
 
 def checkpoint_dict(model: BoxRefinerNet, cfg: RefinerTrainConfig, spec: RefinerSpec, metrics: list[dict],
