@@ -109,3 +109,21 @@ def test_recovery_refuses_a_folder_without_an_every_modality_graph(tmp_path):
     onnx_dir = tiny_export(data, root / "run", root / "onnx", subsets="rgb")
     with pytest.raises(ValueError, match="no FP32 detector graph of rgb\\+lidar\\+ir"):
         recover(onnx_dir, root / "ckpt.pt")
+
+
+def test_the_one_hour_checkpoint_is_its_configs_result_from_random_weights():
+    """Session 27's recipe: the committed one-hour checkpoint was trained by export/configs/detector_onehour.yaml
+    (the config's every field, from random weights) on the committed detector's network, inside the hour."""
+    from pathlib import Path
+
+    from edgemesh_export.detector.config import load_detector_train_config
+
+    root = Path(__file__).parents[1]
+    cfg = load_detector_train_config(root / "export" / "configs" / "detector_onehour.yaml")
+    model, ckpt = load_detector(root / "export" / "checkpoints" / "detector_onehour" / "ckpt.pt")
+    committed, _ = load_detector(root / "export" / "checkpoints" / "detector_round2" / "ckpt.pt")
+    assert cfg.init_checkpoint is None and not cfg.freeze_batchnorm
+    assert ckpt["train_config"] == cfg.to_dict()
+    assert model.cfg == cfg.model == committed.cfg
+    assert ckpt["elapsed_s"] < 60 * 60 and cfg.max_minutes is not None and cfg.max_minutes < 60
+    assert [row["epoch"] for row in ckpt["metrics"]][-1] == cfg.epochs  # the schedule ran to its end
