@@ -7,7 +7,7 @@
 data_dir: data/scratch_fullres
 seed: 28
 threads: 2
-epochs: 11  # 545 steps an epoch (8,730 frames): 5,995 steps, ~110 a minute on 2 idle cores of this EPYC (54 min)
+epochs: 11  # 545 steps an epoch (8,730 frames): 5,995 steps, 51.4 min at 110-130 a minute on this EPYC (session 27)
 batch_size: 16
 lr: 3.0e-3
 weight_decay: 1.0e-4
