@@ -232,13 +232,11 @@ def test_the_shipped_refiner_configs_load_and_the_fine_tune_starts_from_the_firs
 def test_the_round2_fine_tune_fits_the_committed_refiners_network():
     """Session 26's whole-refiner fine-tune starts from the committed checkpoint; a config whose model block
     differed from that checkpoint's network would fail at its first step."""
-    from pathlib import Path
-
+    from detector_fixtures import REPO
     from edgemesh_export.detector.refiner_train import load_refiner_train_config
 
-    root = Path(__file__).parents[1]
-    cfg = load_refiner_train_config(root / "export" / "configs" / "box_refiner_round2.yaml")
-    committed, _ = load_refiner(root / "export" / "checkpoints" / "box_refiner" / "ckpt.pt")
+    cfg = load_refiner_train_config(REPO / "export" / "configs" / "box_refiner_round2.yaml")
+    committed, _ = load_refiner(REPO / "export" / "checkpoints" / "box_refiner" / "ckpt.pt")
     assert cfg.init_checkpoint == "export/checkpoints/box_refiner/ckpt.pt"
     assert cfg.model == committed.cfg and cfg.model.quality_head
     assert not cfg.quality_only and cfg.detector_fraction > 0

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import torch
 
-from detector_fixtures import tiny_data, tiny_export, tiny_train_config
+from detector_fixtures import REPO, tiny_data, tiny_export, tiny_train_config
 from edgemesh_export.detector.dataset import DetectorFrames
 from edgemesh_export.detector.losses import cell_boxes, detector_loss, giou, giou_loss
 from edgemesh_export.detector.network import MODALITY_NAMES
@@ -114,14 +114,11 @@ def test_recovery_refuses_a_folder_without_an_every_modality_graph(tmp_path):
 def test_the_one_hour_checkpoint_is_its_configs_result_from_random_weights():
     """Session 27's recipe: the committed one-hour checkpoint was trained by export/configs/detector_onehour.yaml
     (the config's every field, from random weights) on the committed detector's network, inside the hour."""
-    from pathlib import Path
-
     from edgemesh_export.detector.config import load_detector_train_config
 
-    root = Path(__file__).parents[1]
-    cfg = load_detector_train_config(root / "export" / "configs" / "detector_onehour.yaml")
-    model, ckpt = load_detector(root / "export" / "checkpoints" / "detector_onehour" / "ckpt.pt")
-    committed, _ = load_detector(root / "export" / "checkpoints" / "detector_round2" / "ckpt.pt")
+    cfg = load_detector_train_config(REPO / "export" / "configs" / "detector_onehour.yaml")
+    model, ckpt = load_detector(REPO / "export" / "checkpoints" / "detector_onehour" / "ckpt.pt")
+    committed, _ = load_detector(REPO / "export" / "checkpoints" / "detector_round2" / "ckpt.pt")
     assert cfg.init_checkpoint is None and not cfg.freeze_batchnorm
     assert ckpt["train_config"] == cfg.to_dict()
     assert model.cfg == cfg.model == committed.cfg
