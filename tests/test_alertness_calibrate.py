@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
-from edgemesh.alertness.calibrate import best_setting, relabel, replay_labels, threshold_grid
+from edgemesh.alertness.calibrate import best_setting, held_out_points, relabel, replay_labels, threshold_grid
 from edgemesh.alertness.motor import MotorAlertnessConfig
 from edgemesh.cli.run import DEMO_DIR
 from edgemesh.errors import InputError
@@ -55,6 +55,23 @@ def test_relabelled_reports_score_and_the_best_setting_wins_ties_near_the_thesis
     assert best_setting(rows)["strong_deg"] == 20.0  # fewest wrong among the most points
     rows[2]["wrong"] = 1
     assert best_setting(rows)["strong_deg"] == 12.0  # then nearest 15 deg
+
+
+def _grid(points_per_recording):
+    return [{"strong_deg": s, "points_per_recording": list(p), "wrong_per_recording": [0] * len(p)}
+            for s, p in zip((5.0, 10.0, 15.0), points_per_recording)]
+
+
+def test_held_out_points_equal_the_in_sample_best_when_one_setting_wins_everywhere_and_fall_on_noise():
+    clear = _grid([[0] * 6, [1] * 6, [-1] * 6])  # 10 deg best on every recording
+    h = held_out_points(clear, folds=2, repeats=20)
+    assert (h["mean_points"], h["sd_points"]) == (6.0, 0.0)
+    rng = np.random.default_rng(3)
+    noise = _grid(rng.choice([-1, 0, 1], size=(3, 30)))  # no setting is better: picking one on half overfits
+    in_sample = max(sum(r["points_per_recording"]) for r in noise)
+    assert held_out_points(noise, folds=2, repeats=50)["mean_points"] < in_sample
+    with pytest.raises(ValueError, match="at least 2 recordings"):
+        held_out_points(_grid([[1], [0], [0]]), folds=2)
 
 
 def test_cli_calibrates_on_the_demo_and_its_running_row_is_the_plain_score(tmp_path):

@@ -91,6 +91,16 @@ def test_cli_scores_a_recording_and_writes_its_tables(tmp_path):
     assert doc["totals"]["casualties_n"] == 2 and doc["totals"]["wrong"] == 0
     assert doc["totals"]["points"] == doc["totals"]["right"] - doc["totals"]["wrong"]
     assert "| truth | normal |" in (out / "triage_score.md").read_text()
+    # the same run against itself: paired difference 0 on the one recording, within noise
+    again = subprocess.run([sys.executable, "-m", "edgemesh.cli.main", "triage-score", str(short), "--compare",
+                            str(out / "triage_score.json"), "--out", str(tmp_path / "again")], capture_output=True, text=True)
+    assert again.returncode == 0, again.stderr[-2000:]
+    compared = json.loads((tmp_path / "again" / "triage_score.json").read_text())["compared"]
+    assert (compared["difference"], compared["recordings_changed"], compared["p_value"]) == (0, 0, 1.0)
+    assert "within the score's noise" in again.stdout
+    other = subprocess.run([sys.executable, "-m", "edgemesh.cli.main", "triage-score", str(DEMO_DIR), "--compare",
+                            str(out / "triage_score.json")], capture_output=True, text=True)
+    assert other.returncode == 2 and "expected the same recordings" in other.stderr  # refused before the run
     bad = subprocess.run([sys.executable, "-m", "edgemesh.cli.main", "triage-score", str(tmp_path / "nowhere")],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and "nowhere" in bad.stderr

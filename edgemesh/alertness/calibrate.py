@@ -58,3 +58,28 @@ def relabel(casualties: Sequence[dict[str, Any]], verdicts: dict[int, dict[str, 
 def best_setting(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:
     """The grid row with the most points; ties go to fewer wrong labels, then to the threshold nearest the thesis's."""
     return max(rows, key=lambda r: (r["points"], -r["wrong"], -abs(r["strong_deg"] - THESIS_STRONG_DEG)))
+
+
+def held_out_points(rows: Sequence[dict[str, Any]], folds: int = 2, repeats: int = 200,
+                    seed: int = 0) -> dict[str, float]:
+    """What the calibration is worth on recordings it did not see: the recordings split at random into
+    ``folds`` parts, the best setting (``best_setting``) picked on all parts but one and scored on that one,
+    the held-out points summed over the parts; mean and SD over ``repeats`` splits. ``rows`` carry
+    ``points_per_recording`` and ``wrong_per_recording`` (R,) lists, the same recordings in each row."""
+    points = np.array([r["points_per_recording"] for r in rows], dtype=np.int64)  # (S, R)
+    wrong = np.array([r["wrong_per_recording"] for r in rows], dtype=np.int64)
+    n = points.shape[1]
+    if n < folds:
+        raise ValueError(f"expected at least {folds} recordings to hold {folds} folds out, got {n}")
+    rng = np.random.default_rng(seed)
+    totals = []
+    for _ in range(repeats):
+        parts = np.array_split(rng.permutation(n), folds)
+        total = 0
+        for part in parts:
+            fit = np.setdiff1d(np.arange(n), part)
+            fitted = [{**r, "points": int(points[i, fit].sum()), "wrong": int(wrong[i, fit].sum()), "row": i}
+                      for i, r in enumerate(rows)]
+            total += int(points[best_setting(fitted)["row"], part].sum())
+        totals.append(total)
+    return {"folds": folds, "repeats": repeats, "mean_points": float(np.mean(totals)), "sd_points": float(np.std(totals))}

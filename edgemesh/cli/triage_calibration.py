@@ -11,7 +11,7 @@ from typing import Any, Sequence
 
 import yaml
 
-from edgemesh.alertness.calibrate import best_setting, relabel, replay_labels, threshold_grid
+from edgemesh.alertness.calibrate import best_setting, held_out_points, relabel, replay_labels, threshold_grid
 from edgemesh.alertness.motor import MotorAlertnessConfig
 from edgemesh.runtime.triage_score import score_report
 
@@ -43,13 +43,15 @@ def grid_rows(replays: Sequence[tuple], base: MotorAlertnessConfig, tolerance_m:
     rows = []
     for cfg in threshold_grid(base):
         totals = {"points": 0, "right": 0, "wrong": 0, "abstained": 0}
-        per_recording = []  # points per recording, in the order given: for splits into calibration and test
+        per_recording, wrong = [], []  # per recording, in the order given: for splits into calibration and test
         for updates, casualties, truth in replays:
             scored = score_report(relabel(casualties, replay_labels(updates, cfg)), truth, tolerance_m)
             for k in totals:
                 totals[k] += scored[k]
             per_recording.append(scored["points"])
-        rows.append({**{k: getattr(cfg, k) for k in SETTING_KEYS}, **totals, "points_per_recording": per_recording})
+            wrong.append(scored["wrong"])
+        rows.append({**{k: getattr(cfg, k) for k in SETTING_KEYS}, **totals, "points_per_recording": per_recording,
+                     "wrong_per_recording": wrong})
     return rows
 
 
@@ -86,6 +88,11 @@ def calibrate(replays: Sequence[tuple], base: MotorAlertnessConfig, args: argpar
         mark = " (best)" if r is best else (" (running)" if r["strong_deg"] == base.strong_deg else "")
         lines.append(f"| {r['strong_deg']:g}{mark} | {r['mild_low_deg']:g}-{r['mild_high_deg']:g} | {r['points']:+d} "
                      f"| {r['right']} | {r['wrong']} | {r['abstained']} |")
+    held_out = held_out_points(rows) if len(replays) >= 2 else None
+    if held_out is not None:
+        lines += ["", f"Picked on half the recordings and scored on the other half ({held_out['repeats']} random halvings): "
+                      f"{held_out['mean_points']:+.1f} +- {held_out['sd_points']:.1f} points, against {best['points']:+d} "
+                      "for the best setting on all of them (the in-sample figure is optimistic)."]
     text = "\n".join(lines) + "\n"
     print(text, end="")
     section = {"alertness": {k: best[k] for k in SETTING_KEYS}}  # other fields as the running config's
@@ -95,7 +102,7 @@ def calibrate(replays: Sequence[tuple], base: MotorAlertnessConfig, args: argpar
     if args.out is not None:
         md, js, png, snippet = (args.out / f for f in CALIBRATION_FILES)
         md.write_text(text, encoding="utf-8")
-        js.write_text(json.dumps({"base": {k: getattr(base, k) for k in SETTING_KEYS}, "rows": rows, "best": best,
+        js.write_text(json.dumps({"base": {k: getattr(base, k) for k in SETTING_KEYS}, "rows": rows, "best": best, "held_out": held_out,
                                   "recordings": [str(p) for p in args.recordings],
                                   "replayed_per_recording": [replayed(u, c) for u, c, _ in replays]},
                                  indent=1) + "\n", encoding="utf-8")

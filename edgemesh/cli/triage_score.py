@@ -30,6 +30,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                         help="also score Algorithm 2's strong/mild thresholds over a grid (the tracks' logged rotations "
                              "replayed) and write the best as an alertness section for a runtime config "
                              "(edgemesh/alertness/calibrate.py); calibrate on recordings other than those you judge on")
+    parser.add_argument("--compare", type=Path, default=None, metavar="JSON",
+                        help=f"a {SCORE_FILE} from an earlier run on the same recordings: report the paired "
+                             "difference per recording and whether it is beyond the score's noise "
+                             "(edgemesh/runtime/triage_compare.py)")
     parser.set_defaults(func=run)
     return parser
 
@@ -109,9 +113,27 @@ def table(rows: list[dict], totals: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+def load_baseline(path: Path | None, recordings: list[Path]) -> dict | None:
+    """The ``--compare`` document, read and checked against the recordings before they run, so a bad
+    baseline fails at once rather than after the run."""
+    from edgemesh.runtime.triage_compare import check_same_recordings
+
+    if path is None:
+        return None
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except json.JSONDecodeError as exc:
+        raise EdgemeshError(f"{path}: expected a {SCORE_FILE} (JSON), got text that does not parse: {exc}") from exc
+    check_same_recordings([str(r) for r in recordings], doc, str(path))
+    return doc
+
+
 def run(args: argparse.Namespace) -> int:
+    from edgemesh.runtime.triage_compare import compare_scores, comparison_line
+
     sensors = tuple(m for m in MODALITIES if getattr(args, m.value)) or MODALITIES
     try:
+        baseline = load_baseline(args.compare, args.recordings)
         config = scoring_config(args)
         rows, replays = [], []
         for i, path in enumerate(args.recordings):
@@ -129,11 +151,15 @@ def run(args: argparse.Namespace) -> int:
               "phantom_tracks": sum(len(r["phantom_tracks"]) for r in rows)}
     text = table(rows, totals)
     print(text, end="")
+    doc = {"sensors": [m.value for m in sensors], "config": str(args.config),
+           "detector_models": None if args.detector_models is None else str(args.detector_models),
+           "tolerance_m": args.tolerance_m, "totals": totals, "recordings": rows}
+    if baseline is not None:  # checked against these recordings before the run
+        doc["compared"] = compare_scores(doc, baseline, str(args.compare))
+        text += "\n" + comparison_line(doc["compared"]) + "\n"
+        print("\n" + comparison_line(doc["compared"]))
     if args.out is not None:
         args.out.mkdir(parents=True, exist_ok=True)
-        doc = {"sensors": [m.value for m in sensors], "config": str(args.config),
-               "detector_models": None if args.detector_models is None else str(args.detector_models),
-               "tolerance_m": args.tolerance_m, "totals": totals, "recordings": rows}
         (args.out / SCORE_FILE).write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
         (args.out / TABLE_FILE).write_text(text, encoding="utf-8")
     if args.calibrate:
