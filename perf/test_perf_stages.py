@@ -24,8 +24,8 @@ from edgemesh.runtime.pipeline import DEFAULT_DETECTOR_DIR, DEFAULT_MODELS_DIR, 
 from edgemesh.runtime.stages.crops import People
 from edgemesh.runtime.stages.decode import Decoder
 from edgemesh.runtime.stages.depth import lidar_depths
-from perf_helpers import DEMO_FRAME, demo_source, demo_views, perf_config, persons, record_and_check, stage_budget, \
-    sweep_128_beams
+from perf_helpers import Budget, DEMO_FRAME, demo_source, demo_views, perf_config, persons, record_and_check, \
+    stage_budget, sweep_128_beams
 
 pytestmark = pytest.mark.skipif(not (DEFAULT_MODELS_DIR / "manifest.yaml").is_file(),
                                 reason=f"no committed graphs in {DEFAULT_MODELS_DIR}")
@@ -89,8 +89,13 @@ def test_detection_stage(benchmark, demo, case):
     refined = field == "detect_onnx_ms" and config.detector.box_refiner  # the profile refines the learned boxes
     if refined:
         field = "detect_refined_ms"
-    record_and_check(benchmark, f"detect ({case}: {'+'.join(names)}{' + box refiner' if refined else ''}), "
-                                f"{len(det.proposals)} proposals", stage_budget(config, field), detectors=names)
+    budget = stage_budget(config, field)
+    zoomed = field in ("detect_onnx_ms", "detect_refined_ms") and config.detector.zoom.enabled
+    if zoomed:  # the profile's zoom windows run in the same stage: their own budget is added
+        zoom = stage_budget(config, "detect_zoom_ms")
+        budget = Budget(budget.value + zoom.value, f"{budget.source} + {zoom.source}", budget.scaled)
+    record_and_check(benchmark, f"detect ({case}: {'+'.join(names)}{' + box refiner' if refined else ''}"
+                                f"{' + zoom' if zoomed else ''}), {len(det.proposals)} proposals", budget, detectors=names)
 
 
 @pytest.mark.parametrize("people", PEOPLE)
