@@ -91,13 +91,18 @@ def test_cli_scores_a_recording_and_writes_its_tables(tmp_path):
     assert doc["totals"]["casualties_n"] == 2 and doc["totals"]["wrong"] == 0
     assert doc["totals"]["points"] == doc["totals"]["right"] - doc["totals"]["wrong"]
     assert "| truth | normal |" in (out / "triage_score.md").read_text()
-    # the same run against itself: paired difference 0 on the one recording, within noise
+    # again with the boxes jittered, against the first run: still too short to judge, so difference 0, within noise
     again = subprocess.run([sys.executable, "-m", "edgemesh.cli.main", "triage-score", str(short), "--compare",
-                            str(out / "triage_score.json"), "--out", str(tmp_path / "again")], capture_output=True, text=True)
+                            str(out / "triage_score.json"), "--box-jitter-px", "0.5", "--jitter-seed", "3",
+                            "--out", str(tmp_path / "again")], capture_output=True, text=True)
     assert again.returncode == 0, again.stderr[-2000:]
-    compared = json.loads((tmp_path / "again" / "triage_score.json").read_text())["compared"]
-    assert (compared["difference"], compared["recordings_changed"], compared["p_value"]) == (0, 0, 1.0)
+    doc2 = json.loads((tmp_path / "again" / "triage_score.json").read_text())
+    assert doc2["box_jitter"] == {"sigma_px": 0.5, "seed": 3}
+    assert (doc2["compared"]["difference"], doc2["compared"]["recordings_changed"], doc2["compared"]["p_value"]) == (0, 0, 1.0)
     assert "within the score's noise" in again.stdout
+    negative = subprocess.run([sys.executable, "-m", "edgemesh.cli.main", "triage-score", str(short), "--box-jitter-px",
+                               "-1"], capture_output=True, text=True)
+    assert negative.returncode == 2 and "expected a sigma of 0 px (off) or more, got -1" in negative.stderr
     other = subprocess.run([sys.executable, "-m", "edgemesh.cli.main", "triage-score", str(DEMO_DIR), "--compare",
                             str(out / "triage_score.json")], capture_output=True, text=True)
     assert other.returncode == 2 and "expected the same recordings" in other.stderr  # refused before the run

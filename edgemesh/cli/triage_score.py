@@ -30,6 +30,11 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                         help="also score Algorithm 2's strong/mild thresholds over a grid (the tracks' logged rotations "
                              "replayed) and write the best as an alertness section for a runtime config "
                              "(edgemesh/alertness/calibrate.py); calibrate on recordings other than those you judge on")
+    parser.add_argument("--box-jitter-px", type=float, default=0.0, metavar="SIGMA",
+                        help="move every box of the primary detector by N(0, SIGMA) px per coordinate (seeded by "
+                             "--jitter-seed and the recording's place in the list): a change no detector metric sees, "
+                             "to measure how far the score moves by itself (edgemesh/runtime/box_jitter.py)")
+    parser.add_argument("--jitter-seed", type=int, default=0, help="seed of --box-jitter-px")
     parser.add_argument("--compare", type=Path, default=None, metavar="JSON",
                         help=f"a {SCORE_FILE} from an earlier run on the same recordings: report the paired "
                              "difference per recording and whether it is beyond the score's noise "
@@ -76,7 +81,8 @@ def scoring_config(args: argparse.Namespace):
                                budget=dataclasses.replace(config.budget, frame_budget_ms=1e9))
 
 
-def score_recording(path: Path, config, args: argparse.Namespace, sensors) -> tuple[dict, tuple]:
+def score_recording(path: Path, config, args: argparse.Namespace, sensors, index: int = 0) -> tuple[dict, tuple]:
+    from edgemesh.runtime.box_jitter import jitter_primary
     from edgemesh.runtime.pipeline import Pipeline
     from edgemesh.runtime.sources import RecordingSource
     from edgemesh.runtime.triage_score import score_report, truth_casualties
@@ -86,6 +92,10 @@ def score_recording(path: Path, config, args: argparse.Namespace, sensors) -> tu
     if any(t is None for t in truth_frames):
         raise EdgemeshError(f"{path}: expected ground truth (gt.jsonl) for every frame, got none for some")
     pipeline = Pipeline(config, source.calibration, args.models, None, sensors)
+    if args.box_jitter_px > 0 and not jitter_primary(pipeline.detection, args.box_jitter_px,
+                                                     args.jitter_seed * 100_003 + index):
+        raise EdgemeshError(f"--box-jitter-px: expected a primary detector to jitter, got none "
+                            f"(detector.kind {config.detector.kind!r}: {'; '.join(pipeline.detection.notes) or 'no boxes'})")
     pipeline.alertness.log = updates = {}  # every track's mesh rotations as alertness took them (--calibrate)
     for frame in source:
         pipeline.process(frame)
@@ -133,11 +143,13 @@ def run(args: argparse.Namespace) -> int:
 
     sensors = tuple(m for m in MODALITIES if getattr(args, m.value)) or MODALITIES
     try:
+        if args.box_jitter_px < 0:
+            raise EdgemeshError(f"--box-jitter-px: expected a sigma of 0 px (off) or more, got {args.box_jitter_px:g}")
         baseline = load_baseline(args.compare, args.recordings)
         config = scoring_config(args)
         rows, replays = [], []
         for i, path in enumerate(args.recordings):
-            r, replay = score_recording(path, config, args, sensors)
+            r, replay = score_recording(path, config, args, sensors, i)
             rows.append(r)
             replays.append(replay)
             print(f"[{i + 1}/{len(args.recordings)}] {path}: {r['points']:+d} points ({r['right']} right, {r['wrong']} wrong, "
@@ -154,6 +166,8 @@ def run(args: argparse.Namespace) -> int:
     doc = {"sensors": [m.value for m in sensors], "config": str(args.config),
            "detector_models": None if args.detector_models is None else str(args.detector_models),
            "tolerance_m": args.tolerance_m, "totals": totals, "recordings": rows}
+    if args.box_jitter_px > 0:
+        doc["box_jitter"] = {"sigma_px": args.box_jitter_px, "seed": args.jitter_seed}
     if baseline is not None:  # checked against these recordings before the run
         doc["compared"] = compare_scores(doc, baseline, str(args.compare))
         text += "\n" + comparison_line(doc["compared"]) + "\n"
