@@ -17,13 +17,6 @@ detector:
   # +3-17 AP50 points on the 800 held-out frames (edgemesh/models/box_refiner/README.md); on since
   # session 16, when with the thresholds below it raised the triage score (+17 against +14).
   box_refiner: true
-  # The zoom detector on the horizon band at the camera's full resolution, its peaks fused with the main
-  # graph's: RGB+LiDAR at night on the 800 held-out frames standing 0.886 -> 0.905 (issue 9's 0.9), lying
-  # 0.670 -> 0.713, everyone 0.819 -> 0.853 (edgemesh/models/detector/README.md, session 28). One more detector
-  # pass over three 240 x 320 windows a detection frame (15 ms on a 2-core AVX2 EPYC; not measured on this
-  # board). On since session 28: the triage of 43 recordings is +16 with it and without it.
-  zoom:
-    enabled: true
   learned:
     # Each peak's box is the heat-weighted mean of its 3x3 neighbourhood's boxes: +2-6 AP50 points on the
     # 800 held-out frames (edgemesh/models/detector/README.md). On since session 13, when the 64 x 48 mesh

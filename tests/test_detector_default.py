@@ -30,7 +30,7 @@ def _detector(rig, precision: str = "fp32") -> LearnedDetector:
     return LearnedDetector.from_manifest(DEFAULT_MODEL_DIR, rig_of(rig), precision=precision)
 
 
-# The committed model (metrics.md: AP50 lying 0.61 with every sensor) finds this lying person by
+# The committed model (metrics.md: AP50 lying 0.63 with every sensor) finds this lying person by
 # day and by night; the session-1 model (AP50 lying 0.006) did not, under a strict xfail.
 @pytest.mark.parametrize("precision", ["fp32", "int8"])
 @pytest.mark.parametrize("night", [False, True])

@@ -102,7 +102,8 @@ def calibrate(replays: Sequence[tuple], base: MotorAlertnessConfig, args: argpar
     if args.out is not None:
         md, js, png, snippet = (args.out / f for f in CALIBRATION_FILES)
         md.write_text(text, encoding="utf-8")
-        js.write_text(json.dumps({"base": {k: getattr(base, k) for k in SETTING_KEYS}, "rows": rows, "best": best, "held_out": held_out,
+        js.write_text(json.dumps({"base": {k: getattr(base, k) for k in SETTING_KEYS}, "rows": rows, "best": best,
+                                  "held_out": held_out,
                                   "recordings": [str(p) for p in args.recordings],
                                   "replayed_per_recording": [replayed(u, c) for u, c, _ in replays]},
                                  indent=1) + "\n", encoding="utf-8")

@@ -37,9 +37,9 @@ from edgemesh.runtime.schema import param
 class ZoomParams:
     enabled: bool = param(
         False, "run the zoom detector on the horizon band at full resolution and fuse its peaks with the main "
-               "graph's: +2 to +4 AP50 points on the held-out frames (RGB+LiDAR at night with session 28's detector: "
-               "standing 0.886 -> 0.905, lying 0.670 -> 0.713), one wider detector pass (12-15 ms on a 2-core AVX2 "
-               "EPYC); on in the shipped profiles since session 28 (edgemesh/models/detector_zoom/README.md)")
+               "graph's: +1 to +6 AP50 points on the held-out frames (RGB+LiDAR at night with session 25's detector: "
+               "standing 0.883 -> 0.895, lying 0.684 -> 0.723), one wider detector pass (12-15 ms on a 2-core AVX2 "
+               "EPYC); off because the triage score does not rise yet (edgemesh/models/detector_zoom/README.md)")
     models_dir: str | None = param(None, "export folder of the zoom detector; null: edgemesh/models/detector_zoom")
     band_top: float = param(
         0.125, "top of the windows as a fraction of the image height (60 px of 480: the world's far people lie "

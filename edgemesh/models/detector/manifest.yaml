@@ -17,12 +17,12 @@ normalisation:
 body_model: {}
 opset: 17
 source_checkpoint:
-  file: export/checkpoints/detector_onehour/ckpt.pt
-  sha256: ba9f356b300f8168fb27baf6bd56a0224c4ba238e5977a9cabce418505313374
+  file: export/checkpoints/detector_round2/ckpt.pt
+  sha256: 5be806795bba6fe0838c339b3252ce7727b6084267905547e702f4368c6a96e8
 weights:
   files:
   - file: weights.bin
-    sha256: 30eecfc03084c0a743d4cdbbc9a50e3a45c78b54de29afcce6bf4d7222531c0e
+    sha256: 9da8d60d0625aad1cddae45a751fd693fdc1989eff8d43bb80e4069c1d084800
     bytes: 709184
 detector:
   input_spec:
@@ -66,25 +66,25 @@ model:
     prior_prob: 0.01
     max_log_size: 5.0
     lidar_height: false
-  seed: 28
-  train_command: edgemesh detector train export/configs/detector_onehour.yaml --out
-    runs/detector_onehour
+  seed: 24
+  train_command: edgemesh detector train export/configs/detector_height_control_more.yaml
+    --out runs/detector_height_control_more
   data:
-    dir: data/scratch_fullres
+    dir: data/height_train2
     counts:
-      train: 8730
-      val: 270
+      train: 5820
+      val: 180
       test: 0
-    seed: 28
+    seed: 26
 check_inputs:
-  data: data/scratch_fullres
+  data: data/height_train2
   split: val
   frames: 64
 created_by:
   tool: edgemesh detector export
-  command: edgemesh detector export export/checkpoints/detector_onehour/ckpt.pt --out
-    edgemesh/models/detector --calibration data/scratch_fullres --calibration-split
-    val --calibration-frames 64
+  command: edgemesh detector export export/checkpoints/detector_round2/ckpt.pt --out
+    runs/s25/round2_export --calibration data/height_train2 --calibration-split val
+    --calibration-frames 64
   torch: 2.13.0+cpu
   onnx: 1.24.0
   onnxruntime: 1.32.0
@@ -107,17 +107,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 320df51357380700a92b0daef244a70f5e32aeb89574fac954b871b5f1b79e34
+  sha256: 82018b120d0464373dc3985eedffc5341056ebe0a2466167a70ec43dbc02763b
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001068115234375
-    max_abs_scores: 5.364418029785156e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 6.103515625e-05
+    max_abs_scores: 2.980232238769531e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 3.445
-    batch_1_min: 2.819
+    batch_1: 8.872
+    batch_1_min: 8.313
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb-int8
@@ -137,16 +137,16 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 08e09ecdfc50524f4e5c05e86195249d4232bc3ce570194782d905a770fb08e3
+  sha256: c465ee9609e1e20191a294cdc5ce2d72555a1bedad626130df2f886ead694b1c
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 82
-    recall_of_fp32: 0.9634146341463414
-    mean_iou: 0.9319928977732774
-    max_score_gap: 0.04685214161872864
-    extra_int8_boxes: 5
+    fp32_boxes: 68
+    recall_of_fp32: 0.8970588235294118
+    mean_iou: 0.9396253208359234
+    max_score_gap: 0.043869465589523315
+    extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
@@ -159,8 +159,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 11.233
-    batch_1_min: 4.365
+    batch_1: 8.921
+    batch_1_min: 3.705
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar-fp32
@@ -180,17 +180,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: c37c97f9de43c769c1e6a62e5632d049ea9f0dbc505e1db9c24d8f3e9de52f99
+  sha256: b7441845d30213ac82002bb111a0a028242b820179148b2feeea5b06c3ac465b
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001068115234375
-    max_abs_scores: 4.172325134277344e-07
+    max_abs_boxes_px: 0.0001220703125
+    max_abs_scores: 2.980232238769531e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 6.851
-    batch_1_min: 3.192
+    batch_1: 8.558
+    batch_1_min: 4.89
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar-int8
@@ -210,16 +210,16 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 3395d2c6f775e961c1e1dc39891481800380808a4e07b736243118e0a5256f96
+  sha256: 9038d94e01a20389956da56883facfc1fd8af22c4617d936f3dc13f696e61357
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 88
-    recall_of_fp32: 0.9886363636363636
-    mean_iou: 0.9437415889560125
-    max_score_gap: 0.0787765383720398
-    extra_int8_boxes: 2
+    fp32_boxes: 89
+    recall_of_fp32: 1.0
+    mean_iou: 0.955675681476426
+    max_score_gap: 0.0383983850479126
+    extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
@@ -232,8 +232,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 7.618
-    batch_1_min: 4.135
+    batch_1: 7.714
+    batch_1_min: 3.421
     threads: 2
     cpu: AMD EPYC
 - name: detector-ir-fp32
@@ -253,17 +253,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 2205d4494f405eeaa3fc613829f3735823cb43175398b2c98c49e758206a4413
+  sha256: 49e7ca5a41925835676f8c1081f37b76a1d116fa2d1ac18dce435be4854a1951
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
     max_abs_boxes_px: 0.0001220703125
-    max_abs_scores: 4.172325134277344e-07
+    max_abs_scores: 3.5762786865234375e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 7.042
-    batch_1_min: 2.451
+    batch_1: 8.372
+    batch_1_min: 7.033
     threads: 2
     cpu: AMD EPYC
 - name: detector-ir-int8
@@ -283,16 +283,16 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 4a8b95c3aaef44d29b656061b00edff910f2eb96c04d8d2a601cc3ded8637e77
+  sha256: 8a16af2e06a5560de5242bf6261650268e95a001dd13ff48fbb97763f83fab25
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 77
-    recall_of_fp32: 0.987012987012987
-    mean_iou: 0.9264750861880525
-    max_score_gap: 0.1532275378704071
-    extra_int8_boxes: 3
+    fp32_boxes: 78
+    recall_of_fp32: 0.9615384615384616
+    mean_iou: 0.9327412325000052
+    max_score_gap: 0.058049678802490234
+    extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
@@ -305,8 +305,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 7.08
-    batch_1_min: 2.931
+    batch_1: 8.827
+    batch_1_min: 3.259
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar-fp32
@@ -333,17 +333,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 212626c902a5eee473d26a4fb0e60d420bb896b2e6aa42d00d5f2015c091c3da
+  sha256: c3639a8ccdb53a9c440ae3c50c110436a1d5976e6d89fad1ae70ed9b49c94057
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001220703125
-    max_abs_scores: 5.364418029785156e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 0.0001068115234375
+    max_abs_scores: 3.5762786865234375e-07
+    peaks_compared: 308
+    peaks_skipped_near_ties: 12
   latency_ms:
-    batch_1: 8.774
-    batch_1_min: 3.395
+    batch_1: 10.219
+    batch_1_min: 7.907
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar-int8
@@ -370,15 +370,15 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 3bd6eb2af7071d09f9f8dd0770fd9fb900199a9941dee455cf617b6b407ef661
+  sha256: 26e00e2bd5b96cf77e4b6534b2d36ad438ed0c18098259943804aafc2815af14
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 90
-    recall_of_fp32: 0.9888888888888889
-    mean_iou: 0.9509131376589464
-    max_score_gap: 0.045848548412323
+    fp32_boxes: 91
+    recall_of_fp32: 0.989010989010989
+    mean_iou: 0.9539571244722115
+    max_score_gap: 0.04510778188705444
     extra_int8_boxes: 1
   quantisation:
     op_types:
@@ -392,8 +392,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 13.108
-    batch_1_min: 5.405
+    batch_1: 9.351
+    batch_1_min: 8.993
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+ir-fp32
@@ -420,17 +420,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 7c8108feefbe886dc3eccd98943ae0577b9b864d25baaba5cc07e97d6afbcbed
+  sha256: 3214d5f28dad2e34b613a623403106b9219727c7de0c253f1656e2f8a4fd429d
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001068115234375
-    max_abs_scores: 5.960464477539062e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 8.392333984375e-05
+    max_abs_scores: 3.2782554626464844e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 9.07
-    batch_1_min: 4.644
+    batch_1: 10.171
+    batch_1_min: 5.731
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+ir-int8
@@ -457,15 +457,15 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 063451ca560dcb731253da96f35963eb69d2ed517f614e2f4d938b19ebc192aa
+  sha256: 545234c76ed038895d3aa3badb078ffa3993a8cb5bb85f7df400dd171d607e07
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 90
-    recall_of_fp32: 0.9777777777777777
-    mean_iou: 0.9395214133441502
-    max_score_gap: 0.043334633111953735
+    fp32_boxes: 82
+    recall_of_fp32: 0.9878048780487805
+    mean_iou: 0.9283994002323822
+    max_score_gap: 0.06080901622772217
     extra_int8_boxes: 2
   quantisation:
     op_types:
@@ -479,8 +479,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 15.48
-    batch_1_min: 9.181
+    batch_1: 10.582
+    batch_1_min: 8.561
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar+ir-fp32
@@ -507,17 +507,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: d430422e9fca771d238c8fbec32269812f3f5055d2e62c0e12f3327362d8f2fb
+  sha256: c7d0f189cb0004c05a48f53840d12eae12a185896f8878b099489c8a59829667
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001373291015625
-    max_abs_scores: 4.76837158203125e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 0.0001220703125
+    max_abs_scores: 2.980232238769531e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 7.538
-    batch_1_min: 3.002
+    batch_1: 9.6
+    batch_1_min: 8.323
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar+ir-int8
@@ -544,16 +544,16 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 791f59260058e49ad26bc71c52baaab2d38ebf98eea68bfdd451aa50e112d9df
+  sha256: e6d9e7b4ed990d559c12a4cd84d29f8e42c0a490220cf263ebafa795caa98fe6
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 92
-    recall_of_fp32: 0.967391304347826
-    mean_iou: 0.9417700652015144
-    max_score_gap: 0.04871481657028198
-    extra_int8_boxes: 1
+    fp32_boxes: 88
+    recall_of_fp32: 0.9886363636363636
+    mean_iou: 0.9503323666701644
+    max_score_gap: 0.05731901526451111
+    extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
@@ -566,8 +566,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 14.542
-    batch_1_min: 9.338
+    batch_1: 12.682
+    batch_1_min: 8.24
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar+ir-fp32
@@ -601,17 +601,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: b41bde07edbb156415449526e9505bd77ac4d3fdbb3abcedfccc6d0b78a4777a
+  sha256: 99ded72a5588e55d3baad387c6f55bb7a1badba42ffebf19279acb255f516eee
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001220703125
-    max_abs_scores: 6.556510925292969e-07
-    peaks_compared: 310
-    peaks_skipped_near_ties: 10
+    max_abs_boxes_px: 6.4849853515625e-05
+    max_abs_scores: 4.172325134277344e-07
+    peaks_compared: 309
+    peaks_skipped_near_ties: 11
   latency_ms:
-    batch_1: 7.318
-    batch_1_min: 3.863
+    batch_1: 14.324
+    batch_1_min: 9.934
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar+ir-int8
@@ -645,16 +645,16 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 6b679b224bc165e2909cbe4b7982b0c54eb97c90d472995303a546d15bb5dd2c
+  sha256: d5653177aa8e60be08ce1fe02f67cb73a724237c8cda07c7c610fae0aa49e275
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 91
+    fp32_boxes: 89
     recall_of_fp32: 1.0
-    mean_iou: 0.953377520604651
-    max_score_gap: 0.05155986547470093
-    extra_int8_boxes: 3
+    mean_iou: 0.936439733559
+    max_score_gap: 0.03895673155784607
+    extra_int8_boxes: 0
   quantisation:
     op_types:
     - Conv
@@ -667,7 +667,7 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 13.802
-    batch_1_min: 6.659
+    batch_1: 16.076
+    batch_1_min: 9.969
     threads: 2
     cpu: AMD EPYC
