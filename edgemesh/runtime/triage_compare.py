@@ -56,9 +56,11 @@ def _keys(paths: Sequence[str]) -> list[str]:
     return names if len(set(names)) == len(names) else [Path(p).as_posix() for p in paths]
 
 
-def check_same_recordings(paths: Sequence[str], baseline: dict[str, Any], baseline_name: str = "the baseline") -> None:
-    """Raise unless ``baseline`` scored exactly the recordings ``paths`` (before a long run, so it fails early)."""
-    mine, theirs = set(_keys([str(p) for p in paths])), set(_keys([r for r, _ in _rows(baseline, baseline_name)]))
+def _keyed(rows: Sequence[tuple[str, int]]) -> dict[str, int]:
+    return dict(zip(_keys([r for r, _ in rows]), (p for _, p in rows)))
+
+
+def _require_same(mine: set[str], theirs: set[str], baseline_name: str) -> None:
     if mine != theirs:
         only_new, only_base = sorted(mine - theirs), sorted(theirs - mine)
         raise EdgemeshError(f"{baseline_name}: expected the same recordings as this run, got {len(only_new)} only here "
@@ -66,13 +68,16 @@ def check_same_recordings(paths: Sequence[str], baseline: dict[str, Any], baseli
                             f"there ({', '.join(only_base[:3])}{' ...' if len(only_base) > 3 else ''})")
 
 
+def check_same_recordings(paths: Sequence[str], baseline: dict[str, Any], baseline_name: str = "the baseline") -> None:
+    """Raise unless ``baseline`` scored exactly the recordings ``paths`` (before a long run, so it fails early)."""
+    _require_same(set(_keys([str(p) for p in paths])), set(_keyed(_rows(baseline, baseline_name))), baseline_name)
+
+
 def compare_scores(doc: dict[str, Any], baseline: dict[str, Any], baseline_name: str = "the baseline") -> dict[str, Any]:
     """``doc`` against ``baseline`` (both ``triage_score.json`` documents of the same recordings): totals, the
     paired difference, how many recordings changed, the sign-flip p-value and whether that is noise."""
-    rows, base_rows = _rows(doc, "this run"), _rows(baseline, baseline_name)
-    check_same_recordings([r for r, _ in rows], baseline, baseline_name)
-    new = dict(zip(_keys([r for r, _ in rows]), (p for _, p in rows)))
-    base = dict(zip(_keys([r for r, _ in base_rows]), (p for _, p in base_rows)))
+    new, base = _keyed(_rows(doc, "this run")), _keyed(_rows(baseline, baseline_name))
+    _require_same(set(new), set(base), baseline_name)
     names = sorted(new)
     diff = [new[n] - base[n] for n in names]
     p = sign_flip_p(diff)
