@@ -62,6 +62,9 @@ class DetectorTrainConfig:
     """One training run; ``edgemesh detector train CONFIG`` reads it from YAML."""
 
     data_dir: str = "data/detector"
+    # More frame folders whose train splits join ``data_dir``'s (same input spec); validation stays
+    # ``data_dir``'s val split. Lets one run see every frame rendered so far without re-rendering them.
+    extra_data_dirs: tuple[str, ...] = ()
     seed: int = 0
     epochs: int = 12
     batch_size: int = 16
@@ -79,6 +82,9 @@ class DetectorTrainConfig:
     # into the convs (``edgemesh_export.detector.recover``).
     freeze_batchnorm: bool = False
     threads: int = 2  # torch intra-op threads
+    # Train with channels-last (NHWC) tensors: oneDNN's convolutions skip their layout reorders, 11 % fewer
+    # seconds a step on the 2-core EPYC (session 29); the weights saved are ordinary contiguous ones.
+    channels_last: bool = False
     max_minutes: float | None = None  # stop (and checkpoint) after this much training wall time
     eval_every: int = 1  # epochs between val AP50 evaluations
     # Start from this detector checkpoint's weights (fine-tuning; its network config must equal
@@ -108,13 +114,19 @@ def _typed(cls, d: dict[str, Any], where: str) -> dict[str, Any]:
     return out
 
 
+def train_config_from_dict(d: dict[str, Any], where: str = "train_config") -> DetectorTrainConfig:
+    """A training config from its ``to_dict`` form (a checkpoint's ``train_config``); fields added since the
+    checkpoint was written take their defaults."""
+    if not isinstance(d, dict):
+        raise ConfigError(f"{where}: expected a mapping, got {type(d).__name__}")
+    raw = dict(d)
+    model = DetectorNetConfig.from_dict(raw.pop("model", {}) or {})
+    return DetectorTrainConfig(**_typed(DetectorTrainConfig, raw, where), model=model)
+
+
 def load_detector_train_config(path: str | Path, data_dir: str | None = None) -> DetectorTrainConfig:
     """Read a training YAML (safe_load); unknown keys raise ConfigError naming them."""
     with open(path, encoding="utf-8") as fh:
         raw = yaml.safe_load(fh) or {}
-    raw = dict(raw)
-    model = DetectorNetConfig.from_dict(raw.pop("model", {}) or {})
-    values = _typed(DetectorTrainConfig, raw, str(path))
-    if data_dir is not None:
-        values["data_dir"] = data_dir
-    return DetectorTrainConfig(**values, model=model)
+    cfg = train_config_from_dict(raw, str(path))
+    return cfg if data_dir is None else dataclasses.replace(cfg, data_dir=data_dir)

@@ -42,17 +42,31 @@ def load_split(data_dir: str | Path, split: str, keys: tuple[str, ...] | None = 
     return {k: np.concatenate(v) for k, v in parts.items()}
 
 
+def load_splits(data_dirs: tuple[str | Path, ...], split: str, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
+    """``split`` of every folder in turn, concatenated (``load_split`` of each)."""
+    parts = [load_split(d, split, keys) for d in data_dirs]
+    return {k: np.concatenate([p[k] for p in parts]) for k in keys}
+
+
 class DetectorFrames(torch.utils.data.Dataset):
+    """``split`` of ``data_dir`` (then of each of ``extra_dirs``, whose input spec must be the same)."""
+
     def __init__(self, data_dir: str | Path, split: str, stride: int, augment: bool, seed: int = 0,
                  flip_prob: float = 0.5, rgb_gain_range: tuple[float, float] = (1.0, 1.0),
-                 targets: TargetConfig = TargetConfig(), lidar_height: bool = False) -> None:
-        meta = read_meta(data_dir)
-        self.spec = DetectorInputSpec.from_dict(meta["spec"])
-        if lidar_height and not meta.get("lidar_height", False):
-            raise ValueError(f"{data_dir}: expected frames with lidar_height_m for a network with the LiDAR height "
-                             "channel (make them with `edgemesh detector data --lidar-height`), got frames without")
+                 targets: TargetConfig = TargetConfig(), lidar_height: bool = False,
+                 extra_dirs: tuple[str | Path, ...] = ()) -> None:
+        dirs = (data_dir, *extra_dirs)
+        metas = [read_meta(d) for d in dirs]
+        self.spec = DetectorInputSpec.from_dict(metas[0]["spec"])
+        for d, meta in zip(dirs, metas):
+            if DetectorInputSpec.from_dict(meta["spec"]) != self.spec or meta["max_people"] != metas[0]["max_people"]:
+                raise ValueError(f"{d}: expected frames with {data_dir}'s input spec {metas[0]['spec']} and "
+                                 f"max_people {metas[0]['max_people']}, got {meta['spec']} and {meta['max_people']}")
+            if lidar_height and not meta.get("lidar_height", False):
+                raise ValueError(f"{d}: expected frames with lidar_height_m for a network with the LiDAR height "
+                                 "channel (make them with `edgemesh detector data --lidar-height`), got frames without")
         self.lidar_height = lidar_height
-        self.arrays = load_split(data_dir, split, FRAME_KEYS + (("lidar_height_m",) if lidar_height else ()))
+        self.arrays = load_splits(dirs, split, FRAME_KEYS + (("lidar_height_m",) if lidar_height else ()))
         self.stride, self.augment, self.seed = stride, augment, seed
         self.flip_prob, self.rgb_gain_range, self.targets = flip_prob, rgb_gain_range, targets
         self.epoch = 0

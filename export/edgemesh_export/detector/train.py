@@ -23,7 +23,7 @@ from edgemesh_export.checkpoint_io import load_typed, save_atomic
 from edgemesh_export.train.sampling import modality_dropout
 from edgemesh_export.train.schedule import learning_rate
 
-from .config import DetectorNetConfig, DetectorTrainConfig
+from .config import DetectorNetConfig, DetectorTrainConfig, train_config_from_dict
 from .dataset import DetectorFrames
 from .losses import detector_loss
 from .network import CenterNetDetector, decode
@@ -37,11 +37,13 @@ VAL_THRESHOLD = 0.3  # score threshold of the recall printed during training
 
 def checkpoint_dict(model: CenterNetDetector, cfg: DetectorTrainConfig, metrics: list[dict], command: str,
                     elapsed_s: float, data_meta: dict, batchnorm_folded: bool = False) -> dict[str, Any]:
-    return {"format": CHECKPOINT_FORMAT, "state_dict": {k: v.detach().cpu().clone() for k, v in model.state_dict().items()},
+    state = {k: v.detach().cpu().contiguous().clone() for k, v in model.state_dict().items()}  # NCHW whatever the training layout
+    return {"format": CHECKPOINT_FORMAT, "state_dict": state,
             "model_config": model.cfg.to_dict(), "input_spec": data_meta["spec"],
             "normalisation": DEFAULT_NORMALISATION.to_dict(), "seed": int(cfg.seed), "command": command,
             "train_config": cfg.to_dict(), "metrics": metrics, "elapsed_s": float(elapsed_s),
-            "data": {"dir": cfg.data_dir, "counts": data_meta["counts"], "seed": data_meta["seed"]},
+            "data": {"dir": cfg.data_dir, "counts": data_meta["counts"], "seed": data_meta["seed"],
+                     **({"extra": data_meta["extra"]} if "extra" in data_meta else {})},
             "batchnorm_folded": bool(batchnorm_folded), "init_checkpoint": cfg.init_checkpoint}
 
 
@@ -131,19 +133,21 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
     stride = cfg.model.output_stride
     height = cfg.model.lidar_height
     train = DetectorFrames(cfg.data_dir, "train", stride, True, cfg.seed, cfg.flip_prob, cfg.rgb_gain_range,
-                           lidar_height=height)
+                           lidar_height=height, extra_dirs=cfg.extra_data_dirs)
     val = DetectorFrames(cfg.data_dir, "val", stride, False, lidar_height=height) \
         if (Path(cfg.data_dir) / "val").is_dir() else None
-    meta = {"spec": train.spec.to_dict(), **_data_facts(cfg.data_dir)}
+    meta = {"spec": train.spec.to_dict(), **_data_facts(cfg.data_dir, cfg.extra_data_dirs)}
     model = CenterNetDetector(cfg.model)
     folded = False
     if cfg.init_checkpoint is not None:
         folded = init_weights(model, cfg.init_checkpoint, cfg.freeze_batchnorm)
+    layout = torch.channels_last if cfg.channels_last else torch.contiguous_format
+    model = model.to(memory_format=layout)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start_epoch, metrics, elapsed = 0, [], 0.0
     if resume and (out / STATE_FILE).is_file():
         state = torch.load(out / STATE_FILE, map_location="cpu", weights_only=True)
-        if state["config"] != cfg.to_dict():
+        if train_config_from_dict(state["config"]) != cfg:
             raise ValueError(f"--resume: {out / STATE_FILE} was written with another config; expected the same or a fresh --out")
         model.load_state_dict(state["model"])
         opt.load_state_dict(state["opt"])
@@ -166,7 +170,7 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
             for group in opt.param_groups:
                 group["lr"] = lr
             presence = modality_dropout(batch["available"], cfg.modality_dropout_p, drop)
-            raw = model({"rgb": batch["rgb"], "lidar": batch["lidar"], "ir": batch["ir"]}, presence)
+            raw = model({m: batch[m].contiguous(memory_format=layout) for m in ("rgb", "lidar", "ir")}, presence)
             terms = detector_loss(raw, batch, cfg.size_loss_weight, cfg.offset_loss_weight, cfg.giou_loss_weight)
             if not torch.isfinite(terms["total"]):
                 raise FloatingPointError(f"epoch {epoch + 1} step {i}: loss {terms['total'].item()}")
@@ -196,8 +200,12 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
     return out / CKPT_FILE
 
 
-def _data_facts(data_dir: str) -> dict:
+def _data_facts(data_dir: str, extra_dirs: tuple[str, ...] = ()) -> dict:
+    """Frame counts and seed of ``data_dir`` (and, under ``extra``, of each extra folder, by path)."""
     from .dataset import read_meta
 
-    meta = read_meta(data_dir)
-    return {"counts": meta["counts"], "seed": meta["seed"]}
+    def facts(d: str) -> dict:
+        meta = read_meta(d)
+        return {"counts": meta["counts"], "seed": meta["seed"]}
+
+    return facts(data_dir) | ({"extra": {d: facts(d) for d in extra_dirs}} if extra_dirs else {})
