@@ -21,7 +21,7 @@ inference:
   overlap_frames: true
 
 detector:
-  # The learned detector leads: on 800 held-out frames it scores AP50 0.79 with every sensor against
+  # The learned detector leads: on 800 held-out frames it scores AP50 0.81 with every sensor against
   # LiDAR clustering's 0.39, and beats it in every posture (edgemesh/models/detector/metrics.md).
   kind: onnx                       # the committed learned detector, on the sensors present
   # The box refiner looks again at each kept box in a crop at the camera's full resolution (two passes):

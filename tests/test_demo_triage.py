@@ -73,9 +73,9 @@ def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_ru
     _assert_truth_labels(demo_run)
 
 
-@pytest.mark.xfail(strict=True, reason="without IR both casualties read right (walker normal, still casualty "
-                   "absent), but a two-frame track that matches no casualty is listed (not_testable): a phantom")
 def test_the_demo_labels_hold_with_rgb_and_lidar_alone():
+    """Without IR too (an expected failure until session 28: session 25's detector listed a two-frame phantom
+    track; session 29's does not)."""
     _assert_truth_labels(_run_demo((Modality.RGB, Modality.LIDAR)))
 
 

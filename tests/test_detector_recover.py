@@ -111,16 +111,20 @@ def test_recovery_refuses_a_folder_without_an_every_modality_graph(tmp_path):
         recover(onnx_dir, root / "ckpt.pt")
 
 
-def test_the_one_hour_checkpoint_is_its_configs_result_from_random_weights():
-    """Session 27's recipe: the committed one-hour checkpoint was trained by export/configs/detector_onehour.yaml
-    (the config's every field, from random weights) on the committed detector's network, inside the hour."""
+@pytest.mark.parametrize("recipe", ["detector_onehour", "detector_onehour_mix"])
+def test_the_one_hour_checkpoints_are_their_configs_results_from_random_weights(recipe):
+    """Sessions 27 and 29's recipes: each committed one-hour checkpoint was trained by export/configs/RECIPE.yaml
+    (the config's every field, from random weights) on the detector's network, inside the hour."""
     from edgemesh_export.detector.config import load_detector_train_config, train_config_from_dict
 
-    cfg = load_detector_train_config(REPO / "export" / "configs" / "detector_onehour.yaml")
-    model, ckpt = load_detector(REPO / "export" / "checkpoints" / "detector_onehour" / "ckpt.pt")
+    cfg = load_detector_train_config(REPO / "export" / "configs" / f"{recipe}.yaml")
+    model, ckpt = load_detector(REPO / "export" / "checkpoints" / recipe / "ckpt.pt")
     committed, _ = load_detector(REPO / "export" / "checkpoints" / "detector_round2" / "ckpt.pt")
     assert cfg.init_checkpoint is None and not cfg.freeze_batchnorm
     assert train_config_from_dict(ckpt["train_config"]) == cfg
     assert model.cfg == cfg.model == committed.cfg
     assert ckpt["elapsed_s"] < 60 * 60 and cfg.max_minutes is not None and cfg.max_minutes < 60
     assert [row["epoch"] for row in ckpt["metrics"]][-1] == cfg.epochs  # the schedule ran to its end
+    frames = ckpt["data"]["counts"]["train"] + sum(d["counts"]["train"] for d in ckpt["data"].get("extra", {}).values())
+    assert [row["steps"] for row in ckpt["metrics"]] == [frames // cfg.batch_size] * cfg.epochs  # no epoch cut short
+    assert sorted(ckpt["data"].get("extra", {})) == sorted(cfg.extra_data_dirs)

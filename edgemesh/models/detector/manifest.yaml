@@ -17,12 +17,12 @@ normalisation:
 body_model: {}
 opset: 17
 source_checkpoint:
-  file: export/checkpoints/detector_round2/ckpt.pt
-  sha256: 5be806795bba6fe0838c339b3252ce7727b6084267905547e702f4368c6a96e8
+  file: export/checkpoints/detector_onehour_mix/ckpt.pt
+  sha256: 9b0509fdb8a299e0edc8bc7fc0648d436fd0ceb3d83ac28e1c697e3ad942e141
 weights:
   files:
   - file: weights.bin
-    sha256: 9da8d60d0625aad1cddae45a751fd693fdc1989eff8d43bb80e4069c1d084800
+    sha256: f83b73eecc98f2133fb7b8f2a71e01bb5401b7c426429abc16214710d9a410ad
     bytes: 709184
 detector:
   input_spec:
@@ -66,25 +66,38 @@ model:
     prior_prob: 0.01
     max_log_size: 5.0
     lidar_height: false
-  seed: 24
-  train_command: edgemesh detector train export/configs/detector_height_control_more.yaml
-    --out runs/detector_height_control_more
+  seed: 29
+  train_command: edgemesh detector train export/configs/detector_onehour_mix.yaml
+    --out runs/detector_onehour_mix
   data:
-    dir: data/height_train2
+    dir: data/scratch_fullres
     counts:
-      train: 5820
-      val: 180
+      train: 8730
+      val: 270
       test: 0
-    seed: 26
+    seed: 28
+    extra:
+      data/round3_train:
+        counts:
+          train: 5820
+          val: 180
+          test: 0
+        seed: 27
+      data/height_train2:
+        counts:
+          train: 5820
+          val: 180
+          test: 0
+        seed: 26
 check_inputs:
-  data: data/height_train2
+  data: data/scratch_fullres
   split: val
   frames: 64
 created_by:
   tool: edgemesh detector export
-  command: edgemesh detector export export/checkpoints/detector_round2/ckpt.pt --out
-    runs/s25/round2_export --calibration data/height_train2 --calibration-split val
-    --calibration-frames 64
+  command: edgemesh detector export export/checkpoints/detector_onehour_mix/ckpt.pt
+    --out edgemesh/models/detector --calibration data/scratch_fullres --calibration-split
+    val --calibration-frames 64
   torch: 2.13.0+cpu
   onnx: 1.24.0
   onnxruntime: 1.32.0
@@ -107,17 +120,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 82018b120d0464373dc3985eedffc5341056ebe0a2466167a70ec43dbc02763b
+  sha256: ea3d31d7650571e7f0e6885c9dba924be7cfc5968cbbde28983c5aac8f12b515
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 6.103515625e-05
-    max_abs_scores: 2.980232238769531e-07
-    peaks_compared: 309
-    peaks_skipped_near_ties: 11
+    max_abs_boxes_px: 0.0001220703125
+    max_abs_scores: 7.152557373046875e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 8.872
-    batch_1_min: 8.313
+    batch_1: 8.105
+    batch_1_min: 3.375
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb-int8
@@ -137,16 +150,16 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: c465ee9609e1e20191a294cdc5ce2d72555a1bedad626130df2f886ead694b1c
+  sha256: 5a5d1e14dbb138ff2d857fed2408f4187e2d13fd457525387d9ca9166cd1aa95
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 68
-    recall_of_fp32: 0.8970588235294118
-    mean_iou: 0.9396253208359234
-    max_score_gap: 0.043869465589523315
-    extra_int8_boxes: 0
+    fp32_boxes: 82
+    recall_of_fp32: 0.975609756097561
+    mean_iou: 0.8995330944118605
+    max_score_gap: 0.06181618571281433
+    extra_int8_boxes: 2
   quantisation:
     op_types:
     - Conv
@@ -159,8 +172,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 8.921
-    batch_1_min: 3.705
+    batch_1: 7.797
+    batch_1_min: 4.324
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar-fp32
@@ -180,17 +193,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: b7441845d30213ac82002bb111a0a028242b820179148b2feeea5b06c3ac465b
+  sha256: 6530b9e8c7716cd7091c1701b6112ae6c7aa7880c9383cdace92f0ad8ee595fb
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
     max_abs_boxes_px: 0.0001220703125
-    max_abs_scores: 2.980232238769531e-07
+    max_abs_scores: 5.364418029785156e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 8.558
-    batch_1_min: 4.89
+    batch_1: 7.032
+    batch_1_min: 3.387
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar-int8
@@ -210,16 +223,16 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 9038d94e01a20389956da56883facfc1fd8af22c4617d936f3dc13f696e61357
+  sha256: 3ba0cd8f17d56a105493fb38d116884f21a102a6eb1925a244ff0d70e56d0122
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 89
-    recall_of_fp32: 1.0
-    mean_iou: 0.955675681476426
-    max_score_gap: 0.0383983850479126
-    extra_int8_boxes: 1
+    fp32_boxes: 91
+    recall_of_fp32: 0.967032967032967
+    mean_iou: 0.9421799566096
+    max_score_gap: 0.08288821578025818
+    extra_int8_boxes: 2
   quantisation:
     op_types:
     - Conv
@@ -232,8 +245,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 7.714
-    batch_1_min: 3.421
+    batch_1: 7.754
+    batch_1_min: 4.187
     threads: 2
     cpu: AMD EPYC
 - name: detector-ir-fp32
@@ -253,17 +266,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 49e7ca5a41925835676f8c1081f37b76a1d116fa2d1ac18dce435be4854a1951
+  sha256: d9077fa24876f06f6d6e2ba9aabf8ad62b3adf80001d26b0c3dcd6d70aa2b698
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001220703125
-    max_abs_scores: 3.5762786865234375e-07
+    max_abs_boxes_px: 0.00011444091796875
+    max_abs_scores: 5.960464477539062e-07
     peaks_compared: 310
     peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 8.372
-    batch_1_min: 7.033
+    batch_1: 8.022
+    batch_1_min: 2.557
     threads: 2
     cpu: AMD EPYC
 - name: detector-ir-int8
@@ -283,16 +296,16 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 8a16af2e06a5560de5242bf6261650268e95a001dd13ff48fbb97763f83fab25
+  sha256: bb8c27aec52b4e6e8866fcf1cdd1f7502f78c6caec196afc8ca820d46ca2d966
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 78
-    recall_of_fp32: 0.9615384615384616
-    mean_iou: 0.9327412325000052
-    max_score_gap: 0.058049678802490234
-    extra_int8_boxes: 1
+    fp32_boxes: 73
+    recall_of_fp32: 0.9041095890410958
+    mean_iou: 0.9108132062104611
+    max_score_gap: 0.06863638758659363
+    extra_int8_boxes: 2
   quantisation:
     op_types:
     - Conv
@@ -305,8 +318,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 8.827
-    batch_1_min: 3.259
+    batch_1: 7.62
+    batch_1_min: 3.682
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar-fp32
@@ -333,17 +346,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: c3639a8ccdb53a9c440ae3c50c110436a1d5976e6d89fad1ae70ed9b49c94057
+  sha256: 29eede8f2ba3d787934c329fde6671bf3c11512d377c8995b0629379d78f807a
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
     max_abs_boxes_px: 0.0001068115234375
-    max_abs_scores: 3.5762786865234375e-07
-    peaks_compared: 308
-    peaks_skipped_near_ties: 12
+    max_abs_scores: 8.642673492431641e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 10.219
-    batch_1_min: 7.907
+    batch_1: 7.883
+    batch_1_min: 3.353
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar-int8
@@ -370,15 +383,15 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 26e00e2bd5b96cf77e4b6534b2d36ad438ed0c18098259943804aafc2815af14
+  sha256: c3734bc713e57dbbbd3b57689255851109905c273f161537e7efce893c238092
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 91
-    recall_of_fp32: 0.989010989010989
-    mean_iou: 0.9539571244722115
-    max_score_gap: 0.04510778188705444
+    fp32_boxes: 94
+    recall_of_fp32: 1.0
+    mean_iou: 0.9389708521097083
+    max_score_gap: 0.06685855984687805
     extra_int8_boxes: 1
   quantisation:
     op_types:
@@ -392,8 +405,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 9.351
-    batch_1_min: 8.993
+    batch_1: 11.848
+    batch_1_min: 5.665
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+ir-fp32
@@ -420,17 +433,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 3214d5f28dad2e34b613a623403106b9219727c7de0c253f1656e2f8a4fd429d
+  sha256: 80ce870769c54bd18c72611370c92af961c51eb04d833de26a67a6e306e695f4
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 8.392333984375e-05
-    max_abs_scores: 3.2782554626464844e-07
-    peaks_compared: 309
-    peaks_skipped_near_ties: 11
+    max_abs_boxes_px: 7.62939453125e-05
+    max_abs_scores: 8.344650268554688e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 10.171
-    batch_1_min: 5.731
+    batch_1: 3.435
+    batch_1_min: 3.171
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+ir-int8
@@ -457,15 +470,15 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 545234c76ed038895d3aa3badb078ffa3993a8cb5bb85f7df400dd171d607e07
+  sha256: a5624b07239b4d43fe8385ad3c9b326d6df53d72a76be71adbd71adc4c32dc5b
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 82
-    recall_of_fp32: 0.9878048780487805
-    mean_iou: 0.9283994002323822
-    max_score_gap: 0.06080901622772217
+    fp32_boxes: 87
+    recall_of_fp32: 0.9540229885057471
+    mean_iou: 0.9342112951356101
+    max_score_gap: 0.07732129096984863
     extra_int8_boxes: 2
   quantisation:
     op_types:
@@ -479,8 +492,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 10.582
-    batch_1_min: 8.561
+    batch_1: 5.442
+    batch_1_min: 4.332
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar+ir-fp32
@@ -507,17 +520,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: c7d0f189cb0004c05a48f53840d12eae12a185896f8878b099489c8a59829667
+  sha256: 93e9fc35d78ef030ed4463515089ef34ba5f0c61e96a0b884da09baab8b8348b
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 0.0001220703125
-    max_abs_scores: 2.980232238769531e-07
-    peaks_compared: 309
-    peaks_skipped_near_ties: 11
+    max_abs_boxes_px: 0.00018310546875
+    max_abs_scores: 5.364418029785156e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 9.6
-    batch_1_min: 8.323
+    batch_1: 8.135
+    batch_1_min: 3.169
     threads: 2
     cpu: AMD EPYC
 - name: detector-lidar+ir-int8
@@ -544,16 +557,16 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: e6d9e7b4ed990d559c12a4cd84d29f8e42c0a490220cf263ebafa795caa98fe6
+  sha256: 5f263a529c7534ca93401e719d2c6ab4038ecf9d7a77b867fbcda61438bff115
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 88
-    recall_of_fp32: 0.9886363636363636
-    mean_iou: 0.9503323666701644
-    max_score_gap: 0.05731901526451111
-    extra_int8_boxes: 0
+    fp32_boxes: 94
+    recall_of_fp32: 0.9787234042553191
+    mean_iou: 0.9332998195490501
+    max_score_gap: 0.06857439875602722
+    extra_int8_boxes: 1
   quantisation:
     op_types:
     - Conv
@@ -566,8 +579,8 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 12.682
-    batch_1_min: 8.24
+    batch_1: 4.78
+    batch_1_min: 3.905
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar+ir-fp32
@@ -601,17 +614,17 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: 99ded72a5588e55d3baad387c6f55bb7a1badba42ffebf19279acb255f516eee
+  sha256: 7dc0c4383388a6c2f8b02f36842e040db96801d493e73517a5c998d9e26b102b
   parity:
     vs: torch
     inputs: 8 held-out + 2 random
-    max_abs_boxes_px: 6.4849853515625e-05
-    max_abs_scores: 4.172325134277344e-07
-    peaks_compared: 309
-    peaks_skipped_near_ties: 11
+    max_abs_boxes_px: 0.0001220703125
+    max_abs_scores: 5.066394805908203e-07
+    peaks_compared: 310
+    peaks_skipped_near_ties: 10
   latency_ms:
-    batch_1: 14.324
-    batch_1_min: 9.934
+    batch_1: 5.894
+    batch_1_min: 3.98
     threads: 2
     cpu: AMD EPYC
 - name: detector-rgb+lidar+ir-int8
@@ -645,15 +658,15 @@ graphs:
   - boxes
   - scores
   - head_maps
-  sha256: d5653177aa8e60be08ce1fe02f67cb73a724237c8cda07c7c610fae0aa49e275
+  sha256: 7a57222bb28ef112f8f217f4d5f5d72cb12598b4776aea62781228a26c65aae9
   parity:
     vs: fp32
     threshold: 0.3
     frames: 32
-    fp32_boxes: 89
-    recall_of_fp32: 1.0
-    mean_iou: 0.936439733559
-    max_score_gap: 0.03895673155784607
+    fp32_boxes: 93
+    recall_of_fp32: 0.978494623655914
+    mean_iou: 0.9364281558999883
+    max_score_gap: 0.07176825404167175
     extra_int8_boxes: 0
   quantisation:
     op_types:
@@ -667,7 +680,7 @@ graphs:
     calibration_frames: 64
     preprocess: symbolic_shape
   latency_ms:
-    batch_1: 16.076
-    batch_1_min: 9.969
+    batch_1: 10.656
+    batch_1_min: 6.999
     threads: 2
     cpu: AMD EPYC
