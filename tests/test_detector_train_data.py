@@ -11,7 +11,8 @@ import torch
 import yaml
 
 from detector_fixtures import tiny_data, tiny_train_config
-from edgemesh_export.detector.config import train_config_from_dict
+from edgemesh.errors import ConfigError
+from edgemesh_export.detector.config import load_detector_train_config, train_config_from_dict
 from edgemesh_export.detector.dataset import DetectorFrames, load_split
 from edgemesh_export.detector.train import load_detector, train_detector
 
@@ -68,3 +69,12 @@ def test_channels_last_training_computes_the_same_and_saves_ordinary_weights(fol
     assert nhwc["metrics"][-1]["train_total"] == pytest.approx(plain["metrics"][-1]["train_total"], rel=1e-4)
     model, _ = load_detector(nhwc_path)
     assert all(p.is_contiguous() for p in model.parameters())
+
+
+def test_extra_data_dirs_must_be_a_list_of_paths(tmp_path):
+    path = tmp_path / "cfg.yaml"
+    path.write_text("data_dir: data/a\nextra_data_dirs: data/b\n")  # one path, not a list
+    with pytest.raises(ConfigError, match="extra_data_dirs: expected a list of folder paths, got 'data/b'"):
+        load_detector_train_config(path)
+    path.write_text("data_dir: data/a\nextra_data_dirs: [data/b, data/c]\n")
+    assert load_detector_train_config(path).extra_data_dirs == ("data/b", "data/c")

@@ -120,6 +120,9 @@ def train_config_from_dict(d: dict[str, Any], where: str = "train_config") -> De
     if not isinstance(d, dict):
         raise ConfigError(f"{where}: expected a mapping, got {type(d).__name__}")
     raw = dict(d)
+    extra = raw.get("extra_data_dirs", [])
+    if not isinstance(extra, (list, tuple)) or not all(isinstance(x, str) for x in extra):
+        raise ConfigError(f"{where}: extra_data_dirs: expected a list of folder paths, got {extra!r}")
     model = DetectorNetConfig.from_dict(raw.pop("model", {}) or {})
     return DetectorTrainConfig(**_typed(DetectorTrainConfig, raw, where), model=model)
 
