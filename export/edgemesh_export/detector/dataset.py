@@ -31,21 +31,24 @@ def read_meta(data_dir: str | Path) -> dict:
 
 def load_split(data_dir: str | Path, split: str, keys: tuple[str, ...] | None = None) -> dict[str, np.ndarray]:
     """Every shard of ``split`` concatenated: arrays (N, ...) by key (all keys when ``keys`` is None)."""
-    shards = sorted((Path(data_dir) / split).glob("shard_*.npz"))
-    if not shards:
-        raise FileNotFoundError(f"detector data: no {split} shards in {Path(data_dir) / split}")
+    return load_splits((data_dir,), split, keys)
+
+
+def load_splits(data_dirs: tuple[str | Path, ...], split: str,
+                keys: tuple[str, ...] | None = None) -> dict[str, np.ndarray]:
+    """``split`` of every folder in turn: all their shards in one concatenation (one copy of the frames)."""
+    shards = []
+    for d in data_dirs:
+        found = sorted((Path(d) / split).glob("shard_*.npz"))
+        if not found:
+            raise FileNotFoundError(f"detector data: no {split} shards in {Path(d) / split}")
+        shards += found
     parts: dict[str, list[np.ndarray]] = {}
     for shard in shards:
         with np.load(shard, allow_pickle=False) as z:
             for k in keys or z.files:
                 parts.setdefault(k, []).append(z[k])
     return {k: np.concatenate(v) for k, v in parts.items()}
-
-
-def load_splits(data_dirs: tuple[str | Path, ...], split: str, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
-    """``split`` of every folder in turn, concatenated (``load_split`` of each)."""
-    parts = [load_split(d, split, keys) for d in data_dirs]
-    return {k: np.concatenate([p[k] for p in parts]) for k in keys}
 
 
 class DetectorFrames(torch.utils.data.Dataset):
