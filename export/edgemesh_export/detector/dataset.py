@@ -68,6 +68,7 @@ class DetectorFrames(torch.utils.data.Dataset):
             if lidar_height and not meta.get("lidar_height", False):
                 raise ValueError(f"{d}: expected frames with lidar_height_m for a network with the LiDAR height "
                                  "channel (make them with `edgemesh detector data --lidar-height`), got frames without")
+        self.metas = dict(zip((str(d) for d in dirs), metas))  # each folder's meta.yaml, data_dir's first
         self.lidar_height = lidar_height
         self.arrays = load_splits(dirs, split, FRAME_KEYS + (("lidar_height_m",) if lidar_height else ()))
         self.stride, self.augment, self.seed = stride, augment, seed

@@ -136,7 +136,7 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
                            lidar_height=height, extra_dirs=cfg.extra_data_dirs)
     val = DetectorFrames(cfg.data_dir, "val", stride, False, lidar_height=height) \
         if (Path(cfg.data_dir) / "val").is_dir() else None
-    meta = {"spec": train.spec.to_dict(), **_data_facts(cfg.data_dir, cfg.extra_data_dirs)}
+    meta = {"spec": train.spec.to_dict(), **_data_facts(train.metas)}
     model = CenterNetDetector(cfg.model)
     folded = False
     if cfg.init_checkpoint is not None:
@@ -200,12 +200,8 @@ def train_detector(cfg: DetectorTrainConfig, out_dir: str | Path, resume: bool =
     return out / CKPT_FILE
 
 
-def _data_facts(data_dir: str, extra_dirs: tuple[str, ...] = ()) -> dict:
-    """Frame counts and seed of ``data_dir`` (and, under ``extra``, of each extra folder, by path)."""
-    from .dataset import read_meta
-
-    def facts(d: str) -> dict:
-        meta = read_meta(d)
-        return {"counts": meta["counts"], "seed": meta["seed"]}
-
-    return facts(data_dir) | ({"extra": {d: facts(d) for d in extra_dirs}} if extra_dirs else {})
+def _data_facts(metas: dict[str, dict]) -> dict:
+    """Frame counts and seed of the first folder (``data_dir``) and, under ``extra``, of each other one, by path."""
+    facts = [{"counts": m["counts"], "seed": m["seed"]} for m in metas.values()]
+    extra = dict(zip(list(metas)[1:], facts[1:]))
+    return facts[0] | ({"extra": extra} if extra else {})
