@@ -34,7 +34,8 @@ def test_deltas_round_trip_and_windows_hold_their_boxes():
     win = refine_windows(boxes, spec)
     assert (win[:, 2] >= spec.min_side_px).all()
     assert (win[:, 0] <= boxes[:, 0]).all() and (win[:, 0] + win[:, 2] >= boxes[:, 2]).all()
-    assert (win[:, 1] <= boxes[:, 1]).all() and (win[:, 1] + win[:, 2] >= boxes[:, 3]).all()
+    assert (win[:, 1] <= boxes[:, 1]).all() and (win[:, 1] + win[:, 3] >= boxes[:, 3]).all()
+    assert (win[:, 2] == win[:, 3]).all()  # square: the committed refiner's windows
     np.testing.assert_allclose(apply_deltas(boxes, box_deltas(boxes, truth, win), win, spec), truth, atol=1e-3)
     big = np.array([[0.0, 0.0, 0.0, 5.0]], np.float32)  # a size change past the clamp stops at e^1
     moved = apply_deltas(boxes[:1], big, win[:1], spec)
@@ -43,14 +44,33 @@ def test_deltas_round_trip_and_windows_hold_their_boxes():
 
 def test_windows_pad_outside_the_image_and_lidar_keeps_its_returns():
     image = np.full((10, 10), 7, np.uint8)
-    crop = cut_window(image, np.array([-5, -5, 10]), 10, 128)
+    crop = cut_window(image, np.array([-5, -5, 10, 10]), 10, 128)
     assert crop[0, 0] == 128 and crop[9, 9] == 7
     depth = np.zeros((40, 40), np.float32)
     depth[10, 10] = 8.0  # one return at the log reference depth: value 0, validity 1
     depth[20, 20] = 64.0  # log(64 / 8) / log(8) = 1
-    maps = lidar_window(depth, np.array([0, 0, 40]), 20, FULL_RES)  # shrunk 2x: each return averaged over 2x2
+    maps = lidar_window(depth, np.array([0, 0, 40, 40]), 20, FULL_RES)  # shrunk 2x: each return averaged over 2x2
     assert maps.shape == (2, 20, 20)
     assert maps[1].sum() == pytest.approx(0.5, rel=1e-5) and maps[0].max() == pytest.approx(0.25, rel=1e-5)
+
+
+def test_wide_boxes_get_wide_windows_with_an_aspect_limit_and_deltas_use_each_axis_side():
+    boxes = np.array([[100, 200, 160, 215], [300, 100, 320, 190], [10, 10, 40, 40]], np.float32)  # 4:1, 1:4.5, 1:1
+    square = refine_windows(boxes, RefinerSpec())
+    np.testing.assert_array_equal(square[:, 2:], [[120, 120], [180, 180], [60, 60]])
+    wide = refine_windows(boxes, RefinerSpec(max_window_aspect=2.0))
+    np.testing.assert_array_equal(wide[:, 2:], [[120, 60], [90, 180], [60, 60]])  # the shorter axis >= longer / 2
+    assert (wide[:, 0] <= boxes[:, 0]).all() and (wide[:, 0] + wide[:, 2] >= boxes[:, 2]).all()
+    assert (wide[:, 1] <= boxes[:, 1]).all() and (wide[:, 1] + wide[:, 3] >= boxes[:, 3]).all()
+    truth = boxes + np.array([[3, 2, 3, 4]], np.float32)
+    d = box_deltas(boxes, truth, wide)
+    assert d[0, 1] == pytest.approx(3.0 / 60) and d[0, 0] == pytest.approx(3.0 / 120)  # y shift over the 60-px side
+    np.testing.assert_allclose(apply_deltas(boxes, d, wide, RefinerSpec(max_window_aspect=2.0)), truth, atol=1e-3)
+    image = np.arange(480 * 640, dtype=np.float32).reshape(480, 640)
+    crop = cut_window(image, wide[0], 64, 0.0)  # the 120 x 60 window resized to the network's 64 x 64
+    assert crop.shape == (64, 64)
+    assert RefinerSpec.from_dict({k: v for k, v in RefinerSpec().to_dict().items() if k != "max_window_aspect"}) \
+        == RefinerSpec()  # an export from before the field reads square
 
 
 def test_crops_have_the_network_shapes_for_any_subset():
@@ -229,17 +249,46 @@ def test_the_shipped_refiner_configs_load_and_the_fine_tune_starts_from_the_firs
         load_refiner_train_config(tmp_path / "bad.yaml")
 
 
-def test_the_round2_fine_tune_fits_the_committed_refiners_network():
-    """Session 26's whole-refiner fine-tune starts from the committed checkpoint; a config whose model block
-    differed from that checkpoint's network would fail at its first step."""
+@pytest.mark.parametrize("name, aspect", [("box_refiner_round2.yaml", 1.0), ("box_refiner_wide.yaml", 2.0)])
+def test_the_whole_refiner_fine_tunes_fit_the_committed_refiners_network(name, aspect):
+    """Session 26's and session 30's whole-refiner fine-tunes start from the committed checkpoint; a config whose
+    model block differed from that checkpoint's network would fail at its first step."""
     from detector_fixtures import REPO
+    from edgemesh.detect.box_refine_input import DetectorInputSpec
     from edgemesh_export.detector.refiner_train import load_refiner_train_config
 
-    cfg = load_refiner_train_config(REPO / "export" / "configs" / "box_refiner_round2.yaml")
+    cfg = load_refiner_train_config(REPO / "export" / "configs" / name)
     committed, _ = load_refiner(REPO / "export" / "checkpoints" / "box_refiner" / "ckpt.pt")
     assert cfg.init_checkpoint == "export/checkpoints/box_refiner/ckpt.pt"
     assert cfg.model == committed.cfg and cfg.model.quality_head
     assert not cfg.quality_only and cfg.detector_fraction > 0
+    assert cfg.spec(DetectorInputSpec()).max_window_aspect == aspect
+
+
+@pytest.mark.parametrize("aspect", [1.0, 2.0])
+def test_a_mirrored_training_sample_reaches_the_mirrored_truth_in_any_window(aspect):
+    from edgemesh_export.detector.refiner_data import crop_sample
+
+    rng = np.random.default_rng(3)
+    arrays = {"rgb": rng.integers(0, 255, (1, 480, 640, 3), dtype=np.uint8),
+              "lidar_depth_m": np.zeros((1, 480, 640), np.float32), "ir": rng.integers(0, 255, (1, 480, 640), np.uint8)}
+    spec = RefinerSpec(max_window_aspect=aspect)
+    proposal = np.array([[203.0, 301.0, 281.0, 322.0]], np.float32)  # a lying person's wide box, off the truth
+    truth = np.array([[195.0, 296.0, 290.0, 319.0]], np.float32)
+    available = np.ones(3, bool)
+    plain = crop_sample(arrays, 0, proposal, truth, spec, available, False, 0, person=True)
+    flipped = crop_sample(arrays, 0, proposal, truth, spec, available, True, 0, person=True)
+    np.testing.assert_array_equal(flipped["rgb"].numpy(), plain["rgb"].numpy()[..., ::-1])
+    window = plain["window"].numpy()
+    assert (window[2] > window[3]) == (aspect > 1)  # a wide window for the wide box where the spec allows it
+    reached = apply_deltas(proposal, plain["deltas"].numpy()[None], window[None], spec)
+    np.testing.assert_allclose(reached, truth, atol=1e-3)
+    # The network sees the mirrored crop with the proposal at its centre, as in the plain one; its deltas, applied
+    # to the proposal as stored, reach the truth mirrored about the window's centre column (refined_iou's reading).
+    centre = window[0] + (window[2] - 1) / 2
+    mirrored_truth = np.stack([2 * centre - truth[:, 2], truth[:, 1], 2 * centre - truth[:, 0], truth[:, 3]], axis=1)
+    reached_m = apply_deltas(proposal, flipped["deltas"].numpy()[None], window[None], spec)
+    np.testing.assert_allclose(reached_m, mirrored_truth, atol=1e-3)
 
 
 def test_the_pipelines_depth_image_gives_the_refiner_the_lidar_it_would_project():

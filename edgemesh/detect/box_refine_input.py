@@ -8,15 +8,17 @@ resolution and regresses a correction (``edgemesh.detect.box_refine``). Its inpu
 - full-resolution grids: the RGB image itself, the LiDAR projected into it (sparse depth) and the
   IR image warped onto it, exactly as ``edgemesh.detect.learned_input`` draws them on the
   detector's grid, with that grid at scale 1 (``full_res_grids``);
-- per box a square window centred on it, ``side = max(context * longer box side, min_side_px)``,
-  rounded to whole pixels (``refine_windows``), cut with padding (the spec's fill values outside
-  the image) and resized to ``crop_px`` square (``INTER_AREA`` when shrinking, linear when growing);
+- per box a window centred on it, ``side = max(context * longer box side, min_side_px)`` square for the
+  committed refiner; with ``max_window_aspect`` A > 1 each axis is ``context`` times the box's side along it,
+  but at least the longer side over A (and ``min_side_px``), so a wide strip of a lying person keeps more of its
+  rows in the crop. Rounded to whole pixels (``refine_windows``), cut with padding (the spec's fill values
+  outside the image) and resized to ``crop_px`` square (``INTER_AREA`` when shrinking, linear when growing);
 - normalised as the detector's inputs: RGB and IR by the normalisation constants, LiDAR as log
   depth plus validity (``normalise_lidar_log``) before the resize, so a shrunk window averages
   returns into a density.
 
-Boxes and windows are in RGB image pixels, centres at integers (x1 y1 x2 y2; window x0 y0 side:
-it covers pixels x0 .. x0 + side - 1).
+Boxes and windows are in RGB image pixels, centres at integers (x1 y1 x2 y2; window x0 y0 side_x side_y:
+it covers pixels x0 .. x0 + side_x - 1 and y0 .. y0 + side_y - 1).
 """
 
 from __future__ import annotations
@@ -43,6 +45,7 @@ class RefinerSpec:
     delta_scale: tuple[float, float, float, float] = (0.1, 0.1, 0.2, 0.2)  # read-out units (the graph outputs deltas)
     max_log_size_change: float = 1.0  # |log w or h change| is clamped to this (x e at most)
     lidar: DetectorInputSpec = DetectorInputSpec()  # the detector's input spec: log-depth constants, fill values
+    max_window_aspect: float = 1.0  # window's longer side over its shorter at most this (1: square windows)
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -52,7 +55,10 @@ class RefinerSpec:
 
     @classmethod
     def from_dict(cls, d: dict) -> RefinerSpec:
+        if isinstance(d, dict):
+            d = {"max_window_aspect": 1.0, **d}  # exports before session 30 cut square windows
         v = spec_fields(cls, d, "box refiner spec")
+        v["max_window_aspect"] = float(v["max_window_aspect"])
         v["delta_scale"] = tuple(float(x) for x in v["delta_scale"])
         v["lidar"] = DetectorInputSpec.from_dict(v["lidar"])
         return cls(**v)
@@ -71,10 +77,10 @@ class FullResGrids:
 
 def windows_roi(windows: np.ndarray, image_hw: tuple[int, int]) -> tuple[int, int, int, int]:
     """The image rectangle (x0, y0, x1, y1), end exclusive, that holds every window's pixels inside the image."""
-    w = np.asarray(windows, np.int64).reshape(-1, 3)
+    w = np.asarray(windows, np.int64).reshape(-1, 4)
     h_img, w_img = image_hw
     x0, y0 = max(int(w[:, 0].min()), 0), max(int(w[:, 1].min()), 0)
-    x1, y1 = min(int((w[:, 0] + w[:, 2]).max()), w_img), min(int((w[:, 1] + w[:, 2]).max()), h_img)
+    x1, y1 = min(int((w[:, 0] + w[:, 2]).max()), w_img), min(int((w[:, 1] + w[:, 3]).max()), h_img)
     return x0, y0, max(x1, x0 + 1), max(y1, y0 + 1)
 
 
@@ -112,28 +118,32 @@ def full_res_grids(rgb: np.ndarray | None, points: np.ndarray | None, ir: np.nda
 
 
 def refine_windows(box_xyxy: np.ndarray, spec: RefinerSpec) -> np.ndarray:
-    """Boxes (N, 4) -> square windows (N, 3) int64: x0, y0, side (image px)."""
+    """Boxes (N, 4) -> windows (N, 4) int64: x0, y0, side_x, side_y (image px; square where the spec's
+    ``max_window_aspect`` is 1)."""
     b = np.asarray(box_xyxy, dtype=np.float64).reshape(-1, 4)
     cx, cy = (b[:, 0] + b[:, 2]) / 2, (b[:, 1] + b[:, 3]) / 2
-    longer = np.maximum(*_sizes(b))
-    side = np.maximum(np.round(spec.context * longer), spec.min_side_px)
-    x0, y0 = np.round(cx - (side - 1) / 2), np.round(cy - (side - 1) / 2)
-    return np.stack([x0, y0, side], axis=1).astype(np.int64)
+    bw, bh = _sizes(b)
+    shortest = np.maximum(bw, bh) / spec.max_window_aspect
+    side_x = np.maximum(np.round(spec.context * np.maximum(bw, shortest)), spec.min_side_px)
+    side_y = np.maximum(np.round(spec.context * np.maximum(bh, shortest)), spec.min_side_px)
+    x0, y0 = np.round(cx - (side_x - 1) / 2), np.round(cy - (side_y - 1) / 2)
+    return np.stack([x0, y0, side_x, side_y], axis=1).astype(np.int64)
 
 
 def padded_window(image: np.ndarray, window: np.ndarray, fill: float) -> np.ndarray:
-    """The pixels of one window (x0, y0, side) of an (H, W[, C]) array, ``fill`` where it leaves the array."""
-    x0, y0, side = (int(v) for v in window)
+    """The pixels of one window (x0, y0, side_x, side_y) of an (H, W[, C]) array, ``fill`` where it leaves the
+    array."""
+    x0, y0, side_x, side_y = (int(v) for v in window)
     h, w = image.shape[:2]
-    canvas = np.full((side, side) + image.shape[2:], fill, dtype=image.dtype)
-    xa, ya, xb, yb = max(x0, 0), max(y0, 0), min(x0 + side, w), min(y0 + side, h)
+    canvas = np.full((side_y, side_x) + image.shape[2:], fill, dtype=image.dtype)
+    xa, ya, xb, yb = max(x0, 0), max(y0, 0), min(x0 + side_x, w), min(y0 + side_y, h)
     if xb > xa and yb > ya:
         canvas[ya - y0:yb - y0, xa - x0:xb - x0] = image[ya:yb, xa:xb]
     return canvas
 
 
 def _resized(canvas: np.ndarray, size: int) -> np.ndarray:
-    interp = cv2.INTER_AREA if canvas.shape[0] > size else cv2.INTER_LINEAR
+    interp = cv2.INTER_AREA if max(canvas.shape[:2]) > size else cv2.INTER_LINEAR
     return cv2.resize(canvas, (size, size), interpolation=interp)
 
 
@@ -153,7 +163,7 @@ def refiner_crops(grids: FullResGrids, windows: np.ndarray, spec: RefinerSpec, n
                   norm: Normalisation = DEFAULT_NORMALISATION) -> dict[str, np.ndarray]:
     """Normalised crops (N, C, crop, crop) float32 by modality name, for the modalities ``names``."""
     s, n = spec.crop_px, len(windows)
-    windows = np.asarray(windows, np.int64).reshape(-1, 3) - np.array([grids.origin[0], grids.origin[1], 0])
+    windows = np.asarray(windows, np.int64).reshape(-1, 4) - np.array([grids.origin[0], grids.origin[1], 0, 0])
     out: dict[str, np.ndarray] = {}
     if "rgb" in names:
         if grids.rgb is None:
@@ -177,14 +187,15 @@ def refiner_crops(grids: FullResGrids, windows: np.ndarray, spec: RefinerSpec, n
 
 
 def box_deltas(box_xyxy: np.ndarray, target_xyxy: np.ndarray, windows: np.ndarray) -> np.ndarray:
-    """The deltas (N, 4) that take ``box_xyxy`` to ``target_xyxy``: centre shift over the window side, log size ratio."""
+    """The deltas (N, 4) that take ``box_xyxy`` to ``target_xyxy``: centre shift over the window's side along
+    each axis, log size ratio."""
     b = np.asarray(box_xyxy, np.float64).reshape(-1, 4)
     t = np.asarray(target_xyxy, np.float64).reshape(-1, 4)
-    side = np.asarray(windows, np.float64)[:, 2]
+    side = np.asarray(windows, np.float64).reshape(-1, 4)
     bw, bh = _sizes(b)
     tw, th = _sizes(t)
-    dx = ((t[:, 0] + t[:, 2]) - (b[:, 0] + b[:, 2])) / (2 * side)
-    dy = ((t[:, 1] + t[:, 3]) - (b[:, 1] + b[:, 3])) / (2 * side)
+    dx = ((t[:, 0] + t[:, 2]) - (b[:, 0] + b[:, 2])) / (2 * side[:, 2])
+    dy = ((t[:, 1] + t[:, 3]) - (b[:, 1] + b[:, 3])) / (2 * side[:, 3])
     return np.stack([dx, dy, np.log(tw / bw), np.log(th / bh)], axis=1).astype(np.float32)
 
 
@@ -194,12 +205,12 @@ def apply_deltas(box_xyxy: np.ndarray, deltas: np.ndarray, windows: np.ndarray, 
     d = np.asarray(deltas, np.float64).reshape(-1, 4)
     if d.shape != b.shape or not np.isfinite(d).all():
         raise InputError(f"box refiner: expected finite deltas {b.shape}, got {d.shape}")
-    side = np.asarray(windows, np.float64)[:, 2]
+    side = np.asarray(windows, np.float64).reshape(-1, 4)
     lim = spec.max_log_size_change
     bw, bh = _sizes(b)
     w, h = bw * np.exp(np.clip(d[:, 2], -lim, lim)), bh * np.exp(np.clip(d[:, 3], -lim, lim))
-    cx = (b[:, 0] + b[:, 2]) / 2 + d[:, 0] * side
-    cy = (b[:, 1] + b[:, 3]) / 2 + d[:, 1] * side
+    cx = (b[:, 0] + b[:, 2]) / 2 + d[:, 0] * side[:, 2]
+    cy = (b[:, 1] + b[:, 3]) / 2 + d[:, 1] * side[:, 3]
     return np.stack([cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2], axis=1).astype(np.float32)
 
 

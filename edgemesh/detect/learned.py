@@ -28,6 +28,7 @@ import numpy as np
 from edgemesh.detect.box_refine import BoxRefiner
 from edgemesh.detect.box_refine_input import full_res_grids, refine_windows, windows_roi
 from edgemesh.detect.box_vote import vote_boxes
+from edgemesh.detect.flip_average import flip_averaged_maps
 from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_on_grid,
                                            network_inputs, rgb_on_grid)
 from edgemesh.detect.types import Detections, nms
@@ -65,6 +66,10 @@ class LearnedDetectorParams:
         0.3, "cells with less heat than this fraction of the peak's do not vote: lower averages in more "
              "of a neighbour's box", lo=0.0, hi=1.0)
     box_vote_power: float = param(2.0, "votes weigh heat to this power: higher trusts the peak more", lo=0.0)
+    flip_average: bool = param(
+        False, "also run the graph on the frame mirrored left-right and average the two runs' head maps before "
+               "the peaks are found (CenterNet's flip test; needs a graph with head_maps, as box voting does): "
+               "costs a second run of the graph per frame (edgemesh.detect.flip_average)")
     refine_passes: int = param(
         2, "with the box refiner on (detector.box_refiner): how many times each box is refined, each pass "
            "cutting its window around the last pass's box: 2 passes raised AP50 by 1-3 points over 1 on the "
@@ -172,11 +177,13 @@ class LearnedDetector:
         if boxes.ndim != 3 or boxes.shape[0] != 1 or boxes.shape[2] != 4 or scores.shape != boxes.shape[:2]:
             raise ManifestError(f"detector graph {loaded.entry.name}: expected boxes (1, K, 4) and scores (1, K), "
                                 f"got {boxes.shape} and {scores.shape}")
-        if self.params.box_vote_radius > 0 and HEAD_MAPS in out:
+        if (self.params.box_vote_radius > 0 or self.params.flip_average) and HEAD_MAPS in out:
             maps = np.asarray(out[HEAD_MAPS], np.float32)
             if maps.ndim != 4 or maps.shape[:2] != (1, 5):
                 raise ManifestError(f"detector graph {loaded.entry.name}: expected {HEAD_MAPS} (1, 5, h, w), "
                                     f"got {maps.shape}")
+            if self.params.flip_average:
+                maps = flip_averaged_maps(lambda f: self.pool.run(subset, self.precision, f)[HEAD_MAPS], feed, maps)
             return voted_peaks(maps, self._block, boxes.shape[1], self.params)
         return boxes[0], scores[0]
 

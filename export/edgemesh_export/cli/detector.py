@@ -104,6 +104,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                          "issue 9's goals; CityPersons' 'reasonable' subset asks 0.65)")
     ev.add_argument("--box-vote-radius", type=int, default=None,
                     help="box voting window (detector.learned.box_vote_radius; default: the runtime's, 0)")
+    ev.add_argument("--flip-average", action="store_true",
+                    help="average each graph's head maps with its maps on the mirrored frame (detector.learned."
+                         "flip_average): a second run of each graph per frame")
     ev.add_argument("--refiner", type=Path, default=None,
                     help="box refiner export folder (`edgemesh detector refiner-export`): refine the boxes first")
     ev.add_argument("--full-res-data", type=Path, default=None,
@@ -249,6 +252,8 @@ def run_eval(args: argparse.Namespace) -> int:
         if args.box_vote_radius < 0:
             raise SystemExit(f"--box-vote-radius: expected 0 or more cells, got {args.box_vote_radius}")
         params = dataclasses.replace(params, box_vote_radius=args.box_vote_radius)
+    if args.flip_average:
+        params = dataclasses.replace(params, flip_average=True)
     if args.refiner_passes is not None:
         if args.refiner_passes < 1:
             raise SystemExit(f"--refiner-passes: expected 1 or more, got {args.refiner_passes}")

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from edgemesh.detect.flip_average import flip_averaged_maps
 from edgemesh.detect.hog import hog_available
 from edgemesh.detect.learned import BOXES, HEAD_MAPS, SCORES, TASK, LearnedDetectorParams, detector_spec, voted_peaks
 from edgemesh.detect.learned_input import DetectorInputSpec, network_inputs
@@ -70,8 +71,11 @@ def frame_peaks(pool: GraphPool, subset, precision: str, data: dict[str, np.ndar
                            data["ir"][i] if "ir" in names else None, spec, norm)
     out = pool.run(subset, precision, grids)
     b, s = out[BOXES][0], out[SCORES][0]
-    if params.box_vote_radius > 0:
-        b, s = voted_peaks(out[HEAD_MAPS], pool.manifest.raw[TASK], b.shape[0], params)
+    if params.box_vote_radius > 0 or params.flip_average:
+        maps = out[HEAD_MAPS]
+        if params.flip_average:
+            maps = flip_averaged_maps(lambda f: pool.run(subset, precision, f)[HEAD_MAPS], grids, maps)
+        b, s = voted_peaks(maps, pool.manifest.raw[TASK], b.shape[0], params)
     return b, s
 
 
@@ -172,7 +176,7 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
         "data_command": meta.get("command", ""), "train_command": manifest.raw.get("model", {}).get("train_command", ""),
         "export_command": manifest.raw.get("created_by", {}).get("command", ""),
         "operating_threshold": params.score_threshold, "nms_iou_threshold": params.nms_iou_threshold,
-        "box_vote_radius": params.box_vote_radius,
+        "box_vote_radius": params.box_vote_radius, "flip_average": params.flip_average,
         "box_refiner": None if refiner_dir is None else {"model_dir": str(refiner_dir), "full_res_data": str(full_res_dir),
                                                          "min_score": REFINE_MIN_SCORE,
                                                          "score_weight": params.refiner_score_weight},

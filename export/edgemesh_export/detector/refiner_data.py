@@ -177,7 +177,7 @@ class DetectorBoxSamples(torch.utils.data.Dataset):
 def _flip_shift(window: np.ndarray, proposal: np.ndarray) -> float:
     """Mirroring a window about its centre moves the proposal's centre by twice its offset from the
     window's centre; the delta that reaches the mirrored truth subtracts that (in window sides)."""
-    x0, _, side = (float(v) for v in window)
+    x0, _, side, _ = (float(v) for v in window)  # x0, y0, side_x, side_y: the shift is along x
     window_cx = x0 + (side - 1) / 2
     return 2.0 * ((proposal[0] + proposal[2]) / 2 - window_cx) / side
 

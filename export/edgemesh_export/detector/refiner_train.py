@@ -62,6 +62,9 @@ class RefinerTrainConfig:
     modality_dropout_p: float = 0.4
     context: float = 2.0
     min_side_px: int = 32
+    # Windows' longer side over their shorter at most this (RefinerSpec.max_window_aspect; 1: square). A fine-tune
+    # from a square-window checkpoint may set it: the network sees the same crop size, its boxes squeezed.
+    max_window_aspect: float = 1.0
     centre_sigma: float = 0.15
     log_size_sigma: float = 0.3
     fine_fraction: float = 0.0
@@ -85,7 +88,7 @@ class RefinerTrainConfig:
 
     def spec(self, data_spec: DetectorInputSpec) -> RefinerSpec:
         return RefinerSpec(crop_px=self.model.crop_px, context=self.context, min_side_px=self.min_side_px,
-                           delta_scale=self.model.delta_scale, lidar=data_spec)
+                           delta_scale=self.model.delta_scale, lidar=data_spec, max_window_aspect=self.max_window_aspect)
 
 
 def load_refiner_train_config(path: str | Path) -> RefinerTrainConfig:
