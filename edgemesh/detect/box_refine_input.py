@@ -1,4 +1,4 @@
-"""Inputs of the box refiner: a square window around each detector box, cut from full-resolution grids.
+"""Inputs of the box refiner: a window around each detector box (square, or up to the spec's aspect), cut from full-resolution grids.
 
 The learned detector sees the scene on a 320x240 grid, where a person lying 15 m away is a strip
 6-12 px tall: it finds most of them but its box misses by more than IoU 0.5 allows

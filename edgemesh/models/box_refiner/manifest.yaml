@@ -17,12 +17,12 @@ normalisation:
 body_model: {}
 opset: 17
 source_checkpoint:
-  file: ../../../export/checkpoints/box_refiner/ckpt.pt
-  sha256: 6bee90423e5e3d6daa174ee292813879daae0db89d1be29257705506281b181f
+  file: ../../../export/checkpoints/box_refiner_wide/ckpt.pt
+  sha256: 153dd1fa560d578d8d8b9017bf8e1d0f252853406edf8c7c47ea1141ef9b308b
 weights:
   files:
   - file: weights.bin
-    sha256: 1a9d9cee8103dbab72138b099354c12c9fdc76f6c6737b44395adfce4a1088fd
+    sha256: f54667b486b4c81d664bf8c68ffc7cdb7f6b22f3a3f253dc0d68f79d3390fd85
     bytes: 5353216
 box_refiner:
   spec:
@@ -44,6 +44,7 @@ box_refiner:
       ir_plane_depth_m: 6.0
       ir_fill: 128
       rgb_pad: 0
+    max_window_aspect: 2.0
   outputs:
     deltas: (N, 4) centre shift x, y over the window side; log width and height change
     quality: (N,) the refined box's expected IoU with the person it is on, 0 on nobody
@@ -64,9 +65,9 @@ model:
     - 0.2
     quality_head: true
     quality_hidden: 256
-  seed: 3
-  train_command: edgemesh detector refiner-train export/configs/box_refiner_quality_head.yaml
-    --out runs/s25/refiner_q
+  seed: 30
+  train_command: edgemesh detector refiner-train export/configs/box_refiner_wide.yaml
+    --out runs/box_refiner_wide
   data:
     dir: data/refiner_480x640
     counts:
@@ -75,30 +76,30 @@ model:
       test: 0
     seed: 14
   metrics:
-    epoch: 6
+    epoch: 10
     steps: 119
-    lr: 2.0005020490472196e-05
-    train_loss: 0.8230212205598334
-    val_iou50_before: 0.8
-    val_iou50_all: 0.9443037974683545
-    val_iou50_rgb: 0.9139240506329114
-    val_mean_iou_before: 0.6726187513592803
-    val_mean_iou_all: 0.7505535250523568
-    val_mean_iou_rgb: 0.7179903794165169
-    val_det_iou50_before: 0.8167539267015707
-    val_det_iou50_all: 0.8664921465968587
-    val_det_iou50_rgb: 0.8403141361256544
-    val_det_mean_iou_before: 0.6566874066641994
-    val_det_mean_iou_all: 0.7000218716784868
-    val_det_mean_iou_rgb: 0.6732882279484973
-    val_quality_auc: 0.9686910869824603
-    val_quality_mae: 0.13075998425483704
-    val_boxes_iou50: 0.40816326530612246
-    elapsed_s: 188.0
+    lr: 6.000529925843844e-06
+    train_loss: 0.7879793789206433
+    val_iou50_before: 0.7848101265822784
+    val_iou50_all: 0.959493670886076
+    val_iou50_rgb: 0.9392405063291139
+    val_mean_iou_before: 0.6579963112989754
+    val_mean_iou_all: 0.7571939621873983
+    val_mean_iou_rgb: 0.7211972962845982
+    val_det_iou50_before: 0.8057742782152231
+    val_det_iou50_all: 0.8871391076115486
+    val_det_iou50_rgb: 0.847769028871391
+    val_det_mean_iou_before: 0.6582430200780371
+    val_det_mean_iou_all: 0.7224147446140171
+    val_det_mean_iou_rgb: 0.6909933027054771
+    val_quality_auc: 0.9826372989421823
+    val_quality_mae: 0.11069067567586899
+    val_boxes_iou50: 0.3941176470588235
+    elapsed_s: 858.2
 created_by:
   tool: edgemesh detector refiner-export
-  command: edgemesh detector refiner-export export/checkpoints/box_refiner/ckpt.pt
-    --out runs/s25/refiner_final --data data/refiner_480x640
+  command: edgemesh detector refiner-export export/checkpoints/box_refiner_wide/ckpt.pt
+    --out edgemesh/models/box_refiner --data data/refiner_480x640
   torch: 2.13.0+cpu
   onnx: 1.24.0
   onnxruntime: 1.32.0
@@ -120,14 +121,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 17e2368cc37ea7ec2b3af5e6327c63df3df410789a110967ba9d8625115f532b
+  sha256: dab2821908333d4dcfc74ed4668a8121b1f0542feb8d872b5dd08d7e52561ffa
   parity:
-    max_abs_outputs: 3.2782554626464844e-07
+    max_abs_outputs: 2.2351741790771484e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.09
-    batch_4_min: 1.078
+    batch_4: 6.194
+    batch_4_min: 1.493
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar-fp32
@@ -146,14 +147,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 234d8755d77075a1ee09a2b851ffca58a707179ce818dd6e2919156a04c7d51f
+  sha256: ccdee90137772cdf63553fea11a200b74695fbfabadaa8066dad0af3e701a9ea
   parity:
-    max_abs_outputs: 1.4901161193847656e-07
+    max_abs_outputs: 2.980232238769531e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.078
-    batch_4_min: 1.068
+    batch_4: 10.146
+    batch_4_min: 1.46
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-ir-fp32
@@ -172,14 +173,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 91f6ac621e2562c4a8ee3f2dc55302d044dec3c6dfa2f407311a63d8d37a3304
+  sha256: c11ccd2fb499dff6cc8862097450fefecbe474b550f081eb57ba4e721b883d17
   parity:
-    max_abs_outputs: 3.8743019104003906e-07
+    max_abs_outputs: 3.5762786865234375e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.065
-    batch_4_min: 1.053
+    batch_4: 11.025
+    batch_4_min: 2.411
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar-fp32
@@ -205,14 +206,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 4e2d0e22590e356b2e6fdc07eea4269623a7301a858ecd2493d29672b125fd1c
+  sha256: 40db392d904d168065e504027540e1ada66356b23bacd837318f9bcceb6b82bc
   parity:
-    max_abs_outputs: 2.384185791015625e-07
+    max_abs_outputs: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.314
-    batch_4_min: 1.298
+    batch_4: 7.082
+    batch_4_min: 2.103
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+ir-fp32
@@ -238,14 +239,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 2fc09afec8adb2c64c0bf5fd6b56e36e2e4b2704e423afea903d808540c602e4
+  sha256: 91b16a2e491fdcff5fb06895d161dfc75c01566e35918525b3d6f40d091c51bb
   parity:
-    max_abs_outputs: 1.1920928955078125e-07
+    max_abs_outputs: 2.384185791015625e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.297
-    batch_4_min: 1.282
+    batch_4: 7.912
+    batch_4_min: 3.42
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar+ir-fp32
@@ -271,14 +272,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: a7438b46de5a3fbddb7fe9eb952c54dcd3610c3840c1ea2779028a87d72b80a9
+  sha256: e6ed2fb82237770c456daa32a8ad8c1da12879902d953c2eb325dc76b6f39903
   parity:
-    max_abs_outputs: 4.76837158203125e-07
+    max_abs_outputs: 2.2351741790771484e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.278
-    batch_4_min: 1.264
+    batch_4: 10.54
+    batch_4_min: 1.988
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar+ir-fp32
@@ -311,13 +312,13 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 37411effdfdc92069cba0fde31343aa95b9816dd0107d3f1b8a51491990a4a88
+  sha256: e45246c20be0ece88c843f07ec3aa2b996d72be7a69631da2f100e797c926f77
   parity:
-    max_abs_outputs: 2.980232238769531e-07
+    max_abs_outputs: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.52
-    batch_4_min: 1.499
+    batch_4: 7.956
+    batch_4_min: 2.299
     threads: 2
     cpu: AMD EPYC
