@@ -71,6 +71,8 @@ def test_wide_boxes_get_wide_windows_with_an_aspect_limit_and_deltas_use_each_ax
     assert crop.shape == (64, 64)
     assert RefinerSpec.from_dict({k: v for k, v in RefinerSpec().to_dict().items() if k != "max_window_aspect"}) \
         == RefinerSpec()  # an export from before the field reads square
+    with pytest.raises(ManifestError, match="expected max_window_aspect >= 1"):
+        RefinerSpec(max_window_aspect=0.5)
 
 
 def test_crops_have_the_network_shapes_for_any_subset():

@@ -6,7 +6,7 @@
 
 The export (``python -m edgemesh_export.detector.refiner_export``) lists one FP32 graph per modality
 subset (task ``box_refiner``); each takes its modalities' crops (N, C, crop, crop) and returns
-``deltas`` (N, 4): the centre shift over the window side and the log width and height change
+``deltas`` (N, 4): the centre shift over the window's side along each axis and the log width and height change
 (``box_refine_input.apply_deltas``); a refiner with a quality read-out (session 18) also returns
 ``quality`` (N,) in [0, 1], the refined box's expected IoU with the person it is on (0 on nobody), which
 ``LearnedDetector.refine`` mixes into the detector's score. The manifest's ``box_refiner`` block is the

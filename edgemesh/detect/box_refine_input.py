@@ -30,7 +30,7 @@ import numpy as np
 
 from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid,
                                            normalise_lidar_log, spec_fields)
-from edgemesh.errors import InputError
+from edgemesh.errors import InputError, ManifestError
 from edgemesh.vision.lidar_projection import project_lidar_to_depth
 from edgemesh.vision.normalise import DEFAULT_NORMALISATION, Normalisation, normalise_ir, normalise_rgb
 
@@ -46,6 +46,11 @@ class RefinerSpec:
     max_log_size_change: float = 1.0  # |log w or h change| is clamped to this (x e at most)
     lidar: DetectorInputSpec = DetectorInputSpec()  # the detector's input spec: log-depth constants, fill values
     max_window_aspect: float = 1.0  # window's longer side over its shorter at most this (1: square windows)
+
+    def __post_init__(self) -> None:
+        if not self.max_window_aspect >= 1.0:
+            raise ManifestError(f"box refiner spec: expected max_window_aspect >= 1 (1: square windows), "
+                                f"got {self.max_window_aspect}")
 
     def to_dict(self) -> dict:
         d = asdict(self)

@@ -46,7 +46,8 @@ box_refiner:
       rgb_pad: 0
     max_window_aspect: 2.0
   outputs:
-    deltas: (N, 4) centre shift x, y over the window side; log width and height change
+    deltas: (N, 4) centre shift x, y over the window's side along each; log width
+      and height change
     quality: (N,) the refined box's expected IoU with the person it is on, 0 on nobody
 model:
   config:
@@ -121,14 +122,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: dab2821908333d4dcfc74ed4668a8121b1f0542feb8d872b5dd08d7e52561ffa
+  sha256: 8bebfe61104c9ece2aae2d62a1bc7ed640e84975f7ab7eb2d9ba8094c4578195
   parity:
     max_abs_outputs: 2.2351741790771484e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 6.194
-    batch_4_min: 1.493
+    batch_4: 6.831
+    batch_4_min: 1.542
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar-fp32
@@ -147,14 +148,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: ccdee90137772cdf63553fea11a200b74695fbfabadaa8066dad0af3e701a9ea
+  sha256: 4f4f2e25e02bf808f4ec1af3e06d3cfc7f3b1491f64660fea0306a4abdb3a934
   parity:
     max_abs_outputs: 2.980232238769531e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 10.146
-    batch_4_min: 1.46
+    batch_4: 7.032
+    batch_4_min: 3.279
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-ir-fp32
@@ -173,14 +174,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: c11ccd2fb499dff6cc8862097450fefecbe474b550f081eb57ba4e721b883d17
+  sha256: 5888717ec9cb7465ee0f30e33a76ff9d162dcfd1e24a1e40b053a58d6c96a394
   parity:
     max_abs_outputs: 3.5762786865234375e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 11.025
-    batch_4_min: 2.411
+    batch_4: 6.413
+    batch_4_min: 1.931
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar-fp32
@@ -206,14 +207,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 40db392d904d168065e504027540e1ada66356b23bacd837318f9bcceb6b82bc
+  sha256: f2df164ba2572c5315723898849a71cfcb1eca480dd06d4891941aa15cbed0af
   parity:
     max_abs_outputs: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 7.082
-    batch_4_min: 2.103
+    batch_4: 6.845
+    batch_4_min: 2.475
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+ir-fp32
@@ -239,14 +240,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 91b16a2e491fdcff5fb06895d161dfc75c01566e35918525b3d6f40d091c51bb
+  sha256: 8c7663c16936bd298febb4815b35dfc2252ea1920b11238d4206cc25f823f366
   parity:
     max_abs_outputs: 2.384185791015625e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 7.912
-    batch_4_min: 3.42
+    batch_4: 6.35
+    batch_4_min: 2.115
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar+ir-fp32
@@ -272,14 +273,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: e6ed2fb82237770c456daa32a8ad8c1da12879902d953c2eb325dc76b6f39903
+  sha256: 46a1b30362f0b9a03afaa10c46a8f5d8331d9926361893bbc3841f9be7ed2e93
   parity:
     max_abs_outputs: 2.2351741790771484e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 10.54
-    batch_4_min: 1.988
+    batch_4: 3.368
+    batch_4_min: 1.903
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar+ir-fp32
@@ -312,13 +313,13 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: e45246c20be0ece88c843f07ec3aa2b996d72be7a69631da2f100e797c926f77
+  sha256: a71829a53f0de765694a06c29fcd5e3d61a58ff6d685ad902252a9d70954ea4f
   parity:
     max_abs_outputs: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 7.956
-    batch_4_min: 2.299
+    batch_4: 6.751
+    batch_4_min: 2.461
     threads: 2
     cpu: AMD EPYC

@@ -42,7 +42,7 @@ from .refiner_train import load_refiner
 PARITY_MAX_DELTA = 1e-4  # FP32 ONNX vs PyTorch: largest delta (and quality) difference allowed
 CHECK_CROPS = 32
 LATENCY_BATCH, LATENCY_WARMUP, LATENCY_REPEATS, LATENCY_THREADS = 4, 5, 30, 2
-OUTPUT_DOCS = {DELTAS: "(N, 4) centre shift x, y over the window side; log width and height change",
+OUTPUT_DOCS = {DELTAS: "(N, 4) centre shift x, y over the window's side along each; log width and height change",
                QUALITY: "(N,) the refined box's expected IoU with the person it is on, 0 on nobody"}
 
 
