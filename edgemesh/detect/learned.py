@@ -94,6 +94,15 @@ def voted_peaks(head_maps: np.ndarray, block: dict[str, Any], top_k: int,
                       top_k, params.box_vote_radius, params.box_vote_min_rel, params.box_vote_power)
 
 
+def map_peaks(head_maps: np.ndarray, rerun, feed: dict[str, np.ndarray], block: dict[str, Any], top_k: int,
+              params: LearnedDetectorParams) -> tuple[np.ndarray, np.ndarray]:
+    """``voted_peaks`` of a graph's ``head_maps`` on ``feed``, first averaged with ``rerun(mirrored feed)``'s head maps
+    where ``params.flip_average`` asks (``rerun``: feed -> the same graph's head maps)."""
+    if params.flip_average:
+        head_maps = flip_averaged_maps(rerun, feed, head_maps)
+    return voted_peaks(head_maps, block, top_k, params)
+
+
 def mixed_score(score: np.ndarray, quality: np.ndarray, weight: float) -> np.ndarray:
     """score^(1 - weight) x quality^weight (N,) float32: the detector's confidence and the refiner's quality."""
     s = np.clip(np.asarray(score, np.float64), 0.0, 1.0)
@@ -182,9 +191,8 @@ class LearnedDetector:
             if maps.ndim != 4 or maps.shape[:2] != (1, 5):
                 raise ManifestError(f"detector graph {loaded.entry.name}: expected {HEAD_MAPS} (1, 5, h, w), "
                                     f"got {maps.shape}")
-            if self.params.flip_average:
-                maps = flip_averaged_maps(lambda f: self.pool.run(subset, self.precision, f)[HEAD_MAPS], feed, maps)
-            return voted_peaks(maps, self._block, boxes.shape[1], self.params)
+            return map_peaks(maps, lambda f: self.pool.run(subset, self.precision, f)[HEAD_MAPS], feed, self._block,
+                             boxes.shape[1], self.params)
         return boxes[0], scores[0]
 
     def _check_block(self, loaded) -> None:

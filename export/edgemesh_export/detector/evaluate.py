@@ -17,9 +17,8 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
-from edgemesh.detect.flip_average import flip_averaged_maps
 from edgemesh.detect.hog import hog_available
-from edgemesh.detect.learned import BOXES, HEAD_MAPS, SCORES, TASK, LearnedDetectorParams, detector_spec, voted_peaks
+from edgemesh.detect.learned import BOXES, HEAD_MAPS, SCORES, TASK, LearnedDetectorParams, detector_spec, map_peaks
 from edgemesh.detect.learned_input import DetectorInputSpec, network_inputs
 from edgemesh.detect.zoom import ZoomParams
 from edgemesh.detect.types import nms
@@ -72,10 +71,8 @@ def frame_peaks(pool: GraphPool, subset, precision: str, data: dict[str, np.ndar
     out = pool.run(subset, precision, grids)
     b, s = out[BOXES][0], out[SCORES][0]
     if params.box_vote_radius > 0 or params.flip_average:
-        maps = out[HEAD_MAPS]
-        if params.flip_average:
-            maps = flip_averaged_maps(lambda f: pool.run(subset, precision, f)[HEAD_MAPS], grids, maps)
-        b, s = voted_peaks(maps, pool.manifest.raw[TASK], b.shape[0], params)
+        b, s = map_peaks(out[HEAD_MAPS], lambda f: pool.run(subset, precision, f)[HEAD_MAPS], grids,
+                         pool.manifest.raw[TASK], b.shape[0], params)
     return b, s
 
 
