@@ -251,17 +251,19 @@ def test_the_shipped_refiner_configs_load_and_the_fine_tune_starts_from_the_firs
         load_refiner_train_config(tmp_path / "bad.yaml")
 
 
-@pytest.mark.parametrize("name, aspect", [("box_refiner_round2.yaml", 1.0), ("box_refiner_wide.yaml", 2.0)])
-def test_the_whole_refiner_fine_tunes_fit_the_committed_refiners_network(name, aspect):
-    """Session 26's and session 30's whole-refiner fine-tunes start from the committed checkpoint; a config whose
+@pytest.mark.parametrize("name, start, aspect", [("box_refiner_round2.yaml", "box_refiner", 1.0),
+                                                ("box_refiner_wide.yaml", "box_refiner", 2.0),
+                                                ("box_refiner_wide_more.yaml", "box_refiner_wide", 2.0)])
+def test_the_whole_refiner_fine_tunes_fit_the_committed_refiners_network(name, start, aspect):
+    """Sessions 26's, 30's and 31's whole-refiner fine-tunes start from a committed checkpoint; a config whose
     model block differed from that checkpoint's network would fail at its first step."""
     from detector_fixtures import REPO
     from edgemesh.detect.box_refine_input import DetectorInputSpec
     from edgemesh_export.detector.refiner_train import load_refiner_train_config
 
     cfg = load_refiner_train_config(REPO / "export" / "configs" / name)
-    committed, _ = load_refiner(REPO / "export" / "checkpoints" / "box_refiner" / "ckpt.pt")
-    assert cfg.init_checkpoint == "export/checkpoints/box_refiner/ckpt.pt"
+    committed, _ = load_refiner(REPO / "export" / "checkpoints" / start / "ckpt.pt")
+    assert cfg.init_checkpoint == f"export/checkpoints/{start}/ckpt.pt"
     assert cfg.model == committed.cfg and cfg.model.quality_head
     assert not cfg.quality_only and cfg.detector_fraction > 0
     assert cfg.spec(DetectorInputSpec()).max_window_aspect == aspect

@@ -106,3 +106,27 @@ def test_a_refiner_trains_on_them_and_is_scored_on_the_val_people_found(twins):
     found = np.isfinite(a["box"][:, 0])
     assert row["val_det_mean_iou_before"] == pytest.approx(float(a["iou"][found].mean()), abs=1e-4)
     assert ckpt["train_config"]["detector_fraction"] == 0.5
+
+
+def test_extra_folders_join_the_training_people_and_their_detector_boxes(twins, tmp_path):
+    """extra_data_dirs: a second full-resolution folder (here a copy of the first) doubles the train people and
+    the quality read-out's boxes; validation stays on data_dir's val split; the checkpoint names the folder."""
+    import shutil
+    extra = tmp_path / "extra"
+    shutil.copytree(twins["full"], extra)
+    quality = RefinerNetConfig(**{**TINY.to_dict(), "quality_head": True, "quality_hidden": 8})
+    base = dict(data_dir=str(twins["full"]), epochs=1, batch_size=4, warmup_steps=1, threads=1, model=quality,
+                detector_fraction=0.5)
+    _, one = load_refiner(train_refiner(RefinerTrainConfig(**base), tmp_path / "one"))
+    _, two = load_refiner(train_refiner(RefinerTrainConfig(**base, extra_data_dirs=(str(extra),)), tmp_path / "two"))
+    people = len(RefinerSamples(twins["full"], "train", load_refiner_spec(), augment=True))
+    boxes = len(twins["every"]["train"]["frame"])
+    assert one["metrics"][-1]["steps"] == (people + boxes) // 4
+    assert two["metrics"][-1]["steps"] == (2 * people + 2 * boxes) // 4
+    assert two["data"]["extra"] == {str(extra): {"counts": one["data"]["counts"], "seed": one["data"]["seed"]}}
+    assert one["data"]["extra"] == {}
+    # Validation is data_dir's in both: the val proposals before refining are the same people's.
+    assert two["metrics"][-1]["val_iou50_before"] == one["metrics"][-1]["val_iou50_before"]
+    shutil.rmtree(extra / "train")
+    with pytest.raises(FileNotFoundError, match="no train shards"):
+        train_refiner(RefinerTrainConfig(**base, extra_data_dirs=(str(extra),)), tmp_path / "three")

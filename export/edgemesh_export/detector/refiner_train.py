@@ -52,6 +52,9 @@ MIN_LR_RATIO = 0.02
 @dataclass(frozen=True)
 class RefinerTrainConfig:
     data_dir: str = "data/refiner_480x640"
+    # More full-resolution folders whose train splits (and their refiner_proposals files) join data_dir's;
+    # validation stays data_dir's val split.
+    extra_data_dirs: tuple[str, ...] = ()
     seed: int = 0
     epochs: int = 12
     batch_size: int = 128
@@ -178,7 +181,21 @@ def checkpoint_dict(model: BoxRefinerNet, cfg: RefinerTrainConfig, spec: Refiner
     return {"format": CHECKPOINT_FORMAT, "state_dict": {k: v.detach().clone() for k, v in model.state_dict().items()},
             "model_config": model.cfg.to_dict(), "spec": spec.to_dict(), "normalisation": DEFAULT_NORMALISATION.to_dict(),
             "seed": int(cfg.seed), "command": command, "train_config": cfg.to_dict(), "metrics": metrics,
-            "elapsed_s": float(elapsed_s), "data": {"dir": cfg.data_dir, "counts": meta["counts"], "seed": meta["seed"]}}
+            "elapsed_s": float(elapsed_s), "data": {"dir": cfg.data_dir, "counts": meta["counts"], "seed": meta["seed"],
+                                                    "extra": {d: {"counts": m["counts"], "seed": m["seed"]}
+                                                              for d, m in meta.get("extra", {}).items()}}}
+
+
+def training_folder(data_dir: str, cfg: RefinerTrainConfig, spec: RefinerSpec, jitter: ProposalJitter
+                    ) -> tuple[RefinerSamples, DetectorBoxSamples | None]:
+    """One folder's train people (proposing the detector's own boxes to ``detector_fraction`` of them) and,
+    with the quality read-out, every detector box kept in its frames."""
+    train = RefinerSamples(data_dir, "train", spec, True, cfg.seed, jitter)
+    if cfg.detector_fraction > 0:  # the same frames (no second copy), proposing the detector's boxes too
+        train.use_detector_boxes(load_detector_boxes(proposals_path(data_dir, "train"), train.people),
+                                 cfg.detector_fraction)
+    boxes = DetectorBoxSamples(train, detector_boxes_path(data_dir, "train")) if cfg.model.quality_head else None
+    return train, boxes
 
 
 def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "") -> Path:
@@ -187,24 +204,21 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
     out.mkdir(parents=True, exist_ok=True)
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(cfg.threads)
-    meta = read_meta(cfg.data_dir)
+    meta = {**read_meta(cfg.data_dir), "extra": {d: read_meta(d) for d in cfg.extra_data_dirs}}
     spec = cfg.spec(DetectorInputSpec.from_dict(meta["spec"]))
     jitter = ProposalJitter(cfg.centre_sigma, cfg.log_size_sigma, cfg.fine_fraction, cfg.fine_scale)
-    train = RefinerSamples(cfg.data_dir, "train", spec, True, cfg.seed, jitter)
+    folders = [training_folder(d, cfg, spec, jitter) for d in (cfg.data_dir, *cfg.extra_data_dirs)]
+    parts = [samples for samples, _ in folders]
+    train = parts[0] if len(parts) == 1 else torch.utils.data.ConcatDataset(parts)
+    boxes = None if folders[0][1] is None else torch.utils.data.ConcatDataset([b for _, b in folders])
     val = RefinerSamples(cfg.data_dir, "val", spec, False, cfg.seed + 1, jitter)
-    val_det = None
-    if cfg.detector_fraction > 0:  # the same frames (no second copy), proposing the detector's boxes too
-        train.use_detector_boxes(load_detector_boxes(proposals_path(cfg.data_dir, "train"), train.people),
-                                 cfg.detector_fraction)
-        if proposals_path(cfg.data_dir, "val").is_file():
-            val_det = copy.copy(val)
-            val_det.use_detector_boxes(load_detector_boxes(proposals_path(cfg.data_dir, "val"), val.people), 1.0)
-    boxes = val_boxes = None
-    if cfg.model.quality_head:
-        boxes = DetectorBoxSamples(train, detector_boxes_path(cfg.data_dir, "train"))
-        if detector_boxes_path(cfg.data_dir, "val").is_file():
-            val_boxes = DetectorBoxSamples(val, detector_boxes_path(cfg.data_dir, "val"))
-    tqdm.write(f"refiner: {len(train)} train people, {len(val)} val people"
+    val_det = val_boxes = None
+    if cfg.detector_fraction > 0 and proposals_path(cfg.data_dir, "val").is_file():
+        val_det = copy.copy(val)
+        val_det.use_detector_boxes(load_detector_boxes(proposals_path(cfg.data_dir, "val"), val.people), 1.0)
+    if cfg.model.quality_head and detector_boxes_path(cfg.data_dir, "val").is_file():
+        val_boxes = DetectorBoxSamples(val, detector_boxes_path(cfg.data_dir, "val"))
+    tqdm.write(f"refiner: {len(train)} train people in {len(parts)} folders, {len(val)} val people"
                + ("" if boxes is None else f", {len(boxes)} detector boxes for the quality read-out"))
     model = BoxRefinerNet(cfg.model)
     if cfg.init_checkpoint is not None:
@@ -232,12 +246,12 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
     elapsed = 0.0
     for epoch in range(cfg.epochs):
         t0 = time.perf_counter()
-        train.set_epoch(epoch)
+        for part in parts:
+            part.set_epoch(epoch)
         order = torch.Generator().manual_seed(cfg.seed * 1_000_003 + epoch)
         drop = torch.Generator().manual_seed(cfg.seed * 7919 + epoch)
         epoch_data: torch.utils.data.Dataset = train
-        if boxes is not None:
-            boxes.samples.set_epoch(epoch)
+        if boxes is not None:  # their frames are the parts' (epoch set above)
             pick = torch.randperm(len(boxes), generator=order)[:n_boxes].tolist()
             epoch_data = torch.utils.data.ConcatDataset([train, torch.utils.data.Subset(boxes, pick)])
         loader = DataLoader(epoch_data, batch_size=cfg.batch_size, shuffle=True, generator=order, drop_last=True)
@@ -252,7 +266,9 @@ def train_refiner(cfg: RefinerTrainConfig, out_dir: str | Path, command: str = "
             presence = modality_dropout(batch["available"], cfg.modality_dropout_p, drop)
             pred, logits = model.forward_both(_inputs(batch), presence)
             person = batch["person"]
-            loss = refiner_loss(pred[person], batch["deltas"][person], scale, cfg.smooth_l1_beta)
+            # a batch of detector boxes on nobody alone (small batches) has no delta loss, not a NaN one
+            loss = refiner_loss(pred[person], batch["deltas"][person], scale, cfg.smooth_l1_beta) \
+                if person.any() else pred.sum() * 0.0
             if cfg.quality_only:
                 loss = loss.detach()  # reported; only the read-out learns
             if logits is not None:
