@@ -10,6 +10,9 @@ entropy on the IoU of the refined box, detached, as a soft target; 0 for boxes o
 proposals and on every box the detector kept in the training frames (``refiner_proposals``'
 ``detector_boxes_SPLIT.npz``, ``quality_boxes_per_epoch`` of them drawn each epoch); val reports how well
 it ranks the val frames' detector boxes (``val_quality_auc``: refined IoU >= 0.5 against the rest).
+
+``extra_data_dirs`` adds more full-resolution folders' train splits (each with its own ``refiner_proposals``
+files where the config uses them); validation is always ``data_dir``'s val split.
 """
 
 from __future__ import annotations
