@@ -27,7 +27,8 @@ detector:
   # The box refiner looks again at each kept box in a crop at the camera's full resolution (two passes):
   # +3-17 AP50 points on the 800 held-out frames (edgemesh/models/box_refiner/README.md); on since
   # session 16, when with the thresholds below it raised the triage score (+17 against +14). Since session 30
-  # its windows are up to 2:1 (RGB+LiDAR at night, standing 0.889 -> 0.911, lying 0.715 -> 0.760).
+  # its windows are up to 2:1 (RGB+LiDAR at night, standing 0.889 -> 0.911, lying 0.715 -> 0.760); since
+  # session 31 it has trained on 2.6x the frames (0.923, lying 0.774; triage plain run +16 against +11).
   box_refiner: true
   learned:
     # Each peak's box is the heat-weighted mean of its 3x3 neighbourhood's boxes: +2-6 AP50 points on the

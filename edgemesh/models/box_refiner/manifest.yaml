@@ -17,12 +17,12 @@ normalisation:
 body_model: {}
 opset: 17
 source_checkpoint:
-  file: ../../../export/checkpoints/box_refiner_wide/ckpt.pt
-  sha256: 153dd1fa560d578d8d8b9017bf8e1d0f252853406edf8c7c47ea1141ef9b308b
+  file: ../../../export/checkpoints/box_refiner_wide_more/ckpt.pt
+  sha256: 7e76eca36782d1134735ba57177268c3a14950b43407e3f235dfe769e28a923a
 weights:
   files:
   - file: weights.bin
-    sha256: f54667b486b4c81d664bf8c68ffc7cdb7f6b22f3a3f253dc0d68f79d3390fd85
+    sha256: 9a0e27a4ee81fb608e27dd575a118c5b7449bce4145352ee0b06e6528ef35aad
     bytes: 5353216
 box_refiner:
   spec:
@@ -66,9 +66,9 @@ model:
     - 0.2
     quality_head: true
     quality_hidden: 256
-  seed: 30
-  train_command: edgemesh detector refiner-train export/configs/box_refiner_wide.yaml
-    --out runs/box_refiner_wide
+  seed: 31
+  train_command: edgemesh detector refiner-train export/configs/box_refiner_wide_more.yaml
+    --out runs/box_refiner_wide_more
   data:
     dir: data/refiner_480x640
     counts:
@@ -76,30 +76,37 @@ model:
       val: 150
       test: 0
     seed: 14
+    extra:
+      data/refiner2_480x640:
+        counts:
+          train: 4850
+          val: 150
+          test: 0
+        seed: 3102
   metrics:
-    epoch: 10
-    steps: 119
-    lr: 6.000529925843844e-06
-    train_loss: 0.7879793789206433
-    val_iou50_before: 0.7848101265822784
-    val_iou50_all: 0.959493670886076
-    val_iou50_rgb: 0.9392405063291139
-    val_mean_iou_before: 0.6579963112989754
-    val_mean_iou_all: 0.7571939621873983
-    val_mean_iou_rgb: 0.7211972962845982
+    epoch: 8
+    steps: 217
+    lr: 6.0002463499033065e-06
+    train_loss: 0.8004010674041537
+    val_iou50_before: 0.8329113924050633
+    val_iou50_all: 0.9696202531645569
+    val_iou50_rgb: 0.9417721518987342
+    val_mean_iou_before: 0.6763012274354578
+    val_mean_iou_all: 0.7722382304606513
+    val_mean_iou_rgb: 0.7352847190033416
     val_det_iou50_before: 0.8057742782152231
-    val_det_iou50_all: 0.8871391076115486
-    val_det_iou50_rgb: 0.847769028871391
+    val_det_iou50_all: 0.9002624671916011
+    val_det_iou50_rgb: 0.8530183727034121
     val_det_mean_iou_before: 0.6582430200780371
-    val_det_mean_iou_all: 0.7224147446140171
-    val_det_mean_iou_rgb: 0.6909933027054771
-    val_quality_auc: 0.9826372989421823
-    val_quality_mae: 0.11069067567586899
-    val_boxes_iou50: 0.3941176470588235
-    elapsed_s: 858.2
+    val_det_mean_iou_all: 0.7435798236048484
+    val_det_mean_iou_rgb: 0.704544006250578
+    val_quality_auc: 0.9801260593769625
+    val_quality_mae: 0.12059985101222992
+    val_boxes_iou50: 0.4011764705882353
+    elapsed_s: 768.0
 created_by:
   tool: edgemesh detector refiner-export
-  command: edgemesh detector refiner-export export/checkpoints/box_refiner_wide/ckpt.pt
+  command: edgemesh detector refiner-export export/checkpoints/box_refiner_wide_more/ckpt.pt
     --out edgemesh/models/box_refiner --data data/refiner_480x640
   torch: 2.13.0+cpu
   onnx: 1.24.0
@@ -122,14 +129,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 8bebfe61104c9ece2aae2d62a1bc7ed640e84975f7ab7eb2d9ba8094c4578195
+  sha256: 07847154aed529d645c39f6cb333c580fad101fc95637991ac97e759f9b0b5ba
   parity:
-    max_abs_outputs: 2.2351741790771484e-07
+    max_abs_outputs: 2.384185791015625e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 6.831
-    batch_4_min: 1.542
+    batch_4: 1.32
+    batch_4_min: 1.031
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar-fp32
@@ -148,14 +155,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 4f4f2e25e02bf808f4ec1af3e06d3cfc7f3b1491f64660fea0306a4abdb3a934
+  sha256: 8525e6c5f2758775414b7ae450e1f9616b6c3dc1fd41d3244a9e5e5769c7bdab
   parity:
-    max_abs_outputs: 2.980232238769531e-07
+    max_abs_outputs: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 7.032
-    batch_4_min: 3.279
+    batch_4: 1.567
+    batch_4_min: 1.035
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-ir-fp32
@@ -174,14 +181,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 5888717ec9cb7465ee0f30e33a76ff9d162dcfd1e24a1e40b053a58d6c96a394
+  sha256: f37d7375b94a2acebd0e8c6b81083d31fdef0a529dc99cdc7bc83dad70e1b2f7
   parity:
-    max_abs_outputs: 3.5762786865234375e-07
+    max_abs_outputs: 2.384185791015625e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 6.413
-    batch_4_min: 1.931
+    batch_4: 1.454
+    batch_4_min: 1.003
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar-fp32
@@ -207,14 +214,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: f2df164ba2572c5315723898849a71cfcb1eca480dd06d4891941aa15cbed0af
+  sha256: 915861557bdea2534adb312e8449f72f3f73c30e0ed738b5973cf46276f161e6
   parity:
     max_abs_outputs: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 6.845
-    batch_4_min: 2.475
+    batch_4: 1.606
+    batch_4_min: 1.23
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+ir-fp32
@@ -240,14 +247,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 8c7663c16936bd298febb4815b35dfc2252ea1920b11238d4206cc25f823f366
+  sha256: 0f193ce9c23a4a552f963bda82a9d87a1a78092df6a3e3fc5748bf7743f77f67
   parity:
-    max_abs_outputs: 2.384185791015625e-07
+    max_abs_outputs: 2.086162567138672e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 6.35
-    batch_4_min: 2.115
+    batch_4: 1.865
+    batch_4_min: 1.239
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar+ir-fp32
@@ -273,14 +280,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 46a1b30362f0b9a03afaa10c46a8f5d8331d9926361893bbc3841f9be7ed2e93
+  sha256: 7f69bfd618fb046caac216ca2158203f97250fbff13702ccf50555f3a4ba7238
   parity:
-    max_abs_outputs: 2.2351741790771484e-07
+    max_abs_outputs: 2.384185791015625e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 3.368
-    batch_4_min: 1.903
+    batch_4: 1.785
+    batch_4_min: 1.271
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar+ir-fp32
@@ -313,13 +320,13 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: a71829a53f0de765694a06c29fcd5e3d61a58ff6d685ad902252a9d70954ea4f
+  sha256: bc6c16bcf2c98968a1b853155014a394b2ab26f8e3468979a8f58ae4e8144a9a
   parity:
-    max_abs_outputs: 1.7881393432617188e-07
+    max_abs_outputs: 1.9371509552001953e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 6.751
-    batch_4_min: 2.461
+    batch_4: 1.926
+    batch_4_min: 1.473
     threads: 2
     cpu: AMD EPYC
