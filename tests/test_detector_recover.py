@@ -128,3 +128,16 @@ def test_the_one_hour_checkpoints_are_their_configs_results_from_random_weights(
     frames = ckpt["data"]["counts"]["train"] + sum(d["counts"]["train"] for d in ckpt["data"].get("extra", {}).values())
     assert [row["steps"] for row in ckpt["metrics"]] == [frames // cfg.batch_size] * cfg.epochs  # no epoch cut short
     assert sorted(ckpt["data"].get("extra", {})) == sorted(cfg.extra_data_dirs)
+
+
+def test_the_session_31_zoom_fine_tune_starts_from_the_committed_one_hour_detector():
+    """export/configs/detector_zoom_mix.yaml (measured, not adopted: edgemesh/models/detector_zoom/README.md) fine-tunes
+    the committed detector's checkpoint with its batch norms frozen; a model block that differed from that
+    checkpoint's network would fail at its first step."""
+    from edgemesh_export.detector.config import load_detector_train_config
+
+    cfg = load_detector_train_config(REPO / "export" / "configs" / "detector_zoom_mix.yaml")
+    start, ckpt = load_detector(REPO / cfg.init_checkpoint)
+    assert cfg.init_checkpoint == "export/checkpoints/detector_onehour_mix/ckpt.pt"
+    assert cfg.model == start.cfg and cfg.freeze_batchnorm and not ckpt.get("batchnorm_folded", False)
+    assert cfg.data_dir == "data/zoom_windows31" and cfg.extra_data_dirs == ()
