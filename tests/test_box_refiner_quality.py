@@ -231,6 +231,21 @@ def test_eval_rescoring_needs_the_read_out(quality):
     out_b, out_s = scored(0, EVERY, boxes, np.array([0.9, 0.05], np.float32), 0.5)
     assert np.isclose(out_s, 0.05).sum() == 1  # below REFINE_MIN_SCORE: neither refined nor rescored
     assert not np.isclose(out_s, 0.9).any()  # the refined one was rescored
+    # As the runtime (which refines only peaks >= min(score_threshold, rescore_min_score)): a fainter peak is
+    # rescored for AP's ranking but held under the operating threshold, however good its quality.
+    lenient = FrameRefiner(quality["onnx"], quality["full"], "val", DetectorInputSpec(), truth, intra_op_threads=1,
+                           score_weight=1.0)
+    faint = np.array([[10, 10, 40, 80]], np.float32)
+    _, free = lenient(0, EVERY, faint, np.array([0.2], np.float32), 0.5)
+    assert free[0] > 0  # its quality alone
+    threshold = float(free[0]) / 2  # an operating threshold the quality would clear
+    runtime = FrameRefiner(quality["onnx"], quality["full"], "val", DetectorInputSpec(), truth, intra_op_threads=1,
+                           score_weight=1.0, keep_min_score=0.35, threshold=threshold)
+    _, held = runtime(0, EVERY, faint, np.array([0.2], np.float32), 0.5)
+    assert held[0] < threshold and held[0] == pytest.approx(threshold, abs=1e-6)
+    _, strong = runtime(0, EVERY, faint, np.array([0.5], np.float32), 0.5)
+    _, strong_free = lenient(0, EVERY, faint, np.array([0.5], np.float32), 0.5)
+    assert strong[0] == strong_free[0]  # peaks the runtime rescores score as it scores them
 
 
 def test_a_profile_turns_the_rescoring_on(quality):

@@ -5,7 +5,10 @@ The detector runs on its grid frames as always; each frame's boxes scoring at le
 same test split rendered with ``--input-hw`` at the camera's size: the world's test scenes are fixed)
 and come back to the grid, where the runtime's NMS runs again. Lower-scoring peaks stay as they were.
 With ``score_weight`` > 0 and a refiner with the quality read-out, refined peaks score as the runtime's
-``LearnedDetector.refine`` scores them (``mixed_score``).
+``LearnedDetector.refine`` scores them (``mixed_score``). The runtime refines only the peaks scoring at least
+``min(score_threshold, rescore_min_score)`` and drops the rest; here those fainter peaks are refined and rescored too
+(AP ranks them) but held under the operating threshold, so the recall and false alarms at it are the runtime's
+(``keep_min_score``, ``threshold``; session 31: before, a faint peak lifted over the threshold by its quality counted).
 """
 
 from __future__ import annotations
@@ -59,13 +62,16 @@ class FrameRefiner:
 
     def __init__(self, refiner_dir: str | Path, full_res_dir: str | Path, split: str, grid_spec: DetectorInputSpec,
                  grid_truth: dict[str, np.ndarray], intra_op_threads: int = 2, passes: int = 1,
-                 score_weight: float = 0.0) -> None:
+                 score_weight: float = 0.0, keep_min_score: float = 0.0, threshold: float = 0.0) -> None:
         self.refiner = BoxRefiner.from_manifest(refiner_dir, intra_op_threads=intra_op_threads)
         self.passes = passes  # as LearnedDetectorParams.refine_passes: each pass around the last one's boxes
         if score_weight > 0 and not self.refiner.has_quality:
             raise ValueError(f"{refiner_dir}: a refiner score weight needs graphs with the quality read-out; "
                              "these give deltas only")
         self.score_weight = score_weight  # as LearnedDetectorParams.refiner_score_weight
+        # rescored peaks under keep_min_score (the runtime's min(score_threshold, rescore_min_score)) stay under
+        # threshold (its score_threshold): the runtime never refines them
+        self.keep_min_score, self.threshold = keep_min_score, threshold
         self.data, self.grid = full_res_frames(full_res_dir, split, grid_spec, grid_truth)
 
     def __call__(self, i: int, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray,
@@ -80,6 +86,9 @@ class FrameRefiner:
                 refined, quality = self.refiner.refine(grids, subset, refined)
             out[pick] = self.grid.boxes_to_grid(refined)
             if self.score_weight > 0:
-                scores[pick] = mixed_score(scores[pick], quality, self.score_weight)
+                mixed = mixed_score(scores[pick], quality, self.score_weight)
+                faint = scores[pick] < self.keep_min_score
+                mixed[faint] = np.minimum(mixed[faint], np.nextafter(np.float32(self.threshold), np.float32(0)))
+                scores[pick] = mixed
         keep = nms(out, scores, 0.0, nms_iou)
         return out[keep], scores[keep]

@@ -45,8 +45,12 @@ def _stages(r: dict) -> list[str]:
                    f"{z['band_top']:g} of the image height, {how}, scores x{z['score_factor']:g}.")
     if r.get("box_refiner"):
         b = r["box_refiner"]
-        out.append(f"Box refiner: {b['model_dir']} on {b['full_res_data']}, peaks scoring >= {b['min_score']} "
-                   f"refined, refiner score weight {b['score_weight']}.")
+        line = (f"Box refiner: {b['model_dir']} on {b['full_res_data']}, peaks scoring >= {b['min_score']} "
+                f"refined, refiner score weight {b['score_weight']}")
+        if b["score_weight"] > 0 and "keep_min_score" in b:  # reports before session 31 lack it
+            line += (f"; as the runtime, only peaks scoring >= {b['keep_min_score']} can pass the operating threshold "
+                     "(the fainter ones, rescored, rank under it)")
+        out.append(line + ".")
     return out
 
 
