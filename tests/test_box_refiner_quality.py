@@ -246,6 +246,9 @@ def test_eval_rescoring_needs_the_read_out(quality):
     _, strong = runtime(0, EVERY, faint, np.array([0.5], np.float32), 0.5)
     _, strong_free = lenient(0, EVERY, faint, np.array([0.5], np.float32), 0.5)
     assert strong[0] == strong_free[0]  # peaks the runtime rescores score as it scores them
+    # The floor both use: the lower of the threshold and rescore_min_score.
+    assert LearnedDetectorParams(score_threshold=0.4, rescore_min_score=0.35).rescore_floor == 0.35
+    assert LearnedDetectorParams(score_threshold=0.3, rescore_min_score=0.35).rescore_floor == 0.3
 
 
 def test_a_profile_turns_the_rescoring_on(quality):

@@ -86,6 +86,12 @@ class LearnedDetectorParams:
               "would drop; lower lets the refiner bring back fainter people, and phantoms, at its time per box)",
         lo=0.0, hi=1.0)
 
+    @property
+    def rescore_floor(self) -> float:
+        """With rescoring, the faintest detector score a peak may have to be refined, rescored and kept (fainter
+        peaks are dropped): min(score_threshold, rescore_min_score)."""
+        return min(self.score_threshold, self.rescore_min_score)
+
 
 def voted_peaks(head_maps: np.ndarray, block: dict[str, Any], top_k: int,
                 params: LearnedDetectorParams) -> tuple[np.ndarray, np.ndarray]:
@@ -238,9 +244,7 @@ class LearnedDetector:
         boxes, scores = self.inference(subset, feed)
         if self.zoom is not None and self.zoom.covers(subset):
             boxes, scores = self.with_zoom(subset, boxes, scores, rgb, points, ir, lidar_depth_m)
-        p = self.params
-        return subset, self.postprocess(boxes, scores, subset,
-                                        min(p.score_threshold, p.rescore_min_score) if self.rescores else None)
+        return subset, self.postprocess(boxes, scores, subset, self.params.rescore_floor if self.rescores else None)
 
     def with_zoom(self, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray, rgb: np.ndarray | None,
                   points: np.ndarray | None, ir: np.ndarray | None, lidar_depth_m: np.ndarray | None = None

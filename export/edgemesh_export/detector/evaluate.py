@@ -145,8 +145,7 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
     refine = None if refiner_dir is None else FrameRefiner(refiner_dir, full_res_dir, split, spec, data,
                                                               passes=params.refine_passes,
                                                               score_weight=params.refiner_score_weight,
-                                                              keep_min_score=min(params.score_threshold,
-                                                                                 params.rescore_min_score),
+                                                              keep_min_score=params.rescore_floor,
                                                               threshold=params.score_threshold)
     zoom = None
     if zoom_dir is not None:
@@ -180,8 +179,7 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
         "box_refiner": None if refiner_dir is None else {"model_dir": str(refiner_dir), "full_res_data": str(full_res_dir),
                                                          "min_score": REFINE_MIN_SCORE,
                                                          "score_weight": params.refiner_score_weight,
-                                                         "keep_min_score": min(params.score_threshold,
-                                                                               params.rescore_min_score)},
+                                                         "keep_min_score": params.rescore_floor},
         "zoom": None if zoom_dir is None else {"model_dir": str(zoom_dir), "full_res_data": str(full_res_dir),
                                                **{k: v for k, v in vars(zoom_params).items() if k != "models_dir"}},
         "baseline_threshold": BASELINE_THRESHOLD, "eval_config": cfg.__dict__.copy(),

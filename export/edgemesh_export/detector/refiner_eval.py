@@ -6,7 +6,7 @@ same test split rendered with ``--input-hw`` at the camera's size: the world's t
 and come back to the grid, where the runtime's NMS runs again. Lower-scoring peaks stay as they were.
 With ``score_weight`` > 0 and a refiner with the quality read-out, refined peaks score as the runtime's
 ``LearnedDetector.refine`` scores them (``mixed_score``). The runtime refines only the peaks scoring at least
-``min(score_threshold, rescore_min_score)`` and drops the rest; here those fainter peaks are refined and rescored too
+``LearnedDetectorParams.rescore_floor`` and drops the rest; here those fainter peaks are refined and rescored too
 (AP ranks them) but held under the operating threshold, so the recall and false alarms at it are the runtime's
 (``keep_min_score``, ``threshold``; session 31: before, a faint peak lifted over the threshold by its quality counted).
 """
@@ -69,7 +69,7 @@ class FrameRefiner:
             raise ValueError(f"{refiner_dir}: a refiner score weight needs graphs with the quality read-out; "
                              "these give deltas only")
         self.score_weight = score_weight  # as LearnedDetectorParams.refiner_score_weight
-        # rescored peaks under keep_min_score (the runtime's min(score_threshold, rescore_min_score)) stay under
+        # rescored peaks under keep_min_score (the runtime's LearnedDetectorParams.rescore_floor) stay under
         # threshold (its score_threshold): the runtime never refines them
         self.keep_min_score, self.threshold = keep_min_score, threshold
         self.data, self.grid = full_res_frames(full_res_dir, split, grid_spec, grid_truth)

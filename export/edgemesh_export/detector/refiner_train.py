@@ -186,7 +186,7 @@ def checkpoint_dict(model: BoxRefinerNet, cfg: RefinerTrainConfig, spec: Refiner
             "seed": int(cfg.seed), "command": command, "train_config": cfg.to_dict(), "metrics": metrics,
             "elapsed_s": float(elapsed_s), "data": {"dir": cfg.data_dir, "counts": meta["counts"], "seed": meta["seed"],
                                                     "extra": {d: {"counts": m["counts"], "seed": m["seed"]}
-                                                              for d, m in meta.get("extra", {}).items()}}}
+                                                              for d, m in meta["extra"].items()}}}
 
 
 def training_folder(data_dir: str, cfg: RefinerTrainConfig, spec: RefinerSpec, jitter: ProposalJitter
