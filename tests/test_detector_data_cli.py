@@ -51,3 +51,35 @@ def test_a_split_list_names_only_train_val_test(tmp_path, capsys):
     with pytest.raises(SystemExit):
         main(["detector", "data", "--out", str(tmp_path / "x"), "--frames", "2", "--full-res-splits", "tset"])
     assert "train, val, test" in capsys.readouterr().err
+
+
+def test_scene_options_place_only_the_asked_postures_at_the_asked_distances(tmp_path):
+    from edgemesh_export.detector.dataset import load_split
+    from edgemesh_export.world.posture import POSTURES
+
+    others = [f"--posture-weight={name}=0" for name in POSTURES if name != "lying_side"]
+    out = tmp_path / "far_lying"
+    code = main(["detector", "data", "--out", str(out), "--frames", "3", "--val-fraction", "1.0", "--test-fraction",
+                 "0", "--workers", "1", "--seed", "5", "--baseline-splits", "none", "--distance-range", "14", "20",
+                 "--night-prob", "1.0", *others])
+    assert code == 0
+    meta = read_meta(out)
+    assert meta["scene"]["distance_range_m"] == [14.0, 20.0] and meta["scene"]["night_prob"] == 1.0
+    frames = load_split(out, "val")
+    real = frames["gt_valid"]
+    assert real.any() and frames["night"].all()
+    assert (frames["gt_posture"][real] == POSTURES.index("lying_side")).all()
+    # distance is the root joint's from the camera: the ground distance plus the camera's height above a lying body
+    distance = frames["gt_distance_m"][real]
+    assert distance.min() >= 13.5 and distance.max() <= 21.0, distance
+
+
+def test_a_bad_scene_option_is_refused_with_what_was_expected(tmp_path, capsys):
+    base = ["detector", "data", "--out", str(tmp_path / "x"), "--frames", "2", "--workers", "1"]
+    assert main([*base, "--posture-weight", "lying=2"]) == 2
+    assert "NAME=W" in capsys.readouterr().err
+    assert main([*base, "--distance-range", "20", "10"]) == 2
+    assert "0 < NEAR < FAR" in capsys.readouterr().err
+    assert main([*base, "--night-prob", "1.5"]) == 2
+    assert "[0, 1]" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()

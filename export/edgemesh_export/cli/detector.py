@@ -1,6 +1,7 @@
 """``edgemesh detector``: the learned person detector's data, training, export and evaluation.
 
-    edgemesh detector data --out DIR --frames N --seed S [--workers 2]
+    edgemesh detector data --out DIR --frames N --seed S [--workers 2] [--distance-range 8 25] [--night-prob 0.7]
+        [--posture-weight lying_side=0.3 ...]
     edgemesh detector train CONFIG [--out DIR] [--resume] [--data DIR] [--stop-after N]
     edgemesh detector export CKPT --out DIR --calibration DATA_DIR [--no-int8] [--subsets all]
     edgemesh detector eval --model DIR --data DIR --out REPORT_DIR [--precision int8]
@@ -60,6 +61,14 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     data.add_argument("--lidar-height", action="store_true",
                       help="also store each LiDAR return's height above the local ground on the grid "
                            "(lidar_height_m), for a network trained with model.lidar_height")
+    data.add_argument("--distance-range", type=float, nargs=2, default=None, metavar=("NEAR", "FAR"),
+                      help="metres from the sensor head at which people are placed (default 2 25, the scene "
+                           "sampler's); e.g. 8 25 renders more far people for a refiner's training frames")
+    data.add_argument("--night-prob", type=float, default=None, metavar="P",
+                      help="share of night scenes (default 0.5)")
+    data.add_argument("--posture-weight", action="append", default=[], metavar="NAME=W",
+                      help="draw weight of one posture instead of its default (repeatable; names: standing, "
+                           "walking, sitting, lying_supine, lying_prone, lying_side, kneeling, arms_raised)")
     data.set_defaults(func=run_data)
 
     train = modes.add_parser("train", help="train from a YAML config (resumable)")
@@ -169,6 +178,41 @@ def _splits(text: str) -> tuple[str, ...]:
     return names
 
 
+def _scene_config(args: argparse.Namespace):
+    """The scene sampler's config with ``--distance-range``, ``--night-prob`` and ``--posture-weight`` applied;
+    ValueError naming the option when one is out of range."""
+    from edgemesh_export.world.scene_sampler import SceneConfig
+
+    scene = SceneConfig()
+    changes: dict = {}
+    if args.distance_range is not None:
+        near, far = args.distance_range
+        if not 0 < near < far:
+            raise ValueError(f"--distance-range: expected 0 < NEAR < FAR metres, got {near:g} {far:g}")
+        changes["distance_range_m"] = (float(near), float(far))
+    if args.night_prob is not None:
+        if not 0.0 <= args.night_prob <= 1.0:
+            raise ValueError(f"--night-prob: expected a share in [0, 1], got {args.night_prob:g}")
+        changes["night_prob"] = float(args.night_prob)
+    if args.posture_weight:
+        weights = dict(scene.posture_weights)
+        for item in args.posture_weight:
+            name, sep, value = item.partition("=")
+            if not sep or name not in weights:
+                raise ValueError(f"--posture-weight: expected NAME=W with NAME one of {', '.join(weights)}, got {item!r}")
+            try:
+                weight = float(value)
+            except ValueError:
+                weight = -1.0
+            if not weight >= 0.0:
+                raise ValueError(f"--posture-weight: expected a weight >= 0 for {name}, got {value!r}")
+            weights[name] = weight
+        if sum(weights.values()) <= 0:
+            raise ValueError("--posture-weight: every posture weighs 0; at least one must be drawn")
+        changes["posture_weights"] = weights
+    return dataclasses.replace(scene, **changes)
+
+
 def run_data(args: argparse.Namespace) -> int:
     from edgemesh.errors import ConfigError
     from edgemesh.detect.learned_input import DetectorInputSpec
@@ -183,10 +227,15 @@ def run_data(args: argparse.Namespace) -> int:
             print(f"edgemesh detector data: error: --input-hw: {exc}", file=sys.stderr)
             return 2
         spec = dataclasses.replace(spec, input_hw=tuple(args.input_hw))
+    try:
+        scene = _scene_config(args)
+    except ValueError as exc:
+        print(f"edgemesh detector data: error: {exc}", file=sys.stderr)
+        return 2
     config = DetectorDataConfig(frames=args.frames, seed=args.seed, workers=args.workers, shard_size=args.shard_size,
                                 val_fraction=args.val_fraction, test_fraction=args.test_fraction, spec=spec,
                                 full_res_splits=args.full_res_splits, baseline_splits=args.baseline_splits,
-                                lidar_height=args.lidar_height)
+                                lidar_height=args.lidar_height, scene=scene)
     meta = write_detector_data(args.out, config, _command())
     print(f"detector frames: {args.out} {meta['counts']} in {meta['generation_seconds']['total']:.0f} s")
     return 0
