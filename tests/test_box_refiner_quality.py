@@ -300,3 +300,20 @@ def test_training_and_the_figure_command_draw_the_quality_against_the_refined_io
     assert cv2.imread(str(out)) is not None
     with pytest.raises(SystemExit, match="quality read-out"):
         figure_main([str(quality["plain"]), "--data", str(quality["full"]), "--out", str(tmp_path / "no.png")])
+
+
+def test_eval_cli_takes_the_runtimes_rescore_floor(quality, tmp_path):
+    """`detector eval --rescore-min-score` scores as a profile with that detector.learned.rescore_min_score would."""
+    import json
+
+    from edgemesh.cli.main import main
+
+    args = ["detector", "eval", "--model", str(DEFAULT_MODEL_DIR), "--data", str(quality["root"] / "grid"), "--split",
+            "val", "--precision", "fp32", "--subsets", "rgb+lidar", "--refiner", str(quality["onnx"]),
+            "--full-res-data", str(quality["full"]), "--refiner-score-weight", "0.5", "--score-threshold", "0.4"]
+    assert main(args + ["--out", str(tmp_path / "low"), "--rescore-min-score", "0.2"]) == 0
+    report = json.loads((tmp_path / "low" / "metrics.json").read_text())
+    assert report["box_refiner"]["keep_min_score"] == 0.2 and report["operating_threshold"] == 0.4
+    assert "peaks scoring >= 0.2 can pass" in (tmp_path / "low" / "metrics.md").read_text()
+    with pytest.raises(SystemExit, match="--rescore-min-score"):
+        main(args + ["--out", str(tmp_path / "bad"), "--rescore-min-score", "-0.1"])

@@ -132,6 +132,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                     help="mix the refiner's quality into each refined box's score, score^(1-w) x quality^w "
                          "(detector.learned.refiner_score_weight; needs a refiner with the quality read-out; "
                          "default: the runtime's, 0)")
+    ev.add_argument("--rescore-min-score", type=float, default=None,
+                    help="with --refiner-score-weight: as the runtime, only peaks the detector alone scores at least "
+                         "this (or --score-threshold, if lower) can pass the operating threshold; the fainter ones, "
+                         "rescored, rank under it (detector.learned.rescore_min_score; default: the code's, 0.35)")
     ev.add_argument("--zoom", type=Path, default=None,
                     help="zoom detector export folder (edgemesh/models/detector_zoom): add its far people found on "
                          "full-resolution windows of the horizon band (detector.zoom); needs --full-res-data")
@@ -315,6 +319,10 @@ def run_eval(args: argparse.Namespace) -> int:
         if not 0.0 <= args.refiner_score_weight <= 1.0:
             raise SystemExit(f"--refiner-score-weight: expected a weight in [0, 1], got {args.refiner_score_weight}")
         params = dataclasses.replace(params, refiner_score_weight=args.refiner_score_weight)
+    if args.rescore_min_score is not None:
+        if not 0.0 <= args.rescore_min_score <= 1.0:
+            raise SystemExit(f"--rescore-min-score: expected a score in [0, 1], got {args.rescore_min_score}")
+        params = dataclasses.replace(params, rescore_min_score=args.rescore_min_score)
     if (args.refiner is None and args.zoom is None) != (args.full_res_data is None):
         raise SystemExit("--full-res-data: expected with --refiner or --zoom, and neither without it")
     given = {"score_factor": args.zoom_score_factor, "max_grid_height_px": args.zoom_max_grid_height,
