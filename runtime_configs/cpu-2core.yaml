@@ -29,6 +29,7 @@ detector:
   # session 16, when with the thresholds below it raised the triage score (+17 against +14). Since session 30
   # its windows are up to 2:1 (RGB+LiDAR at night, standing 0.889 -> 0.911, lying 0.715 -> 0.760); since
   # session 31 it has trained on 2.6x the frames (0.923, lying 0.774; triage plain run +16 against +11).
+  # Since session 32 also on frames aimed at far and lying people (lying 0.788 on the 800 test frames, 0.756 on 600 fresh ones).
   box_refiner: true
   learned:
     # Each peak's box is the heat-weighted mean of its 3x3 neighbourhood's boxes: +2-6 AP50 points on the
@@ -41,7 +42,8 @@ detector:
     # (>= 0.35) are rescored, and the mixed score must reach 0.40: on the refiner's 150 val frames the same recall
     # with a fifth fewer false alarms (every sensor 24 against 30), the triage score on 37 recordings unchanged
     # (+17). Rescoring fainter peaks (rescore_min_score 0.2) finds more people but let a debris pile on the demo
-    # through as a casualty (edgemesh/models/box_refiner/README.md, session 18).
+    # through as a casualty (edgemesh/models/box_refiner/README.md, session 18); session 32's floor 0.25 (lying
+    # +1-2 points) gave 7 more phantoms over 43 triage recordings for one fewer miss.
     refiner_score_weight: 0.5
     rescore_min_score: 0.35
     score_threshold: 0.40

@@ -17,12 +17,12 @@ normalisation:
 body_model: {}
 opset: 17
 source_checkpoint:
-  file: ../../../export/checkpoints/box_refiner_wide_more/ckpt.pt
-  sha256: 7e76eca36782d1134735ba57177268c3a14950b43407e3f235dfe769e28a923a
+  file: ../../../export/checkpoints/box_refiner_far_lying2/ckpt.pt
+  sha256: 0b99c27f1a07d772ebf88a7bf46c1321249ce2c269f798d1581c0865fb78a225
 weights:
   files:
   - file: weights.bin
-    sha256: 9a0e27a4ee81fb608e27dd575a118c5b7449bce4145352ee0b06e6528ef35aad
+    sha256: 616c0e5e12758dee38abbdc55b4d7075cf90eb8e3b6d237e3dd40c494ec08eb5
     bytes: 5353216
 box_refiner:
   spec:
@@ -66,9 +66,9 @@ model:
     - 0.2
     quality_head: true
     quality_hidden: 256
-  seed: 31
-  train_command: edgemesh detector refiner-train export/configs/box_refiner_wide_more.yaml
-    --out runs/box_refiner_wide_more
+  seed: 321
+  train_command: edgemesh detector refiner-train export/configs/box_refiner_far_lying2.yaml
+    --out runs/box_refiner_far_lying2
   data:
     dir: data/refiner_480x640
     counts:
@@ -77,36 +77,36 @@ model:
       test: 0
     seed: 14
     extra:
-      data/refiner2_480x640:
+      data/refiner4_480x640:
         counts:
           train: 4850
           val: 150
           test: 0
-        seed: 3102
+        seed: 3202
   metrics:
-    epoch: 8
-    steps: 217
-    lr: 6.0002463499033065e-06
-    train_loss: 0.8004010674041537
-    val_iou50_before: 0.8329113924050633
-    val_iou50_all: 0.9696202531645569
-    val_iou50_rgb: 0.9417721518987342
-    val_mean_iou_before: 0.6763012274354578
-    val_mean_iou_all: 0.7722382304606513
-    val_mean_iou_rgb: 0.7352847190033416
+    epoch: 6
+    steps: 211
+    lr: 6.0004672515704744e-06
+    train_loss: 0.8252536727918833
+    val_iou50_before: 0.8075949367088607
+    val_iou50_all: 0.9670886075949368
+    val_iou50_rgb: 0.9392405063291139
+    val_mean_iou_before: 0.6750274276107477
+    val_mean_iou_all: 0.7845088089327117
+    val_mean_iou_rgb: 0.7420983840448869
     val_det_iou50_before: 0.8057742782152231
-    val_det_iou50_all: 0.9002624671916011
-    val_det_iou50_rgb: 0.8530183727034121
+    val_det_iou50_all: 0.8976377952755905
+    val_det_iou50_rgb: 0.8661417322834646
     val_det_mean_iou_before: 0.6582430200780371
-    val_det_mean_iou_all: 0.7435798236048484
-    val_det_mean_iou_rgb: 0.704544006250578
-    val_quality_auc: 0.9801260593769625
-    val_quality_mae: 0.12059985101222992
-    val_boxes_iou50: 0.4011764705882353
-    elapsed_s: 768.0
+    val_det_mean_iou_all: 0.75350850875228
+    val_det_mean_iou_rgb: 0.7059202498548174
+    val_quality_auc: 0.9811249820634237
+    val_quality_mae: 0.11676374822854996
+    val_boxes_iou50: 0.40588235294117647
+    elapsed_s: 928.0
 created_by:
   tool: edgemesh detector refiner-export
-  command: edgemesh detector refiner-export export/checkpoints/box_refiner_wide_more/ckpt.pt
+  command: edgemesh detector refiner-export export/checkpoints/box_refiner_far_lying2/ckpt.pt
     --out edgemesh/models/box_refiner --data data/refiner_480x640
   torch: 2.13.0+cpu
   onnx: 1.24.0
@@ -129,14 +129,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 07847154aed529d645c39f6cb333c580fad101fc95637991ac97e759f9b0b5ba
+  sha256: 4e19d4505b1bab6e5b8c9cc4c167dca9441d425b0c7ccd12bb1773e6a07f6551
   parity:
-    max_abs_outputs: 2.384185791015625e-07
+    max_abs_outputs: 3.427267074584961e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.32
-    batch_4_min: 1.031
+    batch_4: 1.779
+    batch_4_min: 1.294
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar-fp32
@@ -155,14 +155,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 8525e6c5f2758775414b7ae450e1f9616b6c3dc1fd41d3244a9e5e5769c7bdab
+  sha256: a404a23e1192db260f89178c827f4cb56d71fb914eec5ce1554c2bfdaf324ace
   parity:
     max_abs_outputs: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.567
-    batch_4_min: 1.035
+    batch_4: 1.742
+    batch_4_min: 1.291
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-ir-fp32
@@ -181,14 +181,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: f37d7375b94a2acebd0e8c6b81083d31fdef0a529dc99cdc7bc83dad70e1b2f7
+  sha256: 3423d9ebdad4ebb6f438dad781c8353e55c3bc85de7220175258db7d936344b0
   parity:
-    max_abs_outputs: 2.384185791015625e-07
+    max_abs_outputs: 2.5331974029541016e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.454
-    batch_4_min: 1.003
+    batch_4: 1.688
+    batch_4_min: 1.192
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar-fp32
@@ -214,14 +214,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 915861557bdea2534adb312e8449f72f3f73c30e0ed738b5973cf46276f161e6
+  sha256: bee920e2ee4b642ee24065e331707887a9184124e11a904bf0421223bf78f8c3
   parity:
-    max_abs_outputs: 1.7881393432617188e-07
+    max_abs_outputs: 1.4901161193847656e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.606
-    batch_4_min: 1.23
+    batch_4: 2.566
+    batch_4_min: 2.273
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+ir-fp32
@@ -247,14 +247,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 0f193ce9c23a4a552f963bda82a9d87a1a78092df6a3e3fc5748bf7743f77f67
+  sha256: 6003673af95aa885ef19b30700c2376b4456d0551f3ce8030d2f232e47aff339
   parity:
-    max_abs_outputs: 2.086162567138672e-07
+    max_abs_outputs: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.865
-    batch_4_min: 1.239
+    batch_4: 2.671
+    batch_4_min: 2.319
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar+ir-fp32
@@ -280,14 +280,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 7f69bfd618fb046caac216ca2158203f97250fbff13702ccf50555f3a4ba7238
+  sha256: 395ca82de1424577598e533adcf2b4e5978fd6caef625ebaed498ad702de9d8e
   parity:
-    max_abs_outputs: 2.384185791015625e-07
+    max_abs_outputs: 4.76837158203125e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.785
-    batch_4_min: 1.271
+    batch_4: 2.323
+    batch_4_min: 2.163
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar+ir-fp32
@@ -320,13 +320,13 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: bc6c16bcf2c98968a1b853155014a394b2ab26f8e3468979a8f58ae4e8144a9a
+  sha256: d8d0f187991f6b24a477be4eb4fd556b0d5a9d460111148d1fedf061fa0ae348
   parity:
-    max_abs_outputs: 1.9371509552001953e-07
+    max_abs_outputs: 2.384185791015625e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.926
-    batch_4_min: 1.473
+    batch_4: 1.991
+    batch_4_min: 1.815
     threads: 2
     cpu: AMD EPYC
