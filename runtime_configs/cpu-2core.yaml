@@ -29,7 +29,7 @@ detector:
   # session 16, when with the thresholds below it raised the triage score (+17 against +14). Since session 30
   # its windows are up to 2:1 (RGB+LiDAR at night, standing 0.889 -> 0.911, lying 0.715 -> 0.760); since
   # session 31 it has trained on 2.6x the frames (0.923, lying 0.774; triage plain run +16 against +11).
-  # Since session 32 also on frames aimed at far and lying people (lying 0.788 on the 800 test frames, 0.756 on 600 fresh ones).
+  # Since session 32 also on frames aimed at far and lying people (lying 0.791 on the 800 test frames, 0.746 on 600 fresh ones).
   box_refiner: true
   learned:
     # Each peak's box is the heat-weighted mean of its 3x3 neighbourhood's boxes: +2-6 AP50 points on the

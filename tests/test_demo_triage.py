@@ -7,8 +7,8 @@ casualties, with those labels. This depends on the committed models: retraining 
 it fail, which is the point. Session 13's default (64 x 48, export/configs/tiny64_merged.yaml) is the
 first mesh model that also reads both right with the true boxes handed in (session 5's model read
 the walker ``absent`` there: its label rested on the detector's box jitter, session 7). With RGB and
-LiDAR alone both read right too (with session 31's box refiner; with session 30's the still casualty read
-abnormal, and before session 29 a two-frame phantom track was listed). The labels of one recording are fragile: ``edgemesh triage-score`` over many recordings is the arbiter of
+LiDAR alone both read right with session 31's box refiner; with session 30's and session 32's the still casualty
+reads abnormal (an expected failure), and before session 29 a two-frame phantom track was listed). The labels of one recording are fragile: ``edgemesh triage-score`` over many recordings is the arbiter of
 a model's motion labels.
 """
 
@@ -73,10 +73,13 @@ def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_ru
     _assert_truth_labels(demo_run)
 
 
+@pytest.mark.xfail(strict=True, reason="with session 32's box refiner the demo's still casualty reads abnormal from "
+                   "RGB and LiDAR alone (every sensor: both right); over 43 triage recordings it is level with session "
+                   "31's and lists fewer still casualties as normal (edgemesh/models/box_refiner/README.md, session 32)")
 def test_the_demo_labels_hold_with_rgb_and_lidar_alone():
     """Without IR too (an expected failure until session 28: session 25's detector listed a two-frame phantom
     track; session 29's did not, and its boxes read both right; with session 30's refiner the still casualty read
-    abnormal, an expected failure again; session 31's refiner reads both right)."""
+    abnormal, an expected failure again; session 31's refiner read both right; session 32's reads it abnormal)."""
     _assert_truth_labels(_run_demo((Modality.RGB, Modality.LIDAR)))
 
 

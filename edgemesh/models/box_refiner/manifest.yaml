@@ -17,12 +17,12 @@ normalisation:
 body_model: {}
 opset: 17
 source_checkpoint:
-  file: ../../../export/checkpoints/box_refiner_far_lying2/ckpt.pt
-  sha256: 0b99c27f1a07d772ebf88a7bf46c1321249ce2c269f798d1581c0865fb78a225
+  file: ../../../export/checkpoints/box_refiner_far_lying/ckpt.pt
+  sha256: 7553abcbb776be64fed9fe22c8d63f9a58116611b2c46f872d584089c078aa48
 weights:
   files:
   - file: weights.bin
-    sha256: 616c0e5e12758dee38abbdc55b4d7075cf90eb8e3b6d237e3dd40c494ec08eb5
+    sha256: 1a8e11d9ea83d4fe89734be12ee13b11eec94ccc15777814b1b73e81091299f2
     bytes: 5353216
 box_refiner:
   spec:
@@ -66,9 +66,9 @@ model:
     - 0.2
     quality_head: true
     quality_hidden: 256
-  seed: 321
-  train_command: edgemesh detector refiner-train export/configs/box_refiner_far_lying2.yaml
-    --out runs/box_refiner_far_lying2
+  seed: 32
+  train_command: edgemesh detector refiner-train export/configs/box_refiner_far_lying.yaml
+    --out runs/box_refiner_far_lying
   data:
     dir: data/refiner_480x640
     counts:
@@ -77,36 +77,36 @@ model:
       test: 0
     seed: 14
     extra:
-      data/refiner4_480x640:
+      data/refiner3_480x640:
         counts:
           train: 4850
           val: 150
           test: 0
-        seed: 3202
+        seed: 3201
   metrics:
     epoch: 6
-    steps: 211
-    lr: 6.0004672515704744e-06
-    train_loss: 0.8252536727918833
-    val_iou50_before: 0.8075949367088607
-    val_iou50_all: 0.9670886075949368
+    steps: 212
+    lr: 6.000462783854359e-06
+    train_loss: 0.8427171923641888
+    val_iou50_before: 0.7772151898734178
+    val_iou50_all: 0.959493670886076
     val_iou50_rgb: 0.9392405063291139
-    val_mean_iou_before: 0.6750274276107477
-    val_mean_iou_all: 0.7845088089327117
-    val_mean_iou_rgb: 0.7420983840448869
+    val_mean_iou_before: 0.6592601360038934
+    val_mean_iou_all: 0.7666253962051364
+    val_mean_iou_rgb: 0.7288599224170411
     val_det_iou50_before: 0.8057742782152231
-    val_det_iou50_all: 0.8976377952755905
+    val_det_iou50_all: 0.89501312335958
     val_det_iou50_rgb: 0.8661417322834646
     val_det_mean_iou_before: 0.6582430200780371
-    val_det_mean_iou_all: 0.75350850875228
-    val_det_mean_iou_rgb: 0.7059202498548174
-    val_quality_auc: 0.9811249820634237
-    val_quality_mae: 0.11676374822854996
-    val_boxes_iou50: 0.40588235294117647
-    elapsed_s: 928.0
+    val_det_mean_iou_all: 0.7466926664477995
+    val_det_mean_iou_rgb: 0.7033345898775317
+    val_quality_auc: 0.9808726718047527
+    val_quality_mae: 0.12019358575344086
+    val_boxes_iou50: 0.40705882352941175
+    elapsed_s: 580.1
 created_by:
   tool: edgemesh detector refiner-export
-  command: edgemesh detector refiner-export export/checkpoints/box_refiner_far_lying2/ckpt.pt
+  command: edgemesh detector refiner-export export/checkpoints/box_refiner_far_lying/ckpt.pt
     --out edgemesh/models/box_refiner --data data/refiner_480x640
   torch: 2.13.0+cpu
   onnx: 1.24.0
@@ -129,14 +129,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 4e19d4505b1bab6e5b8c9cc4c167dca9441d425b0c7ccd12bb1773e6a07f6551
+  sha256: 7a99f45c4bc827c7d061eb7b411307c08b666bf6de225299459fa9e25a3b6537
   parity:
-    max_abs_outputs: 3.427267074584961e-07
+    max_abs_outputs: 1.862645149230957e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.779
-    batch_4_min: 1.294
+    batch_4: 1.664
+    batch_4_min: 1.574
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar-fp32
@@ -155,14 +155,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: a404a23e1192db260f89178c827f4cb56d71fb914eec5ce1554c2bfdaf324ace
+  sha256: eb4fab32e266b28476c382608898ef5acb0aa18a4cb2dccb43e474d9249f3a7a
   parity:
-    max_abs_outputs: 1.7881393432617188e-07
+    max_abs_outputs: 1.4901161193847656e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.742
-    batch_4_min: 1.291
+    batch_4: 1.654
+    batch_4_min: 1.334
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-ir-fp32
@@ -181,14 +181,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 3423d9ebdad4ebb6f438dad781c8353e55c3bc85de7220175258db7d936344b0
+  sha256: 51f51fc3213eac3209cb56494e80b9fca649f98e27a86010c87f290b9e980a26
   parity:
-    max_abs_outputs: 2.5331974029541016e-07
+    max_abs_outputs: 2.980232238769531e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.688
-    batch_4_min: 1.192
+    batch_4: 1.595
+    batch_4_min: 1.528
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar-fp32
@@ -214,14 +214,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: bee920e2ee4b642ee24065e331707887a9184124e11a904bf0421223bf78f8c3
+  sha256: f3aa4e8ebfec54b2ece8c10f642fa663588d92d2ef6ed6ae4de35012394aa5c4
   parity:
-    max_abs_outputs: 1.4901161193847656e-07
+    max_abs_outputs: 1.9371509552001953e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 2.566
-    batch_4_min: 2.273
+    batch_4: 2.008
+    batch_4_min: 1.789
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+ir-fp32
@@ -247,14 +247,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 6003673af95aa885ef19b30700c2376b4456d0551f3ce8030d2f232e47aff339
+  sha256: 413d109c1e1d47da1a307bd4718315703541c76eadb9c6bae7ad0962a6d25666
   parity:
     max_abs_outputs: 1.7881393432617188e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 2.671
-    batch_4_min: 2.319
+    batch_4: 2.037
+    batch_4_min: 1.908
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-lidar+ir-fp32
@@ -280,14 +280,14 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: 395ca82de1424577598e533adcf2b4e5978fd6caef625ebaed498ad702de9d8e
+  sha256: 9257bbc5966e2a67dedb7ebe468629e0ecbc912d28818b46b702e3290fc4658b
   parity:
-    max_abs_outputs: 4.76837158203125e-07
+    max_abs_outputs: 2.1606683731079102e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 2.323
-    batch_4_min: 2.163
+    batch_4: 1.587
+    batch_4_min: 1.52
     threads: 2
     cpu: AMD EPYC
 - name: box_refiner-rgb+lidar+ir-fp32
@@ -320,13 +320,13 @@ graphs:
   outputs:
   - deltas
   - quality
-  sha256: d8d0f187991f6b24a477be4eb4fd556b0d5a9d460111148d1fedf061fa0ae348
+  sha256: a0c990c365f7a2a5f555748aa8667ef7a4238fc7b10a16b2e391a65f763b48d2
   parity:
     max_abs_outputs: 2.384185791015625e-07
     crops: 32
     inputs: val crops
   latency_ms:
-    batch_4: 1.991
-    batch_4_min: 1.815
+    batch_4: 2.565
+    batch_4_min: 2.455
     threads: 2
     cpu: AMD EPYC
