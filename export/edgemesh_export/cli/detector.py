@@ -300,29 +300,22 @@ def run_eval(args: argparse.Namespace) -> int:
         if not 0.0 <= args.min_visible <= 1.0:
             raise SystemExit(f"--min-visible: expected a share in [0, 1], got {args.min_visible}")
         cfg = dataclasses.replace(cfg, min_visible_fraction=args.min_visible)
-    params = LearnedDetectorParams()
-    if args.box_vote_radius is not None:
-        if args.box_vote_radius < 0:
-            raise SystemExit(f"--box-vote-radius: expected 0 or more cells, got {args.box_vote_radius}")
-        params = dataclasses.replace(params, box_vote_radius=args.box_vote_radius)
-    if args.flip_average:
-        params = dataclasses.replace(params, flip_average=True)
-    if args.refiner_passes is not None:
-        if args.refiner_passes < 1:
-            raise SystemExit(f"--refiner-passes: expected 1 or more, got {args.refiner_passes}")
-        params = dataclasses.replace(params, refine_passes=args.refiner_passes)
-    if args.score_threshold is not None:
-        if not 0.0 <= args.score_threshold <= 1.0:
-            raise SystemExit(f"--score-threshold: expected a score in [0, 1], got {args.score_threshold}")
-        params = dataclasses.replace(params, score_threshold=args.score_threshold)
-    if args.refiner_score_weight is not None:
-        if not 0.0 <= args.refiner_score_weight <= 1.0:
-            raise SystemExit(f"--refiner-score-weight: expected a weight in [0, 1], got {args.refiner_score_weight}")
-        params = dataclasses.replace(params, refiner_score_weight=args.refiner_score_weight)
-    if args.rescore_min_score is not None:
-        if not 0.0 <= args.rescore_min_score <= 1.0:
-            raise SystemExit(f"--rescore-min-score: expected a score in [0, 1], got {args.rescore_min_score}")
-        params = dataclasses.replace(params, rescore_min_score=args.rescore_min_score)
+    flags = {"box_vote_radius": ("--box-vote-radius", args.box_vote_radius),
+             "flip_average": ("--flip-average", True if args.flip_average else None),
+             "refine_passes": ("--refiner-passes", args.refiner_passes),
+             "score_threshold": ("--score-threshold", args.score_threshold),
+             "refiner_score_weight": ("--refiner-score-weight", args.refiner_score_weight),
+             "rescore_min_score": ("--rescore-min-score", args.rescore_min_score)}
+    learned = {}
+    for key, (flag, value) in flags.items():
+        if value is None:
+            continue
+        try:  # the runtime config's own checks (types, bounds), as detector.learned in a profile
+            from_mapping(LearnedDetectorParams, {key: value}, "detector.learned")
+        except ConfigError as e:
+            raise SystemExit(f"{flag}: {e}") from None
+        learned[key] = value
+    params = from_mapping(LearnedDetectorParams, learned, "detector.learned")
     if (args.refiner is None and args.zoom is None) != (args.full_res_data is None):
         raise SystemExit("--full-res-data: expected with --refiner or --zoom, and neither without it")
     given = {"score_factor": args.zoom_score_factor, "max_grid_height_px": args.zoom_max_grid_height,
