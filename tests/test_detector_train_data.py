@@ -13,7 +13,7 @@ import yaml
 from detector_fixtures import tiny_data, tiny_train_config
 from edgemesh.errors import ConfigError
 from edgemesh_export.detector.config import load_detector_train_config, train_config_from_dict
-from edgemesh_export.detector.dataset import DetectorFrames, load_split
+from edgemesh_export.detector.dataset import DetectorFrames, load_split, load_splits
 from edgemesh_export.detector.train import load_detector, train_detector
 
 
@@ -78,3 +78,23 @@ def test_extra_data_dirs_must_be_a_list_of_paths(tmp_path):
         load_detector_train_config(path)
     path.write_text("data_dir: data/a\nextra_data_dirs: [data/b, data/c]\n")
     assert load_detector_train_config(path).extra_data_dirs == ("data/b", "data/c")
+
+
+def test_load_splits_fills_every_shard_in_order_and_refuses_shards_that_disagree(folders, tmp_path):
+    first, second = folders
+    both = load_splits((first, second), "train", ("rgb", "gt_box", "available"))
+    shards = [np.load(p) for d in (first, second) for p in sorted((d / "train").glob("shard_*.npz"))]
+    for k in ("rgb", "gt_box", "available"):
+        np.testing.assert_array_equal(both[k], np.concatenate([z[k] for z in shards]))
+        assert both[k].dtype == shards[0][k].dtype
+    odd = tmp_path / "odd"
+    shutil.copytree(second, odd)
+    z = dict(np.load(odd / "train" / "shard_0000.npz"))
+    z["rgb"] = z["rgb"][:, ::2]  # half the rows: not the first folder's frames
+    np.savez(odd / "train" / "shard_0000.npz", **z)
+    with pytest.raises(ValueError, match="rgb has frames of shape"):
+        load_splits((first, odd), "train", ("rgb",))
+    del z["gt_box"]
+    np.savez(odd / "train" / "shard_0000.npz", **z)
+    with pytest.raises(KeyError, match="missing \\['gt_box'\\]"):
+        load_splits((first, odd), "train", ("rgb", "gt_box"))

@@ -36,19 +36,40 @@ def load_split(data_dir: str | Path, split: str, keys: tuple[str, ...] | None = 
 
 def load_splits(data_dirs: tuple[str | Path, ...], split: str,
                 keys: tuple[str, ...] | None = None) -> dict[str, np.ndarray]:
-    """``split`` of every folder in turn: all their shards in one concatenation (one copy of the frames)."""
+    """``split`` of every folder in turn: all their shards in one array per key, filled shard by shard into
+    arrays sized from the shards' frame counts, so the frames are held once (a concatenation of per-shard
+    parts would hold them twice at its peak)."""
     shards = []
     for d in data_dirs:
         found = sorted((Path(d) / split).glob("shard_*.npz"))
         if not found:
             raise FileNotFoundError(f"detector data: no {split} shards in {Path(d) / split}")
         shards += found
-    parts: dict[str, list[np.ndarray]] = {}
+    counts = []
     for shard in shards:
         with np.load(shard, allow_pickle=False) as z:
-            for k in keys or z.files:
-                parts.setdefault(k, []).append(z[k])
-    return {k: np.concatenate(v) for k, v in parts.items()}
+            counts.append(len(z["available"]))  # a few bytes a frame: sizes the arrays before the frames load
+            names = keys or tuple(z.files)
+            missing = [k for k in names if k not in z.files]
+            if missing:
+                raise KeyError(f"{shard}: expected arrays {list(names)}, missing {missing}")
+    out: dict[str, np.ndarray] = {}
+    start = 0
+    for shard, n in zip(shards, counts):
+        with np.load(shard, allow_pickle=False) as z:
+            for k in names:
+                part = z[k]
+                if len(part) != n:
+                    raise ValueError(f"{shard}: {k} holds {len(part)} frames, 'available' {n}")
+                if k not in out:
+                    out[k] = np.empty((sum(counts), *part.shape[1:]), part.dtype)
+                elif part.shape[1:] != out[k].shape[1:]:
+                    raise ValueError(f"{shard}: {k} has frames of shape {part.shape[1:]}, the shards before "
+                                     f"{out[k].shape[1:]}")
+                out[k][start:start + n] = part
+                del part
+        start += n
+    return out
 
 
 class DetectorFrames(torch.utils.data.Dataset):
