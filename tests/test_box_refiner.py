@@ -330,3 +330,26 @@ def test_the_refiner_runs_on_a_frame_without_rgb(refiner):
     before = plain(points=rendered.lidar.points, ir=rendered.ir.image)
     after = refined(points=rendered.lidar.points, ir=rendered.ir.image)
     assert len(before) >= 1 and 1 <= len(after) <= len(before) and after.modality is Modality.LIDAR
+
+
+def test_frames_on_disk_give_the_same_samples_and_follow_their_shards(refiner, tmp_path):
+    """The memory-mapped images (frames_on_disk) are the shards' own: the same samples as frames held in memory; a
+    changed shard rewrites the copies, and a training run reads them."""
+    data = tmp_path / "data"
+    shutil.copytree(refiner["data"], data)
+    spec = RefinerSpec.from_dict(torch.load(refiner["ckpt"], weights_only=True)["spec"])
+    held = RefinerSamples(data, "train", spec, augment=True, seed=3)
+    mapped = RefinerSamples(data, "train", spec, augment=True, seed=3, frames_on_disk=True)
+    assert isinstance(mapped.arrays["rgb"], np.memmap) and not isinstance(held.arrays["rgb"], np.memmap)
+    for i in range(len(held)):
+        a, b = held[i], mapped[i]
+        assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    shard = sorted((data / "train").glob("shard_*.npz"))[0]
+    z = dict(np.load(shard))
+    z["rgb"] = 255 - z["rgb"]
+    np.savez(shard, **z)
+    again = RefinerSamples(data, "train", spec, augment=False, frames_on_disk=True)
+    np.testing.assert_array_equal(again.arrays["rgb"][: len(z["rgb"])], z["rgb"])
+    cfg = dataclasses.replace(refiner["cfg"], data_dir=str(data), epochs=1, frames_on_disk=True)
+    ckpt = torch.load(train_refiner(cfg, tmp_path / "run"), weights_only=True)
+    assert ckpt["train_config"]["frames_on_disk"] and len(ckpt["metrics"]) == 1

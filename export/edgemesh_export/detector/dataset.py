@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import torch
 import yaml
+from tqdm import tqdm
 
 from edgemesh.detect.learned_input import DetectorInputSpec, network_inputs
 
@@ -70,6 +71,54 @@ def load_splits(data_dirs: tuple[str | Path, ...], split: str,
                 del part
         start += n
     return out
+
+
+UNPACKED_DIR = "unpacked"  # beside a split's shards: its arrays as plain .npy files, read memory-mapped
+UNPACKED_FORMAT = "edgemesh-detector-unpacked/1"
+
+
+def mapped_split(data_dir: str | Path, split: str, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
+    """``split``'s arrays by key, read-only and memory-mapped from ``SPLIT/unpacked/KEY.npy``: the operating
+    system pages in only the rows a crop reads, so a folder bigger than the memory can be trained on. The
+    files are written once, shard by shard (one shard in memory), and again whenever the shards they came
+    from change (``unpacked/source.yaml`` lists their names, sizes and times)."""
+    split_dir = Path(data_dir) / split
+    shards = sorted(split_dir.glob("shard_*.npz"))
+    if not shards:
+        raise FileNotFoundError(f"detector data: no {split} shards in {split_dir}")
+    out_dir = split_dir / UNPACKED_DIR
+    stamp = {"format": UNPACKED_FORMAT, "shards": [{"name": p.name, "bytes": p.stat().st_size,
+                                                      "mtime_ns": p.stat().st_mtime_ns} for p in shards]}
+    source = out_dir / "source.yaml"
+    done = yaml.safe_load(source.read_text()) if source.is_file() else None
+    have = set(done.get("keys", [])) if isinstance(done, dict) and done.get("shards") == stamp["shards"] else set()
+    todo = [k for k in keys if k not in have or not (out_dir / f"{k}.npy").is_file()]
+    if todo:
+        _unpack(shards, out_dir, todo)
+        source.write_text(yaml.safe_dump({**stamp, "keys": sorted(have | set(todo))}, sort_keys=False))
+    return {k: np.load(out_dir / f"{k}.npy", mmap_mode="r", allow_pickle=False) for k in keys}
+
+
+def _unpack(shards: list[Path], out_dir: Path, keys: list[str]) -> None:
+    out_dir.mkdir(exist_ok=True)
+    counts = []
+    for shard in shards:
+        with np.load(shard, allow_pickle=False) as z:
+            counts.append(len(z["available"]))
+    files: dict[str, np.ndarray] = {}
+    start = 0
+    for shard, n in tqdm(list(zip(shards, counts)), desc=f"unpacking {out_dir.parent}", unit="shard", leave=False):
+        with np.load(shard, allow_pickle=False) as z:
+            for k in keys:
+                part = z[k]
+                if k not in files:
+                    files[k] = np.lib.format.open_memmap(out_dir / f"{k}.npy.part", "w+", part.dtype,
+                                                         (sum(counts), *part.shape[1:]))
+                files[k][start:start + n] = part
+        start += n
+    for k in list(files):
+        files.pop(k).flush()
+        (out_dir / f"{k}.npy.part").replace(out_dir / f"{k}.npy")
 
 
 class DetectorFrames(torch.utils.data.Dataset):

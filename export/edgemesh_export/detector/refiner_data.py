@@ -11,6 +11,8 @@ width and height each changed by N(0, ``log_size_sigma``), both clipped at 2.5 s
 seeded by (seed, epoch, sample); a sample is flipped left-right with probability 0.5.
 With ``detector_boxes`` (the detector's own box for each person, ``refiner_proposals``) a share
 ``detector_fraction`` of the people that have one are proposed that box instead of a jittered one.
+With ``frames_on_disk`` the images are read memory-mapped from plain .npy copies of the shards
+(``dataset.mapped_split``) instead of held in memory, so more folders than the memory holds can train at once.
 """
 
 from __future__ import annotations
@@ -26,10 +28,11 @@ from edgemesh.detect.learned_input import DetectorInputSpec
 from edgemesh.detect.types import iou_matrix
 from edgemesh.modality import parse_subset, presence_vector
 
-from .dataset import load_split, read_meta
+from .dataset import load_split, mapped_split, read_meta
 
 SAMPLE_KEYS = ("rgb", "ir", "lidar_depth_m", "available", "gt_valid", "gt_box", "gt_visible", "gt_in_image",
                "gt_posture", "night")
+IMAGE_KEYS = ("rgb", "ir", "lidar_depth_m")  # 1.8 MB a frame at 480 x 640: memory-mapped with frames_on_disk
 MIN_SIDE_PX = 12.0  # the detector's 6 grid px at 320 x 240, at full resolution
 CLIP_SIGMAS = 2.5
 
@@ -67,12 +70,16 @@ class RefinerSamples(torch.utils.data.Dataset):
 
     def __init__(self, data_dir: str | Path, split: str, spec: RefinerSpec, augment: bool, seed: int = 0,
                  jitter: ProposalJitter = ProposalJitter(), detector_boxes: np.ndarray | None = None,
-                 detector_fraction: float = 0.0) -> None:
+                 detector_fraction: float = 0.0, frames_on_disk: bool = False) -> None:
         meta = read_meta(data_dir)
         if DetectorInputSpec.from_dict(meta["spec"]) != spec.lidar:
             raise ValueError(f"{data_dir}: frames were made with input spec {meta['spec']}, the refiner's is "
                              f"{spec.lidar.to_dict()}")
-        self.arrays = load_split(data_dir, split, SAMPLE_KEYS)
+        if frames_on_disk:  # the images memory-mapped (dataset.mapped_split), the rest in memory
+            small = tuple(k for k in SAMPLE_KEYS if k not in IMAGE_KEYS)
+            self.arrays = load_split(data_dir, split, small) | mapped_split(data_dir, split, IMAGE_KEYS)
+        else:
+            self.arrays = load_split(data_dir, split, SAMPLE_KEYS)
         self.people = counted_people(self.arrays)
         if len(self.people) == 0:
             raise ValueError(f"{data_dir}/{split}: no person the metrics count; expected full-resolution frames "

@@ -86,6 +86,10 @@ class RefinerTrainConfig:
     # Train the quality read-out alone on the start's frozen features (batch norms in eval mode too): the
     # deltas, and so every box, stay exactly the start's.
     quality_only: bool = False
+    # Read the training folders' images memory-mapped from plain .npy copies written beside their shards (once,
+    # 1.8 MB a frame on disk at 480 x 640) instead of holding them in memory: folders whose frames together
+    # pass the memory (12,550 at 480 x 640 fill 23 GB) train at once. Validation frames stay in memory.
+    frames_on_disk: bool = False
     model: RefinerNetConfig = field(default_factory=RefinerNetConfig)
 
     def to_dict(self) -> dict[str, Any]:
@@ -193,7 +197,7 @@ def training_folder(data_dir: str, cfg: RefinerTrainConfig, spec: RefinerSpec, j
                     ) -> tuple[RefinerSamples, DetectorBoxSamples | None]:
     """One folder's train people (proposing the detector's own boxes to ``detector_fraction`` of them) and,
     with the quality read-out, every detector box kept in its frames."""
-    train = RefinerSamples(data_dir, "train", spec, True, cfg.seed, jitter)
+    train = RefinerSamples(data_dir, "train", spec, True, cfg.seed, jitter, frames_on_disk=cfg.frames_on_disk)
     if cfg.detector_fraction > 0:  # the same frames (no second copy), proposing the detector's boxes too
         train.use_detector_boxes(load_detector_boxes(proposals_path(data_dir, "train"), train.people),
                                  cfg.detector_fraction)
