@@ -31,6 +31,14 @@ detector:
   # session 31 it has trained on 2.6x the frames (0.923, lying 0.774; triage plain run +16 against +11).
   # Since session 32 also on frames aimed at far and lying people (lying 0.791 on the 800 test frames, 0.746 on 600 fresh ones).
   box_refiner: true
+  # The zoom detector looks again at the horizon band, where far people are a few pixels tall, in windows cut at
+  # the camera's full resolution, and its peaks join the main graph's (edgemesh/models/detector_zoom/): with the
+  # session-32 refiner RGB+LiDAR lying at night 0.791 -> 0.813 on the 800 held-out frames, 0.746 -> 0.758 and
+  # 0.749 -> 0.762 on 600 and 1,400 fresh ones (standing 0.921 / 0.903 / 0.913, level or up), triage on 43
+  # recordings +17 / +21 / +9 against +15 / +5 / +14 (plain, box jitter seeds 1 and 2). On since session 33; it
+  # costs one wider detector pass, 12 ms a detection frame here (perf/test_perf_detector_zoom.py,
+  # budget.stages.detect_zoom_ms).
+  zoom: {enabled: true}
   learned:
     # Each peak's box is the heat-weighted mean of its 3x3 neighbourhood's boxes: +2-6 AP50 points on the
     # 800 held-out frames (edgemesh/models/detector/README.md). On since session 13, when the 64 x 48 mesh

@@ -39,7 +39,9 @@ class ZoomParams:
         False, "run the zoom detector on the horizon band at full resolution and fuse its peaks with the main "
                "graph's: +1 to +6 AP50 points on the held-out frames (RGB+LiDAR at night with session 25's detector: "
                "standing 0.883 -> 0.895, lying 0.684 -> 0.723), one wider detector pass (12-15 ms on a 2-core AVX2 "
-               "EPYC); off because the triage score does not rise yet (edgemesh/models/detector_zoom/README.md)")
+               "EPYC); off by default, on in cpu-2core since session 33: with session 32's box refiner lying 0.791 -> 0.813 "
+               "on the 800 held-out frames and 0.746 -> 0.758 on 600 fresh ones, triage level or better in three runs "
+               "(edgemesh/models/detector_zoom/README.md)")
     models_dir: str | None = param(None, "export folder of the zoom detector; null: edgemesh/models/detector_zoom")
     band_top: float = param(
         0.125, "top of the windows as a fraction of the image height (60 px of 480: the world's far people lie "
