@@ -4,6 +4,10 @@
 # 70 % night scenes, lying postures drawn 2.5x as often). Through the shipped pipeline the detector finds many
 # lying people at night with scores under the 0.35 the refiner rescores from (lying recall 0.725 at the floor,
 # 0.831 at a floor of 0.1, session 32): this asks whether their scores rise when it has seen more of them.
+# Result (session 33, 2 epochs, 2,174 steps, 912 s; not shipped, checkpoint not kept): through the shipped pipeline
+# (session 32's refiner, zoom off) RGB+LiDAR at night on the 800 test frames standing 0.921 -> 0.910, sitting
+# 0.827 -> 0.817, lying 0.791 -> 0.788, 18-40 m 0.773 -> 0.764; on the 600 fresh frames standing 0.902 -> 0.904,
+# lying 0.746 -> 0.741. No gain: the faint lying peaks stay faint (edgemesh/models/detector/README.md, session 33).
 # Data: each folder's meta.yaml holds its command (export/configs/box_refiner_far_lying{,2}.yaml list them).
 # Train: edgemesh detector train export/configs/detector_far_lying.yaml --out runs/detector_far_lying
 data_dir: data/refiner_240x320
