@@ -255,9 +255,10 @@ def test_the_shipped_refiner_configs_load_and_the_fine_tune_starts_from_the_firs
                                                 ("box_refiner_wide.yaml", "box_refiner", 2.0),
                                                 ("box_refiner_wide_more.yaml", "box_refiner_wide", 2.0),
                                                 ("box_refiner_far_lying.yaml", "box_refiner_wide_more", 2.0),
-                                                ("box_refiner_far_lying2.yaml", "box_refiner_far_lying", 2.0)])
+                                                ("box_refiner_far_lying2.yaml", "box_refiner_far_lying", 2.0),
+                                                ("box_refiner_all_folders.yaml", "box_refiner_far_lying", 2.0)])
 def test_the_whole_refiner_fine_tunes_fit_the_committed_refiners_network(name, start, aspect):
-    """Sessions 26's, 30's, 31's and 32's (two) whole-refiner fine-tunes start from a committed checkpoint; a config whose
+    """Sessions 26's, 30's, 31's, 32's (two) and 33's whole-refiner fine-tunes start from a committed checkpoint; a config whose
     model block differed from that checkpoint's network would fail at its first step."""
     from detector_fixtures import REPO
     from edgemesh.detect.box_refine_input import DetectorInputSpec
