@@ -1,6 +1,7 @@
 """Frames of a detector data folder as torch samples: normalised grids plus CenterNet targets.
 
-A split is read whole into memory (uint8 / float16 as stored; about 0.45 MB a frame). Training
+A split is read whole into memory (uint8 / float16 as stored; about 0.45 MB a frame), or memory-mapped from
+plain .npy copies of its shards (``mapped_split``, for frames past the memory). Training
 samples are flipped and RGB-gain-jittered with a generator seeded by (seed, epoch, index), so a
 resumed run sees what a straight one would. Normalisation is the runtime's own
 (``edgemesh.detect.learned_input.network_inputs``).
@@ -35,6 +36,15 @@ def load_split(data_dir: str | Path, split: str, keys: tuple[str, ...] | None = 
     return load_splits((data_dir,), split, keys)
 
 
+def shard_frames(shards: list[Path]) -> list[int]:
+    """Frames in each shard, from its small ``available`` array: sizes the arrays before the frames load."""
+    counts = []
+    for shard in shards:
+        with np.load(shard, allow_pickle=False) as z:
+            counts.append(len(z["available"]))
+    return counts
+
+
 def load_splits(data_dirs: tuple[str | Path, ...], split: str,
                 keys: tuple[str, ...] | None = None) -> dict[str, np.ndarray]:
     """``split`` of every folder in turn: all their shards in one array per key, filled shard by shard into
@@ -46,10 +56,9 @@ def load_splits(data_dirs: tuple[str | Path, ...], split: str,
         if not found:
             raise FileNotFoundError(f"detector data: no {split} shards in {Path(d) / split}")
         shards += found
-    counts = []
+    counts = shard_frames(shards)
     for shard in shards:
         with np.load(shard, allow_pickle=False) as z:
-            counts.append(len(z["available"]))  # a few bytes a frame: sizes the arrays before the frames load
             names = keys or tuple(z.files)
             missing = [k for k in names if k not in z.files]
             if missing:
@@ -101,10 +110,7 @@ def mapped_split(data_dir: str | Path, split: str, keys: tuple[str, ...]) -> dic
 
 def _unpack(shards: list[Path], out_dir: Path, keys: list[str]) -> None:
     out_dir.mkdir(exist_ok=True)
-    counts = []
-    for shard in shards:
-        with np.load(shard, allow_pickle=False) as z:
-            counts.append(len(z["available"]))
+    counts = shard_frames(shards)
     files: dict[str, np.ndarray] = {}
     start = 0
     for shard, n in tqdm(list(zip(shards, counts)), desc=f"unpacking {out_dir.parent}", unit="shard", leave=False):
