@@ -36,7 +36,7 @@ detector:
   # session-32 refiner RGB+LiDAR lying at night 0.791 -> 0.813 on the 800 held-out frames, 0.746 -> 0.758 and
   # 0.749 -> 0.762 on 600 and 1,400 fresh ones (standing 0.921 / 0.903 / 0.913, level or up), triage on 43
   # recordings +17 / +21 / +9 against +15 / +5 / +14 (plain, box jitter seeds 1 and 2). On since session 33; it
-  # costs one wider detector pass, 12 ms a detection frame here (perf/test_perf_detector_zoom.py,
+  # costs one wider detector pass, 12-19 ms a detection frame here (perf/test_perf_detector_zoom.py,
   # budget.stages.detect_zoom_ms).
   zoom: {enabled: true}
   learned:
