@@ -88,7 +88,8 @@ class RefinerTrainConfig:
     quality_only: bool = False
     # Read the training folders' images memory-mapped from plain .npy copies written beside their shards (once,
     # 1.8 MB a frame on disk at 480 x 640) instead of holding them in memory: folders whose frames together
-    # pass the memory (12,550 at 480 x 640 fill 23 GB) train at once. Validation frames stay in memory.
+    # pass the memory (12,550 at 480 x 640 fill 23 GB) train at once. Validation frames stay in memory. Where the
+    # copies pass the page cache too, each step waits on the disk: 1.27 s against 0.46 s (session 33, 32 GB).
     frames_on_disk: bool = False
     model: RefinerNetConfig = field(default_factory=RefinerNetConfig)
 
