@@ -36,13 +36,29 @@ def load_split(data_dir: str | Path, split: str, keys: tuple[str, ...] | None = 
     return load_splits((data_dir,), split, keys)
 
 
-def shard_frames(shards: list[Path]) -> list[int]:
-    """Frames in each shard, from its small ``available`` array: sizes the arrays before the frames load."""
-    counts = []
+def split_shards(data_dirs: tuple[str | Path, ...], split: str) -> list[Path]:
+    """The shards of ``split`` in every folder in turn, in order; a folder without any is refused."""
+    shards = []
+    for d in data_dirs:
+        found = sorted((Path(d) / split).glob("shard_*.npz"))
+        if not found:
+            raise FileNotFoundError(f"detector data: no {split} shards in {Path(d) / split}")
+        shards += found
+    return shards
+
+
+def shard_frames(shards: list[Path], keys: tuple[str, ...] | None) -> tuple[list[int], tuple[str, ...]]:
+    """(frames in each shard, from its small ``available`` array, the keys to read: ``keys`` or the last shard's
+    every array), each shard checked to hold those keys: sizes the arrays before the frames load."""
+    counts: list[int] = []
     for shard in shards:
         with np.load(shard, allow_pickle=False) as z:
             counts.append(len(z["available"]))
-    return counts
+            names = keys or tuple(z.files)
+            missing = [k for k in names if k not in z.files]
+            if missing:
+                raise KeyError(f"{shard}: expected arrays {list(names)}, missing {missing}")
+    return counts, names
 
 
 def load_splits(data_dirs: tuple[str | Path, ...], split: str,
@@ -50,19 +66,8 @@ def load_splits(data_dirs: tuple[str | Path, ...], split: str,
     """``split`` of every folder in turn: all their shards in one array per key, filled shard by shard into
     arrays sized from the shards' frame counts, so the frames are held once (a concatenation of per-shard
     parts would hold them twice at its peak)."""
-    shards = []
-    for d in data_dirs:
-        found = sorted((Path(d) / split).glob("shard_*.npz"))
-        if not found:
-            raise FileNotFoundError(f"detector data: no {split} shards in {Path(d) / split}")
-        shards += found
-    counts = shard_frames(shards)
-    for shard in shards:
-        with np.load(shard, allow_pickle=False) as z:
-            names = keys or tuple(z.files)
-            missing = [k for k in names if k not in z.files]
-            if missing:
-                raise KeyError(f"{shard}: expected arrays {list(names)}, missing {missing}")
+    shards = split_shards(data_dirs, split)
+    counts, names = shard_frames(shards, keys)
     out: dict[str, np.ndarray] = {}
     start = 0
     for shard, n in zip(shards, counts):
@@ -77,7 +82,6 @@ def load_splits(data_dirs: tuple[str | Path, ...], split: str,
                     raise ValueError(f"{shard}: {k} has frames of shape {part.shape[1:]}, the shards before "
                                      f"{out[k].shape[1:]}")
                 out[k][start:start + n] = part
-                del part
         start += n
     return out
 
@@ -91,11 +95,8 @@ def mapped_split(data_dir: str | Path, split: str, keys: tuple[str, ...]) -> dic
     system pages in only the rows a crop reads, so a folder bigger than the memory can be trained on. The
     files are written once, shard by shard (one shard in memory), and again whenever the shards they came
     from change (``unpacked/source.yaml`` lists their names, sizes and times)."""
-    split_dir = Path(data_dir) / split
-    shards = sorted(split_dir.glob("shard_*.npz"))
-    if not shards:
-        raise FileNotFoundError(f"detector data: no {split} shards in {split_dir}")
-    out_dir = split_dir / UNPACKED_DIR
+    shards = split_shards((data_dir,), split)
+    out_dir = Path(data_dir) / split / UNPACKED_DIR
     stamp = {"format": UNPACKED_FORMAT, "shards": [{"name": p.name, "bytes": p.stat().st_size,
                                                       "mtime_ns": p.stat().st_mtime_ns} for p in shards]}
     source = out_dir / "source.yaml"
@@ -110,7 +111,7 @@ def mapped_split(data_dir: str | Path, split: str, keys: tuple[str, ...]) -> dic
 
 def _unpack(shards: list[Path], out_dir: Path, keys: list[str]) -> None:
     out_dir.mkdir(exist_ok=True)
-    counts = shard_frames(shards)
+    counts, _ = shard_frames(shards, tuple(keys))
     files: dict[str, np.ndarray] = {}
     start = 0
     for shard, n in tqdm(list(zip(shards, counts)), desc=f"unpacking {out_dir.parent}", unit="shard", leave=False):
