@@ -28,6 +28,7 @@ import numpy as np
 from edgemesh.detect.box_refine import BoxRefiner
 from edgemesh.detect.box_refine_input import full_res_grids, refine_windows, windows_roi
 from edgemesh.detect.box_vote import vote_boxes
+from edgemesh.detect.box_rescore import BoxRescorer, box_features
 from edgemesh.detect.flip_average import flip_averaged_maps
 from edgemesh.detect.learned_input import (DetectorInputSpec, InputGrid, ir_homography, ir_on_grid, lidar_on_grid,
                                            network_inputs, rgb_on_grid)
@@ -145,10 +146,13 @@ class LearnedDetector:
     def __init__(self, pool: GraphPool, spec: DetectorInputSpec, rig: DetectorRig,
                  params: LearnedDetectorParams | None = None, precision: str = "int8",
                  normalisation: Normalisation | None = None, refiner: BoxRefiner | None = None,
-                 zoom: ZoomWindows | None = None) -> None:
+                 zoom: ZoomWindows | None = None, rescorer: BoxRescorer | None = None) -> None:
         """``refiner``: looks at each kept box again at full resolution (``edgemesh.detect.box_refine``);
-        ``zoom``: adds far people found on full-resolution windows (``edgemesh.detect.zoom``)."""
+        ``zoom``: adds far people found on full-resolution windows (``edgemesh.detect.zoom``); ``rescorer``:
+        with a rescoring refiner, scores each refined box of the subsets it covers from the box's features
+        (``edgemesh.detect.box_rescore``), its ``threshold`` in place of ``score_threshold``."""
         self.pool, self.spec, self.rig, self.refiner, self.zoom = pool, spec, rig, refiner, zoom
+        self.rescorer = rescorer
         self.params, self.precision = params or LearnedDetectorParams(), precision
         self.norm = normalisation or Normalisation.from_dict(pool.manifest.normalisation)
         self.grid = InputGrid.fit(rig.rgb_hw, spec.input_hw)
@@ -277,7 +281,7 @@ class LearnedDetector:
         score mixes in the last pass's quality and ``score_threshold`` applies to the mixed score."""
         rig = self.rig
         h, w = rig.rgb_hw
-        if self.params.refine_passes > 1:
+        if self.params.refine_passes > 1 or self.rescorer is not None:
             lidar_depth_m = self.full_res_depth(points, lidar_depth_m)
         boxes = det.box_xyxy
         for _ in range(self.params.refine_passes):
@@ -292,5 +296,11 @@ class LearnedDetector:
         if self.rescores and quality is not None:
             score = mixed_score(det.score, quality, self.params.refiner_score_weight)
             threshold = self.params.score_threshold
+            if self.rescorer is not None and lidar_depth_m is not None and self.rescorer.covers(subset):
+                keep = nms(boxes, score, 0.0, self.params.nms_iou_threshold)
+                p = self.rescorer(subset, box_features(boxes[keep], det.box_xyxy[keep], det.score[keep],
+                                                       quality[keep], score[keep], lidar_depth_m, rgb))
+                kept = p >= self.rescorer.threshold
+                return Detections(boxes[keep][kept], p[kept], det.modality, det.space)
         keep = nms(boxes, score, threshold, self.params.nms_iou_threshold)
         return Detections(boxes[keep], score[keep], det.modality, det.space)

@@ -107,6 +107,13 @@ class DetectorConfig:
                "pass (learned.refine_passes)")
     box_refiner_dir: str | None = param(
         None, "export folder of the box refiner (`edgemesh detector refiner-export`); null: edgemesh/models/box_refiner")
+    box_rescorer: bool = param(
+        False, "with the box refiner rescoring (learned.refiner_score_weight > 0): score each refined box of the "
+               "subsets the rescorer was trained for (RGB+LiDAR) by a small MLP on the box's detector score, quality, "
+               "size, place and LiDAR returns (edgemesh.detect.box_rescore); its manifest's operating_threshold "
+               "replaces learned.score_threshold there (edgemesh/models/box_rescorer/README.md)")
+    box_rescorer_dir: str | None = param(
+        None, "export folder of the box rescorer (`edgemesh detector rescorer-train`); null: edgemesh/models/box_rescorer")
     zoom: ZoomParams = param(ZoomParams, "the learned detector's zoom windows: far people at full resolution")
     lidar_cluster: LidarClusterParams = param(LidarClusterParams, "LiDAR ground removal, clustering and person gates")
     ir_warm: IrWarmParams = param(IrWarmParams, "IR warm-region segmentation")
@@ -122,6 +129,10 @@ class DetectorConfig:
                 raise ConfigError(f"fallbacks[{i}]: expected one of {', '.join(FALLBACK_KINDS)}, got {name!r}")
             if name == "hog" and not hog_available():
                 raise ConfigError(f"fallbacks[{i}]: 'hog' needs cv2.HOGDescriptor, which this OpenCV lacks")
+        if self.box_rescorer and not (self.box_refiner and self.learned.refiner_score_weight > 0):
+            raise ConfigError("box_rescorer: expected box_refiner true and learned.refiner_score_weight > 0 (the "
+                              f"rescorer reads the refiner's quality), got box_refiner {self.box_refiner} and "
+                              f"refiner_score_weight {self.learned.refiner_score_weight}")
         if len(set(self.fallbacks)) != len(self.fallbacks):
             raise ConfigError(f"fallbacks: expected no repeats, got {list(self.fallbacks)}")
 

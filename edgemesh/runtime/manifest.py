@@ -45,7 +45,7 @@ NOT_EMBEDDED = ("sha256", "parity", "accuracy", "latency_ms")
 # Manifest-wide facts also embedded in every graph, so a graph moved between exports is caught.
 EMBEDDED_MANIFEST_FACTS = ("crop", "normalisation", "body_model", "opset", "source_checkpoint", "weights")
 PRECISIONS = ("fp32", "int8")
-TASKS = ("mesh", "detector", "box_refiner")
+TASKS = ("mesh", "detector", "box_refiner", "box_rescorer")
 
 
 def sha256_file(path: str | Path, chunk_bytes: int = 1 << 20) -> str:

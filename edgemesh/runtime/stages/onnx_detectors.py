@@ -20,6 +20,9 @@ import numpy as np
 from edgemesh.detect.box_refine import PRECISION as REFINER_PRECISION
 from edgemesh.detect.box_refine import TASK as REFINER_TASK
 from edgemesh.detect.box_refine import BoxRefiner
+from edgemesh.detect.box_rescore import PRECISION as RESCORER_PRECISION
+from edgemesh.detect.box_rescore import TASK as RESCORER_TASK
+from edgemesh.detect.box_rescore import BoxRescorer
 from edgemesh.detect.learned import TASK, DetectorRig, LearnedDetector, detector_spec
 from edgemesh.detect.onnx_detector import OnnxDetector
 from edgemesh.detect.types import Detections
@@ -35,6 +38,7 @@ from edgemesh.runtime.session import create_session
 
 
 DEFAULT_REFINER_DIR = Path(__file__).resolve().parents[2] / "models" / "box_refiner"
+DEFAULT_RESCORER_DIR = Path(__file__).resolve().parents[2] / "models" / "box_rescorer"
 DEFAULT_ZOOM_DIR = Path(__file__).resolve().parents[2] / "models" / "detector_zoom"
 
 
@@ -121,6 +125,11 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
         # spin-controlled like the detector's own pool: busy-waiting workers would slow the frame loop 1.2-2x
         refiner = BoxRefiner(SpinControlledPool(load_manifest(root), learned, task=REFINER_TASK,
                                                 precisions=(REFINER_PRECISION,)))
+    rescorer = None
+    if config.box_rescorer:
+        root = DEFAULT_RESCORER_DIR if config.box_rescorer_dir is None else Path(config.box_rescorer_dir).expanduser()
+        rescorer = BoxRescorer(SpinControlledPool(load_manifest(root), learned, task=RESCORER_TASK,
+                                                  precisions=(RESCORER_PRECISION,)))
     zoom = None
     if config.zoom.enabled:
         root = DEFAULT_ZOOM_DIR if config.zoom.models_dir is None else Path(config.zoom.models_dir).expanduser()
@@ -131,7 +140,7 @@ def build_onnx_detector(config: DetectorConfig, calib: Calibration, inference: I
         zoom = ZoomWindows(LearnedDetector(zoom_pool, detector_spec(zoom_manifest), rig, config.learned,
                                            zoom_precision), config.zoom)
     detector = LearnedDetector(pool, detector_spec(manifest), rig, config.learned, precision, refiner=refiner,
-                               zoom=zoom)
+                               zoom=zoom, rescorer=rescorer)
     if not detector.subsets():
         return None, f"the detector export {manifest.root} has no {precision} graphs"
     return LearnedOnFrame(detector), None

@@ -8,6 +8,7 @@
     edgemesh detector threshold --model DIR --data DIR [--split val] [--out DIR]
     edgemesh detector refiner-train CONFIG [--out DIR]
     edgemesh detector refiner-export CKPT --out DIR [--data FULL_RES_DATA_DIR]
+    edgemesh detector rescorer-train --data DIR --full-res-data DIR --out DIR [--profile cpu-2core]
 
 torch and the world's heavy modules are imported inside the run functions.
 """
@@ -136,6 +137,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                     help="with --refiner-score-weight: as the runtime, only peaks the detector alone scores at least "
                          "this (or --score-threshold, if lower) can pass the operating threshold; the fainter ones, "
                          "rescored, rank under it (detector.learned.rescore_min_score; default: the code's, 0.35)")
+    ev.add_argument("--rescorer", type=Path, default=None,
+                    help="box rescorer export folder (`edgemesh detector rescorer-train`): its probability scores "
+                         "the refined boxes of the subsets it covers (needs --refiner and --refiner-score-weight)")
     ev.add_argument("--zoom", type=Path, default=None,
                     help="zoom detector export folder (edgemesh/models/detector_zoom): add its far people found on "
                          "full-resolution windows of the horizon band (detector.zoom); needs --full-res-data")
@@ -161,6 +165,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     rx.add_argument("--out", type=Path, required=True)
     rx.add_argument("--data", type=Path, default=None, help="full-resolution frames whose val people check parity")
     rx.set_defaults(func=run_refiner_export)
+
+    from edgemesh_export.cli.rescorer import add_parser as add_rescorer_parser
+
+    add_rescorer_parser(modes, _command)
 
     th = modes.add_parser("threshold", help="precision / recall / F1 per score threshold on the val split: "
                                             "the operating point by F1")
@@ -318,6 +326,8 @@ def run_eval(args: argparse.Namespace) -> int:
     params = from_mapping(LearnedDetectorParams, learned, "detector.learned")
     if (args.refiner is None and args.zoom is None) != (args.full_res_data is None):
         raise SystemExit("--full-res-data: expected with --refiner or --zoom, and neither without it")
+    if args.rescorer is not None and (args.refiner is None or not params.refiner_score_weight > 0):
+        raise SystemExit("--rescorer: expected with --refiner and --refiner-score-weight > 0 (it reads the quality)")
     given = {"score_factor": args.zoom_score_factor, "max_grid_height_px": args.zoom_max_grid_height,
              "merge": args.zoom_merge, "fuse_iou": args.zoom_fuse_iou}
     try:  # the runtime config's own checks (types, bounds), as detector.zoom in a profile
@@ -330,7 +340,7 @@ def run_eval(args: argparse.Namespace) -> int:
     except ValueError as e:
         raise SystemExit(f"--subsets: {e}") from None
     results = evaluate_export(args.model, args.data, args.split, args.precision, params=params,
-                              cfg=cfg, refiner_dir=args.refiner,
+                              cfg=cfg, refiner_dir=args.refiner, rescorer_dir=args.rescorer,
                               full_res_dir=args.full_res_data, zoom_dir=args.zoom, zoom_params=zoom, subsets=subsets)
     results["command"] = _command()
     json_path, md_path = write_report(results, args.out)

@@ -120,11 +120,12 @@ def ir_truth(data: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
 def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "test", precision: str = "int8",
                     params: LearnedDetectorParams = LearnedDetectorParams(), cfg: EvalConfig = EvalConfig(),
                     refiner_dir: str | Path | None = None, full_res_dir: str | Path | None = None,
+                    rescorer_dir: str | Path | None = None,
                     zoom_dir: str | Path | None = None, zoom_params: ZoomParams = ZoomParams(enabled=True),
                     subsets: list[tuple[Modality, ...]] | None = None, progress: bool = True) -> dict[str, Any]:
     """The report of every exported subset's graphs on ``split`` (of ``subsets`` only, where given); with
     ``refiner_dir`` and ``full_res_dir`` (the same frames at the camera's resolution) the box refiner corrects
-    the boxes first; with ``zoom_dir`` and ``full_res_dir`` the zoom windows add their far people before that."""
+    the boxes first (and with ``rescorer_dir`` the box rescorer scores them); with ``zoom_dir`` and ``full_res_dir`` the zoom windows add their far people before that."""
     manifest = load_manifest(model_dir)
     spec = detector_spec(manifest)
     meta = read_meta(data_dir)
@@ -146,7 +147,8 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
                                                               passes=params.refine_passes,
                                                               score_weight=params.refiner_score_weight,
                                                               keep_min_score=params.rescore_floor,
-                                                              threshold=params.score_threshold)
+                                                              threshold=params.score_threshold,
+                                                              rescorer_dir=rescorer_dir)
     zoom = None
     if zoom_dir is not None:
         full, grid = (refine.data, refine.grid) if refine is not None else full_res_frames(full_res_dir, split, spec, data)
@@ -154,7 +156,9 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
     learned = {}
     for subset in wanted:
         preds = learned_predictions(pool, subset, precision, data, spec, norm, params, refine, zoom, progress)
-        learned[subset_name(subset)] = table(preds, data, meta, cfg, params.score_threshold)
+        rescored = refine is not None and refine.rescorer is not None and refine.rescorer.covers(subset)
+        learned[subset_name(subset)] = table(preds, data, meta, cfg,
+                                             refine.rescorer.threshold if rescored else params.score_threshold)
     baselines: dict[str, Any] = {}
     if "lidar_cluster_box" in data:
         baselines["lidar_cluster"] = table(_stored(data, "lidar_cluster"), data, meta, cfg, BASELINE_THRESHOLD)
@@ -179,7 +183,8 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
         "box_refiner": None if refiner_dir is None else {"model_dir": str(refiner_dir), "full_res_data": str(full_res_dir),
                                                          "min_score": REFINE_MIN_SCORE,
                                                          "score_weight": params.refiner_score_weight,
-                                                         "keep_min_score": params.rescore_floor},
+                                                         "keep_min_score": params.rescore_floor,
+                                                         "rescorer": None if rescorer_dir is None else str(rescorer_dir)},
         "zoom": None if zoom_dir is None else {"model_dir": str(zoom_dir), "full_res_data": str(full_res_dir),
                                                **{k: v for k, v in vars(zoom_params).items() if k != "models_dir"}},
         "baseline_threshold": BASELINE_THRESHOLD, "eval_config": cfg.__dict__.copy(),

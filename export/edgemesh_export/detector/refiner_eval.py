@@ -19,6 +19,7 @@ import numpy as np
 
 from edgemesh.detect.box_refine import BoxRefiner
 from edgemesh.detect.box_refine_input import FullResGrids
+from edgemesh.detect.box_rescore import BoxRescorer, box_features
 from edgemesh.detect.learned import mixed_score
 from edgemesh.detect.learned_input import DetectorInputSpec, InputGrid
 from edgemesh.detect.types import nms
@@ -62,8 +63,13 @@ class FrameRefiner:
 
     def __init__(self, refiner_dir: str | Path, full_res_dir: str | Path, split: str, grid_spec: DetectorInputSpec,
                  grid_truth: dict[str, np.ndarray], intra_op_threads: int = 2, passes: int = 1,
-                 score_weight: float = 0.0, keep_min_score: float = 0.0, threshold: float = 0.0) -> None:
+                 score_weight: float = 0.0, keep_min_score: float = 0.0, threshold: float = 0.0,
+                 rescorer_dir: str | Path | None = None) -> None:
         self.refiner = BoxRefiner.from_manifest(refiner_dir, intra_op_threads=intra_op_threads)
+        self.rescorer = None if rescorer_dir is None else BoxRescorer.from_manifest(rescorer_dir)
+        if self.rescorer is not None and not (score_weight > 0):
+            raise ValueError("a box rescorer reads the refiner's quality and mixed score: expected a refiner score "
+                             f"weight > 0, got {score_weight}")
         self.passes = passes  # as LearnedDetectorParams.refine_passes: each pass around the last one's boxes
         if score_weight > 0 and not self.refiner.has_quality:
             raise ValueError(f"{refiner_dir}: a refiner score weight needs graphs with the quality read-out; "
@@ -74,21 +80,50 @@ class FrameRefiner:
         self.keep_min_score, self.threshold = keep_min_score, threshold
         self.data, self.grid = full_res_frames(full_res_dir, split, grid_spec, grid_truth)
 
-    def __call__(self, i: int, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray,
-                 nms_iou: float) -> tuple[np.ndarray, np.ndarray]:
-        """Frame ``i``'s grid boxes (K, 4) and scores (K,) -> refined, after NMS."""
+    def candidates(self, i: int, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray,
+                   nms_iou: float, features: bool = False
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray]:
+        """Frame ``i``'s grid boxes (K, 4) and scores (K,) -> refined grid boxes and scores after NMS, whether
+        each is faint (a detector score under ``keep_min_score``: the runtime drops it) and, with ``features``,
+        their ``box_rescore.box_features`` (None without a quality read-out or a LiDAR depth image; peaks too
+        faint to refine, under ``REFINE_MIN_SCORE``, are left out then)."""
         grids = frame_grids(self.data, i, subset)
         pick = scores >= REFINE_MIN_SCORE
-        out, scores = boxes.copy(), scores.copy()
+        out, scores, raw = boxes.copy(), scores.copy(), scores.copy()
+        image = np.zeros((len(boxes), 4), np.float32)
+        quality = mixed = None
         if pick.any():
             refined = self.grid.boxes_to_image(boxes[pick])
             for _ in range(self.passes):
                 refined, quality = self.refiner.refine(grids, subset, refined)
-            out[pick] = self.grid.boxes_to_grid(refined)
+            out[pick], image[pick] = self.grid.boxes_to_grid(refined), refined
             if self.score_weight > 0:
                 mixed = mixed_score(scores[pick], quality, self.score_weight)
-                faint = scores[pick] < self.keep_min_score
-                mixed[faint] = np.minimum(mixed[faint], np.nextafter(np.float32(self.threshold), np.float32(0)))
-                scores[pick] = mixed
+                scores[pick] = held_under(mixed, scores[pick] < self.keep_min_score, self.threshold)
         keep = nms(out, scores, 0.0, nms_iou)
-        return out[keep], scores[keep]
+        if not features or mixed is None or grids.lidar_depth_m is None:
+            return out[keep], scores[keep], None, raw[keep] < self.keep_min_score
+        keep = keep[pick[keep]]
+        faint = raw[keep] < self.keep_min_score
+        at = np.cumsum(pick) - 1  # row of each picked peak among the refined ones
+        k = at[keep]
+        feats = box_features(image[keep], self.grid.boxes_to_image(boxes[keep]), raw[keep], quality[k], mixed[k],
+                             grids.lidar_depth_m, grids.rgb)
+        return out[keep], scores[keep], feats, faint
+
+    def __call__(self, i: int, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray,
+                 nms_iou: float) -> tuple[np.ndarray, np.ndarray]:
+        """Frame ``i``'s grid boxes (K, 4) and scores (K,) -> refined, after NMS; with a rescorer covering
+        ``subset``, scored by it (faint peaks held under its threshold, as ``keep_min_score`` says)."""
+        rescores = self.rescorer is not None and self.rescorer.covers(subset)
+        out, scores, feats, faint = self.candidates(i, subset, boxes, scores, nms_iou, features=rescores)
+        if feats is None:
+            return out, scores
+        return out, held_under(self.rescorer(subset, feats), faint, self.rescorer.threshold)
+
+
+def held_under(score: np.ndarray, faint: np.ndarray, threshold: float) -> np.ndarray:
+    """``score`` with its ``faint`` entries held just under ``threshold`` (they still rank for AP)."""
+    score = np.asarray(score, np.float32).copy()
+    score[faint] = np.minimum(score[faint], np.nextafter(np.float32(threshold), np.float32(0)))
+    return score
