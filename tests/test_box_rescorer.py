@@ -180,3 +180,38 @@ def test_candidates_of_rendered_frames_are_the_pipelines_boxes_labelled_by_the_t
     with pytest.raises(ValueError, match="gives no features"):
         candidate_table(DEFAULT_MODEL_DIR, REFINER_DIR, None, frames / "grid", frames / "full", "val",
                         (Modality.RGB,), params, progress=False)
+
+
+def test_the_command_trains_on_two_folders_and_eval_scores_with_the_export(frames, tmp_path):
+    """`detector rescorer-train` on two frame folders (the same one twice: frames kept apart by folder), then
+    `detector eval --rescorer` reads the export; the eval refuses a rescorer without the quality mixed in."""
+    import json
+
+    from edgemesh.cli.main import main
+
+    out, cand = tmp_path / "rescorer", tmp_path / "cand.npz"
+    data = ["--data", str(frames / "grid"), str(frames / "grid"), "--full-res-data", str(frames / "full"),
+            str(frames / "full")]
+    assert main(["detector", "rescorer-train", *data, "--out", str(out), "--candidates", str(cand), "--epochs", "3",
+                 "--val-fraction", "0.25"]) == 0
+    with np.load(cand) as z:
+        assert len(np.unique(z["frame"])) > 8 and (z["frame"] >= 1_000_000).any()
+    raw = yaml.safe_load((out / "manifest.yaml").read_text())
+    assert raw["model"]["data"]["grid"] == [str(frames / "grid")] * 2 and raw["box_rescorer"]["feature_names"] == \
+        list(FEATURE_NAMES)
+    # Retraining on the kept table gives the same export.
+    again = tmp_path / "again"
+    assert main(["detector", "rescorer-train", *data, "--out", str(again), "--candidates", str(cand), "--epochs", "3",
+                 "--val-fraction", "0.25", "--reuse-candidates"]) == 0
+    assert yaml.safe_load((again / "manifest.yaml").read_text())["box_rescorer"] == raw["box_rescorer"]
+    ev = ["detector", "eval", "--model", str(DEFAULT_MODEL_DIR), "--data", str(frames / "grid"), "--split", "val",
+          "--precision", "fp32", "--subsets", "rgb+lidar", "--refiner", str(REFINER_DIR), "--full-res-data",
+          str(frames / "full"), "--rescorer", str(out)]
+    assert main(ev + ["--refiner-score-weight", "0.5", "--out", str(tmp_path / "ev")]) == 0
+    report = json.loads((tmp_path / "ev" / "metrics.json").read_text())
+    assert report["box_refiner"]["rescorer"] == str(out)
+    with pytest.raises(SystemExit, match="--rescorer: expected with --refiner and --refiner-score-weight"):
+        main(ev + ["--out", str(tmp_path / "bad")])
+    with pytest.raises(SystemExit, match="one folder per --data folder"):
+        main(["detector", "rescorer-train", "--data", str(frames / "grid"), "--full-res-data", str(frames / "full"),
+              str(frames / "full"), "--out", str(tmp_path / "x"), "--candidates", str(tmp_path / "x.npz")])

@@ -19,7 +19,7 @@ import numpy as np
 
 from edgemesh.detect.box_refine import BoxRefiner
 from edgemesh.detect.box_refine_input import FullResGrids
-from edgemesh.detect.box_rescore import BoxRescorer, box_features
+from edgemesh.detect.box_rescore import FEATURE_NAMES, BoxRescorer, box_features
 from edgemesh.detect.learned import mixed_score
 from edgemesh.detect.learned_input import DetectorInputSpec, InputGrid
 from edgemesh.detect.types import nms
@@ -85,7 +85,7 @@ class FrameRefiner:
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray]:
         """Frame ``i``'s grid boxes (K, 4) and scores (K,) -> refined grid boxes and scores after NMS, whether
         each is faint (a detector score under ``keep_min_score``: the runtime drops it) and, with ``features``,
-        their ``box_rescore.box_features`` (None without a quality read-out or a LiDAR depth image; peaks too
+        their ``box_rescore.box_features`` (None without a refiner score weight or a LiDAR depth image; peaks too
         faint to refine, under ``REFINE_MIN_SCORE``, are left out then)."""
         grids = frame_grids(self.data, i, subset)
         pick = scores >= REFINE_MIN_SCORE
@@ -101,8 +101,10 @@ class FrameRefiner:
                 mixed = mixed_score(scores[pick], quality, self.score_weight)
                 scores[pick] = held_under(mixed, scores[pick] < self.keep_min_score, self.threshold)
         keep = nms(out, scores, 0.0, nms_iou)
-        if not features or mixed is None or grids.lidar_depth_m is None:
+        if not features or self.score_weight <= 0 or grids.lidar_depth_m is None:
             return out[keep], scores[keep], None, raw[keep] < self.keep_min_score
+        if mixed is None:  # nothing to refine in this frame
+            return out[:0], scores[:0], np.zeros((0, len(FEATURE_NAMES)), np.float32), np.zeros(0, bool)
         keep = keep[pick[keep]]
         faint = raw[keep] < self.keep_min_score
         at = np.cumsum(pick) - 1  # row of each picked peak among the refined ones

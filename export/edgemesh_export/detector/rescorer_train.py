@@ -65,7 +65,7 @@ def candidate_table(model_dir: Path, refiner_dir: Path, zoom_dir: Path | None, d
                     split: str, subset: tuple[Modality, ...], params: LearnedDetectorParams,
                     progress: bool = True) -> dict[str, np.ndarray]:
     """Every kept box of the pipeline on ``split``: features (N, F), label (N,) 1 / 0 / -1 (ignored),
-    frame (N,), night (N,) and the pipeline's own score (N,)."""
+    frame (N,), night (N,), the pipeline's own score (N,) and the box (N, 4) in grid px."""
     manifest = load_manifest(model_dir)
     spec, norm = detector_spec(manifest), Normalisation.from_dict(manifest.normalisation)
     data = load_split(data_dir, split)
@@ -75,7 +75,7 @@ def candidate_table(model_dir: Path, refiner_dir: Path, zoom_dir: Path | None, d
                           threshold=params.score_threshold)
     zoom = None if zoom_dir is None else FrameZoom(zoom_dir, refine.data, read_meta(full_res_dir), refine.grid,
                                                    params, ZoomParams(enabled=True))
-    rows: dict[str, list] = {"features": [], "label": [], "frame": [], "night": [], "score": []}
+    rows: dict[str, list] = {"features": [], "label": [], "frame": [], "night": [], "score": [], "box": []}
     for i in tqdm(range(len(data["rgb"])), desc=f"rescorer candidates {subset_name(subset)}", unit="frame",
                   disable=not progress):
         b, s = frame_peaks(pool, subset, "fp32", data, i, spec, norm, params)
@@ -95,6 +95,7 @@ def candidate_table(model_dir: Path, refiner_dir: Path, zoom_dir: Path | None, d
         rows["frame"].append(np.full(len(scores), i, np.int32))
         rows["night"].append(np.full(len(scores), bool(data["night"][i])))
         rows["score"].append(scores.astype(np.float32))
+        rows["box"].append(boxes.astype(np.float32).reshape(-1, 4))
     return {k: np.concatenate(v) if v else np.zeros(0) for k, v in rows.items()}
 
 
