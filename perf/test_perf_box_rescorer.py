@@ -4,7 +4,7 @@ Run: pytest perf/test_perf_box_rescorer.py -s   (prints the figures; pytest-benc
 
 Timed: ``LearnedDetector.refine`` with the rescorer (features of every refined box, one FP32 graph run) as the
 pipeline runs it, given the depth stage's LiDAR image, with the runtime config's ``detector.learned`` and threads;
-beside it in the same process the same call without the rescorer. The detector call plus the rescoring refine is
+beside it in the same process the same call without the rescorer, the two timed in turn. The detector call plus the rescoring refine is
 held to ``budget.stages.detect_refined_ms`` (as the refiner alone is, perf/test_perf_box_refiner.py), and the
 rescorer may add at most ``MAX_ADDED_SHARE`` of the refine call it joins (a ratio of one run: these machines are
 noisy).
@@ -12,8 +12,10 @@ noisy).
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from edgemesh.runtime.config import load_runtime_config
@@ -26,6 +28,22 @@ MAX_ADDED_SHARE = 0.25
 
 pytestmark = pytest.mark.skipif(not (MODELS / "box_rescorer" / "manifest.yaml").is_file(),
                                 reason=f"no committed rescorer in {MODELS / 'box_rescorer'}")
+
+
+def interleaved_ms(det, args, rounds: int = 40) -> tuple[float, float]:
+    """Median ms of ``det.refine(*args)`` with and without its rescorer, the two timed in turn (drift on a busy
+    machine falls on both alike)."""
+    rescorer, times = det.rescorer, ([], [])
+    try:
+        for _ in range(rounds):
+            for k, r in enumerate((rescorer, None)):
+                det.rescorer = r
+                t0 = time.perf_counter()
+                det.refine(*args)
+                times[k].append(time.perf_counter() - t0)
+    finally:
+        det.rescorer = rescorer
+    return float(np.median(times[0])) * 1e3, float(np.median(times[1])) * 1e3
 
 
 def test_rescorer_cost_beside_the_refiner(benchmark):
@@ -52,11 +70,10 @@ def test_rescorer_cost_beside_the_refiner(benchmark):
     args = (found, subset, sensors["rgb"], sensors["points"], None, depth)
     det.refine(*args)
     benchmark.pedantic(det.refine, args, rounds=30, warmup_rounds=3)
-    without_ms = median_ms_without(det, "rescorer", lambda: det.refine(*args), rounds=30)
     detector_ms = median_ms_without(det, "refiner", lambda: det(**sensors))
     if benchmark.stats is None:
         return
-    with_ms = benchmark.stats.stats.median * 1e3
+    with_ms, without_ms = interleaved_ms(det, args)
     added = with_ms - without_ms
     print(f"\nrefine on {len(found)} boxes with the rescorer {with_ms:.2f} ms, without {without_ms:.2f} ms: the rescorer "
           f"adds {added:.2f} ms ({added / without_ms:.0%}); the detector call alone {detector_ms:.2f} ms, {threads} threads")

@@ -16,12 +16,13 @@ from edgemesh.errors import ConfigError, InputError, ManifestError
 from edgemesh.modality import Modality
 from edgemesh.runtime.config import runtime_config_from_dict
 from edgemesh_export.detector.rescorer_train import (RescorerTrainConfig, best_f1_threshold, export_rescorer,
-                                                     predict, train_rescorer)
+                                                     predict, recall_matched_threshold, train_rescorer)
 
 from detector_fixtures import DEFAULT_MODEL_DIR, lying_and_standing_at_night
 
 REFINER_DIR = DEFAULT_MODEL_DIR.parent / "box_refiner"
 RGB_LIDAR = (Modality.RGB, Modality.LIDAR)
+EVERY = (Modality.RGB, Modality.LIDAR, Modality.IR)
 F = len(FEATURE_NAMES)
 
 
@@ -39,7 +40,7 @@ def synthetic_table(n: int = 3000, seed: int = 0) -> dict[str, np.ndarray]:
 @pytest.fixture(scope="module")
 def rescorer(tmp_path_factory):
     table = synthetic_table()
-    net, metrics = train_rescorer(table, RescorerTrainConfig(epochs=8), progress=False)
+    net, metrics = train_rescorer(table, RescorerTrainConfig(epochs=8), progress=False, floor=0.2)
     out = export_rescorer(net, [RGB_LIDAR], tmp_path_factory.mktemp("rescorer") / "export", metrics,
                           {"command": "test"}, table["features"])
     return {"net": net, "metrics": metrics, "dir": out, "table": table}
@@ -81,10 +82,22 @@ def test_features_name_what_they_expected():
 def test_training_learns_the_label_and_picks_its_threshold_on_held_out_frames(rescorer):
     m = rescorer["metrics"]
     assert m["val_auc"] > 0.85 > m["val_auc_pipeline_score"] + 0.2  # the table's own score is noise
+    assert m["rescore_min_score"] == 0.2 and BoxRescorer.from_manifest(rescorer["dir"]).floor == 0.2
     assert 0.0 < m["operating_threshold"] < 1.0 and m["val_candidates"] + m["train_candidates"] == \
         int((rescorer["table"]["label"] >= 0).sum())
     score = np.array([0.9, 0.8, 0.3, 0.2])
     assert best_f1_threshold(score, np.array([True, True, False, False])) == (0.8, 1.0)
+    assert m["val_hits_kept"] >= m["val_hits_kept_by_pipeline"]  # the threshold keeps the pipeline's recall
+
+
+def test_the_operating_threshold_keeps_as_many_hits_as_the_pipeline():
+    p = np.array([0.9, 0.7, 0.6, 0.5, 0.4, 0.2])
+    hit = np.array([True, False, True, True, False, True])
+    now = np.array([True, True, False, True, False, False])  # the pipeline keeps 2 hits
+    can = np.array([True, True, True, True, True, False])
+    assert recall_matched_threshold(p, hit, now, can) == 0.6
+    assert recall_matched_threshold(p, hit, np.ones(6, bool), can) == 0.5  # 4 wanted, 3 can pass: all of them
+    assert recall_matched_threshold(p, hit, np.zeros(6, bool), can) == 1.0
 
 
 def test_the_export_is_the_trained_net_and_is_checked(rescorer, tmp_path):
@@ -105,6 +118,10 @@ def test_the_export_is_the_trained_net_and_is_checked(rescorer, tmp_path):
     raw["box_rescorer"]["feature_names"] = list(FEATURE_NAMES[:-1])
     (other / "manifest.yaml").write_text(yaml.safe_dump(raw, sort_keys=False))
     with pytest.raises(ManifestError, match="trained on features"):
+        BoxRescorer.from_manifest(other)
+    del raw["box_rescorer"]["rescore_min_score"]
+    (other / "manifest.yaml").write_text(yaml.safe_dump(raw, sort_keys=False))
+    with pytest.raises(ManifestError, match="rescore_min_score"):
         BoxRescorer.from_manifest(other)
 
 
@@ -138,6 +155,8 @@ def test_the_learned_detector_scores_its_rgb_lidar_boxes_by_the_rescorer(rescore
     subset, feats, p = graph.calls[0]
     assert subset == RGB_LIDAR and feats.shape == (len(p), F) and len(p) >= 1
     np.testing.assert_allclose(out.score, p[p >= graph.threshold], atol=1e-6)
+    # Peaks down to the rescorer's floor were refined and rescored; every sensor keeps the profile's floor.
+    assert det.rescore_floor(RGB_LIDAR) == min(0.4, graph.floor) and det.rescore_floor(EVERY) == params.rescore_floor
     # Every sensor: not a subset the rescorer was trained for, so the refiner's mixed score stays.
     every = det(**sensors)
     assert len(graph.calls) == 1 and ((every.score >= params.score_threshold).all())

@@ -11,7 +11,8 @@ far, how spread; the box's metric height and width at that depth; its bottom row
 on flat ground ties a standing or lying body to where it touches the floor), how far the refiner moved it
 and how bright the frame and the box are. It returns the probability that the box is on a person at IoU
 >= 0.5, which becomes the box's score (``LearnedDetector.refine``; the manifest's ``operating_threshold``
-applies to it). Trained on the synthetic world's frames by ``edgemesh detector rescorer-train``
+applies to it, and its ``rescore_min_score`` replaces ``detector.learned.rescore_min_score`` for the subsets
+it covers: peaks down to it are refined and rescored). Trained on the synthetic world's frames by ``edgemesh detector rescorer-train``
 (``edgemesh_export.detector.rescorer_train``); the features are this module's, at training and at run time.
 """
 
@@ -36,8 +37,10 @@ FEATURE_NAMES = (
     "log_returns", "return_fraction", "log_depth", "depth_spread", "log_metric_h", "log_metric_w", "ground",
     "move", "frame_lum", "box_lum",
 )
+BLOCK_KEYS = ("feature_names", "operating_threshold", "rescore_min_score")
 LUM = np.array([0.299, 0.587, 0.114], np.float32)
 FRAME_LUM_STEP = 8  # the frame's brightness from every 8th pixel each way
+BOX_LUM_STEP = 2  # a box's from every 2nd
 
 
 def box_features(boxes: np.ndarray, unrefined: np.ndarray, score: np.ndarray, quality: np.ndarray,
@@ -60,7 +63,7 @@ def box_features(boxes: np.ndarray, unrefined: np.ndarray, score: np.ndarray, qu
         if len(a) != n:
             raise InputError(f"box rescorer: expected {name} for each of the {n} boxes, got {len(a)}")
     out = np.zeros((n, len(FEATURE_NAMES)), np.float32)
-    frame_lum = 0.0 if rgb is None else float((rgb[::FRAME_LUM_STEP, ::FRAME_LUM_STEP] @ LUM).mean()) / 255.0
+    frame_lum = 0.0 if rgb is None else float(rgb[::FRAME_LUM_STEP, ::FRAME_LUM_STEP].reshape(-1, 3).mean(axis=0) @ LUM) / 255.0
     for k, (box, raw) in enumerate(zip(boxes, np.asarray(unrefined, np.float32).reshape(-1, 4))):
         x0, y0, x1, y1 = (float(v) for v in box)
         bw, bh = max(x1 - x0, 1.0), max(y1 - y0, 1.0)
@@ -72,7 +75,8 @@ def box_features(boxes: np.ndarray, unrefined: np.ndarray, score: np.ndarray, qu
         d = float(np.median(hits)) if len(hits) else 0.0
         spread = float(np.subtract(*np.percentile(hits, [75, 25]))) if len(hits) > 3 else 0.0
         log_d = float(np.log(d + 0.5))
-        box_lum = 0.0 if rgb is None else float((rgb[r0:r1, c0:c1] @ LUM).mean()) / 255.0
+        box_lum = 0.0 if rgb is None else float(
+            rgb[r0:r1:BOX_LUM_STEP, c0:c1:BOX_LUM_STEP].reshape(-1, 3).mean(axis=0) @ LUM) / 255.0
         out[k] = (score[k], quality[k], mixed[k], np.log(bw), np.log(bh), np.log(bw / bh), (x0 + x1) / 2 / w,
                   (y0 + y1) / 2 / h, y1 / h, np.log1p(len(hits)), len(hits) / patch.size, log_d, spread / (d + 0.5),
                   np.log(bh) + log_d, np.log(bw) + log_d, y1 / h * (d + 0.5),
@@ -81,11 +85,10 @@ def box_features(boxes: np.ndarray, unrefined: np.ndarray, score: np.ndarray, qu
 
 
 def rescorer_block(manifest: Manifest) -> dict:
-    """The manifest's ``box_rescorer`` block: feature names and the operating threshold."""
+    """The manifest's ``box_rescorer`` block: feature names, the operating threshold and the rescore floor."""
     block = manifest.raw.get(TASK)
-    if not isinstance(block, dict) or "feature_names" not in block or "operating_threshold" not in block:
-        raise ManifestError(f"{manifest.root}: expected a '{TASK}' block with feature_names and "
-                            f"operating_threshold, got {block!r}")
+    if not isinstance(block, dict) or not all(k in block for k in BLOCK_KEYS):
+        raise ManifestError(f"{manifest.root}: expected a '{TASK}' block with {', '.join(BLOCK_KEYS)}, got {block!r}")
     if tuple(block["feature_names"]) != FEATURE_NAMES:
         raise ManifestError(f"{manifest.root}: the rescorer was trained on features {block['feature_names']}, "
                             f"this runtime computes {list(FEATURE_NAMES)}")
@@ -99,6 +102,8 @@ class BoxRescorer:
         self.pool = pool
         self._block = rescorer_block(pool.manifest)
         self.threshold = float(self._block["operating_threshold"])
+        # the faintest detector score a peak may have to be refined and rescored, in the subsets covered
+        self.floor = float(self._block["rescore_min_score"])
         self._checked: set[tuple[Modality, ...]] = set()
 
     @classmethod

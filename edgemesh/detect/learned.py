@@ -248,7 +248,14 @@ class LearnedDetector:
         boxes, scores = self.inference(subset, feed)
         if self.zoom is not None and self.zoom.covers(subset):
             boxes, scores = self.with_zoom(subset, boxes, scores, rgb, points, ir, lidar_depth_m)
-        return subset, self.postprocess(boxes, scores, subset, self.params.rescore_floor if self.rescores else None)
+        return subset, self.postprocess(boxes, scores, subset, self.rescore_floor(subset) if self.rescores else None)
+
+    def rescore_floor(self, subset: tuple[Modality, ...]) -> float:
+        """The faintest detector score a peak may have to be refined and rescored: the rescorer's where it covers
+        ``subset``, else ``params.rescore_floor``."""
+        if self.rescorer is not None and self.rescorer.covers(subset):
+            return min(self.params.score_threshold, self.rescorer.floor)
+        return self.params.rescore_floor
 
     def with_zoom(self, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray, rgb: np.ndarray | None,
                   points: np.ndarray | None, ir: np.ndarray | None, lidar_depth_m: np.ndarray | None = None

@@ -37,6 +37,10 @@ def add_parser(modes: argparse._SubParsersAction, command) -> None:
     rs.add_argument("--reuse-candidates", action="store_true",
                     help="train on the kept candidate table (from an earlier run on the same frames) instead of "
                          "remaking it")
+    rs.add_argument("--rescore-min-score", type=float, default=None,
+                    help="the faintest detector score the runtime refines and rescores in the subsets the rescorer "
+                         "covers (its manifest's rescore_min_score; default: the profile's detector.learned one); "
+                         "the threshold is chosen to keep the profile's recall among those peaks")
     rs.add_argument("--epochs", type=int, default=None)
     rs.add_argument("--seed", type=int, default=None)
     rs.add_argument("--val-fraction", type=float, default=None,
@@ -80,7 +84,10 @@ def run_rescorer_train(args: argparse.Namespace, command: str) -> int:
         table = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
         cand_path.parent.mkdir(parents=True, exist_ok=True)
         np.savez_compressed(cand_path, **table)
-    net, metrics = train_rescorer(table, cfg)
+    floor = detector.learned.rescore_floor if args.rescore_min_score is None else args.rescore_min_score
+    if not 0.0 <= floor <= 1.0:
+        raise SystemExit(f"--rescore-min-score: expected a score in [0, 1], got {floor}")
+    net, metrics = train_rescorer(table, cfg, pipeline_threshold=detector.learned.score_threshold, floor=floor)
     info = {"command": command, "seed": cfg.seed, "config": dataclasses.asdict(cfg),
             "data": {"grid": [str(d) for d in args.data], "full_res": [str(d) for d in args.full_res_data],
                      "split": args.split,

@@ -81,10 +81,11 @@ class FrameRefiner:
         self.data, self.grid = full_res_frames(full_res_dir, split, grid_spec, grid_truth)
 
     def candidates(self, i: int, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray,
-                   nms_iou: float, features: bool = False
+                   nms_iou: float, features: bool = False, floor: float | None = None
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray]:
         """Frame ``i``'s grid boxes (K, 4) and scores (K,) -> refined grid boxes and scores after NMS, whether
-        each is faint (a detector score under ``keep_min_score``: the runtime drops it) and, with ``features``,
+        each is faint (a detector score under ``floor``, default ``keep_min_score``: the runtime drops it; the
+        scores themselves are the refiner's mixed ones under ``keep_min_score``) and, with ``features``,
         their ``box_rescore.box_features`` (None without a refiner score weight or a LiDAR depth image; peaks too
         faint to refine, under ``REFINE_MIN_SCORE``, are left out then)."""
         grids = frame_grids(self.data, i, subset)
@@ -106,7 +107,7 @@ class FrameRefiner:
         if mixed is None:  # nothing to refine in this frame
             return out[:0], scores[:0], np.zeros((0, len(FEATURE_NAMES)), np.float32), np.zeros(0, bool)
         keep = keep[pick[keep]]
-        faint = raw[keep] < self.keep_min_score
+        faint = raw[keep] < (self.keep_min_score if floor is None else floor)
         at = np.cumsum(pick) - 1  # row of each picked peak among the refined ones
         k = at[keep]
         feats = box_features(image[keep], self.grid.boxes_to_image(boxes[keep]), raw[keep], quality[k], mixed[k],
@@ -116,9 +117,10 @@ class FrameRefiner:
     def __call__(self, i: int, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray,
                  nms_iou: float) -> tuple[np.ndarray, np.ndarray]:
         """Frame ``i``'s grid boxes (K, 4) and scores (K,) -> refined, after NMS; with a rescorer covering
-        ``subset``, scored by it (faint peaks held under its threshold, as ``keep_min_score`` says)."""
+        ``subset``, scored by it (peaks under its ``floor`` held under its threshold: the runtime drops them)."""
         rescores = self.rescorer is not None and self.rescorer.covers(subset)
-        out, scores, feats, faint = self.candidates(i, subset, boxes, scores, nms_iou, features=rescores)
+        out, scores, feats, faint = self.candidates(i, subset, boxes, scores, nms_iou, features=rescores,
+                                                    floor=self.rescorer.floor if rescores else None)
         if feats is None:
             return out, scores
         return out, held_under(self.rescorer(subset, feats), faint, self.rescorer.threshold)

@@ -6,8 +6,9 @@
    goals' gates (1: on a counted person at IoU >= 0.5, greedy by score; 0: a false alarm; ignored: on a
    person the gates leave out). Written to ``OUT/candidates.npz``.
 2. Training: an MLP (two hidden layers) on standardised features, binary cross-entropy, Adam, on the
-   candidates of 80 % of the frames (seeded); the other 20 % choose the operating threshold (best F1) and
-   give the validation figures (AUC, AP over candidates).
+   candidates of 80 % of the frames (seeded); the other 20 % choose the operating threshold (the one keeping
+   as many hits as the pipeline's own score keeps at its threshold: the same recall, fewer false alarms) and
+   give the validation figures (AUC, hits and false alarms kept, the best-F1 threshold).
 3. Export: one FP32 ONNX graph (standardisation inside) per subset the candidates came from, held to
    PyTorch (``PARITY_MAX_DIFF``), with the manifest of ``edgemesh.runtime.manifest`` and a ``box_rescorer``
    block (feature names, operating threshold, validation figures) embedded in the graph too.
@@ -134,6 +135,17 @@ def best_f1_threshold(score: np.ndarray, label: np.ndarray) -> tuple[float, floa
     return float(score[order][k]), float(f1[k])
 
 
+def recall_matched_threshold(score: np.ndarray, hit: np.ndarray, passes_now: np.ndarray, can_pass: np.ndarray
+                             ) -> float:
+    """The highest threshold at which ``score`` keeps as many hits as the pipeline keeps now (``passes_now``
+    (N,) bool), counting only rows that ``can_pass`` (the runtime refines only peaks above its floor)."""
+    wanted = int((hit & passes_now).sum())
+    ranked = np.sort(score[hit & can_pass])[::-1]
+    if wanted == 0 or len(ranked) == 0:
+        return 1.0
+    return float(ranked[min(wanted, len(ranked)) - 1])
+
+
 def fit(x: np.ndarray, y: np.ndarray, cfg: RescorerTrainConfig, progress: bool = True) -> RescorerNet:
     torch.manual_seed(cfg.seed)
     net = RescorerNet(x.shape[1], cfg.hidden, x.mean(0), x.std(0) + 1e-6)
@@ -160,9 +172,12 @@ def predict(net: RescorerNet, x: np.ndarray) -> np.ndarray:
         return net(torch.from_numpy(x.astype(np.float32))).numpy()
 
 
-def train_rescorer(table: dict[str, np.ndarray], cfg: RescorerTrainConfig, progress: bool = True
-                   ) -> tuple[RescorerNet, dict[str, Any]]:
-    """The rescorer fitted on the table's training frames, and its validation figures and threshold."""
+def train_rescorer(table: dict[str, np.ndarray], cfg: RescorerTrainConfig, progress: bool = True,
+                   pipeline_threshold: float = 0.4, floor: float = 0.35) -> tuple[RescorerNet, dict[str, Any]]:
+    """The rescorer fitted on the table's training frames, and its validation figures and operating threshold:
+    the one at which it keeps as many of the held-out frames' hits as the pipeline's own score does at
+    ``pipeline_threshold`` (the same recall, fewer false alarms; peaks under the runtime's ``floor`` can
+    never pass). The best-F1 threshold is reported beside it."""
     used = table["label"] >= 0
     x, y, frames = table["features"][used], table["label"][used] == 1, table["frame"][used]
     if x.shape[1:] != (len(FEATURE_NAMES),):
@@ -173,12 +188,19 @@ def train_rescorer(table: dict[str, np.ndarray], cfg: RescorerTrainConfig, progr
                          f"got {int(y[~val].sum())} hits of {int((~val).sum())}")
     net = fit(x[~val], y[~val], cfg, progress)
     p = predict(net, x[val])
-    threshold, f1 = best_f1_threshold(p, y[val])
+    f1_threshold, f1 = best_f1_threshold(p, y[val])
     old = table["score"][used][val]
+    can_pass = x[val][:, FEATURE_NAMES.index("score")] >= floor
+    threshold = recall_matched_threshold(p, y[val], old >= pipeline_threshold, can_pass)
+    kept, was = (p >= threshold) & can_pass, old >= pipeline_threshold
     metrics = {"train_candidates": int((~val).sum()), "train_hits": int(y[~val].sum()),
                "val_candidates": int(val.sum()), "val_hits": int(y[val].sum()),
                "val_auc": auc(p, y[val]), "val_auc_pipeline_score": auc(old, y[val]),
-               "val_best_f1": f1, "operating_threshold": threshold}
+               "val_best_f1": f1, "val_best_f1_threshold": f1_threshold, "operating_threshold": threshold,
+               "rescore_min_score": floor,
+               "val_hits_kept": int((kept & y[val]).sum()), "val_false_alarms_kept": int((kept & ~y[val]).sum()),
+               "val_hits_kept_by_pipeline": int((was & y[val]).sum()),
+               "val_false_alarms_kept_by_pipeline": int((was & ~y[val]).sum())}
     return net, metrics
 
 
@@ -186,6 +208,7 @@ def export_rescorer(net: RescorerNet, subsets: list[tuple[Modality, ...]], out_d
                     info: dict[str, Any], check_features: np.ndarray) -> Path:
     """One FP32 graph per subset with the manifest, written to ``out_dir`` (replaced atomically)."""
     block = {"feature_names": list(FEATURE_NAMES), "operating_threshold": float(metrics["operating_threshold"]),
+             "rescore_min_score": float(metrics["rescore_min_score"]),
              "outputs": {PROBABILITY: "(N,) probability that each box is on a person at IoU >= 0.5"}}
     facts = {"crop": {}, "normalisation": {}, "body_model": {}, "opset": OPSET, "source_checkpoint": {},
              "weights": None}
