@@ -40,7 +40,6 @@ FEATURE_NAMES = (
 BLOCK_KEYS = ("feature_names", "operating_threshold", "rescore_min_score")
 LUM = np.array([0.299, 0.587, 0.114], np.float32)
 FRAME_LUM_STEP = 8  # the frame's brightness from every 8th pixel each way
-BOX_LUM_STEP = 2  # a box's from every 2nd
 
 
 def box_features(boxes: np.ndarray, unrefined: np.ndarray, score: np.ndarray, quality: np.ndarray,
@@ -75,8 +74,7 @@ def box_features(boxes: np.ndarray, unrefined: np.ndarray, score: np.ndarray, qu
         d = float(np.median(hits)) if len(hits) else 0.0
         spread = float(np.subtract(*np.percentile(hits, [75, 25]))) if len(hits) > 3 else 0.0
         log_d = float(np.log(d + 0.5))
-        box_lum = 0.0 if rgb is None else float(
-            rgb[r0:r1:BOX_LUM_STEP, c0:c1:BOX_LUM_STEP].reshape(-1, 3).mean(axis=0) @ LUM) / 255.0
+        box_lum = 0.0 if rgb is None else float(rgb[r0:r1, c0:c1].reshape(-1, 3).mean(axis=0) @ LUM) / 255.0
         out[k] = (score[k], quality[k], mixed[k], np.log(bw), np.log(bh), np.log(bw / bh), (x0 + x1) / 2 / w,
                   (y0 + y1) / 2 / h, y1 / h, np.log1p(len(hits)), len(hits) / patch.size, log_d, spread / (d + 0.5),
                   np.log(bh) + log_d, np.log(bw) + log_d, y1 / h * (d + 0.5),
