@@ -31,6 +31,20 @@ detector:
   # session 31 it has trained on 2.6x the frames (0.923, lying 0.774; triage plain run +16 against +11).
   # Since session 32 also on frames aimed at far and lying people (lying 0.791 on the 800 test frames, 0.746 on 600 fresh ones).
   box_refiner: true
+  # The box rescorer (session 34, edgemesh/models/box_rescorer/README.md) scores each refined RGB+LiDAR box by a
+  # small MLP on its detector score, quality, size, place, LiDAR returns and brightness, refines peaks down to
+  # 0.2 there and keeps those scoring >= 0.811 (its manifest's floor and threshold: the profile's recall with
+  # half the false alarms on its held-out frames). RGB+LiDAR at night, lying AP50 0.813 -> 0.836 on the 800 test
+  # frames, 0.758 -> 0.795 and 0.762 -> 0.795 on 600 and 1,400 fresh ones (pooled 0.778 -> 0.808; standing
+  # 0.913 -> 0.918). Other subsets (every sensor) keep the refiner's mixed score below.
+  box_rescorer: true
+  # The box rescorer (session 34, edgemesh/models/box_rescorer/README.md) scores each refined RGB+LiDAR box by a
+  # small MLP on its detector score, quality, size, place, LiDAR returns and brightness, refines peaks down to
+  # 0.2 there and keeps those scoring >= 0.811 (its manifest's floor and threshold: the profile's recall with
+  # half the false alarms on its held-out frames). RGB+LiDAR at night, lying AP50 0.813 -> 0.836 on the 800 test
+  # frames, 0.758 -> 0.795 and 0.762 -> 0.795 on 600 and 1,400 fresh ones (pooled 0.778 -> 0.808; standing
+  # 0.913 -> 0.918). Other subsets (every sensor) keep the refiner's mixed score below.
+  box_rescorer: true
   # The zoom detector looks again at the horizon band, where far people are a few pixels tall, in windows cut at
   # the camera's full resolution, and its peaks join the main graph's (edgemesh/models/detector_zoom/): with the
   # session-32 refiner RGB+LiDAR lying at night 0.791 -> 0.813 on the 800 held-out frames, 0.746 -> 0.758 and

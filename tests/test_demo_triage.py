@@ -76,7 +76,7 @@ def test_the_demo_yields_the_walker_normal_and_the_still_casualty_absent(demo_ru
 @pytest.mark.xfail(strict=True, reason="with session 32's box refiner the demo's still casualty reads abnormal from "
                    "RGB and LiDAR alone (every sensor: both right); over 43 triage recordings it is level with session "
                    "31's and lists fewer still casualties as normal (edgemesh/models/box_refiner/README.md, session 32); "
-                   "so too with the zoom on (session 33)")
+                   "so too with the zoom on (session 33) and with the box rescorer (session 34)")
 def test_the_demo_labels_hold_with_rgb_and_lidar_alone():
     """Without IR too (an expected failure until session 28: session 25's detector listed a two-frame phantom
     track; session 29's did not, and its boxes read both right; with session 30's refiner the still casualty read

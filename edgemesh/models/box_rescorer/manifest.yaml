@@ -26,12 +26,14 @@ box_rescorer:
   - move
   - frame_lum
   - box_lum
-  operating_threshold: 0.46867042779922485
+  operating_threshold: 0.8114239573478699
+  rescore_min_score: 0.2
   outputs:
     probability: (N,) probability that each box is on a person at IoU >= 0.5
 model:
-  command: edgemesh detector rescorer-train --data data/rstrain_240x320 --full-res-data
-    data/rstrain_480x640 --split val --out edgemesh/models/box_rescorer
+  command: edgemesh detector rescorer-train --data data/rstrain_240x320 data/rstrain2_240x320
+    --full-res-data data/rstrain_480x640 data/rstrain2_480x640 --split val --rescore-min-score
+    0.2 --out edgemesh/models/box_rescorer --reuse-candidates
   seed: 0
   config:
     hidden: 64
@@ -42,8 +44,12 @@ model:
     val_fraction: 0.2
     seed: 0
   data:
-    grid: data/rstrain_240x320
-    full_res: data/rstrain_480x640
+    grid:
+    - data/rstrain_240x320
+    - data/rstrain2_240x320
+    full_res:
+    - data/rstrain_480x640
+    - data/rstrain2_480x640
     split: val
     profile: cpu-2core
     subsets:
@@ -52,18 +58,25 @@ model:
     refiner: /work/main/edgemesh/models/box_refiner
     zoom: /work/main/edgemesh/models/detector_zoom
   metrics:
-    train_candidates: 13531
-    train_hits: 5691
-    val_candidates: 3310
-    val_hits: 1369
-    val_auc: 0.9916567220965901
-    val_auc_pipeline_score: 0.9882375587501114
-    val_best_f1: 0.953073845034558
-    operating_threshold: 0.46867042779922485
+    train_candidates: 27360
+    train_hits: 11320
+    val_candidates: 6670
+    val_hits: 2757
+    val_auc: 0.992151706211478
+    val_auc_pipeline_score: 0.9885438093551058
+    val_best_f1: 0.9503753891228712
+    val_best_f1_threshold: 0.7341874241828918
+    operating_threshold: 0.8114239573478699
+    rescore_min_score: 0.2
+    val_hits_kept: 2549
+    val_false_alarms_kept: 86
+    val_hits_kept_by_pipeline: 2549
+    val_false_alarms_kept_by_pipeline: 191
 created_by:
   tool: edgemesh detector rescorer-train
-  command: edgemesh detector rescorer-train --data data/rstrain_240x320 --full-res-data
-    data/rstrain_480x640 --split val --out edgemesh/models/box_rescorer
+  command: edgemesh detector rescorer-train --data data/rstrain_240x320 data/rstrain2_240x320
+    --full-res-data data/rstrain_480x640 data/rstrain2_480x640 --split val --rescore-min-score
+    0.2 --out edgemesh/models/box_rescorer --reuse-candidates
   torch: 2.13.0+cpu
   onnx: 1.24.0
   onnxruntime: 1.32.0
@@ -82,7 +95,7 @@ graphs:
     dtype: float32
   outputs:
   - probability
-  sha256: d2f7fdbb3b17d1fdcddbc26c7d9a75cc3e2c22c41bfe087e844231da584637ee
+  sha256: 901f53583ca53b291685d02634457f4a11142d75f3c774a77b8947da8e0c60f4
   parity:
-    max_abs_probability: 1.1920928955078125e-07
+    max_abs_probability: 1.7881393432617188e-07
     rows: 256
