@@ -16,7 +16,8 @@ from edgemesh.errors import ConfigError, InputError, ManifestError
 from edgemesh.modality import Modality
 from edgemesh.runtime.config import runtime_config_from_dict
 from edgemesh_export.detector.rescorer_train import (RescorerTrainConfig, best_f1_threshold, export_rescorer,
-                                                     predict, recall_matched_threshold, train_rescorer)
+                                                     false_alarm_matched_threshold, predict,
+                                                     recall_matched_threshold, train_rescorer)
 
 from detector_fixtures import DEFAULT_MODEL_DIR, lying_and_standing_at_night
 
@@ -87,7 +88,9 @@ def test_training_learns_the_label_and_picks_its_threshold_on_held_out_frames(re
         int((rescorer["table"]["label"] >= 0).sum())
     score = np.array([0.9, 0.8, 0.3, 0.2])
     assert best_f1_threshold(score, np.array([True, True, False, False])) == (0.8, 1.0)
-    assert m["val_hits_kept"] >= m["val_hits_kept_by_pipeline"]  # the threshold keeps the pipeline's recall
+    # the default threshold lets through no more false alarms than the pipeline's score, and finds more people
+    assert m["val_false_alarms_kept"] <= m["val_false_alarms_kept_by_pipeline"]
+    assert m["val_hits_kept"] > m["val_hits_kept_by_pipeline"]
 
 
 def test_the_operating_threshold_keeps_as_many_hits_as_the_pipeline():
@@ -98,6 +101,12 @@ def test_the_operating_threshold_keeps_as_many_hits_as_the_pipeline():
     assert recall_matched_threshold(p, hit, now, can) == 0.6
     assert recall_matched_threshold(p, hit, np.ones(6, bool), can) == 0.5  # 4 wanted, 3 can pass: all of them
     assert recall_matched_threshold(p, hit, np.zeros(6, bool), can) == 1.0
+    # One false alarm allowed: the threshold sits just above the second-best one (0.4), letting 0.7 through.
+    th = false_alarm_matched_threshold(p, hit, now & ~np.array([1, 0, 0, 0, 0, 0], bool) | (p == 0.7), can)
+    assert 0.4 < th <= 0.5 and ((p >= th) & ~hit).sum() == 1
+    assert false_alarm_matched_threshold(p, hit, np.ones(6, bool), can) == 0.0  # more allowed than there are
+    with pytest.raises(ValueError, match="threshold_rule"):
+        RescorerTrainConfig(threshold_rule="best")
 
 
 def test_the_export_is_the_trained_net_and_is_checked(rescorer, tmp_path):

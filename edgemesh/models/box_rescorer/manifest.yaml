@@ -26,7 +26,7 @@ box_rescorer:
   - move
   - frame_lum
   - box_lum
-  operating_threshold: 0.8114239573478699
+  operating_threshold: 0.4152103662490845
   rescore_min_score: 0.2
   outputs:
     probability: (N,) probability that each box is on a person at IoU >= 0.5
@@ -43,6 +43,7 @@ model:
     weight_decay: 0.0001
     val_fraction: 0.2
     seed: 0
+    threshold_rule: false_alarms
   data:
     grid:
     - data/rstrain_240x320
@@ -66,10 +67,10 @@ model:
     val_auc_pipeline_score: 0.9885438093551058
     val_best_f1: 0.9503753891228712
     val_best_f1_threshold: 0.7341874241828918
-    operating_threshold: 0.8114239573478699
+    operating_threshold: 0.4152103662490845
     rescore_min_score: 0.2
-    val_hits_kept: 2549
-    val_false_alarms_kept: 86
+    val_hits_kept: 2656
+    val_false_alarms_kept: 191
     val_hits_kept_by_pipeline: 2549
     val_false_alarms_kept_by_pipeline: 191
 created_by:
@@ -95,7 +96,7 @@ graphs:
     dtype: float32
   outputs:
   - probability
-  sha256: 901f53583ca53b291685d02634457f4a11142d75f3c774a77b8947da8e0c60f4
+  sha256: 662aa4e2383fdb2d2a78d8b6422bfd273b077cd8dd0edc330a68251db0b038e5
   parity:
     max_abs_probability: 1.7881393432617188e-07
     rows: 256

@@ -40,7 +40,10 @@ def add_parser(modes: argparse._SubParsersAction, command) -> None:
     rs.add_argument("--rescore-min-score", type=float, default=None,
                     help="the faintest detector score the runtime refines and rescores in the subsets the rescorer "
                          "covers (its manifest's rescore_min_score; default: the profile's detector.learned one); "
-                         "the threshold is chosen to keep the profile's recall among those peaks")
+                         "the threshold is chosen against the profile's pipeline among those peaks")
+    rs.add_argument("--threshold-rule", choices=("false_alarms", "recall"), default=None,
+                    help="the operating threshold keeps the profile pipeline's false alarms (default: finds more "
+                         "people) or its recall (fewer false alarms) on the held-out frames")
     rs.add_argument("--epochs", type=int, default=None)
     rs.add_argument("--seed", type=int, default=None)
     rs.add_argument("--val-fraction", type=float, default=None,
@@ -63,7 +66,8 @@ def run_rescorer_train(args: argparse.Namespace, command: str) -> int:
         raise SystemExit(f"--subsets: {e}") from None
     cfg = RescorerTrainConfig()
     cfg = dataclasses.replace(cfg, **{k: v for k, v in (("epochs", args.epochs), ("seed", args.seed),
-                                                    ("val_fraction", args.val_fraction)) if v is not None})
+                                                    ("val_fraction", args.val_fraction),
+                                                    ("threshold_rule", args.threshold_rule)) if v is not None})
     cand_path = args.candidates or Path("runs") / f"{args.out.name}_{CANDIDATES_FILE}"
     if args.reuse_candidates:
         if not cand_path.is_file():

@@ -6,8 +6,9 @@
    goals' gates (1: on a counted person at IoU >= 0.5, greedy by score; 0: a false alarm; ignored: on a
    person the gates leave out). Written to ``OUT/candidates.npz``.
 2. Training: an MLP (two hidden layers) on standardised features, binary cross-entropy, Adam, on the
-   candidates of 80 % of the frames (seeded); the other 20 % choose the operating threshold (the one keeping
-   as many hits as the pipeline's own score keeps at its threshold: the same recall, fewer false alarms) and
+   candidates of 80 % of the frames (seeded); the other 20 % choose the operating threshold (the one letting
+   through as many false alarms as the pipeline's own score does at its threshold, finding more people; or
+   keeping as many hits: the same recall, fewer false alarms) and
    give the validation figures (AUC, hits and false alarms kept, the best-F1 threshold).
 3. Export: one FP32 ONNX graph (standardisation inside) per subset the candidates came from, held to
    PyTorch (``PARITY_MAX_DIFF``), with the manifest of ``edgemesh.runtime.manifest`` and a ``box_rescorer``
@@ -48,6 +49,7 @@ from .refiner_train import auc
 from .zoom_eval import FrameZoom
 
 CANDIDATES_FILE = "candidates.npz"
+THRESHOLD_RULES = ("false_alarms", "recall")
 PARITY_MAX_DIFF = 1e-5
 
 
@@ -60,6 +62,13 @@ class RescorerTrainConfig:
     weight_decay: float = 1e-4
     val_fraction: float = 0.2
     seed: int = 0
+    # the operating threshold keeps, on the held-out frames, the pipeline's false alarms (and finds more people:
+    # session 34's triage missed casualties at the other rule's threshold) or its recall (fewer false alarms)
+    threshold_rule: str = "false_alarms"
+
+    def __post_init__(self) -> None:
+        if self.threshold_rule not in THRESHOLD_RULES:
+            raise ValueError(f"threshold_rule: expected one of {THRESHOLD_RULES}, got {self.threshold_rule!r}")
 
 
 def candidate_table(model_dir: Path, refiner_dir: Path, zoom_dir: Path | None, data_dir: Path, full_res_dir: Path,
@@ -146,6 +155,17 @@ def recall_matched_threshold(score: np.ndarray, hit: np.ndarray, passes_now: np.
     return float(ranked[min(wanted, len(ranked)) - 1])
 
 
+def false_alarm_matched_threshold(score: np.ndarray, hit: np.ndarray, passes_now: np.ndarray, can_pass: np.ndarray
+                                  ) -> float:
+    """The lowest threshold at which ``score`` lets through no more false alarms than the pipeline does now
+    (``passes_now`` (N,) bool), among rows that ``can_pass``."""
+    allowed = int((~hit & passes_now).sum())
+    alarms = np.sort(score[~hit & can_pass].astype(np.float32))[::-1]
+    if len(alarms) <= allowed:
+        return 0.0
+    return float(np.nextafter(alarms[allowed], np.float32(np.inf)))
+
+
 def fit(x: np.ndarray, y: np.ndarray, cfg: RescorerTrainConfig, progress: bool = True) -> RescorerNet:
     torch.manual_seed(cfg.seed)
     net = RescorerNet(x.shape[1], cfg.hidden, x.mean(0), x.std(0) + 1e-6)
@@ -175,9 +195,10 @@ def predict(net: RescorerNet, x: np.ndarray) -> np.ndarray:
 def train_rescorer(table: dict[str, np.ndarray], cfg: RescorerTrainConfig, progress: bool = True,
                    pipeline_threshold: float = 0.4, floor: float = 0.35) -> tuple[RescorerNet, dict[str, Any]]:
     """The rescorer fitted on the table's training frames, and its validation figures and operating threshold:
-    the one at which it keeps as many of the held-out frames' hits as the pipeline's own score does at
-    ``pipeline_threshold`` (the same recall, fewer false alarms; peaks under the runtime's ``floor`` can
-    never pass). The best-F1 threshold is reported beside it."""
+    by ``cfg.threshold_rule`` the one at which it lets through as many of the held-out frames' false alarms as
+    the pipeline's own score does at ``pipeline_threshold`` (more people found), or keeps as many hits (the same
+    recall, fewer false alarms); peaks under the runtime's ``floor`` can never pass. The best-F1 threshold is
+    reported beside it."""
     used = table["label"] >= 0
     x, y, frames = table["features"][used], table["label"][used] == 1, table["frame"][used]
     if x.shape[1:] != (len(FEATURE_NAMES),):
@@ -191,7 +212,8 @@ def train_rescorer(table: dict[str, np.ndarray], cfg: RescorerTrainConfig, progr
     f1_threshold, f1 = best_f1_threshold(p, y[val])
     old = table["score"][used][val]
     can_pass = x[val][:, FEATURE_NAMES.index("score")] >= floor
-    threshold = recall_matched_threshold(p, y[val], old >= pipeline_threshold, can_pass)
+    rule = false_alarm_matched_threshold if cfg.threshold_rule == "false_alarms" else recall_matched_threshold
+    threshold = rule(p, y[val], old >= pipeline_threshold, can_pass)
     kept, was = (p >= threshold) & can_pass, old >= pipeline_threshold
     metrics = {"train_candidates": int((~val).sum()), "train_hits": int(y[~val].sum()),
                "val_candidates": int(val.sum()), "val_hits": int(y[val].sum()),
