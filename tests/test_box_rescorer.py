@@ -237,7 +237,10 @@ def test_the_command_trains_on_two_folders_and_eval_scores_with_the_export(frame
           str(frames / "full"), "--rescorer", str(out)]
     assert main(ev + ["--refiner-score-weight", "0.5", "--out", str(tmp_path / "ev")]) == 0
     report = json.loads((tmp_path / "ev" / "metrics.json").read_text())
-    assert report["box_refiner"]["rescorer"] == str(out)
+    facts = report["box_refiner"]["rescorer"]
+    assert facts["model_dir"] == str(out) and facts["subsets"] == ["rgb+lidar"]
+    assert facts["threshold"] == pytest.approx(raw["box_rescorer"]["operating_threshold"])
+    assert f"operating threshold is {facts['threshold']:.3f}" in (tmp_path / "ev" / "metrics.md").read_text()
     with pytest.raises(SystemExit, match="--rescorer: expected with --refiner and --refiner-score-weight"):
         main(ev + ["--out", str(tmp_path / "bad")])
     with pytest.raises(SystemExit, match="one folder per --data folder"):

@@ -15,7 +15,6 @@ crop spec, also embedded in every graph's metadata; a graph whose copy differs i
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +23,7 @@ from edgemesh.detect.box_refine_input import FullResGrids, RefinerSpec, apply_de
 from edgemesh.errors import ManifestError
 from edgemesh.modality import Modality
 from edgemesh.runtime.graphs import GraphPool
-from edgemesh.runtime.manifest import Manifest, load_manifest
+from edgemesh.runtime.manifest import Manifest, check_embedded_block, load_manifest
 from edgemesh.vision.normalise import Normalisation
 
 TASK = "box_refiner"
@@ -61,11 +60,7 @@ class BoxRefiner:
     def _check_block(self, subset: tuple[Modality, ...]) -> None:
         if subset in self._checked:
             return
-        loaded = self.pool.graph(subset, PRECISION)
-        text = loaded.session.get_modelmeta().custom_metadata_map.get(REFINER_METADATA_KEY)
-        if text is None or json.loads(text) != self._block:
-            raise ManifestError(f"graph {loaded.entry.name}: embedded '{REFINER_METADATA_KEY}' "
-                                f"{text!r} differs from the manifest's '{TASK}' block {self._block!r}")
+        check_embedded_block(self.pool.graph(subset, PRECISION), REFINER_METADATA_KEY, self._block, TASK)
         self._checked.add(subset)
 
     @property

@@ -18,7 +18,6 @@ it covers: peaks down to it are refined and rescored). Trained on the synthetic 
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -26,7 +25,7 @@ import numpy as np
 from edgemesh.errors import InputError, ManifestError
 from edgemesh.modality import Modality
 from edgemesh.runtime.graphs import GraphPool
-from edgemesh.runtime.manifest import Manifest, load_manifest
+from edgemesh.runtime.manifest import Manifest, check_embedded_block, load_manifest
 
 TASK = "box_rescorer"
 RESCORER_METADATA_KEY = "edgemesh.box_rescorer"
@@ -117,11 +116,7 @@ class BoxRescorer:
     def _check_block(self, subset: tuple[Modality, ...]) -> None:
         if subset in self._checked:
             return
-        loaded = self.pool.graph(subset, PRECISION)
-        text = loaded.session.get_modelmeta().custom_metadata_map.get(RESCORER_METADATA_KEY)
-        if text is None or json.loads(text) != self._block:
-            raise ManifestError(f"graph {loaded.entry.name}: embedded '{RESCORER_METADATA_KEY}' "
-                                f"{text!r} differs from the manifest's '{TASK}' block {self._block!r}")
+        check_embedded_block(self.pool.graph(subset, PRECISION), RESCORER_METADATA_KEY, self._block, TASK)
         self._checked.add(subset)
 
     def __call__(self, subset: tuple[Modality, ...], features: np.ndarray) -> np.ndarray:

@@ -18,7 +18,6 @@ on windows of the horizon band at full resolution join the main graph's (far peo
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -37,7 +36,7 @@ from edgemesh.detect.zoom import ZoomWindows, merge_zoom_peaks
 from edgemesh.errors import InputError, ManifestError
 from edgemesh.modality import MODALITIES, Modality
 from edgemesh.runtime.graphs import GraphPool
-from edgemesh.runtime.manifest import Manifest, load_manifest
+from edgemesh.runtime.manifest import Manifest, check_embedded_block, load_manifest
 from edgemesh.runtime.schema import param
 from edgemesh.vision.normalise import Normalisation
 
@@ -208,10 +207,7 @@ class LearnedDetector:
     def _check_block(self, loaded) -> None:
         if loaded.entry.name in self._checked:
             return
-        text = loaded.session.get_modelmeta().custom_metadata_map.get(DETECTOR_METADATA_KEY)
-        if text is None or json.loads(text) != self._block:
-            raise ManifestError(f"graph {loaded.entry.name}: embedded '{DETECTOR_METADATA_KEY}' "
-                                f"{text!r} differs from the manifest's '{TASK}' block {self._block!r}")
+        check_embedded_block(loaded, DETECTOR_METADATA_KEY, self._block, TASK)
         self._checked.add(loaded.entry.name)
 
     def postprocess(self, boxes: np.ndarray, scores: np.ndarray, subset: tuple[Modality, ...],

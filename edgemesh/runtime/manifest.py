@@ -219,6 +219,15 @@ def write_manifest(root: str | Path, raw: dict[str, Any]) -> Path:
     return path
 
 
+def check_embedded_block(loaded: Any, key: str, block: dict[str, Any], task: str) -> None:
+    """Raise ManifestError unless the graph of ``loaded`` (a ``graphs.LoadedGraph``) embeds under ``key`` the
+    manifest's own ``task`` block ``block`` (a graph moved in from another export is refused)."""
+    text = loaded.session.get_modelmeta().custom_metadata_map.get(key)
+    if text is None or json.loads(text) != block:
+        raise ManifestError(f"graph {loaded.entry.name}: embedded '{key}' {text!r} differs from the manifest's "
+                            f"'{task}' block {block!r}")
+
+
 def embedded_from_session(sess: Any, where: str) -> dict[str, Any] | None:
     """The embedded manifest entry of an onnxruntime session's model, or None if absent."""
     text = sess.get_modelmeta().custom_metadata_map.get(METADATA_KEY)

@@ -17,6 +17,8 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from edgemesh.detect.box_rescore import PRECISION as RESCORER_PRECISION
+from edgemesh.detect.box_rescore import TASK as RESCORER_TASK
 from edgemesh.detect.hog import hog_available
 from edgemesh.detect.learned import BOXES, HEAD_MAPS, SCORES, TASK, LearnedDetectorParams, detector_spec, map_peaks
 from edgemesh.detect.learned_input import DetectorInputSpec, network_inputs
@@ -117,6 +119,14 @@ def ir_truth(data: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
             "gt_in_image": np.ones_like(data["gt_ir_visible"])}
 
 
+def _rescorer_facts(refine: FrameRefiner | None, rescorer_dir: str | Path | None) -> dict[str, Any] | None:
+    if refine is None or refine.rescorer is None:
+        return None
+    r = refine.rescorer
+    return {"model_dir": str(rescorer_dir), "threshold": r.threshold, "floor": r.floor,
+            "subsets": [subset_name(s) for s in r.pool.manifest.subsets(RESCORER_TASK, RESCORER_PRECISION)]}
+
+
 def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "test", precision: str = "int8",
                     params: LearnedDetectorParams = LearnedDetectorParams(), cfg: EvalConfig = EvalConfig(),
                     refiner_dir: str | Path | None = None, full_res_dir: str | Path | None = None,
@@ -125,7 +135,8 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
                     subsets: list[tuple[Modality, ...]] | None = None, progress: bool = True) -> dict[str, Any]:
     """The report of every exported subset's graphs on ``split`` (of ``subsets`` only, where given); with
     ``refiner_dir`` and ``full_res_dir`` (the same frames at the camera's resolution) the box refiner corrects
-    the boxes first (and with ``rescorer_dir`` the box rescorer scores them); with ``zoom_dir`` and ``full_res_dir`` the zoom windows add their far people before that."""
+    the boxes first (and with ``rescorer_dir`` the box rescorer scores them); with ``zoom_dir`` and
+    ``full_res_dir`` the zoom windows add their far people before that."""
     manifest = load_manifest(model_dir)
     spec = detector_spec(manifest)
     meta = read_meta(data_dir)
@@ -184,7 +195,7 @@ def evaluate_export(model_dir: str | Path, data_dir: str | Path, split: str = "t
                                                          "min_score": REFINE_MIN_SCORE,
                                                          "score_weight": params.refiner_score_weight,
                                                          "keep_min_score": params.rescore_floor,
-                                                         "rescorer": None if rescorer_dir is None else str(rescorer_dir)},
+                                                         "rescorer": _rescorer_facts(refine, rescorer_dir)},
         "zoom": None if zoom_dir is None else {"model_dir": str(zoom_dir), "full_res_data": str(full_res_dir),
                                                **{k: v for k, v in vars(zoom_params).items() if k != "models_dir"}},
         "baseline_threshold": BASELINE_THRESHOLD, "eval_config": cfg.__dict__.copy(),

@@ -51,6 +51,11 @@ def _stages(r: dict) -> list[str]:
             line += (f"; as the runtime, only peaks scoring >= {b['keep_min_score']} can pass the operating threshold "
                      "(the fainter ones, rescored, rank under it)")
         out.append(line + ".")
+        s = b.get("rescorer")
+        if s:
+            out.append(f"Box rescorer: {s['model_dir']} scores the refined boxes of {', '.join(s['subsets'])}; there peaks "
+                       f"scoring >= {s['floor']:g} are refined and rescored and the operating threshold is "
+                       f"{s['threshold']:.3f} (the recall columns' too).")
     return out
 
 
