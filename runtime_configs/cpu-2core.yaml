@@ -36,16 +36,18 @@ detector:
   # 0.2 there and keeps those scoring >= 0.415 (its manifest's floor and threshold: the false alarms of the
   # settings below, 4 % more people, on its held-out frames). RGB+LiDAR at night, lying AP50 / recall 0.813 / 0.725
   # -> 0.835 / 0.810 on the 800 test frames, 0.758 / 0.711 -> 0.794 / 0.782 and 0.762 / 0.689 -> 0.794 / 0.772 on
-  # 600 and 1,400 fresh ones (pooled AP50 0.778 -> 0.807; standing 0.913 -> 0.918). RGB+LiDAR triage +5 -> +2
-  # (6 fewer missed, 3 more wrong). Other subsets (every sensor) keep the refiner's mixed score below.
+  # 600 and 1,400 fresh ones (pooled AP50 0.778 -> 0.807; standing 0.913 -> 0.918). RGB+LiDAR triage finds 6 more
+  # casualties a run but scores +5 / +7 -> +2 / -4 (plain, jitter seed 1): the labels of the added ones read wrong.
+  # Other subsets (every sensor: triage +17 unchanged) keep the refiner's mixed score below.
   box_rescorer: true
   # The box rescorer (session 34, edgemesh/models/box_rescorer/README.md) scores each refined RGB+LiDAR box by a
   # small MLP on its detector score, quality, size, place, LiDAR returns and brightness, refines peaks down to
   # 0.2 there and keeps those scoring >= 0.415 (its manifest's floor and threshold: the false alarms of the
   # settings below, 4 % more people, on its held-out frames). RGB+LiDAR at night, lying AP50 / recall 0.813 / 0.725
   # -> 0.835 / 0.810 on the 800 test frames, 0.758 / 0.711 -> 0.794 / 0.782 and 0.762 / 0.689 -> 0.794 / 0.772 on
-  # 600 and 1,400 fresh ones (pooled AP50 0.778 -> 0.807; standing 0.913 -> 0.918). RGB+LiDAR triage +5 -> +2
-  # (6 fewer missed, 3 more wrong). Other subsets (every sensor) keep the refiner's mixed score below.
+  # 600 and 1,400 fresh ones (pooled AP50 0.778 -> 0.807; standing 0.913 -> 0.918). RGB+LiDAR triage finds 6 more
+  # casualties a run but scores +5 / +7 -> +2 / -4 (plain, jitter seed 1): the labels of the added ones read wrong.
+  # Other subsets (every sensor: triage +17 unchanged) keep the refiner's mixed score below.
   box_rescorer: true
   # The zoom detector looks again at the horizon band, where far people are a few pixels tall, in windows cut at
   # the camera's full resolution, and its peaks join the main graph's (edgemesh/models/detector_zoom/): with the
