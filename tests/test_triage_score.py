@@ -124,7 +124,10 @@ def test_box_refiner_flags_turn_the_refiner_on_and_off_in_the_scored_config():
     bundled = triage_score.scoring_config(parser.parse_args(["triage-score", "rec", "--box-refiner"]))
     other = triage_score.scoring_config(parser.parse_args(["triage-score", "rec", "--box-refiner", "some/dir"]))
     assert plain.detector.box_refiner == load_runtime_config("cpu-2core").detector.box_refiner  # the profile's
-    assert not off.detector.box_refiner and off.alertness == plain.alertness
+    assert not off.detector.box_refiner and not off.detector.box_rescorer and off.alertness == plain.alertness
+    assert plain.detector.box_rescorer  # cpu-2core's
+    no_rescorer = triage_score.scoring_config(parser.parse_args(["triage-score", "rec", "--no-box-rescorer"]))
+    assert no_rescorer.detector.box_refiner and not no_rescorer.detector.box_rescorer
     assert bundled.detector.box_refiner and bundled.detector.box_refiner_dir is None
     assert other.detector.box_refiner and other.detector.box_refiner_dir == "some/dir"
     assert bundled.alertness == plain.alertness and bundled.budget.frame_budget_ms == 1e9

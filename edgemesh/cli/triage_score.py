@@ -58,7 +58,9 @@ def add_runtime_options(parser: argparse.ArgumentParser) -> None:
                          help="turn the box refiner on (detector.box_refiner), from DIR or the bundled "
                               "edgemesh/models/box_refiner")
     refiner.add_argument("--no-box-refiner", action="store_true",
-                         help="turn the box refiner off (the shipped profiles run it)")
+                         help="turn the box refiner off (the shipped profiles run it), and the box rescorer with it")
+    parser.add_argument("--no-box-rescorer", action="store_true",
+                        help="turn the box rescorer off (detector.box_rescorer; cpu-2core runs it on RGB+LiDAR)")
 
 
 def scoring_config(args: argparse.Namespace):
@@ -76,7 +78,9 @@ def scoring_config(args: argparse.Namespace):
         detector = dataclasses.replace(detector, box_refiner=True,
                                        box_refiner_dir=None if args.box_refiner == "default" else args.box_refiner)
     if args.no_box_refiner:
-        detector = dataclasses.replace(detector, box_refiner=False)
+        detector = dataclasses.replace(detector, box_refiner=False, box_rescorer=False)  # it reads the refiner
+    if args.no_box_rescorer:
+        detector = dataclasses.replace(detector, box_rescorer=False)
     return dataclasses.replace(config, detector=detector,
                                budget=dataclasses.replace(config.budget, frame_budget_ms=1e9))
 
