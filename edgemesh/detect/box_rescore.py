@@ -70,8 +70,8 @@ def box_features(boxes: np.ndarray, unrefined: np.ndarray, score: np.ndarray, qu
         c1, r1 = max(c1, c0 + 1), max(r1, r0 + 1)
         patch = depth_m[r0:r1, c0:c1]
         hits = patch[patch > 0]
-        d = float(np.median(hits)) if len(hits) else 0.0
-        spread = float(np.subtract(*np.percentile(hits, [75, 25]))) if len(hits) > 3 else 0.0
+        q1, d, q3 = (float(v) for v in np.percentile(hits, (25, 50, 75))) if len(hits) else (0.0, 0.0, 0.0)
+        spread = q3 - q1 if len(hits) > 3 else 0.0  # the median as percentile 50: np.median to float rounding
         log_d = float(np.log(d + 0.5))
         box_lum = 0.0 if rgb is None else float(rgb[r0:r1, c0:c1].reshape(-1, 3).mean(axis=0) @ LUM) / 255.0
         out[k] = (score[k], quality[k], mixed[k], np.log(bw), np.log(bh), np.log(bw / bh), (x0 + x1) / 2 / w,
