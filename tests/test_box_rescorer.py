@@ -35,7 +35,7 @@ def synthetic_table(n: int = 3000, seed: int = 0) -> dict[str, np.ndarray]:
     label = (rng.random(n) < 1 / (1 + np.exp(-logit))).astype(np.int8)
     label[rng.random(n) < 0.05] = -1  # ignored rows
     return {"features": x, "label": label, "frame": rng.integers(0, 300, n).astype(np.int32),
-            "night": rng.random(n) < 0.5, "score": x[:, 0].copy()}
+            "score": x[:, 0].copy()}
 
 
 @pytest.fixture(scope="module")
@@ -165,7 +165,7 @@ def test_the_learned_detector_scores_its_rgb_lidar_boxes_by_the_rescorer(rescore
     assert subset == RGB_LIDAR and feats.shape == (len(p), F) and len(p) >= 1
     np.testing.assert_allclose(out.score, p[p >= graph.threshold], atol=1e-6)
     # Peaks down to the rescorer's floor were refined and rescored; every sensor keeps the profile's floor.
-    assert det.rescore_floor(RGB_LIDAR) == min(0.4, graph.floor) and det.rescore_floor(EVERY) == params.rescore_floor
+    assert det.rescore_floor(RGB_LIDAR) == graph.floor and det.rescore_floor(EVERY) == params.rescore_floor
     # Every sensor: not a subset the rescorer was trained for, so the refiner's mixed score stays.
     every = det(**sensors)
     assert len(graph.calls) == 1 and ((every.score >= params.score_threshold).all())

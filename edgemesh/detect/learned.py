@@ -250,7 +250,7 @@ class LearnedDetector:
         """The faintest detector score a peak may have to be refined and rescored: the rescorer's where it covers
         ``subset``, else ``params.rescore_floor``."""
         if self.rescorer is not None and self.rescorer.covers(subset):
-            return min(self.params.score_threshold, self.rescorer.floor)
+            return self.rescorer.floor  # what its threshold was chosen for; score_threshold does not apply there
         return self.params.rescore_floor
 
     def with_zoom(self, subset: tuple[Modality, ...], boxes: np.ndarray, scores: np.ndarray, rgb: np.ndarray | None,
@@ -284,7 +284,8 @@ class LearnedDetector:
         score mixes in the last pass's quality and ``score_threshold`` applies to the mixed score."""
         rig = self.rig
         h, w = rig.rgb_hw
-        if self.params.refine_passes > 1 or self.rescorer is not None:
+        rescored = self.rescorer is not None and self.rescorer.covers(subset)
+        if self.params.refine_passes > 1 or rescored:
             lidar_depth_m = self.full_res_depth(points, lidar_depth_m)
         boxes = det.box_xyxy
         for _ in range(self.params.refine_passes):
@@ -299,7 +300,7 @@ class LearnedDetector:
         if self.rescores and quality is not None:
             score = mixed_score(det.score, quality, self.params.refiner_score_weight)
             threshold = self.params.score_threshold
-            if self.rescorer is not None and lidar_depth_m is not None and self.rescorer.covers(subset):
+            if rescored and lidar_depth_m is not None:
                 keep = nms(boxes, score, 0.0, self.params.nms_iou_threshold)
                 p = self.rescorer(subset, box_features(boxes[keep], det.box_xyxy[keep], det.score[keep],
                                                        quality[keep], score[keep], lidar_depth_m, rgb))

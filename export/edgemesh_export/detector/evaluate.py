@@ -78,6 +78,14 @@ def frame_peaks(pool: GraphPool, subset, precision: str, data: dict[str, np.ndar
     return b, s
 
 
+def zoomed_peaks(pool: GraphPool, subset, precision: str, data: dict[str, np.ndarray], i: int,
+                 spec: DetectorInputSpec, norm: Normalisation, params: LearnedDetectorParams,
+                 zoom: FrameZoom | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """``frame_peaks``, joined by the zoom windows' peaks where ``zoom`` is given (grid px, before NMS)."""
+    b, s = frame_peaks(pool, subset, precision, data, i, spec, norm, params)
+    return (b, s) if zoom is None else zoom(i, subset, b, s)
+
+
 def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str, np.ndarray], spec: DetectorInputSpec,
                         norm: Normalisation, params: LearnedDetectorParams, refine: FrameRefiner | None = None,
                         zoom: FrameZoom | None = None, progress: bool = False) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -86,9 +94,7 @@ def learned_predictions(pool: GraphPool, subset, precision: str, data: dict[str,
     preds = []
     frames = range(len(data["rgb"]))
     for i in tqdm(frames, desc=f"detector eval {subset_name(subset)}", unit="frame", disable=not progress):
-        b, s = frame_peaks(pool, subset, precision, data, i, spec, norm, params)
-        if zoom is not None:
-            b, s = zoom(i, subset, b, s)
+        b, s = zoomed_peaks(pool, subset, precision, data, i, spec, norm, params, zoom)
         if refine is not None:
             preds.append(refine(i, subset, b, s, params.nms_iou_threshold))
             continue

@@ -41,7 +41,7 @@ from edgemesh_export.exporter.onnx_meta import check_onnx, set_metadata_prop
 from edgemesh_export.exporter.staging import staged_folder, tool_versions
 
 from .dataset import load_split, read_meta
-from .evaluate import frame_peaks
+from .evaluate import zoomed_peaks
 from .export import OPSET, trace_onnx
 from .metrics import GOAL_CONFIG, counted_people, match_frame
 from .refiner_eval import FrameRefiner
@@ -75,7 +75,7 @@ def candidate_table(model_dir: Path, refiner_dir: Path, zoom_dir: Path | None, d
                     split: str, subset: tuple[Modality, ...], params: LearnedDetectorParams,
                     progress: bool = True) -> dict[str, np.ndarray]:
     """Every kept box of the pipeline on ``split``: features (N, F), label (N,) 1 / 0 / -1 (ignored),
-    frame (N,), night (N,), the pipeline's own score (N,) and the box (N, 4) in grid px."""
+    frame (N,), the pipeline's own score (N,) and the box (N, 4) in grid px."""
     manifest = load_manifest(model_dir)
     spec, norm = detector_spec(manifest), Normalisation.from_dict(manifest.normalisation)
     data = load_split(data_dir, split)
@@ -85,12 +85,10 @@ def candidate_table(model_dir: Path, refiner_dir: Path, zoom_dir: Path | None, d
                           threshold=params.score_threshold)
     zoom = None if zoom_dir is None else FrameZoom(zoom_dir, refine.data, read_meta(full_res_dir), refine.grid,
                                                    params, ZoomParams(enabled=True))
-    rows: dict[str, list] = {"features": [], "label": [], "frame": [], "night": [], "score": [], "box": []}
+    rows: dict[str, list] = {"features": [], "label": [], "frame": [], "score": [], "box": []}
     for i in tqdm(range(len(data["rgb"])), desc=f"rescorer candidates {subset_name(subset)}", unit="frame",
                   disable=not progress):
-        b, s = frame_peaks(pool, subset, "fp32", data, i, spec, norm, params)
-        if zoom is not None:
-            b, s = zoom(i, subset, b, s)
+        b, s = zoomed_peaks(pool, subset, "fp32", data, i, spec, norm, params, zoom)
         boxes, scores, feats, _ = refine.candidates(i, subset, b, s, params.nms_iou_threshold, features=True)
         if feats is None:
             raise ValueError(f"rescorer candidates: subset {subset_name(subset)} gives no features (it needs LiDAR "
@@ -103,9 +101,8 @@ def candidate_table(model_dir: Path, refiner_dir: Path, zoom_dir: Path | None, d
         rows["features"].append(feats)
         rows["label"].append(label)
         rows["frame"].append(np.full(len(scores), i, np.int32))
-        rows["night"].append(np.full(len(scores), bool(data["night"][i])))
         rows["score"].append(scores.astype(np.float32))
-        rows["box"].append(boxes.astype(np.float32).reshape(-1, 4))
+        rows["box"].append(boxes.astype(np.float32))
     return {k: np.concatenate(v) if v else np.zeros(0) for k, v in rows.items()}
 
 
