@@ -41,6 +41,11 @@ LUM = np.array([0.299, 0.587, 0.114], np.float32)
 FRAME_LUM_STEP = 8  # the frame's brightness from every 8th pixel each way
 
 
+def _brightness(pixels: np.ndarray) -> float:
+    """Mean luminance in [0, 1] of RGB ``pixels`` (..., 3) uint8 (each channel averaged first)."""
+    return float(pixels.reshape(-1, 3).mean(axis=0) @ LUM) / 255.0
+
+
 def box_features(boxes: np.ndarray, unrefined: np.ndarray, score: np.ndarray, quality: np.ndarray,
                  mixed: np.ndarray, depth_m: np.ndarray, rgb: np.ndarray | None) -> np.ndarray:
     """(N, len(FEATURE_NAMES)) float32 for refined ``boxes`` (N, 4) RGB image px, the detector's boxes before
@@ -61,7 +66,7 @@ def box_features(boxes: np.ndarray, unrefined: np.ndarray, score: np.ndarray, qu
         if len(a) != n:
             raise InputError(f"box rescorer: expected {name} for each of the {n} boxes, got {len(a)}")
     out = np.zeros((n, len(FEATURE_NAMES)), np.float32)
-    frame_lum = 0.0 if rgb is None else float(rgb[::FRAME_LUM_STEP, ::FRAME_LUM_STEP].reshape(-1, 3).mean(axis=0) @ LUM) / 255.0
+    frame_lum = 0.0 if rgb is None else _brightness(rgb[::FRAME_LUM_STEP, ::FRAME_LUM_STEP])
     for k, (box, raw) in enumerate(zip(boxes, np.asarray(unrefined, np.float32).reshape(-1, 4))):
         x0, y0, x1, y1 = (float(v) for v in box)
         bw, bh = max(x1 - x0, 1.0), max(y1 - y0, 1.0)
@@ -73,7 +78,7 @@ def box_features(boxes: np.ndarray, unrefined: np.ndarray, score: np.ndarray, qu
         q1, d, q3 = (float(v) for v in np.percentile(hits, (25, 50, 75))) if len(hits) else (0.0, 0.0, 0.0)
         spread = q3 - q1 if len(hits) > 3 else 0.0  # the median as percentile 50: np.median to float rounding
         log_d = float(np.log(d + 0.5))
-        box_lum = 0.0 if rgb is None else float(rgb[r0:r1, c0:c1].reshape(-1, 3).mean(axis=0) @ LUM) / 255.0
+        box_lum = 0.0 if rgb is None else _brightness(rgb[r0:r1, c0:c1])
         out[k] = (score[k], quality[k], mixed[k], np.log(bw), np.log(bh), np.log(bw / bh), (x0 + x1) / 2 / w,
                   (y0 + y1) / 2 / h, y1 / h, np.log1p(len(hits)), len(hits) / patch.size, log_d, spread / (d + 0.5),
                   np.log(bh) + log_d, np.log(bw) + log_d, y1 / h * (d + 0.5),
